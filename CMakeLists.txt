@@ -1,0 +1,88 @@
+# CGAL Mesh Parameterization: a header-only CGAL package (C++20).
+cmake_minimum_required(VERSION 3.20)
+project(CGAL_Mesh_parameterization VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+option(MESH_PARAMETERIZATION_BUILD_EXAMPLES "Build the examples" ON)
+option(MESH_PARAMETERIZATION_BUILD_TESTS "Build the tests" ON)
+option(MESH_PARAMETERIZATION_BUILD_BENCHMARKS "Build the benchmarks" OFF)
+option(MESH_PARAMETERIZATION_WITH_CHOLMOD "Use SuiteSparse CHOLMOD when found" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+# CGAL 5.5 prints a warning when the build type is Release with CGAL_DO_NOT_WARN...; keep it quiet.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# Optional components, found automatically and reported below.
+set(MP_HAS_CHOLMOD OFF)
+if(MESH_PARAMETERIZATION_WITH_CHOLMOD)
+  find_package(MPCholmod QUIET)
+  if(MPCholmod_FOUND)
+    set(MP_HAS_CHOLMOD ON)
+  endif()
+endif()
+find_package(OpenMesh QUIET)
+find_package(TBB QUIET)
+
+add_library(CGAL_Mesh_parameterization INTERFACE)
+add_library(CGAL::Mesh_parameterization ALIAS CGAL_Mesh_parameterization)
+set_target_properties(CGAL_Mesh_parameterization PROPERTIES EXPORT_NAME Mesh_parameterization)
+target_compile_features(CGAL_Mesh_parameterization INTERFACE cxx_std_20)
+target_include_directories(CGAL_Mesh_parameterization INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(CGAL_Mesh_parameterization INTERFACE CGAL::CGAL Eigen3::Eigen)
+if(MP_HAS_CHOLMOD)
+  target_link_libraries(CGAL_Mesh_parameterization INTERFACE MP::CHOLMOD)
+  target_compile_definitions(CGAL_Mesh_parameterization INTERFACE
+    CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD)
+endif()
+
+message(STATUS "Mesh_parameterization: CHOLMOD  ${MP_HAS_CHOLMOD} ${MPCholmod_LIBRARIES}")
+message(STATUS "Mesh_parameterization: OpenMesh ${OpenMesh_FOUND}")
+message(STATUS "Mesh_parameterization: TBB      ${TBB_FOUND}")
+
+# Installation: headers and a CMake package, find_package(CGAL_Mesh_parameterization).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/CGAL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS CGAL_Mesh_parameterization EXPORT CGAL_Mesh_parameterizationTargets)
+set(MP_CONFIG_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Mesh_parameterization)
+install(EXPORT CGAL_Mesh_parameterizationTargets NAMESPACE CGAL:: DESTINATION ${MP_CONFIG_DIR})
+configure_package_config_file(cmake/CGAL_Mesh_parameterizationConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Mesh_parameterizationConfig.cmake
+  INSTALL_DESTINATION ${MP_CONFIG_DIR})
+write_basic_package_version_file(
+  ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Mesh_parameterizationConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Mesh_parameterizationConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Mesh_parameterizationConfigVersion.cmake
+  cmake/FindMPCholmod.cmake
+  DESTINATION ${MP_CONFIG_DIR})
+
+if(MESH_PARAMETERIZATION_BUILD_EXAMPLES OR MESH_PARAMETERIZATION_BUILD_TESTS)
+  enable_testing()
+endif()
+if(MESH_PARAMETERIZATION_BUILD_EXAMPLES)
+  add_subdirectory(examples/Mesh_parameterization)
+endif()
+if(MESH_PARAMETERIZATION_BUILD_TESTS)
+  add_subdirectory(test/Mesh_parameterization)
+endif()
+if(MESH_PARAMETERIZATION_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark/Mesh_parameterization)
+endif()

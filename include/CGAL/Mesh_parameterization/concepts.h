@@ -1,0 +1,122 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_MESH_PARAMETERIZATION_CONCEPTS_H
+#define CGAL_MESH_PARAMETERIZATION_CONCEPTS_H
+
+/// \file concepts.h
+/// C++20 concepts that constrain every public algorithm of the package, so that a wrong argument
+/// is rejected at the call site with the name of the requirement it misses.
+
+#include <boost/graph/graph_traits.hpp>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/property_map.h>
+
+#include <concepts>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_parameterization {
+
+/// \ingroup PkgMeshParameterizationConcepts
+/// A model of the BGL halfedge interface used by CGAL (`FaceGraph` + `HalfedgeGraph`): halfedge,
+/// next, prev, opposite, source, target and face, and the vertex, face and halfedge ranges.
+/// `CGAL::Surface_mesh`, `CGAL::Polyhedron_3`, OpenMesh meshes (through CGAL's adapters) and
+/// `CGAL::Seam_mesh` are models. That every face is a triangle is a run-time property: algorithms
+/// check it and return `Status::Not_triangle_mesh` when it fails.
+template <typename G>
+concept Triangle_face_graph = requires(const G& g,
+                                       typename boost::graph_traits<G>::vertex_descriptor v,
+                                       typename boost::graph_traits<G>::halfedge_descriptor h,
+                                       typename boost::graph_traits<G>::face_descriptor f) {
+  typename boost::graph_traits<G>::vertex_descriptor;
+  typename boost::graph_traits<G>::halfedge_descriptor;
+  typename boost::graph_traits<G>::face_descriptor;
+  { halfedge(v, g) } -> std::convertible_to<typename boost::graph_traits<G>::halfedge_descriptor>;
+  { halfedge(f, g) } -> std::convertible_to<typename boost::graph_traits<G>::halfedge_descriptor>;
+  { next(h, g) } -> std::convertible_to<typename boost::graph_traits<G>::halfedge_descriptor>;
+  { prev(h, g) } -> std::convertible_to<typename boost::graph_traits<G>::halfedge_descriptor>;
+  { opposite(h, g) } -> std::convertible_to<typename boost::graph_traits<G>::halfedge_descriptor>;
+  { source(h, g) } -> std::convertible_to<typename boost::graph_traits<G>::vertex_descriptor>;
+  { target(h, g) } -> std::convertible_to<typename boost::graph_traits<G>::vertex_descriptor>;
+  { face(h, g) } -> std::convertible_to<typename boost::graph_traits<G>::face_descriptor>;
+  vertices(g);
+  faces(g);
+  halfedges(g);
+  { num_vertices(g) } -> std::convertible_to<std::size_t>;
+  { num_faces(g) } -> std::convertible_to<std::size_t>;
+  boost::graph_traits<G>::null_face();
+  boost::graph_traits<G>::null_halfedge();
+};
+
+/// \ingroup PkgMeshParameterizationConcepts
+/// A readable property map from the vertices of `G` to 3D points of a CGAL kernel (it has
+/// `x()`, `y()` and `z()`), for example the `vertex_point` map of a `Surface_mesh`.
+template <typename Map, typename G>
+concept Vertex_point_map =
+  Triangle_face_graph<G> &&
+  requires(const Map& m, typename boost::graph_traits<G>::vertex_descriptor v) {
+    get(m, v);
+    { CGAL::to_double(get(m, v).x()) } -> std::convertible_to<double>;
+    { CGAL::to_double(get(m, v).y()) } -> std::convertible_to<double>;
+    { CGAL::to_double(get(m, v).z()) } -> std::convertible_to<double>;
+  };
+
+/// \ingroup PkgMeshParameterizationConcepts
+/// A read-write property map from the vertices of `G` to 2D points: the output of every method.
+/// Its key may be the vertex descriptor itself or anything a vertex descriptor converts to; in
+/// particular a halfedge map of the underlying mesh is a uv map of a `CGAL::Seam_mesh`, whose
+/// vertices are halfedges so that a vertex on a seam gets one uv per side.
+template <typename Map, typename G>
+concept Uv_map =
+  Triangle_face_graph<G> &&
+  requires(Map m, typename boost::graph_traits<G>::vertex_descriptor v,
+           typename boost::property_traits<Map>::value_type p) {
+    typename boost::property_traits<Map>::value_type;
+    put(m, v, p);
+    get(m, v);
+    { CGAL::to_double(get(m, v).x()) } -> std::convertible_to<double>;
+    { CGAL::to_double(get(m, v).y()) } -> std::convertible_to<double>;
+  } &&
+  std::constructible_from<typename boost::property_traits<Map>::value_type, double, double>;
+
+/// \ingroup PkgMeshParameterizationConcepts
+/// Sparse solver traits: factor a sparse matrix once, then solve for one or several right-hand
+/// sides (the u and the v column share one factorization). `requires_symmetric` says whether the
+/// solver is only valid for symmetric matrices. `factor()` and `solve()` return `false` on failure
+/// (a singular or non-positive matrix, no convergence): the caller turns it into a status.
+template <typename S>
+concept Sparse_solver_traits =
+  requires(S s, const typename S::Matrix& A, const typename S::Dense_matrix& B,
+           typename S::Dense_matrix& X) {
+    typename S::Matrix;
+    typename S::Dense_matrix;
+    { S::requires_symmetric } -> std::convertible_to<bool>;
+    { s.factor(A) } -> std::convertible_to<bool>;
+    { s.solve(B, X) } -> std::convertible_to<bool>;
+    { s.name() } -> std::convertible_to<std::string_view>;
+  };
+
+/// \ingroup PkgMeshParameterizationConcepts
+/// A weight policy of a barycentric map (course §3.3): for an interior vertex `v`, it writes in
+/// `weights[k]` the homogeneous weight \f$w_{ij}\f$ of the neighbour `source(h_k)`, where
+/// `h_0, h_1, ...` are the halfedges of `halfedges_around_target(halfedge(v, tm), tm)`.
+/// Weights may be negative; their sum may vanish (the caller reports it). `is_symmetric` is true
+/// when \f$w_{ij} = w_{ji}\f$ always holds (uniform, chord, cotangent), which lets the system be
+/// solved as a symmetric positive definite one.
+template <typename W, typename G, typename VPM>
+concept Weight_policy =
+  Triangle_face_graph<G> && Vertex_point_map<VPM, G> &&
+  requires(const W& w, const G& g, const VPM& vpm,
+           typename boost::graph_traits<G>::vertex_descriptor v, std::vector<double>& weights) {
+    { W::is_symmetric } -> std::convertible_to<bool>;
+    w.one_ring_weights(v, g, vpm, weights);
+    { w.name() } -> std::convertible_to<std::string_view>;
+  };
+
+} // namespace Mesh_parameterization
+} // namespace CGAL
+
+#endif // CGAL_MESH_PARAMETERIZATION_CONCEPTS_H

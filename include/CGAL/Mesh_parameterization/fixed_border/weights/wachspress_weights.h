@@ -1,0 +1,49 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_MESH_PARAMETERIZATION_FIXED_BORDER_WEIGHTS_WACHSPRESS_WEIGHTS_H
+#define CGAL_MESH_PARAMETERIZATION_FIXED_BORDER_WEIGHTS_WACHSPRESS_WEIGHTS_H
+
+/// \file wachspress_weights.h
+/// Wachspress coordinates.
+
+#include <CGAL/Mesh_parameterization/concepts.h>
+#include <CGAL/Mesh_parameterization/internal/one_ring.h>
+
+#include <string_view>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_parameterization {
+
+/// \ingroup PkgMeshParameterizationWeights
+/// Wachspress coordinates (Wachspress 1975, Desbrun et al. 2002; course §3.3):
+/// \f$ w_{ij} = (\cot\alpha_{ji} + \cot\beta_{ij}) / r_{ij}^2 \f$, with the two angles at the
+/// neighbour \f$ j \f$ between the edge \f$ ji \f$ and the neighbour's other edges. Linear
+/// reproduction; weights may be negative (the map may fold) and their sum may vanish, making the
+/// system undefined (course Fig. 3.4): `barycentric_map` then returns
+/// `Status::Vanishing_weight_sum`. Not symmetric. Model of `Weight_policy`.
+struct Wachspress_weights
+{
+  static constexpr bool is_symmetric = false;
+  std::string_view name() const { return "Wachspress"; }
+
+  template <typename TriangleMesh, typename VertexPointMap>
+  void one_ring_weights(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
+                        const TriangleMesh& tm, const VertexPointMap& vpm,
+                        std::vector<double>& weights) const
+  {
+    const auto& ring = internal::gather_one_ring(v, tm, vpm);
+    weights.resize(ring.size());
+    for(std::size_t k = 0; k < ring.size(); ++k) {
+      const double r2 = (ring[k] - ring.center).squaredNorm();
+      weights[k] = (internal::cot_at(ring[k], ring.center, ring.next(k)) +
+                    internal::cot_at(ring[k], ring.center, ring.prev(k))) / r2;
+    }
+  }
+};
+
+} // namespace Mesh_parameterization
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,61 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_MESH_PARAMETERIZATION_INTERNAL_NAMED_PARAMETERS_HELPERS_H
+#define CGAL_MESH_PARAMETERIZATION_INTERNAL_NAMED_PARAMETERS_HELPERS_H
+
+#include <CGAL/Mesh_parameterization/parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Dynamic_property_map.h>
+
+#include <array>
+
+#include <type_traits>
+
+namespace CGAL {
+namespace Mesh_parameterization {
+namespace internal {
+
+// true if the named parameter `Tag` was given in `NP`
+template <typename NP, typename Tag>
+constexpr bool has_parameter()
+{
+  using T = typename CGAL::internal_np::Lookup_named_param_def<Tag, NP,
+                                                              CGAL::internal_np::Param_not_found>::type;
+  return !std::is_same_v<T, CGAL::internal_np::Param_not_found>;
+}
+
+// Dynamic property maps filled with an initial value (CGAL 5.5 has no such overload of get()).
+template <typename T, typename G>
+auto vertex_map(const G& g, const T& init)
+{
+  auto m = get(CGAL::dynamic_vertex_property_t<T>(), g);
+  for(auto v : vertices(g)) put(m, v, init);
+  return m;
+}
+template <typename T, typename G>
+auto halfedge_map(const G& g, const T& init)
+{
+  auto m = get(CGAL::dynamic_halfedge_property_t<T>(), g);
+  for(auto h : halfedges(g)) put(m, h, init);
+  return m;
+}
+template <typename T, typename G>
+auto face_map(const G& g, const T& init)
+{
+  auto m = get(CGAL::dynamic_face_property_t<T>(), g);
+  for(auto f : faces(g)) put(m, f, init);
+  return m;
+}
+
+template <typename Point>
+std::array<double, 3> to_array(const Point& p)
+{
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
+
+} // namespace internal
+} // namespace Mesh_parameterization
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,102 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_MESH_PARAMETERIZATION_PARAMETERS_H
+#define CGAL_MESH_PARAMETERIZATION_PARAMETERS_H
+
+/// \file parameters.h
+/// Named parameters of the package, in the style of CGAL's: options are chained,
+/// `parameters::weights(W).border_shape(S).solver(T)`, and each has a documented default.
+/// They extend `CGAL::Named_function_parameters`, so CGAL's own `CGAL::parameters::...` (for
+/// instance `vertex_point_map`) can be passed as well.
+
+#include <CGAL/Named_function_parameters.h>
+
+namespace CGAL {
+namespace Mesh_parameterization {
+namespace internal_np {
+
+enum weights_t { weights };
+enum border_shape_t { border_shape };
+enum border_distribution_t { border_distribution };
+enum corners_t { corners };
+enum border_halfedge_t { border_halfedge };
+enum solver_t { solver };
+enum check_validity_t { check_validity };
+
+} // namespace internal_np
+
+/// \ingroup PkgMeshParameterizationNamedParameters
+/// A chain of named parameters. It is a `CGAL::Named_function_parameters`, with the setters of
+/// this package's options added; users do not name this type, they call the free functions of
+/// `CGAL::Mesh_parameterization::parameters`.
+template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
+struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
+{
+  using CGAL_base = CGAL::Named_function_parameters<T, Tag, Base>;
+  using self = Named_parameters<T, Tag, Base>;
+  using CGAL_base::CGAL_base;
+
+#define CGAL_MP_ADD_NAMED_PARAMETER(TAG, NAME)                                           \
+  template <typename K>                                                                 \
+  Named_parameters<K, TAG, self> NAME(const K& k) const                                 \
+  {                                                                                     \
+    return Named_parameters<K, TAG, self>(k, *this);                                    \
+  }
+  CGAL_MP_ADD_NAMED_PARAMETER(internal_np::weights_t, weights)
+  CGAL_MP_ADD_NAMED_PARAMETER(internal_np::border_shape_t, border_shape)
+  CGAL_MP_ADD_NAMED_PARAMETER(internal_np::border_distribution_t, border_distribution)
+  CGAL_MP_ADD_NAMED_PARAMETER(internal_np::corners_t, corners)
+  CGAL_MP_ADD_NAMED_PARAMETER(internal_np::border_halfedge_t, border_halfedge)
+  CGAL_MP_ADD_NAMED_PARAMETER(internal_np::solver_t, solver)
+  CGAL_MP_ADD_NAMED_PARAMETER(internal_np::check_validity_t, check_validity)
+  CGAL_MP_ADD_NAMED_PARAMETER(CGAL::internal_np::vertex_point_t, vertex_point_map)
+  CGAL_MP_ADD_NAMED_PARAMETER(CGAL::internal_np::geom_traits_t, geom_traits)
+#undef CGAL_MP_ADD_NAMED_PARAMETER
+};
+
+/// Free functions that start a chain of named parameters.
+namespace parameters {
+
+/// no option: every default applies
+inline CGAL::parameters::Default_named_parameters default_values()
+{
+  return CGAL::parameters::default_values();
+}
+
+#define CGAL_MP_ADD_FREE_NAMED_PARAMETER(TAG, NAME)                                      \
+  template <typename K>                                                                 \
+  Named_parameters<K, TAG> NAME(const K& k)                                             \
+  {                                                                                     \
+    return Named_parameters<K, TAG>(k);                                                 \
+  }
+/// the weight policy of a barycentric map; default `Mean_value_weights`
+CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::weights_t, weights)
+/// the shape of the fixed border; default `Circle_border`
+CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::border_shape_t, border_shape)
+/// how border vertices are spread along the shape; default `Chord_length_distribution`
+CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::border_distribution_t, border_distribution)
+/// the vertices placed at the corners of a square border (a range of four vertex descriptors);
+/// default: the four border vertices closest to the quarters of the border's arc length
+CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::corners_t, corners)
+/// a halfedge of the border loop to map (a border halfedge: its face is null, or its opposite's
+/// face is null); default: a halfedge of the longest border loop
+CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::border_halfedge_t, border_halfedge)
+/// the sparse solver traits; default `Default_solver` (CHOLMOD when found for symmetric systems,
+/// else Eigen's `SimplicialLDLT`; Eigen's `SparseLU` for non-symmetric ones)
+CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::solver_t, solver)
+/// whether to count flipped and degenerate uv faces with exact predicates after the solve;
+/// default `true` (it costs one orientation predicate per face, far less than the solve)
+CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::check_validity_t, check_validity)
+/// the vertex → 3D point map; default `get(CGAL::vertex_point, tm)`
+CGAL_MP_ADD_FREE_NAMED_PARAMETER(CGAL::internal_np::vertex_point_t, vertex_point_map)
+/// a CGAL kernel whose predicates decide orientation and collinearity; default the kernel of the
+/// points of the vertex point map
+CGAL_MP_ADD_FREE_NAMED_PARAMETER(CGAL::internal_np::geom_traits_t, geom_traits)
+#undef CGAL_MP_ADD_FREE_NAMED_PARAMETER
+
+} // namespace parameters
+} // namespace Mesh_parameterization
+} // namespace CGAL
+
+#endif // CGAL_MESH_PARAMETERIZATION_PARAMETERS_H

@@ -1,0 +1,164 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_MESH_PARAMETERIZATION_RESULT_H
+#define CGAL_MESH_PARAMETERIZATION_RESULT_H
+
+/// \file result.h
+/// The status, message and figures that every method of the package returns.
+
+#include <chrono>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_parameterization {
+
+/// \ingroup PkgMeshParameterizationResult
+/// What happened. Every value is returned by some function of the package and has a test that
+/// reaches it. Input problems are detected before any solve; the mesh is never modified.
+enum class Status {
+  Success = 0,            ///< the uv map was computed
+  Empty_mesh,             ///< the mesh has no face
+  Not_triangle_mesh,      ///< a face is not a triangle
+  Non_manifold_vertex,    ///< a vertex has several fans of faces (a pinch)
+  Non_manifold_edge,      ///< an edge has more than two faces (only found when reading a file)
+  Not_oriented,           ///< faces are not consistently oriented (only found when reading a file)
+  Non_finite_coordinates, ///< a point has a NaN or infinite coordinate
+  Degenerate_face,        ///< a face has zero area (its corners are collinear, decided exactly)
+  Several_components,     ///< the mesh is not connected
+  No_border,              ///< the mesh is closed: a fixed-border map needs a border (cut it first)
+  Several_borders,        ///< the mesh has several border loops: a fixed-border map needs a disk
+  Not_a_disk,             ///< one border loop, but the genus is not zero: cut it first
+  Too_few_border_vertices,///< the border has fewer vertices than the border shape needs
+  Invalid_option,         ///< a named parameter is invalid (wrong corners, wrong border halfedge...)
+  Non_convex_polygon,     ///< the user's border polygon is not strictly convex
+  Border_not_simple,      ///< the border projected on its least-squares plane self-intersects
+  Vanishing_weight_sum,   ///< the weights of an interior vertex sum to zero (course Fig. 3.4)
+  Solver_not_applicable,  ///< a symmetric-only solver was given a non-symmetric system
+  Solver_failure,         ///< the factorization or the solve failed, or the solution is not finite
+  Unreadable_input        ///< a file could not be read as a polygon mesh
+};
+
+/// \ingroup PkgMeshParameterizationResult
+/// A short, stable name of a status (e.g. `"no-border"`), used in reports.
+inline std::string_view to_string(Status s)
+{
+  switch(s) {
+    case Status::Success: return "success";
+    case Status::Empty_mesh: return "empty-mesh";
+    case Status::Not_triangle_mesh: return "not-triangle-mesh";
+    case Status::Non_manifold_vertex: return "non-manifold-vertex";
+    case Status::Non_manifold_edge: return "non-manifold-edge";
+    case Status::Not_oriented: return "not-oriented";
+    case Status::Non_finite_coordinates: return "non-finite-coordinates";
+    case Status::Degenerate_face: return "degenerate-face";
+    case Status::Several_components: return "several-components";
+    case Status::No_border: return "no-border";
+    case Status::Several_borders: return "several-borders";
+    case Status::Not_a_disk: return "not-a-disk";
+    case Status::Too_few_border_vertices: return "too-few-border-vertices";
+    case Status::Invalid_option: return "invalid-option";
+    case Status::Non_convex_polygon: return "non-convex-polygon";
+    case Status::Border_not_simple: return "border-not-simple";
+    case Status::Vanishing_weight_sum: return "vanishing-weight-sum";
+    case Status::Solver_not_applicable: return "solver-not-applicable";
+    case Status::Solver_failure: return "solver-failure";
+    case Status::Unreadable_input: return "unreadable-input";
+  }
+  return "unknown";
+}
+
+/// \ingroup PkgMeshParameterizationResult
+/// The outcome of a parameterization method: a status, a human-readable message and the figures
+/// of the run. Converts to `true` exactly when the status is `Status::Success`.
+class Result
+{
+public:
+  /// a successful result with no figures
+  Result() = default;
+  /// a result with status `s` and message `m`
+  Result(Status s, std::string m) : status_(s), message_(std::move(m)) {}
+
+  /// the status
+  Status status() const { return status_; }
+  /// what happened, in one line, with what to try when it failed
+  const std::string& message() const { return message_; }
+  /// `true` if and only if `status() == Status::Success`
+  explicit operator bool() const { return status_ == Status::Success; }
+
+  /// \name Figures
+  /// @{
+  /// name of the sparse solver that was used (empty if none ran)
+  std::string solver;
+  /// name of the method (e.g. `"barycentric map, mean value weights"`)
+  std::string method;
+  /// wall-clock time of each phase, in seconds, in the order they ran
+  std::vector<std::pair<std::string, double>> timings;
+  /// number of free (unknown) vertices of the linear system
+  std::size_t unknowns = 0;
+  /// number of non-zero entries of the matrix that was factored
+  std::size_t nonzeros = 0;
+  /// number of negative weights (interior vertex, neighbour) pairs; negative weights are allowed
+  /// by the discrete harmonic and Wachspress coordinates and may fold the map (course §3.3)
+  std::size_t negative_weights = 0;
+  /// number of faces whose uv orientation is opposite to the border's, when validity was checked
+  std::optional<std::size_t> flipped_faces;
+  /// number of faces whose uv corners are collinear, when validity was checked
+  std::optional<std::size_t> degenerate_uv_faces;
+  /// @}
+
+  /// total time of all phases, in seconds
+  double total_time() const
+  {
+    double t = 0;
+    for(const auto& p : timings) t += p.second;
+    return t;
+  }
+  /// `true` if validity was checked and no face is flipped or degenerate in uv
+  bool is_locally_injective() const
+  {
+    return flipped_faces && degenerate_uv_faces && *flipped_faces == 0 && *degenerate_uv_faces == 0;
+  }
+
+  /// sets the status and message, keeping the figures gathered so far
+  Result& fail(Status s, std::string m)
+  {
+    status_ = s;
+    message_ = std::move(m);
+    return *this;
+  }
+
+private:
+  Status status_ = Status::Success;
+  std::string message_ = "success";
+};
+
+namespace internal {
+
+// Measures the phases of a run into Result::timings.
+class Phase_timer
+{
+public:
+  explicit Phase_timer(Result& r) : r_(r), start_(std::chrono::steady_clock::now()) {}
+  void lap(std::string name)
+  {
+    const auto now = std::chrono::steady_clock::now();
+    r_.timings.emplace_back(std::move(name), std::chrono::duration<double>(now - start_).count());
+    start_ = now;
+  }
+
+private:
+  Result& r_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+} // namespace internal
+} // namespace Mesh_parameterization
+} // namespace CGAL
+
+#endif // CGAL_MESH_PARAMETERIZATION_RESULT_H

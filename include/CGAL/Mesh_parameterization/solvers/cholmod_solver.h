@@ -1,0 +1,75 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_MESH_PARAMETERIZATION_SOLVERS_CHOLMOD_SOLVER_H
+#define CGAL_MESH_PARAMETERIZATION_SOLVERS_CHOLMOD_SOLVER_H
+
+/// \file cholmod_solver.h
+/// Solver traits over CHOLMOD's supernodal Cholesky factorization (SuiteSparse), through Eigen's
+/// CholmodSupport. Needs CHOLMOD: link the `CGAL::Mesh_parameterization` CMake target, which
+/// links CHOLMOD and defines `CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD` when it is found.
+
+#include <CGAL/Mesh_parameterization/solvers/eigen_solvers.h>
+
+#include <Eigen/CholmodSupport>
+
+#include <memory>
+#include <string_view>
+
+namespace CGAL {
+namespace Mesh_parameterization {
+
+/// \ingroup PkgMeshParameterizationSolvers
+/// The fill-reducing ordering CHOLMOD uses.
+enum class Cholmod_ordering {
+  Automatic, ///< CHOLMOD's own choice: AMD, then METIS if AMD's fill is high
+  Amd,       ///< approximate minimum degree
+  Metis,     ///< METIS nested dissection: the least fill on meshes; the default
+  Nesdis     ///< CHOLMOD's nested dissection (METIS with constrained minimum degree)
+};
+
+/// \ingroup PkgMeshParameterizationSolvers
+/// CHOLMOD's supernodal \f$ LL^T \f$ factorization for symmetric positive definite matrices; with
+/// an optimized BLAS (OpenBLAS) it is the fastest solver of the package on large meshes, and the
+/// default for symmetric systems when CHOLMOD is found. Model of `Sparse_solver_traits`.
+struct Cholmod_supernodal_llt
+{
+  using Matrix = Sparse_matrix;
+  using Dense_matrix = Mesh_parameterization::Dense_matrix;
+  static constexpr bool requires_symmetric = true;
+
+  /// the fill-reducing ordering
+  Cholmod_ordering ordering = Cholmod_ordering::Metis;
+
+  std::string_view name() const { return "CHOLMOD supernodal LLT"; }
+
+  bool factor(const Matrix& A)
+  {
+    solver = std::make_shared<Solver>();
+    cholmod_common& c = solver->cholmod();
+    switch(ordering) {
+      case Cholmod_ordering::Automatic: c.nmethods = 0; break;
+      case Cholmod_ordering::Amd: c.nmethods = 1; c.method[0].ordering = CHOLMOD_AMD; break;
+      case Cholmod_ordering::Metis: c.nmethods = 1; c.method[0].ordering = CHOLMOD_METIS; break;
+      case Cholmod_ordering::Nesdis: c.nmethods = 1; c.method[0].ordering = CHOLMOD_NESDIS; break;
+    }
+    c.postorder = 1;
+    solver->compute(A);
+    return solver->info() == Eigen::Success;
+  }
+
+  bool solve(const Dense_matrix& B, Dense_matrix& X)
+  {
+    if(!solver) return false;
+    X = solver->solve(B);
+    return solver->info() == Eigen::Success && X.allFinite();
+  }
+
+  using Solver = Eigen::CholmodSupernodalLLT<Sparse_matrix, Eigen::Lower>;
+  std::shared_ptr<Solver> solver; // created by factor(): Eigen's solvers are not copyable
+};
+
+} // namespace Mesh_parameterization
+} // namespace CGAL
+
+#endif

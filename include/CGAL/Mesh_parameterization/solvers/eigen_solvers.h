@@ -1,0 +1,144 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_MESH_PARAMETERIZATION_SOLVERS_EIGEN_SOLVERS_H
+#define CGAL_MESH_PARAMETERIZATION_SOLVERS_EIGEN_SOLVERS_H
+
+/// \file eigen_solvers.h
+/// Solver traits over Eigen's sparse direct and iterative solvers.
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
+#include <algorithm>
+#include <memory>
+#include <string_view>
+
+namespace CGAL {
+namespace Mesh_parameterization {
+
+/// \ingroup PkgMeshParameterizationSolvers
+/// The sparse matrix type of every solver traits class of the package.
+using Sparse_matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+/// \ingroup PkgMeshParameterizationSolvers
+/// The dense right-hand-side and solution type: one column per coordinate (u and v).
+using Dense_matrix = Eigen::MatrixXd;
+
+namespace internal {
+
+inline bool all_finite(const Dense_matrix& X) { return X.allFinite(); }
+
+// A direct Eigen solver: analyze + factorize once, then solve every column.
+template <typename Solver, bool symmetric>
+struct Eigen_direct_solver
+{
+  using Matrix = Sparse_matrix;
+  using Dense_matrix = Mesh_parameterization::Dense_matrix;
+  static constexpr bool requires_symmetric = symmetric;
+
+  bool factor(const Matrix& A)
+  {
+    solver = std::make_shared<Solver>();
+    solver->compute(A);
+    return solver->info() == Eigen::Success;
+  }
+  bool solve(const Dense_matrix& B, Dense_matrix& X)
+  {
+    if(!solver) return false;
+    X = solver->solve(B);
+    return solver->info() == Eigen::Success && all_finite(X);
+  }
+
+  // Eigen's solvers are not copyable; traits are (they are passed by value as options), so the
+  // factorization lives behind a pointer, created by factor().
+  std::shared_ptr<Solver> solver;
+};
+
+} // namespace internal
+
+/// \ingroup PkgMeshParameterizationSolvers
+/// Eigen's `SimplicialLDLT` (AMD ordering): a sparse Cholesky factorization for symmetric
+/// positive definite matrices. The default symmetric solver when CHOLMOD is not available.
+/// Model of `Sparse_solver_traits`.
+struct Eigen_simplicial_ldlt : internal::Eigen_direct_solver<Eigen::SimplicialLDLT<Sparse_matrix>, true>
+{
+  std::string_view name() const { return "Eigen SimplicialLDLT"; }
+};
+
+/// \ingroup PkgMeshParameterizationSolvers
+/// Eigen's `SparseLU` (COLAMD ordering), for general square matrices: the default solver of
+/// non-symmetric systems. Model of `Sparse_solver_traits`.
+struct Eigen_sparse_lu : internal::Eigen_direct_solver<Eigen::SparseLU<Sparse_matrix>, false>
+{
+  std::string_view name() const { return "Eigen SparseLU"; }
+};
+
+namespace internal {
+
+template <typename Solver, bool symmetric>
+struct Eigen_iterative_solver
+{
+  using Matrix = Sparse_matrix;
+  using Dense_matrix = Mesh_parameterization::Dense_matrix;
+  static constexpr bool requires_symmetric = symmetric;
+
+  /// relative residual tolerance \f$ \|AX - B\| / \|B\| \f$
+  double tolerance = 1e-10;
+  /// maximum number of iterations per column; 0 means Eigen's default (twice the size)
+  int max_iterations = 0;
+  /// iterations used by the last solve (the largest over the columns)
+  int iterations = 0;
+
+  bool factor(const Matrix& A)
+  {
+    solver = std::make_shared<Solver>();
+    solver->setTolerance(tolerance);
+    if(max_iterations > 0) solver->setMaxIterations(max_iterations);
+    solver->compute(A);
+    return solver->info() == Eigen::Success;
+  }
+  bool solve(const Dense_matrix& B, Dense_matrix& X)
+  {
+    if(!solver) return false;
+    X.resize(B.rows(), B.cols());
+    iterations = 0;
+    for(Eigen::Index c = 0; c < B.cols(); ++c) {
+      X.col(c) = solver->solve(B.col(c));
+      iterations = std::max(iterations, int(solver->iterations()));
+      if(solver->info() != Eigen::Success) return false;
+    }
+    return all_finite(X);
+  }
+
+  std::shared_ptr<Solver> solver;
+};
+
+} // namespace internal
+
+/// \ingroup PkgMeshParameterizationSolvers
+/// Eigen's conjugate gradient for symmetric positive definite matrices, with a preconditioner
+/// (default: incomplete Cholesky). Model of `Sparse_solver_traits`.
+template <typename Preconditioner = Eigen::IncompleteCholesky<double>>
+struct Eigen_conjugate_gradient
+  : internal::Eigen_iterative_solver<
+      Eigen::ConjugateGradient<Sparse_matrix, Eigen::Lower | Eigen::Upper, Preconditioner>, true>
+{
+  std::string_view name() const { return "Eigen ConjugateGradient"; }
+};
+
+/// \ingroup PkgMeshParameterizationSolvers
+/// Eigen's BiCGSTAB for general matrices, with a preconditioner (default: incomplete LU with
+/// threshold). Model of `Sparse_solver_traits`.
+template <typename Preconditioner = Eigen::IncompleteLUT<double>>
+struct Eigen_bicgstab
+  : internal::Eigen_iterative_solver<Eigen::BiCGSTAB<Sparse_matrix, Preconditioner>, false>
+{
+  std::string_view name() const { return "Eigen BiCGSTAB"; }
+};
+
+} // namespace Mesh_parameterization
+} // namespace CGAL
+
+#endif
