@@ -17,7 +17,7 @@ endif()
 option(MESH_PARAMETERIZATION_BUILD_EXAMPLES "Build the examples" ON)
 option(MESH_PARAMETERIZATION_BUILD_TESTS "Build the tests" ON)
 option(MESH_PARAMETERIZATION_BUILD_BENCHMARKS "Build the benchmarks" OFF)
-option(MESH_PARAMETERIZATION_WITH_CHOLMOD "Use SuiteSparse CHOLMOD when found" ON)
+option(MESH_PARAMETERIZATION_WITH_SUITESPARSE "Use SuiteSparse (CHOLMOD, UMFPACK) when found" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
@@ -28,10 +28,14 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # Optional components, found automatically and reported below.
 set(MP_HAS_CHOLMOD OFF)
-if(MESH_PARAMETERIZATION_WITH_CHOLMOD)
-  find_package(MPCholmod QUIET)
-  if(MPCholmod_FOUND)
+set(MP_HAS_UMFPACK OFF)
+if(MESH_PARAMETERIZATION_WITH_SUITESPARSE)
+  find_package(MPSuiteSparse QUIET)
+  if(TARGET MP::CHOLMOD)
     set(MP_HAS_CHOLMOD ON)
+  endif()
+  if(TARGET MP::UMFPACK)
+    set(MP_HAS_UMFPACK ON)
   endif()
 endif()
 find_package(OpenMesh QUIET)
@@ -50,9 +54,20 @@ if(MP_HAS_CHOLMOD)
   target_compile_definitions(CGAL_Mesh_parameterization INTERFACE
     CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD)
 endif()
+if(MP_HAS_UMFPACK)
+  target_link_libraries(CGAL_Mesh_parameterization INTERFACE MP::UMFPACK)
+  target_compile_definitions(CGAL_Mesh_parameterization INTERFACE
+    CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK)
+endif()
 
-message(STATUS "Mesh_parameterization: CHOLMOD  ${MP_HAS_CHOLMOD} ${MPCholmod_LIBRARIES}")
-message(STATUS "Mesh_parameterization: OpenMesh ${OpenMesh_FOUND}")
+message(STATUS "Mesh_parameterization: CHOLMOD  ${MP_HAS_CHOLMOD} ${MPSuiteSparse_CHOLMOD_LIBRARY}")
+message(STATUS "Mesh_parameterization: UMFPACK  ${MP_HAS_UMFPACK} ${MPSuiteSparse_UMFPACK_LIBRARY}")
+if(TARGET OpenMeshCore)
+  set(MP_HAS_OPENMESH ON)
+else()
+  set(MP_HAS_OPENMESH OFF)
+endif()
+message(STATUS "Mesh_parameterization: OpenMesh ${MP_HAS_OPENMESH}")
 message(STATUS "Mesh_parameterization: TBB      ${TBB_FOUND}")
 
 # Installation: headers and a CMake package, find_package(CGAL_Mesh_parameterization).
@@ -71,7 +86,7 @@ write_basic_package_version_file(
 install(FILES
   ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Mesh_parameterizationConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Mesh_parameterizationConfigVersion.cmake
-  cmake/FindMPCholmod.cmake
+  cmake/FindMPSuiteSparse.cmake
   DESTINATION ${MP_CONFIG_DIR})
 
 if(MESH_PARAMETERIZATION_BUILD_EXAMPLES OR MESH_PARAMETERIZATION_BUILD_TESTS)

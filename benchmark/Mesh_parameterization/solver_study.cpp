@@ -13,8 +13,8 @@
 // from the parent) is per configuration.
 //
 // Build (Debian 12, SuiteSparse 5.12, OpenBLAS):
-//   g++ -O2 -DNDEBUG -std=c++20 -I/usr/include/eigen3 -I/usr/include/suitesparse \
-//       solver_study.cpp -o solver_study -lcholmod -lumfpack -lamd -lcolamd \
+//   g++ -O2 -DNDEBUG -std=c++20 -I/usr/include/eigen3 -I/usr/include/suitesparse
+//       solver_study.cpp -o solver_study -lcholmod -lumfpack -lamd -lcolamd
 //       -lsuitesparseconfig -lopenblas -lgmp -lmpfr -ldl
 // Usage:
 //   solver_study [--disk RINGS | MESH_FILE] [--weights cotan|uniform|mvc|all]
@@ -24,6 +24,8 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include "benchmark_common.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
@@ -46,231 +48,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-using Kernel  = CGAL::Simple_cartesian<double>;
-using Point_3 = Kernel::Point_3;
-using Vector_3 = Kernel::Vector_3;
-using Mesh    = CGAL::Surface_mesh<Point_3>;
-using VD      = Mesh::Vertex_index;
-using HD      = Mesh::Halfedge_index;
-
-using SpMat    = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
-using DenseMat = Eigen::Matrix<double, Eigen::Dynamic, 2>;
-
-// ---------------------------------------------------------------- utilities
-
-static double now_ms()
-{
-  using namespace std::chrono;
-  return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
-}
-
-static long current_rss_kb()
-{
-  long pages = 0, resident = 0;
-  if(FILE* f = std::fopen("/proc/self/statm", "r")) {
-    if(std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
-    std::fclose(f);
-  }
-  return resident * (sysconf(_SC_PAGESIZE) / 1024);
-}
-
-// ------------------------------------------------------------ mesh creation
-
-// Disk of K concentric rings (ring k has 6k vertices at radius k/K), zipped
-// ring to ring; 6K^2 triangles, 3K(K+1)+1 vertices, with a smooth z-bump.
-static Mesh make_disk(int K)
-{
-  Mesh m;
-  m.reserve(3 * K * (K + 1) + 1, 9 * K * K + 3 * K, 6 * K * K);
-  auto bump = [](double x, double y) {
-    return 0.25 * std::exp(-6.0 * ((x - 0.2) * (x - 0.2) + y * y)) + 0.03 * std::sin(5.0 * x) * std::cos(3.0 * y);
-  };
-  std::vector<std::vector<VD>> ring(K + 1);
-  ring[0].push_back(m.add_vertex(Point_3(0, 0, bump(0, 0))));
-  for(int k = 1; k <= K; ++k) {
-    const int n = 6 * k;
-    const double r = double(k) / K, phase = (k % 2) ? 0.0 : 0.5;
-    for(int i = 0; i < n; ++i) {
-      const double a = 2.0 * CGAL_PI * (i + phase) / n;
-      const double x = r * std::cos(a), y = r * std::sin(a);
-      ring[k].push_back(m.add_vertex(Point_3(x, y, bump(x, y))));
-    }
-  }
-  for(int j = 0; j < 6; ++j) m.add_face(ring[0][0], ring[1][j], ring[1][(j + 1) % 6]);
-  for(int k = 2; k <= K; ++k) {
-    const std::vector<VD>& in = ring[k - 1];
-    const std::vector<VD>& out = ring[k];
-    const long mi = long(in.size()), no = long(out.size());
-    // angular positions in units of 1/(mi*no): inner i -> (i+p_in)*no, outer j -> (j+p_out)*mi
-    const double p_in = ((k - 1) % 2) ? 0.0 : 0.5, p_out = (k % 2) ? 0.0 : 0.5;
-    long i = 0, j = 0;
-    while(i < mi || j < no) {
-      const double next_in = (i + 1 + p_in) * no, next_out = (j + 1 + p_out) * mi;
-      if(j < no && (i == mi || next_out <= next_in)) {
-        m.add_face(in[i % mi], out[j % no], out[(j + 1) % no]);
-        ++j;
-      } else {
-        m.add_face(in[i % mi], out[j % no], in[(i + 1) % mi]);
-        ++i;
-      }
-    }
-  }
-  return m;
-}
+using namespace mp_bench; // Mesh, SpMat, DenseMat, now_ms, make_disk, map_border, assemble...
 
 // --------------------------------------------------------------- assembly
-
-enum class Weights { Cotan, Uniform, MeanValue };
-
-static const char* name(Weights w)
-{
-  return w == Weights::Cotan ? "cotan" : w == Weights::Uniform ? "uniform" : "mvc";
-}
-
-struct System
-{
-  SpMat A;     // interior-interior block (n x n), column major, compressed, sorted
-  DenseMat B;  // rhs (n x 2)
-  double t_weights = 0, t_fill = 0;  // ms
-};
-
-struct Border
-{
-  std::vector<int> idx;   // per vertex: interior index, or -1 for border vertices
-  std::vector<double> u, v;  // per vertex: border uv (only for border vertices)
-  int n_interior = 0;
-};
-
-// Border on the unit circle, by arc length (like CGAL::Circular_border_arc_length_parameterizer_3).
-static Border map_border(const Mesh& m)
-{
-  Border b;
-  b.idx.assign(m.number_of_vertices(), 0);
-  b.u.assign(m.number_of_vertices(), 0.0);
-  b.v.assign(m.number_of_vertices(), 0.0);
-  HD start;
-  double best = -1;
-  for(HD h : m.halfedges()) // pick the longest border loop
-    if(m.is_border(h)) {
-      double len = 0;
-      for(HD g : CGAL::halfedges_around_face(h, m))
-        len += std::sqrt(CGAL::squared_distance(m.point(m.source(g)), m.point(m.target(g))));
-      if(len > best) { best = len; start = h; }
-      if(best > 0) break; // open disks have one loop; the first found is it
-    }
-  if(best < 0) { std::cerr << "mesh has no border\n"; std::exit(1); }
-  double s = 0;
-  for(HD g : CGAL::halfedges_around_face(start, m)) {
-    VD v = m.source(g);
-    const double a = 2.0 * CGAL_PI * s / best;
-    b.u[v] = std::cos(a);
-    b.v[v] = std::sin(a);
-    b.idx[v] = -1;
-    s += std::sqrt(CGAL::squared_distance(m.point(m.source(g)), m.point(m.target(g))));
-  }
-  int n = 0;
-  for(VD v : m.vertices())
-    if(b.idx[v] != -1) b.idx[v] = n++;
-  b.n_interior = n;
-  return b;
-}
-
-// Per-halfedge weight w[h] for h = (i -> j): the coefficient of x_j in the equation of x_i.
-static std::vector<double> halfedge_weights(const Mesh& m, Weights wt)
-{
-  const std::size_t nh = m.number_of_halfedges();
-  std::vector<double> w(nh, 0.0);
-  if(wt == Weights::Uniform) { std::fill(w.begin(), w.end(), 1.0); return w; }
-  std::vector<double> c(nh, 0.0); // per face corner quantity attached to a halfedge of the face
-  for(auto f : m.faces()) {
-    HD h0 = m.halfedge(f), h1 = m.next(h0), h2 = m.next(h1);
-    const HD hs[3] = {h0, h1, h2};
-    for(int k = 0; k < 3; ++k) {
-      HD h = hs[k];
-      if(wt == Weights::Cotan) {
-        // 0.5 * cot of the angle opposite h (at target(next(h)))
-        const Point_3& p = m.point(m.target(m.next(h)));
-        const Vector_3 a = m.point(m.source(h)) - p, b = m.point(m.target(h)) - p;
-        const double cr = std::sqrt(CGAL::cross_product(a, b).squared_length());
-        c[h] = 0.5 * (a * b) / cr;
-      } else {
-        // tan(theta/2) of the angle at source(h), theta between h and prev(h) reversed
-        const Point_3& p = m.point(m.source(h));
-        const Vector_3 a = m.point(m.target(h)) - p, b = m.point(m.source(m.prev(h))) - p;
-        const double la = std::sqrt(a.squared_length()), lb = std::sqrt(b.squared_length());
-        const double cr = std::sqrt(CGAL::cross_product(a, b).squared_length());
-        c[h] = cr / (la * lb + a * b);
-      }
-    }
-  }
-  for(HD h : m.halfedges()) {
-    if(wt == Weights::Cotan) {
-      w[h] = c[h] + c[m.opposite(h)];
-    } else {
-      // angles at source(h) in face(h) and in face(opposite(h)) (corner of next(opposite(h)))
-      const double len = std::sqrt(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h))));
-      w[h] = (c[h] + c[m.next(m.opposite(h))]) / len;
-    }
-  }
-  return w;
-}
-
-// Direct compressed-column fill: column j holds -w(i->j) for interior neighbours i, and the
-// diagonal sum_k w(j->k). Rows are sorted with a small insertion sort.
-// (h runs over the halfedges i -> j incoming to j, so column j holds A_ij: no transpose needed.)
-static System assemble(const Mesh& m, const Border& bd, Weights wt)
-{
-  System S;
-  double t0 = now_ms();
-  const std::vector<double> w = halfedge_weights(m, wt);
-  double t1 = now_ms();
-  const int n = bd.n_interior;
-  std::vector<VD> interior(n);
-  for(VD v : m.vertices()) if(bd.idx[v] >= 0) interior[bd.idx[v]] = v;
-  long nnz = 0;
-  for(int j = 0; j < n; ++j) {
-    nnz += 1;
-    for(HD h : CGAL::halfedges_around_target(m.halfedge(interior[j]), m))
-      if(bd.idx[m.source(h)] >= 0) ++nnz;
-  }
-  S.A.resize(n, n);
-  S.A.resizeNonZeros(nnz);
-  S.B.setZero(n, 2);
-  int* outer = S.A.outerIndexPtr();
-  int* inner = S.A.innerIndexPtr();
-  double* val = S.A.valuePtr();
-  long pos = 0;
-  std::pair<int, double> col[64];
-  for(int j = 0; j < n; ++j) {
-    outer[j] = int(pos);
-    int cnt = 0;
-    double diag = 0, bu = 0, bv = 0;
-    for(HD h : CGAL::halfedges_around_target(m.halfedge(interior[j]), m)) {
-      const VD i = m.source(h);
-      const HD out = m.opposite(h); // j -> i
-      diag += w[out];
-      if(bd.idx[i] >= 0) {
-        if(cnt < 63) col[cnt++] = {bd.idx[i], -w[h]};
-        else { std::cerr << "vertex degree > 63 unsupported\n"; std::exit(1); }
-      } else {
-        bu += w[out] * bd.u[i];
-        bv += w[out] * bd.v[i];
-      }
-    }
-    col[cnt++] = {j, diag};
-    for(int a = 1; a < cnt; ++a)
-      for(int b = a; b > 0 && col[b - 1].first > col[b].first; --b) std::swap(col[b - 1], col[b]);
-    for(int a = 0; a < cnt; ++a) { inner[pos] = col[a].first; val[pos] = col[a].second; ++pos; }
-    // row j of the system: diag x_j - sum_i w(j->i) x_i = sum_border w(j->b) u_b
-    S.B(j, 0) = bu;
-    S.B(j, 1) = bv;
-  }
-  outer[n] = int(pos);
-  double t2 = now_ms();
-  S.t_weights = t1 - t0;
-  S.t_fill = t2 - t1;
-  return S;
-}
 
 // Reference assembly with triplets + setFromTriplets (timing comparison only).
 static double assemble_triplets_ms(const Mesh& m, const Border& bd, Weights wt)
@@ -295,7 +75,8 @@ static double assemble_triplets_ms(const Mesh& m, const Border& bd, Weights wt)
   SpMat A(bd.n_interior, bd.n_interior);
   A.setFromTriplets(trip.begin(), trip.end());
   double t1 = now_ms();
-  if(A.nonZeros() == 0) std::cerr << "";
+  static volatile long sink;
+  sink = long(A.nonZeros()); // keep the assembly from being optimized away
   return t1 - t0;
 }
 
@@ -418,7 +199,7 @@ static Result run_cholmod_preconditioned(const SpMat& A, const DenseMat& B, Dens
 {
   Result r;
   CholmodPreconditioner::Factor F;
-  set_cholmod_ordering(F.cholmod(), CHOLMOD_METIS);
+  set_cholmod_ordering(F.cholmod(), CHOLMOD_AMD); // METIS analysis is ~10x slower here (see report)
   double t0 = now_ms();
   F.analyzePattern(P);
   double t1 = now_ms();
@@ -555,22 +336,6 @@ static std::vector<Config> make_configs()
 }
 
 // ------------------------------------------------------------------- report
-
-static void print_blas_info()
-{
-  using cfg_fn = char* (*)();
-  using nt_fn = int (*)();
-  auto cfg = reinterpret_cast<cfg_fn>(dlsym(RTLD_DEFAULT, "openblas_get_config"));
-  auto core = reinterpret_cast<cfg_fn>(dlsym(RTLD_DEFAULT, "openblas_get_corename"));
-  auto nt = reinterpret_cast<nt_fn>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
-  Dl_info info;
-  void* dgemm = dlsym(RTLD_DEFAULT, "dgemm_");
-  std::printf("# BLAS: dgemm_ from %s\n", (dgemm && dladdr(dgemm, &info)) ? info.dli_fname : "?");
-  if(cfg) std::printf("# OpenBLAS config: %s | core: %s | threads: %d\n", cfg(), core ? core() : "?", nt ? nt() : -1);
-  const char* ct = std::getenv("OPENBLAS_CORETYPE");
-  const char* th = std::getenv("OPENBLAS_NUM_THREADS");
-  std::printf("# OPENBLAS_CORETYPE=%s OPENBLAS_NUM_THREADS=%s\n", ct ? ct : "(unset)", th ? th : "(unset)");
-}
 
 int main(int argc, char** argv)
 {

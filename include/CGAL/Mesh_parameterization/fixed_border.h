@@ -19,5 +19,11 @@
 #include <CGAL/Mesh_parameterization/solvers/default_solver.h>
 #include <CGAL/Mesh_parameterization/solvers/eigen_solvers.h>
 #include <CGAL/Mesh_parameterization/solvers/sor_solver.h>
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+#include <CGAL/Mesh_parameterization/solvers/cholmod_solver.h>
+#endif
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK
+#include <CGAL/Mesh_parameterization/solvers/umfpack_solver.h>
+#endif
 
 #endif

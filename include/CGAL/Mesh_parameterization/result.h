@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstddef>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -72,6 +73,10 @@ inline std::string_view to_string(Status s)
   }
   return "unknown";
 }
+
+/// \ingroup PkgMeshParameterizationResult
+/// Writes the name of a status.
+inline std::ostream& operator<<(std::ostream& os, Status s) { return os << to_string(s); }
 
 /// \ingroup PkgMeshParameterizationResult
 /// The outcome of a parameterization method: a status, a human-readable message and the figures

@@ -23,8 +23,8 @@ namespace Mesh_parameterization {
 /// The fill-reducing ordering CHOLMOD uses.
 enum class Cholmod_ordering {
   Automatic, ///< CHOLMOD's own choice: AMD, then METIS if AMD's fill is high
-  Amd,       ///< approximate minimum degree
-  Metis,     ///< METIS nested dissection: the least fill on meshes; the default
+  Amd,       ///< approximate minimum degree: the default (fastest in total, see below)
+  Metis,     ///< METIS nested dissection: less fill, but the ordering itself is slow
   Nesdis     ///< CHOLMOD's nested dissection (METIS with constrained minimum degree)
 };
 
@@ -38,8 +38,11 @@ struct Cholmod_supernodal_llt
   using Dense_matrix = Mesh_parameterization::Dense_matrix;
   static constexpr bool requires_symmetric = true;
 
-  /// the fill-reducing ordering
-  Cholmod_ordering ordering = Cholmod_ordering::Metis;
+  /// the fill-reducing ordering. AMD is the default: on a disk of 500K unknowns METIS halves the
+  /// factorization flops, but computing the ordering costs 2.5 to 3 s, more than it saves
+  /// (AMD: 3.6 s in all, METIS: 6.2 s, CHOLMOD's automatic choice: 5.7 s; see
+  /// benchmark/Mesh_parameterization/solver_study.cpp)
+  Cholmod_ordering ordering = Cholmod_ordering::Amd;
 
   std::string_view name() const { return "CHOLMOD supernodal LLT"; }
 

@@ -11,6 +11,9 @@
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
 #include <CGAL/Mesh_parameterization/solvers/cholmod_solver.h>
 #endif
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK
+#include <CGAL/Mesh_parameterization/solvers/umfpack_solver.h>
+#endif
 
 #include <string_view>
 
@@ -18,33 +21,70 @@ namespace CGAL {
 namespace Mesh_parameterization {
 
 /// \ingroup PkgMeshParameterizationSolvers
-/// The default solver traits: for a symmetric system, `Cholmod_supernodal_llt` when the package
-/// was configured with CHOLMOD (`CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD`), else
-/// `Eigen_simplicial_ldlt`; for a non-symmetric system, `Eigen_sparse_lu`. The algorithm tells
-/// it which through `set_symmetric()`. Model of `Sparse_solver_traits`.
+/// The default solver traits, chosen by measurement (benchmark/Mesh_parameterization):
+/// - a symmetric system of fewer than `supernodal_threshold` unknowns: `Eigen_simplicial_ldlt`
+///   (on meshes of 20K to 35K faces it is 1.4 to 1.7 times faster than a supernodal
+///   factorization, whose set-up does not pay off there);
+/// - a larger symmetric system: `Cholmod_supernodal_llt` (AMD ordering) when the package was
+///   configured with CHOLMOD (`CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD`), else
+///   `Eigen_simplicial_ldlt`;
+/// - a non-symmetric system: `Umfpack_lu` when configured with UMFPACK
+///   (`CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK`), else `Eigen_sparse_lu`.
+///
+/// The algorithm says which through `set_symmetric()`. Model of `Sparse_solver_traits`.
 struct Default_solver
 {
-#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
-  using Symmetric_solver = Cholmod_supernodal_llt;
-#else
-  using Symmetric_solver = Eigen_simplicial_ldlt;
-#endif
-  using General_solver = Eigen_sparse_lu;
   using Matrix = Sparse_matrix;
   using Dense_matrix = Mesh_parameterization::Dense_matrix;
   static constexpr bool requires_symmetric = false;
 
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK
+  using General_solver = Umfpack_lu;
+#else
+  using General_solver = Eigen_sparse_lu;
+#endif
+
+  /// symmetric systems with at least this many unknowns use the supernodal factorization
+  Eigen::Index supernodal_threshold = 100000;
+
   /// tells whether the next matrix to factor is symmetric
   void set_symmetric(bool s) { symmetric = s; }
-  std::string_view name() const { return symmetric ? sym.name() : general.name(); }
-  bool factor(const Matrix& A) { return symmetric ? sym.factor(A) : general.factor(A); }
-  bool solve(const Dense_matrix& B, Dense_matrix& X)
+
+  std::string_view name() const
   {
-    return symmetric ? sym.solve(B, X) : general.solve(B, X);
+    if(!symmetric) return general.name();
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+    if(use_supernodal) return supernodal.name();
+#endif
+    return simplicial.name();
   }
 
+  bool factor(const Matrix& A)
+  {
+    if(!symmetric) return general.factor(A);
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+    use_supernodal = A.rows() >= supernodal_threshold;
+    if(use_supernodal) return supernodal.factor(A);
+#endif
+    return simplicial.factor(A);
+  }
+
+  bool solve(const Dense_matrix& B, Dense_matrix& X)
+  {
+    if(!symmetric) return general.solve(B, X);
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+    if(use_supernodal) return supernodal.solve(B, X);
+#endif
+    return simplicial.solve(B, X);
+  }
+
+private:
   bool symmetric = false;
-  Symmetric_solver sym;
+  bool use_supernodal = false;
+  Eigen_simplicial_ldlt simplicial;
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+  Cholmod_supernodal_llt supernodal;
+#endif
   General_solver general;
 };
 

@@ -80,10 +80,14 @@ Result check_input_mesh(const TriangleMesh& tm, Topology_requirement requirement
     const auto p = internal::to_array(get(vpm, v));
     if(!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
       return Result(Status::Non_finite_coordinates, "a vertex has a NaN or infinite coordinate");
-    int around = 0;
-    for(auto h : CGAL::halfedges_around_target(halfedge(v, tm), tm))
+    // A manifold vertex has one fan: circulating around it meets all its faces, and at most
+    // one border halfedge (a pinch linked through the border cycle meets several).
+    int around = 0, borders = 0;
+    for(auto h : CGAL::halfedges_around_target(halfedge(v, tm), tm)) {
       if(face(h, tm) != GTr::null_face()) ++around;
-    if(around != n)
+      else ++borders;
+    }
+    if(around != n || borders > 1)
       return Result(Status::Non_manifold_vertex,
                     "a vertex joins several fans of faces (non-manifold); split it first "
                     "(CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices)");

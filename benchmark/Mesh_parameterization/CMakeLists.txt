@@ -1,0 +1,45 @@
+# Benchmarks of the Mesh_parameterization package (built with -DMESH_PARAMETERIZATION_BUILD_BENCHMARKS=ON).
+#   fixed_border_benchmark : barycentric_map() vs CGAL 5.5 Surface_mesh_parameterization vs a bare solve
+#   solver_study           : bare assembly + factorization + solve with many sparse solvers
+# Both need SuiteSparse (CHOLMOD, UMFPACK) for their bare solves, independently of how the library
+# itself was configured.
+
+find_path(MPBENCH_SUITESPARSE_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(MPBENCH_CHOLMOD_LIBRARY cholmod)
+find_library(MPBENCH_UMFPACK_LIBRARY umfpack)
+find_library(MPBENCH_AMD_LIBRARY amd)
+find_library(MPBENCH_COLAMD_LIBRARY colamd)
+find_library(MPBENCH_SUITESPARSECONFIG_LIBRARY suitesparseconfig)
+mark_as_advanced(MPBENCH_SUITESPARSE_INCLUDE_DIR MPBENCH_CHOLMOD_LIBRARY MPBENCH_UMFPACK_LIBRARY
+                 MPBENCH_AMD_LIBRARY MPBENCH_COLAMD_LIBRARY MPBENCH_SUITESPARSECONFIG_LIBRARY)
+
+if(NOT MPBENCH_SUITESPARSE_INCLUDE_DIR OR NOT MPBENCH_CHOLMOD_LIBRARY OR NOT MPBENCH_UMFPACK_LIBRARY
+   OR NOT MPBENCH_SUITESPARSECONFIG_LIBRARY)
+  message(WARNING "Mesh_parameterization benchmarks need SuiteSparse (CHOLMOD and UMFPACK): not built")
+  return()
+endif()
+
+add_library(mp_benchmark_suitesparse INTERFACE)
+target_include_directories(mp_benchmark_suitesparse INTERFACE ${MPBENCH_SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(mp_benchmark_suitesparse INTERFACE
+  ${MPBENCH_CHOLMOD_LIBRARY} ${MPBENCH_UMFPACK_LIBRARY} ${MPBENCH_SUITESPARSECONFIG_LIBRARY})
+foreach(lib MPBENCH_AMD_LIBRARY MPBENCH_COLAMD_LIBRARY)
+  if(${lib})
+    target_link_libraries(mp_benchmark_suitesparse INTERFACE ${${lib}})
+  endif()
+endforeach()
+target_link_libraries(mp_benchmark_suitesparse INTERFACE ${CMAKE_DL_LIBS})
+
+# CGAL's Surface_mesh_parameterization needs CGAL_EIGEN3_ENABLED.
+include(CGAL_Eigen3_support OPTIONAL)
+
+add_executable(fixed_border_benchmark fixed_border_benchmark.cpp)
+target_link_libraries(fixed_border_benchmark PRIVATE CGAL::Mesh_parameterization mp_benchmark_suitesparse)
+if(TARGET CGAL::Eigen3_support)
+  target_link_libraries(fixed_border_benchmark PRIVATE CGAL::Eigen3_support)
+else()
+  target_compile_definitions(fixed_border_benchmark PRIVATE CGAL_EIGEN3_ENABLED)
+endif()
+
+add_executable(solver_study solver_study.cpp)
+target_link_libraries(solver_study PRIVATE CGAL::CGAL Eigen3::Eigen mp_benchmark_suitesparse)

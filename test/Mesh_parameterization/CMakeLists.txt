@@ -1,0 +1,35 @@
+# One test executable with many Boost.Test cases: compile time is the budget that matters.
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+
+set(MESH_PARAMETERIZATION_SHARED_MESHES "${PROJECT_SOURCE_DIR}/../shared/data/meshes"
+    CACHE PATH "Folder of the shared test meshes (shared/data/meshes)")
+
+set(MP_TEST_SOURCES test_main.cpp test_border.cpp test_barycentric_map.cpp test_input_checks.cpp)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_genericity.cpp)
+  list(APPEND MP_TEST_SOURCES test_genericity.cpp)
+endif()
+add_executable(mesh_parameterization_tests ${MP_TEST_SOURCES})
+target_link_libraries(mesh_parameterization_tests PRIVATE CGAL::Mesh_parameterization
+                      Boost::unit_test_framework)
+target_compile_definitions(mesh_parameterization_tests PRIVATE BOOST_TEST_DYN_LINK
+  MP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
+if(MP_HAS_OPENMESH)
+  target_link_libraries(mesh_parameterization_tests PRIVATE OpenMeshCore)
+  target_compile_definitions(mesh_parameterization_tests PRIVATE MP_TEST_WITH_OPENMESH)
+endif()
+add_test(NAME mesh_parameterization_tests COMMAND mesh_parameterization_tests --log_level=message)
+
+# The package config: a separate project finds the installed package and links it.
+add_test(NAME downstream_install
+  COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${CMAKE_CURRENT_BINARY_DIR}/install)
+add_test(NAME downstream_configure
+  COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/downstream -B ${CMAKE_CURRENT_BINARY_DIR}/downstream
+          -DCMAKE_PREFIX_PATH=${CMAKE_CURRENT_BINARY_DIR}/install -DCMAKE_BUILD_TYPE=Release
+          -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+add_test(NAME downstream_build COMMAND ${CMAKE_COMMAND} --build ${CMAKE_CURRENT_BINARY_DIR}/downstream)
+add_test(NAME downstream_run
+  COMMAND ${CMAKE_CURRENT_BINARY_DIR}/downstream/downstream_app ${PROJECT_SOURCE_DIR}/data/nefertiti.off)
+set_tests_properties(downstream_configure PROPERTIES DEPENDS downstream_install)
+set_tests_properties(downstream_build PROPERTIES DEPENDS downstream_configure)
+set_tests_properties(downstream_run PROPERTIES DEPENDS downstream_build)

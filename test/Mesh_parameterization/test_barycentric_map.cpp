@@ -1,0 +1,335 @@
+// Barycentric maps (course ch. 3): linear reproduction, bijectivity on convex borders, the
+// Wachspress singularity of course Fig. 3.4, solvers and weight policies.
+#include "test_utils.h"
+
+#include <CGAL/Mesh_parameterization/fixed_border.h>
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+#include <CGAL/Mesh_parameterization/solvers/cholmod_solver.h>
+#endif
+
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <cmath>
+
+namespace MP = CGAL::Mesh_parameterization;
+using namespace mp_test;
+
+namespace {
+
+using Uv_map = Mesh::Property_map<vertex_descriptor, Point_2>;
+
+Uv_map add_uv(Mesh& m) { return m.add_property_map<vertex_descriptor, Point_2>("v:uv").first; }
+
+// largest difference between uv and 3D edge lengths
+double edge_length_error(const Mesh& m, const Uv_map& uv)
+{
+  double err = 0;
+  for(auto e : m.edges()) {
+    const auto h = m.halfedge(e);
+    const double d3 = std::sqrt(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h))));
+    const double d2 = std::sqrt(CGAL::squared_distance(uv[m.source(h)], uv[m.target(h)]));
+    err = std::max(err, std::abs(d3 - d2));
+  }
+  return err;
+}
+
+double max_difference(const Mesh& m, const Uv_map& a, const Uv_map& b)
+{
+  double d = 0;
+  for(auto v : m.vertices())
+    d = std::max({d, std::abs(a[v].x() - b[v].x()), std::abs(a[v].y() - b[v].y())});
+  return d;
+}
+
+template <typename Weights>
+MP::Result reproduce(Mesh& disk, Weights w)
+{
+  Uv_map uv = add_uv(disk);
+  MP::Result r = MP::barycentric_map(disk, uv, MP::parameters::weights(w).border_shape(MP::Projected_border{}));
+  if(r) r.timings.emplace_back("edge length error", edge_length_error(disk, uv));
+  return r;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(barycentric_map)
+
+BOOST_AUTO_TEST_CASE(weights_with_linear_reproduction_reproduce_a_planar_disk)
+{
+  Mesh disk = make_planar_disk(10, 1.0);
+  for(auto r : {reproduce(disk, MP::Wachspress_weights{}), reproduce(disk, MP::Discrete_harmonic_weights{}),
+                reproduce(disk, MP::Mean_value_weights{}), reproduce(disk, MP::Shape_preserving_weights{})}) {
+    BOOST_TEST_REQUIRE(bool(r), r.message());
+    BOOST_TEST(r.timings.back().second < 1e-9, r.method << ": " << r.timings.back().second);
+    BOOST_TEST(*r.flipped_faces == 0u);
+  }
+  // Tutte's and the chord weights ignore the geometry: they do not reproduce it
+  for(auto r : {reproduce(disk, MP::Uniform_weights{}), reproduce(disk, MP::Chord_weights{})}) {
+    BOOST_TEST_REQUIRE(bool(r), r.message());
+    BOOST_TEST(r.timings.back().second > 1e-3, r.method << ": " << r.timings.back().second);
+  }
+}
+
+// Faces that a square border makes degenerate in exact arithmetic. Split the interior vertices
+// into the components of the graph without the border vertices; by the maximum principle, a
+// component whose border neighbours all lie on one side of the square lies on that side too.
+// A face whose three vertices lie on one side (border vertices on it, or such components) is
+// collinear; floating point may give it either sign.
+std::set<Mesh::Face_index> faces_forced_onto_a_side(const Mesh& m, const Uv_map& uv)
+{
+  auto sides_of = [&](const Point_2& p) {
+    return (p.y() == 0 ? 1 : 0) | (p.x() == 1 ? 2 : 0) | (p.y() == 1 ? 4 : 0) | (p.x() == 0 ? 8 : 0);
+  };
+  std::map<vertex_descriptor, int> sides; // bit mask of the sides a vertex lies on
+  for(auto v : m.vertices())
+    if(m.is_border(v)) sides[v] = sides_of(uv[v]);
+  std::set<vertex_descriptor> done;
+  for(auto seed : m.vertices()) {
+    if(m.is_border(seed) || done.count(seed)) continue;
+    std::vector<vertex_descriptor> component{seed}, stack{seed};
+    done.insert(seed);
+    int common = 15;
+    while(!stack.empty()) {
+      const auto v = stack.back();
+      stack.pop_back();
+      for(auto w : CGAL::vertices_around_target(m.halfedge(v), m)) {
+        if(m.is_border(w)) common &= sides[w];
+        else if(done.insert(w).second) {
+          component.push_back(w);
+          stack.push_back(w);
+        }
+      }
+    }
+    for(auto v : component) sides[v] = common;
+  }
+  std::set<Mesh::Face_index> forced;
+  for(auto f : m.faces()) {
+    int common = 15;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) common &= sides[v];
+    if(common) forced.insert(f);
+  }
+  return forced;
+}
+
+BOOST_AUTO_TEST_CASE(positive_weights_on_convex_borders_never_flip)
+{
+  BOOST_REQUIRE(shared_meshes_available());
+  std::size_t forced_total = 0;
+  for(const auto& name : shared_open_disks()) {
+    Mesh m = read_mesh(shared_file(name));
+    BOOST_TEST_REQUIRE(m.number_of_faces() > 0u, name);
+    Uv_map uv = add_uv(m);
+    auto check = [&](auto weights, auto shape) {
+      const MP::Result r = MP::barycentric_map(m, uv, MP::parameters::weights(weights).border_shape(shape));
+      BOOST_TEST_REQUIRE(bool(r), name << ": " << r.message());
+      BOOST_TEST(r.negative_weights == 0u);
+      std::vector<Mesh::Face_index> flipped;
+      const auto counts = MP::count_uv_orientations(m, uv, &flipped);
+      BOOST_TEST(counts.clockwise == *r.flipped_faces);
+      BOOST_TEST(counts.degenerate == *r.degenerate_uv_faces);
+      if constexpr(std::is_same_v<decltype(shape), MP::Circle_border>) {
+        // Tutte-Floater: positive weights on a strictly convex border give a bijection
+        BOOST_TEST(*r.flipped_faces == 0u, name << ", " << r.method << ": " << *r.flipped_faces << " flips");
+        BOOST_TEST(*r.degenerate_uv_faces == 0u, name << ", " << r.method);
+      } else {
+        // on a square, faces with all their vertices on one side are collinear (the theorem
+        // needs them absent); every other face is positively oriented
+        const auto forced = faces_forced_onto_a_side(m, uv);
+        forced_total += forced.size();
+        std::size_t unforced_bad = 0;
+        for(auto f : m.faces()) {
+          const auto h = m.halfedge(f);
+          const bool ccw = CGAL::orientation(uv[m.source(h)], uv[m.target(h)], uv[m.target(m.next(h))]) == CGAL::LEFT_TURN;
+          if(!ccw && !forced.count(f)) ++unforced_bad;
+        }
+        if(name == "maze.obj") {
+          // The maze's corridors that run along one side of the square are squeezed onto it:
+          // the harmonic-like map decays exponentially along a corridor, below the resolution
+          // of doubles, so hundreds of faces come out flat or flipped. The result says so
+          // (the counts above are checked); the circle border has none of them.
+          BOOST_TEST(*r.flipped_faces + *r.degenerate_uv_faces > forced.size());
+        } else {
+          BOOST_TEST(unforced_bad == 0u, name << ", " << r.method << ", square: " << unforced_bad);
+          BOOST_TEST(*r.flipped_faces == 0u, name << ", " << r.method << ", square");
+          BOOST_TEST(*r.degenerate_uv_faces <= forced.size());
+        }
+      }
+    };
+    auto run = [&](auto s) {
+      check(MP::Uniform_weights{}, s);
+      check(MP::Chord_weights{}, s);
+      check(MP::Mean_value_weights{}, s);
+      check(MP::Shape_preserving_weights{}, s);
+    };
+    run(MP::Circle_border{});
+    run(MP::Square_border{});
+  }
+  BOOST_TEST(forced_total > 0u); // maze.obj has 109 border ears: the case is exercised
+}
+
+BOOST_AUTO_TEST_CASE(vanishing_wachspress_weight_sum_is_reported)
+{
+  // Course Fig. 3.4 (its coordinates are not in the text): a planar fan around x = (0, 0) with
+  // neighbours (a, 0), (1, 1), (-1, 1), (-1, -1), (1, -1). The Wachspress weights are
+  // 4(a - 1)/a², 2/a, 2, 2, 2/a, and they sum to 4(a² + 2a - 1)/a² = 0 for a = √2 - 1.
+  Mesh fan;
+  const auto c = fan.add_vertex(Point_3(0, 0, 0));
+  const double a = std::sqrt(2.) - 1;
+  const std::vector<vertex_descriptor> n{fan.add_vertex(Point_3(a, 0, 0)), fan.add_vertex(Point_3(1, 1, 0)),
+                                         fan.add_vertex(Point_3(-1, 1, 0)), fan.add_vertex(Point_3(-1, -1, 0)),
+                                         fan.add_vertex(Point_3(1, -1, 0))};
+  for(std::size_t k = 0; k < n.size(); ++k) fan.add_face(c, n[k], n[(k + 1) % n.size()]);
+  Uv_map uv = add_uv(fan);
+  const MP::Result r = MP::barycentric_map(fan, uv, MP::parameters::weights(MP::Wachspress_weights{}));
+  BOOST_TEST(r.status() == MP::Status::Vanishing_weight_sum, r.message());
+  // mean value weights are always positive and fine here
+  const MP::Result mv = MP::barycentric_map(fan, uv);
+  BOOST_TEST(bool(mv));
+  BOOST_TEST(*mv.flipped_faces == 0u);
+  BOOST_TEST(std::isfinite(uv[c].x()));
+}
+
+BOOST_AUTO_TEST_CASE(negative_weights_are_counted)
+{
+  // the vertex (a, 0) of the fan above is reflex: Wachspress weights are negative there, and a
+  // harmonic weight is negative where the opposite angles sum to more than pi
+  Mesh m = make_disk(8, [](double x, double y) { return 0.8 * std::sin(4 * x) * std::cos(3 * y); }, 1.0);
+  Uv_map uv = add_uv(m);
+  const MP::Result h = MP::barycentric_map(m, uv, MP::parameters::weights(MP::Discrete_harmonic_weights{}));
+  BOOST_REQUIRE(bool(h));
+  const MP::Result mv = MP::barycentric_map(m, uv, MP::parameters::weights(MP::Mean_value_weights{}));
+  BOOST_REQUIRE(bool(mv));
+  BOOST_TEST(mv.negative_weights == 0u);
+  // count the negative cotangent weights by hand
+  std::size_t expected = 0;
+  for(auto v : m.vertices()) {
+    if(m.is_border(v)) continue;
+    std::vector<double> w;
+    MP::Discrete_harmonic_weights{}.one_ring_weights(v, m, m.points(), w);
+    expected += std::size_t(std::count_if(w.begin(), w.end(), [](double x) { return x < 0; }));
+  }
+  BOOST_TEST(expected > 0u);
+  BOOST_TEST(h.negative_weights == expected);
+}
+
+BOOST_AUTO_TEST_CASE(every_solver_gives_the_same_map)
+{
+  Mesh m = read_mesh(data_file("nefertiti.off"));
+  Uv_map reference = add_uv(m);
+  auto other = m.add_property_map<vertex_descriptor, Point_2>("v:other").first;
+  const auto harmonic = MP::parameters::weights(MP::Discrete_harmonic_weights{});
+  BOOST_REQUIRE(MP::barycentric_map(m, reference, harmonic.solver(MP::Eigen_simplicial_ldlt{})));
+  auto agree = [&](auto solver, double tol) {
+    const MP::Result r = MP::barycentric_map(m, other, harmonic.solver(solver));
+    BOOST_TEST_REQUIRE(bool(r), r.message());
+    if constexpr(!std::is_same_v<decltype(solver), MP::Default_solver>)
+      BOOST_TEST(r.solver == std::string(solver.name()));
+    else // a small symmetric system
+      BOOST_TEST(r.solver == "Eigen SimplicialLDLT");
+    BOOST_TEST(max_difference(m, reference, other) < tol, r.solver << ": " << max_difference(m, reference, other));
+  };
+  agree(MP::Eigen_sparse_lu{}, 1e-10);
+  agree(MP::Eigen_conjugate_gradient<>{}, 1e-7);
+  agree(MP::Eigen_bicgstab<>{}, 1e-7);
+  agree(MP::SOR_solver{}, 1e-7);
+  agree(MP::Default_solver{}, 1e-10);
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+  for(auto o : {MP::Cholmod_ordering::Automatic, MP::Cholmod_ordering::Amd, MP::Cholmod_ordering::Metis,
+                MP::Cholmod_ordering::Nesdis}) {
+    MP::Cholmod_supernodal_llt s;
+    s.ordering = o;
+    agree(s, 1e-10);
+  }
+#endif
+  // non-symmetric weights: LU, BiCGSTAB and SOR agree too
+  const auto mean_value = MP::parameters::weights(MP::Mean_value_weights{});
+  BOOST_REQUIRE(MP::barycentric_map(m, reference, mean_value.solver(MP::Eigen_sparse_lu{})));
+  BOOST_REQUIRE(MP::barycentric_map(m, other, mean_value.solver(MP::Eigen_bicgstab<>{})));
+  BOOST_TEST(max_difference(m, reference, other) < 1e-7);
+  BOOST_REQUIRE(MP::barycentric_map(m, other, mean_value.solver(MP::SOR_solver{})));
+  BOOST_TEST(max_difference(m, reference, other) < 1e-7);
+}
+
+BOOST_AUTO_TEST_CASE(symmetric_solver_refuses_non_symmetric_weights)
+{
+  Mesh m = read_mesh(data_file("cat_head.obj"));
+  Uv_map uv = add_uv(m);
+  const MP::Result r = MP::barycentric_map(
+    m, uv, MP::parameters::weights(MP::Mean_value_weights{}).solver(MP::Eigen_simplicial_ldlt{}));
+  BOOST_TEST(r.status() == MP::Status::Solver_not_applicable);
+  BOOST_TEST(r.message().find("symmetric") != std::string::npos);
+  BOOST_TEST(MP::barycentric_map(m, uv, MP::parameters::weights(MP::Shape_preserving_weights{})
+                                          .solver(MP::Eigen_conjugate_gradient<>{})).status() ==
+             MP::Status::Solver_not_applicable);
+}
+
+BOOST_AUTO_TEST_CASE(solver_failure_is_a_status)
+{
+  Mesh m = read_mesh(data_file("cat_head.obj"));
+  Uv_map uv = add_uv(m);
+  MP::SOR_solver bad;
+  bad.omega = 3; // outside (0, 2): refused at factorization
+  BOOST_TEST(MP::barycentric_map(m, uv, MP::parameters::solver(bad)).status() == MP::Status::Solver_failure);
+  MP::SOR_solver slow;
+  slow.max_iterations = 3; // cannot converge in 3 sweeps
+  BOOST_TEST(MP::barycentric_map(m, uv, MP::parameters::solver(slow)).status() == MP::Status::Solver_failure);
+  MP::Eigen_conjugate_gradient<> cg;
+  cg.max_iterations = 1;
+  BOOST_TEST(MP::barycentric_map(m, uv, MP::parameters::solver(cg).weights(MP::Uniform_weights{})).status() ==
+             MP::Status::Solver_failure);
+}
+
+// A user's own weight policy: inverse squared edge lengths, symmetric.
+struct Inverse_square_weights
+{
+  static constexpr bool is_symmetric = true;
+  std::string_view name() const { return "inverse square"; }
+  template <typename TM, typename VPM>
+  void one_ring_weights(typename boost::graph_traits<TM>::vertex_descriptor v, const TM& tm, const VPM& vpm,
+                        std::vector<double>& w) const
+  {
+    w.clear();
+    for(auto h : CGAL::halfedges_around_target(halfedge(v, tm), tm))
+      w.push_back(1. / CGAL::squared_distance(get(vpm, source(h, tm)), get(vpm, v)));
+  }
+};
+
+BOOST_AUTO_TEST_CASE(a_user_weight_policy_is_used)
+{
+  Mesh m = read_mesh(data_file("nefertiti.off"));
+  Uv_map uv = add_uv(m);
+  auto chord = m.add_property_map<vertex_descriptor, Point_2>("v:chord").first;
+  const MP::Result r = MP::barycentric_map(m, uv, MP::parameters::weights(Inverse_square_weights{}));
+  BOOST_TEST_REQUIRE(bool(r), r.message());
+  BOOST_TEST(r.method.find("inverse square") != std::string::npos);
+  BOOST_TEST(*r.flipped_faces == 0u);
+  // the same as chord weights with exponent -2
+  MP::Chord_weights inverse_square;
+  inverse_square.exponent = -2;
+  BOOST_REQUIRE(MP::barycentric_map(m, chord, MP::parameters::weights(inverse_square)));
+  BOOST_TEST(max_difference(m, uv, chord) < 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(result_reports_its_figures)
+{
+  Mesh m = read_mesh(data_file("nefertiti.off"));
+  Uv_map uv = add_uv(m);
+  const MP::Result r = MP::barycentric_map(m, uv);
+  BOOST_REQUIRE(bool(r));
+  BOOST_TEST(r.status() == MP::Status::Success);
+  BOOST_TEST(r.unknowns == m.number_of_vertices() - MP::border_loop_vertices(MP::longest_border_halfedge(m, m.points()), m).size());
+  BOOST_TEST(r.nonzeros > r.unknowns);
+  BOOST_TEST(!r.solver.empty());
+  BOOST_TEST(r.timings.size() >= 5u);
+  BOOST_TEST(r.total_time() >= 0);
+  BOOST_TEST(r.is_locally_injective());
+  // without the validity check the figures are absent
+  const MP::Result unchecked = MP::barycentric_map(m, uv, MP::parameters::check_validity(false));
+  BOOST_TEST(!unchecked.flipped_faces.has_value());
+  BOOST_TEST(!unchecked.is_locally_injective());
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,0 +1,127 @@
+// Helpers shared by the test files: mesh types, file paths, generated meshes.
+#ifndef MP_TEST_UTILS_H
+#define MP_TEST_UTILS_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace mp_test {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point_2 = Kernel::Point_2;
+using Point_3 = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point_3>;
+using vertex_descriptor = Mesh::Vertex_index;
+
+// a mesh of the bundled data/ folder
+inline std::string data_file(const std::string& name) { return std::string(MP_TEST_DATA_DIR) + "/" + name; }
+// a mesh of shared/data/meshes
+inline std::string shared_file(const std::string& name) { return std::string(MP_SHARED_MESH_DIR) + "/" + name; }
+inline bool shared_meshes_available() { return std::filesystem::exists(shared_file("MANIFEST.md")); }
+
+inline Mesh read_mesh(const std::string& path)
+{
+  Mesh m;
+  if(!CGAL::IO::read_polygon_mesh(path, m)) m.clear();
+  return m;
+}
+
+// The open-disk meshes of shared/data/meshes (MANIFEST.md, category "open disk").
+inline std::vector<std::string> shared_open_disks()
+{
+  return {"cat_head.obj", "blob.off", "nefertiti.off", "three_peaks.off", "hemisphere.obj",
+          "mushroom.off", "nefertiti_9k.off", "maze.obj", "camelhead.off",
+          "mannequin-devil.off", "face.obj"};
+}
+
+// A triangulated disk: `rings` concentric rings around a center vertex, ring k with 6k vertices,
+// z = height(x, y). Planar when height is zero.
+template <typename Height>
+Mesh make_disk(int rings, Height height, double jitter = 0.)
+{
+  Mesh m;
+  std::vector<std::vector<vertex_descriptor>> ring(rings + 1);
+  ring[0].push_back(m.add_vertex(Point_3(0, 0, height(0., 0.))));
+  for(int k = 1; k <= rings; ++k) {
+    for(int i = 0; i < 6 * k; ++i) {
+      // jitter moves interior vertices by a fraction of the local spacing
+      const double da = 2 * M_PI / (6 * k);
+      const double a = da * i + (k < rings ? 0.3 * jitter * da * std::sin(7.0 * i + k) : 0.);
+      const double r = (k + (k < rings ? 0.3 * jitter * std::cos(5.0 * i + 3.0 * k) : 0.)) / rings;
+      const double x = r * std::cos(a), y = r * std::sin(a);
+      ring[k].push_back(m.add_vertex(Point_3(x, y, height(x, y))));
+    }
+  }
+  for(int k = 1; k <= rings; ++k) {
+    const auto& in = ring[k - 1];
+    const auto& out = ring[k];
+    const int n_in = int(in.size()), n_out = int(out.size());
+    // walk both rings together by angle
+    int i = 0, j = 0;
+    while(i < n_in || j < n_out) {
+      const double a_in = (i + 1.0) / std::max(n_in, 1), a_out = (j + 1.0) / n_out;
+      if(k == 1) {
+        m.add_face(in[0], out[j], out[(j + 1) % n_out]);
+        ++j;
+        if(j == n_out) break;
+        continue;
+      }
+      if(j < n_out && (i >= n_in || a_out <= a_in)) {
+        m.add_face(in[i % n_in], out[j], out[(j + 1) % n_out]);
+        ++j;
+      } else {
+        m.add_face(in[i % n_in], out[j % n_out], in[(i + 1) % n_in]);
+        ++i;
+      }
+    }
+  }
+  return m;
+}
+
+inline Mesh make_planar_disk(int rings, double jitter = 0.)
+{
+  return make_disk(rings, [](double, double) { return 0.; }, jitter);
+}
+
+// An nx by ny grid of squares in the plane z = 0, each split into two triangles; squares for
+// which skip(i, j) is true are left out. With wrap = true the grid is glued into a torus.
+template <typename Skip>
+Mesh make_grid(int nx, int ny, Skip skip, bool wrap = false)
+{
+  Mesh m;
+  const int vx = wrap ? nx : nx + 1, vy = wrap ? ny : ny + 1;
+  std::vector<vertex_descriptor> v(std::size_t(vx * vy));
+  for(int j = 0; j < vy; ++j)
+    for(int i = 0; i < vx; ++i) {
+      if(wrap) {
+        const double a = 2 * M_PI * i / nx, b = 2 * M_PI * j / ny;
+        v[std::size_t(j * vx + i)] = m.add_vertex(
+          Point_3((2 + std::cos(b)) * std::cos(a), (2 + std::cos(b)) * std::sin(a), std::sin(b)));
+      } else {
+        v[std::size_t(j * vx + i)] = m.add_vertex(Point_3(i, j, 0));
+      }
+    }
+  auto at = [&](int i, int j) { return v[std::size_t((j % vy) * vx + (i % vx))]; };
+  for(int j = 0; j < ny; ++j)
+    for(int i = 0; i < nx; ++i) {
+      if(skip(i, j)) continue;
+      m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  return m;
+}
+
+inline Mesh make_planar_grid(int n)
+{
+  return make_grid(n, n, [](int, int) { return false; });
+}
+
+} // namespace mp_test
+
+#endif
