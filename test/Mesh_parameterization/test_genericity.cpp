@@ -8,7 +8,7 @@
 
 #include <CGAL/Mesh_parameterization/fixed_border.h>
 
-#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/boost/graph/IO/OFF.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/Seam_mesh.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
@@ -226,7 +226,8 @@ void check_all_weights(const std::string& type, const G& g, MakeUv make_uv)
     all_weights);
 }
 
-// The points and faces of the OFF file, for the mesh types that are built with their own API.
+// The points and faces of the OFF file, in file order, for the mesh types built with their own
+// API (OpenMesh's OFF reader, and the put() of CGAL's OpenMesh point map, round to float).
 struct Soup
 {
   std::vector<Point_3> points;
@@ -235,8 +236,13 @@ struct Soup
 const Soup& reference_soup()
 {
   static const Soup soup = [] {
-    Soup s;
-    BOOST_REQUIRE(CGAL::IO::read_polygon_soup(data_file("nefertiti.off"), s.points, s.polygons));
+    const Mesh& m = reference_mesh();
+    Soup s{{m.points().begin(), m.points().end()}, {}};
+    for(auto f : faces(m)) {
+      s.polygons.emplace_back();
+      for(auto v : CGAL::vertices_around_face(halfedge(f, m), m))
+        s.polygons.back().push_back(int(v.idx()));
+    }
     return s;
   }();
   return soup;
@@ -261,7 +267,7 @@ BOOST_AUTO_TEST_CASE(surface_mesh)
 BOOST_AUTO_TEST_CASE(polyhedron_3)
 {
   Polyhedron p;
-  BOOST_REQUIRE(CGAL::IO::read_polygon_mesh(data_file("nefertiti.off"), p));
+  BOOST_REQUIRE(CGAL::IO::read_OFF(data_file("nefertiti.off"), p));
   check_all_weights("Polyhedron_3", p, [&] {
     return get(CGAL::dynamic_vertex_property_t<Point_2>(), std::as_const(p));
   });
@@ -270,8 +276,8 @@ BOOST_AUTO_TEST_CASE(polyhedron_3)
 #ifdef MP_TEST_WITH_OPENMESH
 BOOST_AUTO_TEST_CASE(openmesh_trimesh)
 {
-  // built with OpenMesh's API: OpenMesh's OFF reader and the put() of CGAL's OpenMesh point map
-  // both round the points to float
+  // built with OpenMesh's API: OpenMesh's OFF reader and CGAL's read_polygon_mesh (through the
+  // put() of CGAL's OpenMesh point map) both round the points to float
   const Soup& soup = reference_soup();
   OM_mesh om;
   std::vector<OM_mesh::VertexHandle> vh;

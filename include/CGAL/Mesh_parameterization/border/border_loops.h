@@ -31,7 +31,7 @@ border_loops(const TriangleMesh& tm)
   for(auto h : halfedges(tm)) {
     if(face(h, tm) != GT::null_face() || get(visited, h)) continue;
     loops.push_back(h);
-    auto c = h;
+    typename GT::halfedge_descriptor c = h; // not auto: OpenMesh ranges yield "smart" handles
     do {
       put(visited, c, true);
       c = next(c, tm);

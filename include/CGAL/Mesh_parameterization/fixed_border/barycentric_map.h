@@ -235,8 +235,9 @@ Result barycentric_map(const TriangleMesh& tm, UvMap uv,
       return r.fail(a.status(), a.message());
     r.nonzeros = std::size_t(A.nonZeros());
     timer.lap("assembly");
-    r.solver = std::string(solver.name());
-    if(!solver.factor(A))
+    const bool factored = solver.factor(A);
+    r.solver = std::string(solver.name()); // after factor(): the default solver chooses there
+    if(!factored)
       return r.fail(Status::Solver_failure, "the factorization failed (" + r.solver + ")");
     timer.lap("factorization");
     if(!solver.solve(B, X))
