@@ -36,11 +36,11 @@ bool write_obj_with_uv(const std::string& filename, const TriangleMesh& tm, cons
   out.precision(17);
   out << "# written by CGAL Mesh Parameterization\n";
   if(!material_library.empty()) out << "mtllib " << material_library << "\n";
-  auto index = internal::vertex_map<std::size_t>(tm, 0);
+  auto index = Mesh_parameterization::internal::vertex_map<std::size_t>(tm, 0);
   std::size_t n = 0;
   for(auto v : vertices(tm)) {
     put(index, v, ++n);
-    const auto p = internal::to_array(get(vpm, v));
+    const auto p = Mesh_parameterization::internal::to_array(get(vpm, v));
     out << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
   }
   for(auto v : vertices(tm)) {
@@ -85,7 +85,7 @@ bool write_uv_svg(const std::string& filename, const TriangleMesh& tm, const UvM
   const double margin = 0.02 * size, scale = (size - 2 * margin) / extent;
   auto X = [&](const auto& q) { return margin + (CGAL::to_double(q.x()) - xmin) * scale; };
   auto Y = [&](const auto& q) { return size - margin - (CGAL::to_double(q.y()) - ymin) * scale; };
-  auto is_marked = internal::face_map<bool>(tm, false);
+  auto is_marked = Mesh_parameterization::internal::face_map<bool>(tm, false);
   for(auto f : marked) put(is_marked, f, true);
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size << "\" height=\"" << size
       << "\" viewBox=\"0 0 " << size << ' ' << size << "\">\n"
