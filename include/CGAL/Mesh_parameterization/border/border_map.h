@@ -225,6 +225,27 @@ Result map_border_loop(const TM& tm, const VPM& vpm, const GT& gt,
   }
 }
 
+// The border halfedge named by `border_halfedge` (either halfedge of a border edge), or one of
+// the longest border loop. Fails with No_border or Invalid_option.
+template <typename TM, typename VPM, typename NP>
+Result choose_border_halfedge(const TM& tm, const VPM& vpm, const NP& np,
+                              typename boost::graph_traits<TM>::halfedge_descriptor& hb)
+{
+  using GTr = boost::graph_traits<TM>;
+  hb = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::border_halfedge),
+                                          GTr::null_halfedge());
+  if(hb == GTr::null_halfedge()) {
+    hb = longest_border_halfedge(tm, vpm);
+    if(hb == GTr::null_halfedge())
+      return Result(Status::No_border, "the mesh has no border; cut it into a disk first");
+    return Result();
+  }
+  if(face(hb, tm) != GTr::null_face()) hb = opposite(hb, tm);
+  if(face(hb, tm) != GTr::null_face())
+    return Result(Status::Invalid_option, "border_halfedge is not on a border");
+  return Result();
+}
+
 } // namespace internal
 
 /// \ingroup PkgMeshParameterizationBorder
@@ -273,16 +294,8 @@ Result map_border(const TriangleMesh& tm, UvMap uv,
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
   const Kernel gt = choose_parameter<Kernel>(get_parameter(np, CGAL::internal_np::geom_traits));
-  auto hb = choose_parameter(get_parameter(np, internal_np::border_halfedge), GT::null_halfedge());
-  if(hb == GT::null_halfedge()) {
-    hb = longest_border_halfedge(tm, vpm);
-    if(hb == GT::null_halfedge())
-      return Result(Status::No_border, "the mesh has no border; cut it into a disk first");
-  } else {
-    if(face(hb, tm) != GT::null_face()) hb = opposite(hb, tm);
-    if(face(hb, tm) != GT::null_face())
-      return Result(Status::Invalid_option, "border_halfedge is not on a border");
-  }
+  typename GT::halfedge_descriptor hb;
+  if(Result b = internal::choose_border_halfedge(tm, vpm, np, hb); !b) return b;
   const auto loop = border_loop_vertices(hb, tm);
   std::vector<std::array<double, 2>> loop_uv;
   Result r = internal::map_border_loop(

@@ -190,14 +190,9 @@ Result barycentric_map(const TriangleMesh& tm, UvMap uv,
     solver.set_symmetric(Weights::is_symmetric);
 
   // the border
-  auto hb = choose_parameter(get_parameter(np, internal_np::border_halfedge), GTr::null_halfedge());
-  if(hb == GTr::null_halfedge()) {
-    hb = longest_border_halfedge(tm, vpm);
-  } else {
-    if(face(hb, tm) != GTr::null_face()) hb = opposite(hb, tm);
-    if(face(hb, tm) != GTr::null_face())
-      return r.fail(Status::Invalid_option, "border_halfedge is not on a border");
-  }
+  typename GTr::halfedge_descriptor hb;
+  if(Result b = internal::choose_border_halfedge(tm, vpm, np, hb); !b)
+    return r.fail(b.status(), b.message());
   const auto loop = border_loop_vertices(hb, tm);
   std::vector<std::array<double, 2>> border_uv;
   if(Result b = internal::map_border_loop(
