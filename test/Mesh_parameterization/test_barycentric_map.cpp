@@ -244,13 +244,50 @@ BOOST_AUTO_TEST_CASE(every_solver_gives_the_same_map)
     agree(s, 1e-10);
   }
 #endif
-  // non-symmetric weights: LU, BiCGSTAB and SOR agree too
+  agree(MP::Unpivoted_ldu{}, 1e-10);
+  // non-symmetric weights: LU, LDU, BiCGSTAB and SOR agree too
   const auto mean_value = MP::parameters::weights(MP::Mean_value_weights{});
   BOOST_REQUIRE(MP::barycentric_map(m, reference, mean_value.solver(MP::Eigen_sparse_lu{})));
+  BOOST_REQUIRE(MP::barycentric_map(m, other, mean_value.solver(MP::Unpivoted_ldu{})));
+  BOOST_TEST(max_difference(m, reference, other) < 1e-12);
+  const MP::Result by_default = MP::barycentric_map(m, other, mean_value);
+  BOOST_TEST(by_default.solver == "unpivoted sparse LDU");
+  BOOST_TEST(max_difference(m, reference, other) < 1e-12);
   BOOST_REQUIRE(MP::barycentric_map(m, other, mean_value.solver(MP::Eigen_bicgstab<>{})));
   BOOST_TEST(max_difference(m, reference, other) < 1e-7);
   BOOST_REQUIRE(MP::barycentric_map(m, other, mean_value.solver(MP::SOR_solver{})));
   BOOST_TEST(max_difference(m, reference, other) < 1e-7);
+}
+
+BOOST_AUTO_TEST_CASE(unpivoted_ldu_refuses_a_zero_pivot_and_the_default_solver_falls_back)
+{
+  // [[0, 1], [1, 1]] has an LU factorization only with a row exchange
+  MP::Sparse_matrix A(2, 2);
+  A.insert(0, 1) = 1;
+  A.insert(1, 0) = 1;
+  A.insert(1, 1) = 1;
+  A.makeCompressed();
+  MP::Dense_matrix B(2, 1), X;
+  B << 1, 2;
+  MP::Unpivoted_ldu ldu;
+  BOOST_TEST(!ldu.factor(A));
+  MP::Default_solver solver;
+  solver.set_symmetric(false);
+  BOOST_REQUIRE(solver.factor(A));
+  BOOST_TEST(solver.name() != ldu.name());
+  BOOST_REQUIRE(solver.solve(B, X));
+  BOOST_TEST(X(0, 0) == 1., boost::test_tools::tolerance(1e-14)); // x1 = 1, x0 = 2 - x1
+  BOOST_TEST(X(1, 0) == 1., boost::test_tools::tolerance(1e-14));
+  // a diagonally dominant non-symmetric matrix is factored without pivoting, exactly
+  MP::Sparse_matrix D(3, 3);
+  D.insert(0, 0) = 4; D.insert(0, 1) = -1; D.insert(1, 0) = -2; D.insert(1, 1) = 5;
+  D.insert(1, 2) = -1; D.insert(2, 1) = -3; D.insert(2, 2) = 6;
+  D.makeCompressed();
+  MP::Dense_matrix b(3, 2), x;
+  b << 3, 1, 2, 0, 3, 1;
+  BOOST_REQUIRE(ldu.factor(D));
+  BOOST_REQUIRE(ldu.solve(b, x));
+  BOOST_TEST((D * x - b).norm() < 1e-14);
 }
 
 BOOST_AUTO_TEST_CASE(symmetric_solver_refuses_non_symmetric_weights)

@@ -19,6 +19,7 @@
 #include <CGAL/Mesh_parameterization/solvers/default_solver.h>
 #include <CGAL/Mesh_parameterization/solvers/eigen_solvers.h>
 #include <CGAL/Mesh_parameterization/solvers/sor_solver.h>
+#include <CGAL/Mesh_parameterization/solvers/unpivoted_ldu.h>
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
 #include <CGAL/Mesh_parameterization/solvers/cholmod_solver.h>
 #endif

@@ -8,6 +8,7 @@
 /// The solver traits used when the `solver` named parameter is not given.
 
 #include <CGAL/Mesh_parameterization/solvers/eigen_solvers.h>
+#include <CGAL/Mesh_parameterization/solvers/unpivoted_ldu.h>
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
 #include <CGAL/Mesh_parameterization/solvers/cholmod_solver.h>
 #endif
@@ -28,10 +29,15 @@ namespace Mesh_parameterization {
 /// - a larger symmetric system: `Cholmod_supernodal_llt` (AMD ordering) when the package was
 ///   configured with CHOLMOD (`CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD`), else
 ///   `Eigen_simplicial_ldlt`;
-/// - a non-symmetric system: `Umfpack_lu` when configured with UMFPACK
-///   (`CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK`), else `Eigen_sparse_lu`.
+/// - a non-symmetric system of fewer than `supernodal_threshold` unknowns: `Unpivoted_ldu`
+///   (about a third of the time of a pivoting LU on meshes of 20K to 35K faces), and if it
+///   meets a pivot that is not clearly non-zero, a pivoting LU;
+/// - a larger non-symmetric system, or that fallback: `Umfpack_lu` when configured with UMFPACK
+///   (`CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK`), else `Eigen_sparse_lu` (the simplicial
+///   \f$ LDU \f$ does not scale to a million faces as the multifrontal LU does).
 ///
-/// The algorithm says which through `set_symmetric()`. Model of `Sparse_solver_traits`.
+/// The algorithm says which through `set_symmetric()`; `name()` names the solver that ran.
+/// Model of `Sparse_solver_traits`.
 struct Default_solver
 {
   using Matrix = Sparse_matrix;
@@ -44,7 +50,8 @@ struct Default_solver
   using General_solver = Eigen_sparse_lu;
 #endif
 
-  /// symmetric systems with at least this many unknowns use the supernodal factorization
+  /// systems with at least this many unknowns use the supernodal Cholesky (symmetric) or the
+  /// multifrontal LU (non-symmetric) factorization
   Eigen::Index supernodal_threshold = 100000;
 
   /// tells whether the next matrix to factor is symmetric
@@ -52,7 +59,7 @@ struct Default_solver
 
   std::string_view name() const
   {
-    if(!symmetric) return general.name();
+    if(!symmetric) return use_ldu ? ldu.name() : general.name();
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
     if(use_supernodal) return supernodal.name();
 #endif
@@ -61,7 +68,10 @@ struct Default_solver
 
   bool factor(const Matrix& A)
   {
-    if(!symmetric) return general.factor(A);
+    if(!symmetric) {
+      use_ldu = A.rows() < supernodal_threshold && ldu.factor(A);
+      return use_ldu || general.factor(A);
+    }
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
     use_supernodal = A.rows() >= supernodal_threshold;
     if(use_supernodal) return supernodal.factor(A);
@@ -71,7 +81,7 @@ struct Default_solver
 
   bool solve(const Dense_matrix& B, Dense_matrix& X)
   {
-    if(!symmetric) return general.solve(B, X);
+    if(!symmetric) return use_ldu ? ldu.solve(B, X) : general.solve(B, X);
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
     if(use_supernodal) return supernodal.solve(B, X);
 #endif
@@ -81,6 +91,8 @@ struct Default_solver
 private:
   bool symmetric = false;
   bool use_supernodal = false;
+  bool use_ldu = false;
+  Unpivoted_ldu ldu;
   Eigen_simplicial_ldlt simplicial;
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
   Cholmod_supernodal_llt supernodal;
