@@ -44,13 +44,14 @@ double max_difference(const Mesh& m, const Uv_map& a, const Uv_map& b)
   return d;
 }
 
+// the result of a map with the border projected on its plane, and its edge length error
 template <typename Weights>
-MP::Result reproduce(Mesh& disk, Weights w)
+std::pair<MP::Result, double> reproduce(Mesh& disk, Weights w)
 {
   Uv_map uv = add_uv(disk);
   MP::Result r = MP::barycentric_map(disk, uv, MP::parameters::weights(w).border_shape(MP::Projected_border{}));
-  if(r) r.timings.emplace_back("edge length error", edge_length_error(disk, uv));
-  return r;
+  const double error = r ? edge_length_error(disk, uv) : -1.;
+  return {r, error};
 }
 
 } // namespace
@@ -60,16 +61,16 @@ BOOST_AUTO_TEST_SUITE(barycentric_map)
 BOOST_AUTO_TEST_CASE(weights_with_linear_reproduction_reproduce_a_planar_disk)
 {
   Mesh disk = make_planar_disk(10, 1.0);
-  for(auto r : {reproduce(disk, MP::Wachspress_weights{}), reproduce(disk, MP::Discrete_harmonic_weights{}),
-                reproduce(disk, MP::Mean_value_weights{}), reproduce(disk, MP::Shape_preserving_weights{})}) {
+  for(auto [r, error] : {reproduce(disk, MP::Wachspress_weights{}), reproduce(disk, MP::Discrete_harmonic_weights{}),
+                         reproduce(disk, MP::Mean_value_weights{}), reproduce(disk, MP::Shape_preserving_weights{})}) {
     BOOST_TEST_REQUIRE(bool(r), r.message());
-    BOOST_TEST(r.timings.back().second < 1e-9, r.method << ": " << r.timings.back().second);
+    BOOST_TEST(error < 1e-9, r.method << ": " << error);
     BOOST_TEST(*r.flipped_faces == 0u);
   }
   // Tutte's and the chord weights ignore the geometry: they do not reproduce it
-  for(auto r : {reproduce(disk, MP::Uniform_weights{}), reproduce(disk, MP::Chord_weights{})}) {
+  for(auto [r, error] : {reproduce(disk, MP::Uniform_weights{}), reproduce(disk, MP::Chord_weights{})}) {
     BOOST_TEST_REQUIRE(bool(r), r.message());
-    BOOST_TEST(r.timings.back().second > 1e-3, r.method << ": " << r.timings.back().second);
+    BOOST_TEST(error > 1e-3, r.method << ": " << error);
   }
 }
 

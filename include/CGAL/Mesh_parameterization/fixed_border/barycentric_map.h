@@ -207,14 +207,9 @@ Result barycentric_map(const TriangleMesh& tm, UvMap uv,
   auto index = internal::vertex_map<int>(tm, 0);
   for(std::size_t k = 0; k < loop.size(); ++k) put(index, loop[k], -1 - int(k));
   std::vector<typename GTr::vertex_descriptor> interior;
-  auto has_face = [&](typename GTr::vertex_descriptor v) {
-    if(halfedge(v, tm) == GTr::null_halfedge()) return false;
-    for(auto h : CGAL::halfedges_around_target(halfedge(v, tm), tm))
-      if(face(h, tm) != GTr::null_face()) return true;
-    return false;
-  };
   for(auto v : vertices(tm)) {
-    if(get(index, v) < 0 || !has_face(v)) continue; // border, or isolated (left untouched)
+    // border, or isolated (no halfedge: in a valid face graph every other vertex has a face)
+    if(get(index, v) < 0 || halfedge(v, tm) == GTr::null_halfedge()) continue;
     put(index, v, int(interior.size()));
     interior.push_back(v);
   }
