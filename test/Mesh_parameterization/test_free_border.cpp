@@ -239,6 +239,19 @@ BOOST_AUTO_TEST_CASE(spectral_is_invariant_under_rigid_motions)
   auto b_on_m = m.add_property_map<vertex_descriptor, Point_2>("v:b").first;
   for(auto v : vertices(m)) put(b_on_m, v, get(b, v));
   BOOST_TEST(similarity_distance(m, a, b_on_m) < 1e-7);
+
+  // the iteration callback sees every iteration, with a Rayleigh quotient that settles
+  std::vector<double> quotients;
+  const MP::Result rc = MP::spectral_conformal_map(
+    m, a, MP::parameters::iteration_callback([&](std::size_t k, double q) {
+      BOOST_TEST(k == quotients.size() + 1);
+      quotients.push_back(q);
+    }));
+  BOOST_REQUIRE(rc);
+  BOOST_TEST(quotients.size() == rc.iterations);
+  BOOST_REQUIRE(quotients.size() >= 2u);
+  for(double q : quotients) BOOST_TEST(std::isfinite(q));
+  BOOST_TEST(std::abs(quotients.back() - quotients[quotients.size() - 2]) < std::abs(quotients[1] - quotients[0]));
 }
 
 // The intrinsic family: lambda = 1 is DCP, a developable mesh is unrolled for any lambda, and

@@ -32,6 +32,7 @@ enum pins_t { pins };
 enum conformal_weight_t { conformal_weight };
 enum maximum_iterations_t { maximum_iterations };
 enum tolerance_t { tolerance };
+enum iteration_callback_t { iteration_callback };
 
 } // namespace internal_np
 
@@ -68,6 +69,7 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_MP_ADD_NAMED_PARAMETER(internal_np::conformal_weight_t, conformal_weight)
   CGAL_MP_ADD_NAMED_PARAMETER(internal_np::maximum_iterations_t, maximum_iterations)
   CGAL_MP_ADD_NAMED_PARAMETER(internal_np::tolerance_t, tolerance)
+  CGAL_MP_ADD_NAMED_PARAMETER(internal_np::iteration_callback_t, iteration_callback)
   CGAL_MP_ADD_NAMED_PARAMETER(CGAL::internal_np::vertex_point_t, vertex_point_map)
   CGAL_MP_ADD_NAMED_PARAMETER(CGAL::internal_np::geom_traits_t, geom_traits)
 #undef CGAL_MP_ADD_NAMED_PARAMETER
@@ -133,6 +135,10 @@ CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::conformal_weight_t, conformal_weig
 CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::maximum_iterations_t, maximum_iterations)
 /// the convergence tolerance of an iterative method; default given by the method
 CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::tolerance_t, tolerance)
+/// a function object called after each iteration of an iterative method as
+/// `callback(std::size_t iteration, double energy)`, the energy being the quantity the method
+/// reports in its documentation (for a progress line, a plot, a log); default none
+CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::iteration_callback_t, iteration_callback)
 /// the vertex → 3D point map; default `get(CGAL::vertex_point, tm)`
 CGAL_MP_ADD_FREE_NAMED_PARAMETER(CGAL::internal_np::vertex_point_t, vertex_point_map)
 /// a CGAL kernel whose predicates decide orientation and collinearity; default the kernel of the

@@ -22,11 +22,17 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace CGAL {
 namespace Mesh_parameterization {
 namespace internal {
+
+template <typename T>
+struct is_variant : std::false_type {};
+template <typename... T>
+struct is_variant<std::variant<T...>> : std::true_type {};
 
 // Cumulative distribution parameter of each loop vertex, t[0] = 0, and the total in t.back()
 // (the closing edge included, so t has loop.size() + 1 entries).
@@ -123,6 +129,15 @@ Result map_border_loop(const TM& tm, const VPM& vpm, const GT& gt,
                        const Shape& shape, const Distribution& distribution, const NP& np,
                        std::vector<std::array<double, 2>>& uv)
 {
+  // a shape or a distribution chosen at run time (a command-line tool): one instantiation of
+  // the caller, one branch per alternative here
+  if constexpr(is_variant<Shape>::value) {
+    return std::visit([&](const auto& s) { return map_border_loop(tm, vpm, gt, loop, s, distribution, np, uv); },
+                      shape);
+  } else if constexpr(is_variant<Distribution>::value) {
+    return std::visit([&](const auto& d) { return map_border_loop(tm, vpm, gt, loop, shape, d, np, uv); },
+                      distribution);
+  } else {
   const std::size_t n = loop.size();
   uv.assign(n, {0., 0.});
   if(n < 3)
@@ -203,25 +218,27 @@ Result map_border_loop(const TM& tm, const VPM& vpm, const GT& gt,
           return Result(Status::Invalid_option, "a corner vertex is not on the mapped border loop");
         corner_index.push_back(std::size_t(it - loop.begin()));
       }
-      if(corner_index.size() != k)
-        return Result(Status::Invalid_option,
-                      "the border shape has " + std::to_string(k) + " corners but " +
-                        std::to_string(corner_index.size()) + " corner vertices were given");
-      // corners must follow the border order; rotate so that the first is the smallest
-      const auto first = std::min_element(corner_index.begin(), corner_index.end());
-      const std::size_t shift = std::size_t(first - corner_index.begin());
-      std::rotate(corner_index.begin(), first, corner_index.end());
-      std::rotate(poly.begin(), poly.begin() + shift, poly.end());
-      for(std::size_t j = 1; j < k; ++j)
-        if(corner_index[j] <= corner_index[j - 1])
+      if(!corner_index.empty()) { // an empty range means the default corners
+        if(corner_index.size() != k)
           return Result(Status::Invalid_option,
-                        "the corner vertices are repeated or not in the order of the border "
-                        "(counterclockwise, faces on the left)");
-    } else {
-      corner_index = default_corners(poly, t);
+                        "the border shape has " + std::to_string(k) + " corners but " +
+                          std::to_string(corner_index.size()) + " corner vertices were given");
+        // corners must follow the border order; rotate so that the first is the smallest
+        const auto first = std::min_element(corner_index.begin(), corner_index.end());
+        const std::size_t shift = std::size_t(first - corner_index.begin());
+        std::rotate(corner_index.begin(), first, corner_index.end());
+        std::rotate(poly.begin(), poly.begin() + shift, poly.end());
+        for(std::size_t j = 1; j < k; ++j)
+          if(corner_index[j] <= corner_index[j - 1])
+            return Result(Status::Invalid_option,
+                          "the corner vertices are repeated or not in the order of the border "
+                          "(counterclockwise, faces on the left)");
+      }
     }
+    if(corner_index.empty()) corner_index = default_corners(poly, t); // none given, or an empty range
     place_on_polygon(poly, corner_index, t, uv);
     return Result();
+  }
   }
 }
 
@@ -262,15 +279,17 @@ Result choose_border_halfedge(const TM& tm, const VPM& vpm, const NP& np,
 ///     \cgalParamDefault{a border halfedge of the longest loop (3D length)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{border_shape}
-///     \cgalParamDescription{`Circle_border`, `Square_border`, `Convex_polygon_border` or `Projected_border`}
+///     \cgalParamDescription{`Circle_border`, `Square_border`, `Convex_polygon_border` or
+///       `Projected_border`, or a `std::variant` of some of them, to choose at run time}
 ///     \cgalParamDefault{`Circle_border`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{border_distribution}
-///     \cgalParamDescription{`Uniform_distribution`, `Chord_length_distribution`, `Centripetal_distribution`, or a class with `double step(double length) const`}
+///     \cgalParamDescription{`Uniform_distribution`, `Chord_length_distribution`, `Centripetal_distribution`, or a class with `double step(double length) const`, or a `std::variant` of such classes}
 ///     \cgalParamDefault{`Chord_length_distribution`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{corners}
-///     \cgalParamDescription{a range of vertices put at the corners of a polygonal shape, in border order}
+///     \cgalParamDescription{a range of vertices put at the corners of a polygonal shape, in
+///       border order; an empty range means the default}
 ///     \cgalParamDefault{the vertices nearest to the corners' fractions of the perimeter}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd

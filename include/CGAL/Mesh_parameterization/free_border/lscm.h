@@ -92,7 +92,7 @@ Result add_lscm_energy(const TM& tm, const VPM& vpm, const VertexIndex& index,
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{pins}
 ///     \cgalParamDescription{a range of (vertex, 2D point) pairs, at least two, not all at the
-///       same point}
+///       same point; an empty range means the default}
 ///     \cgalParamDefault{the two ends of a diameter of the longest border loop (a double sweep
 ///       in linear time), at (0, 0) and (d, 0), d their 3D distance}
 ///   \cgalParamNEnd

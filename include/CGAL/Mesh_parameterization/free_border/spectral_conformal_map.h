@@ -37,6 +37,11 @@ namespace Mesh_parameterization {
 ///     \cgalParamDescription{stop when the Rayleigh quotient changes by less than this, relatively}
 ///     \cgalParamDefault{1e-10}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{iteration_callback}
+///     \cgalParamDescription{called as `callback(iteration, rayleigh_quotient)` after each
+///       inverse iteration}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{solver} \cgalParamDefault{`Default_solver` (symmetric)} \cgalParamNEnd
 ///   \cgalParamNBegin{check_validity} \cgalParamDefault{`Validity_check::full`} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
@@ -131,6 +136,8 @@ Result spectral_conformal_map(const TriangleMesh& tm, UvMap uv,
     if(!normalize(x)) return r.fail(Status::Solver_failure, "the inverse iteration collapsed");
     previous = rayleigh;
     rayleigh = x.dot(E * x);
+    if constexpr(internal::has_parameter<NamedParameters, internal_np::iteration_callback_t>())
+      CGAL::parameters::get_parameter_reference(np, internal_np::iteration_callback)(std::size_t(it + 1), rayleigh);
     // relative to the eigenvalue, or to the shift when the eigenvalue is zero (a developable
     // mesh has an exactly conformal map)
     if(std::abs(previous - rayleigh) <= tolerance * (std::abs(rayleigh) + epsilon)) {

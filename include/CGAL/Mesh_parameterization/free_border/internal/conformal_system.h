@@ -160,7 +160,7 @@ Result read_pins(const TM& tm, const VPM& vpm, const VertexIndex& index, const N
 {
   pins.clear();
   if constexpr(has_parameter<NP, internal_np::pins_t>()) {
-    for(const auto& pin : CGAL::parameters::get_parameter(np, internal_np::pins)) {
+    for(const auto& pin : CGAL::parameters::get_parameter_reference(np, internal_np::pins)) {
       const auto v = pin.first;
       const std::array<double, 2> q{CGAL::to_double(pin.second.x()), CGAL::to_double(pin.second.y())};
       if(halfedge(v, tm) == boost::graph_traits<TM>::null_halfedge())
@@ -169,9 +169,9 @@ Result read_pins(const TM& tm, const VPM& vpm, const VertexIndex& index, const N
         return Result(Status::Invalid_option, "a pin position is not finite");
       pins.emplace_back(get(index, v), q);
     }
-  } else {
-    for(const auto& pin : default_pins(tm, vpm)) pins.emplace_back(get(index, pin.first), pin.second);
   }
+  if(pins.empty()) // none given, or an empty range: the default ones
+    for(const auto& pin : default_pins(tm, vpm)) pins.emplace_back(get(index, pin.first), pin.second);
   std::sort(pins.begin(), pins.end());
   for(std::size_t k = 1; k < pins.size(); ++k)
     if(pins[k].first == pins[k - 1].first)
