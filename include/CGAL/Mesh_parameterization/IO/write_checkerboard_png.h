@@ -5,13 +5,12 @@
 #define CGAL_MESH_PARAMETERIZATION_IO_WRITE_CHECKERBOARD_PNG_H
 
 /// \file write_checkerboard_png.h
-/// A checkerboard texture written as a PNG file, with no image library: the image data is
-/// stored in uncompressed deflate blocks.
+/// A checkerboard texture written as a PNG file, with no image library (see write_png.h).
 
-#include <algorithm>
+#include <CGAL/Mesh_parameterization/IO/write_png.h>
+
 #include <array>
-#include <cstdint>
-#include <fstream>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -20,85 +19,50 @@ namespace Mesh_parameterization {
 namespace IO {
 namespace internal {
 
-inline std::uint32_t crc32(const unsigned char* data, std::size_t n, std::uint32_t crc = 0xffffffffu)
+// The colour of the checkerboard texture at texture coordinates (s, t), with `squares` squares
+// per unit: the one definition that the texture file and the renderer of textured views both
+// sample, so that they agree texel for texel. The square (i, j) covers [i / squares, (i + 1) /
+// squares) in s and [j / squares, (j + 1) / squares) in t; the pattern repeats with period 1 in
+// s and t, as a texture in wrap mode. t = 0 is the bottom row of the image (the OBJ convention
+// for `vt`), and the top-left square of the image is light. Non-finite coordinates get the
+// light colour rather than an undefined conversion to an integer.
+inline std::array<unsigned char, 3> checkerboard_color(double s, double t, int squares)
 {
-  for(std::size_t i = 0; i < n; ++i) {
-    crc ^= data[i];
-    for(int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
-  }
-  return crc;
-}
-
-inline void put_u32(std::vector<unsigned char>& out, std::uint32_t v)
-{
-  for(int s = 24; s >= 0; s -= 8) out.push_back(static_cast<unsigned char>(v >> s));
-}
-
-inline void write_chunk(std::ofstream& os, const char* type, const std::vector<unsigned char>& data)
-{
-  std::vector<unsigned char> chunk(type, type + 4);
-  chunk.insert(chunk.end(), data.begin(), data.end());
-  std::vector<unsigned char> head;
-  put_u32(head, std::uint32_t(data.size()));
-  std::vector<unsigned char> tail;
-  put_u32(tail, crc32(chunk.data(), chunk.size()) ^ 0xffffffffu);
-  os.write(reinterpret_cast<const char*>(head.data()), 4);
-  os.write(reinterpret_cast<const char*>(chunk.data()), std::streamsize(chunk.size()));
-  os.write(reinterpret_cast<const char*>(tail.data()), 4);
+  constexpr std::array<unsigned char, 3> light{235, 235, 235}, dark{40, 60, 120};
+  if(squares <= 0 || !std::isfinite(s) || !std::isfinite(t)) return light;
+  const double n = squares;
+  // square index in [0, squares), computed in double so that a huge coordinate cannot overflow
+  auto index = [n](double x) {
+    const double k = std::floor(x * n);
+    const double i = k - n * std::floor(k / n);
+    return i < 0 || i >= n ? 0 : int(i); // rounding of a huge k may leave [0, n)
+  };
+  const int i = index(s), j = index(t);
+  // counted from the top row, square (i, squares - 1 - j) is dark when its index sum is odd
+  return (i + squares - 1 - j) % 2 == 1 ? dark : light;
 }
 
 } // namespace internal
 
 /// \ingroup PkgMeshParameterizationIO
 /// Writes a `size` × `size` RGB checkerboard of `squares` × `squares` squares to the PNG file
-/// `filename`, the texture that shows the stretch and shear of a uv map at a glance. Returns
-/// `false` if the file cannot be written.
+/// `filename`, the texture that shows the stretch and shear of a uv map at a glance. Texel
+/// `(x, y)` has the colour of the texture coordinates of its centre, `((x + 1/2) / size,
+/// 1 - (y + 1/2) / size)`, so that the file covers exactly one period of the texture that
+/// `write_textured_views_png()` draws. Returns `false` if `size` or `squares` is not positive
+/// or if the file cannot be written.
 inline bool write_checkerboard_png(const std::string& filename, int size = 512, int squares = 16)
 {
-  std::ofstream os(filename, std::ios::binary);
-  if(!os || size <= 0 || squares <= 0) return false;
-  const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  os.write(reinterpret_cast<const char*>(signature), 8);
-  std::vector<unsigned char> ihdr;
-  internal::put_u32(ihdr, std::uint32_t(size));
-  internal::put_u32(ihdr, std::uint32_t(size));
-  ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0}); // 8 bits, RGB, deflate, no filter, no interlace
-  internal::write_chunk(os, "IHDR", ihdr);
-
-  std::vector<unsigned char> raw; // one filter byte (0) per row, then RGB
-  raw.reserve(std::size_t(size) * (3 * std::size_t(size) + 1));
-  for(int y = 0; y < size; ++y) {
-    raw.push_back(0);
+  if(size <= 0 || squares <= 0) return false;
+  std::vector<unsigned char> rgb;
+  rgb.reserve(3 * std::size_t(size) * std::size_t(size));
+  for(int y = 0; y < size; ++y)
     for(int x = 0; x < size; ++x) {
-      const bool dark = ((x * squares / size) + (y * squares / size)) % 2 == 1;
-      const std::array<unsigned char, 3> c = dark ? std::array<unsigned char, 3>{40, 60, 120}
-                                                  : std::array<unsigned char, 3>{235, 235, 235};
-      raw.insert(raw.end(), c.begin(), c.end());
+      const double s = (x + 0.5) / size, t = (size - y - 0.5) / size;
+      const auto c = internal::checkerboard_color(s, t, squares);
+      rgb.insert(rgb.end(), c.begin(), c.end());
     }
-  }
-  // zlib stream of stored (uncompressed) deflate blocks, then the Adler-32 of the data
-  std::vector<unsigned char> z{0x78, 0x01};
-  for(std::size_t pos = 0; pos < raw.size() || pos == 0;) {
-    const std::size_t len = std::min<std::size_t>(65535, raw.size() - pos);
-    const bool last = pos + len == raw.size();
-    z.push_back(last ? 1 : 0);
-    z.push_back(static_cast<unsigned char>(len & 0xff));
-    z.push_back(static_cast<unsigned char>(len >> 8));
-    z.push_back(static_cast<unsigned char>(~len & 0xff));
-    z.push_back(static_cast<unsigned char>((~len >> 8) & 0xff));
-    z.insert(z.end(), raw.begin() + std::ptrdiff_t(pos), raw.begin() + std::ptrdiff_t(pos + len));
-    pos += len;
-    if(last) break;
-  }
-  std::uint32_t a = 1, b = 0;
-  for(unsigned char c : raw) {
-    a = (a + c) % 65521u;
-    b = (b + a) % 65521u;
-  }
-  internal::put_u32(z, (b << 16) | a);
-  internal::write_chunk(os, "IDAT", z);
-  internal::write_chunk(os, "IEND", {});
-  return bool(os);
+  return write_png(filename, size, size, rgb);
 }
 
 } // namespace IO

@@ -557,6 +557,33 @@ void record_validity(Result& r, const TM& tm, const UvMap& uv, const NP& np)
 }
 
 } // namespace internal
+
+/// \ingroup PkgMeshParameterizationValidity
+/// The faces that `check_uv_validity()` found at fault, each once: flipped and degenerate faces,
+/// both faces of each overlapping pair, the faces of the border sides that intersect, and the
+/// faces around the vertices where the map folds: the faces to show in red (the `marked` faces
+/// of `IO::write_uv_svg()` and `IO::write_textured_views_png()`).
+template <Triangle_face_graph TriangleMesh>
+std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>
+invalid_uv_faces(const TriangleMesh& tm, const Uv_validity<TriangleMesh>& validity)
+{
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  std::vector<face_descriptor> out;
+  auto seen = Mesh_parameterization::internal::face_map<bool>(tm, false);
+  auto add = [&](face_descriptor f) {
+    if(f == boost::graph_traits<TriangleMesh>::null_face() || get(seen, f)) return;
+    put(seen, f, true);
+    out.push_back(f);
+  };
+  for(auto f : validity.flipped_faces) add(f);
+  for(auto f : validity.degenerate_faces) add(f);
+  for(const auto& p : validity.overlaps) add(p.first), add(p.second);
+  for(const auto& p : validity.border_intersections) add(face(p.first, tm)), add(face(p.second, tm));
+  for(auto v : validity.non_injective_vertices)
+    for(auto f : CGAL::faces_around_target(halfedge(v, tm), tm)) add(f);
+  return out;
+}
+
 } // namespace Mesh_parameterization
 } // namespace CGAL
 
