@@ -6,4 +6,4 @@ cd "$(dirname "$0")/.."
 bash scripts/install_dependencies.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build --target unwrap -j"$(nproc)"
-./build/examples/Mesh_parameterization/unwrap data/nefertiti.off --output-dir out "$@"
+./build/tools/unwrap/unwrap data/nefertiti.off --output-dir out "$@"

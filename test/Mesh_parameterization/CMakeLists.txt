@@ -1,21 +1,27 @@
 # One test executable with many Boost.Test cases: compile time is the budget that matters.
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+find_package(PNG REQUIRED) # an independent decoder for the PNG files the package writes
 
 set(MESH_PARAMETERIZATION_SHARED_MESHES "${PROJECT_SOURCE_DIR}/../shared/data/meshes"
     CACHE PATH "Folder of the shared test meshes (shared/data/meshes)")
 
 set(MP_TEST_SOURCES test_main.cpp test_border.cpp test_barycentric_map.cpp test_input_checks.cpp
-    test_metrics.cpp test_validity.cpp test_free_border.cpp)
+    test_metrics.cpp test_validity.cpp test_free_border.cpp test_io_png.cpp test_io_svg.cpp
+    test_unwrap_tool.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_genericity.cpp)
   list(APPEND MP_TEST_SOURCES test_genericity.cpp)
 endif()
 add_executable(mesh_parameterization_tests ${MP_TEST_SOURCES})
 target_link_libraries(mesh_parameterization_tests PRIVATE CGAL::Mesh_parameterization
-                      Boost::unit_test_framework)
+                      Boost::unit_test_framework PNG::PNG)
+# the end-to-end tests of the unwrap tool run it
+add_dependencies(mesh_parameterization_tests unwrap)
 # CGAL_EIGEN3_ENABLED: the tests compare with CGAL's own Surface_mesh_parameterization
 target_compile_definitions(mesh_parameterization_tests PRIVATE BOOST_TEST_DYN_LINK CGAL_EIGEN3_ENABLED
   MP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}"
+  MP_UNWRAP_TOOL="$<TARGET_FILE:unwrap>"
+  MP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_outputs")
 if(MP_HAS_OPENMESH)
   target_link_libraries(mesh_parameterization_tests PRIVATE OpenMeshCore)
   target_compile_definitions(mesh_parameterization_tests PRIVATE MP_TEST_WITH_OPENMESH)

@@ -1,0 +1,11 @@
+# The unwrap command-line tool (the main job of README.md). One translation unit per family of
+# methods: each registers its methods with the tool, and they compile in parallel.
+add_executable(unwrap main.cpp methods_fixed_border.cpp methods_free_border.cpp)
+target_link_libraries(unwrap PRIVATE CGAL::Mesh_parameterization)
+target_compile_definitions(unwrap PRIVATE MP_TOOL_VERSION="${PROJECT_VERSION}")
+
+# The main job of README.md, as a test: the default method on the bundled default mesh.
+if(MESH_PARAMETERIZATION_BUILD_TESTS)
+  add_test(NAME tool_unwrap_default_mesh
+           COMMAND unwrap ${PROJECT_SOURCE_DIR}/data/nefertiti.off --output-dir ${CMAKE_CURRENT_BINARY_DIR}/main_job_output)
+endif()

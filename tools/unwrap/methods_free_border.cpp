@@ -1,0 +1,58 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The linear free-border methods of the unwrap tool (course 4.3): LSCM, the discrete conformal
+// map with its intrinsic family, and the spectral conformal map. They take any connected mesh
+// with a border, several border loops included.
+
+#include "unwrap.h"
+
+#include <CGAL/Mesh_parameterization/free_border.h>
+
+namespace unwrap {
+namespace {
+
+const Register_method lscm{{
+  .name = "lscm",
+  .summary = "least squares conformal map, Levy et al. 2002; two pins (course 4.3)",
+  .needs = Needs::border,
+  .options = {"pin"},
+  .order = 100,
+  .run = [](const Mesh& mesh, Vertex_uv_map uv, const Method_options& o, const Progress& p) {
+    p.phase("solving the LSCM system");
+    // an empty range of pins means the default ones (the ends of a border diameter)
+    return MP::lscm(mesh, uv, MP::parameters::pins(o.pins).check_validity(MP::Validity_check::none));
+  }}};
+
+const Register_method dcp{{
+  .name = "dcp",
+  .summary = "discrete conformal map with a free border, Desbrun et al. 2002; --lambda < 1 adds "
+             "the authalic energy (course 4.3)",
+  .needs = Needs::border,
+  .options = {"pin", "lambda"},
+  .order = 101,
+  .run = [](const Mesh& mesh, Vertex_uv_map uv, const Method_options& o, const Progress& p) {
+    p.phase("solving the discrete conformal system");
+    return MP::discrete_conformal_map(
+      mesh, uv, MP::parameters::pins(o.pins).conformal_weight(o.lambda).check_validity(MP::Validity_check::none));
+  }}};
+
+const Register_method spectral{{
+  .name = "spectral-conformal",
+  .summary = "spectral conformal map, Mullen et al. 2008: no pins, a generalized eigenvector",
+  .needs = Needs::border,
+  .options = {"iterations", "tolerance"},
+  .order = 102,
+  .run = [](const Mesh& mesh, Vertex_uv_map uv, const Method_options& o, const Progress& p) {
+    p.phase("inverse iteration for the spectral conformal map");
+    // the library's defaults, written here because the tool passes both parameters always
+    return MP::spectral_conformal_map(
+      mesh, uv,
+      MP::parameters::maximum_iterations(o.iterations.value_or(200))
+        .tolerance(o.tolerance.value_or(1e-10))
+        .iteration_callback([&p](std::size_t k, double rayleigh) { p.iteration("inverse iteration", k, rayleigh); })
+        .check_validity(MP::Validity_check::none));
+  }}};
+
+} // namespace
+} // namespace unwrap

@@ -1,0 +1,105 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The pieces of the unwrap tool that its translation units share: the mesh type, the options
+// of the command line, the progress line and the registry of methods. A method registers
+// itself once, in the file of its family (methods_*.cpp), with its name, a one-line summary,
+// the options it reads and the function that runs it; --help, --list-methods, the dispatch in
+// main.cpp and the tool's tests all read the registry, so a new method needs no edit elsewhere.
+
+#ifndef CGAL_MESH_PARAMETERIZATION_TOOLS_UNWRAP_H
+#define CGAL_MESH_PARAMETERIZATION_TOOLS_UNWRAP_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Mesh_parameterization/result.h>
+
+#include <algorithm>
+#include <array>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace unwrap {
+
+namespace MP = CGAL::Mesh_parameterization;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point_2 = Kernel::Point_2;
+using Point_3 = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point_3>;
+using Vertex = Mesh::Vertex_index;
+using Vertex_uv_map = Mesh::Property_map<Vertex, Point_2>;
+
+/// The per-method options of the command line. Each method lists the ones it reads (see
+/// Method::options); the others must not be given.
+struct Method_options
+{
+  std::string border = "circle";        // --border circle|square|polygon|projected
+  std::vector<std::array<double, 2>> polygon; // --polygon x,y,x,y,... (for --border polygon)
+  std::string distribution = "chord";   // --distribution uniform|chord|centripetal
+  std::vector<Vertex> corners;          // --corners i,j,k,...
+  std::vector<std::pair<Vertex, Point_2>> pins; // --pin i:u,v (repeated)
+  double lambda = 1;                    // --lambda: conformal weight of the intrinsic family
+  std::optional<int> iterations;        // --iterations
+  std::optional<double> tolerance;      // --tolerance
+};
+
+/// The progress line on stderr: shown only when stderr is a terminal and --quiet is not given,
+/// so that logs and pipes stay clean.
+class Progress
+{
+public:
+  explicit Progress(bool enabled) : enabled_(enabled) {}
+  bool enabled() const { return enabled_; }
+  void phase(const std::string& what) const;
+  void iteration(const std::string& what, std::size_t k, double energy) const;
+  void done() const;
+
+private:
+  bool enabled_;
+};
+
+/// What a method needs of the mesh, said in --help and in error hints.
+enum class Needs { disk, border, uv };
+
+/// One method of the tool.
+struct Method
+{
+  std::string name;    // short and stable: the value of --method
+  std::string summary; // one line for --help
+  Needs needs = Needs::disk;
+  std::vector<std::string> options; // the Method_options it reads, as option names ("border", ...)
+  int order = 0;                    // position in --help (families stay together)
+  std::function<MP::Result(const Mesh&, Vertex_uv_map, const Method_options&, const Progress&)> run;
+};
+
+inline std::vector<Method>& method_registry()
+{
+  static std::vector<Method> methods;
+  return methods;
+}
+
+/// Adds a method to the registry at static initialization: `static Register_method r{{...}};`
+struct Register_method
+{
+  explicit Register_method(Method m)
+  {
+    auto& all = method_registry();
+    all.push_back(std::move(m));
+    std::stable_sort(all.begin(), all.end(), [](const Method& a, const Method& b) { return a.order < b.order; });
+  }
+};
+
+inline const Method* find_method(const std::string& name)
+{
+  for(const Method& m : method_registry())
+    if(m.name == name) return &m;
+  return nullptr;
+}
+
+} // namespace unwrap
+
+#endif
