@@ -51,7 +51,12 @@ void Progress::phase(const std::string& what) const
 
 void Progress::iteration(const std::string& what, std::size_t k, double energy) const
 {
-  if(enabled_) std::cerr << "\r\033[Kunwrap: " << what << ", iteration " << k << ", energy " << energy << std::flush;
+  if(!enabled_) return;
+  // at most ten updates a second: a fast iteration must not spend its time on the terminal
+  const auto now = std::chrono::steady_clock::now();
+  if(k > 1 && now - last_update_ < std::chrono::milliseconds(100)) return;
+  last_update_ = now;
+  std::cerr << "\r\033[Kunwrap: " << what << ", iteration " << k << ", energy " << energy << std::flush;
 }
 
 void Progress::done() const

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <functional>
 #include <optional>
 #include <string>
@@ -60,6 +61,7 @@ public:
 
 private:
   bool enabled_;
+  mutable std::chrono::steady_clock::time_point last_update_{};
 };
 
 /// What a method needs of the mesh, said in --help and in error hints.
