@@ -498,7 +498,10 @@ const Register_method evaluate{{.name = "evaluate",
                                 .needs = Needs::uv,
                                 .order = 1000}};
 
-std::string plural(std::size_t n, const std::string& what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); }
+std::string plural(std::size_t n, const std::string& one, const std::string& many = "")
+{
+  return std::to_string(n) + " " + (n == 1 ? one : many.empty() ? one + "s" : many);
+}
 
 int run(int argc, char** argv)
 {
@@ -698,7 +701,7 @@ int run(int argc, char** argv)
     for(const auto& p : validity.overlaps) overlapping.insert(p.first), overlapping.insert(p.second);
     std::cerr << "unwrap: the map is not valid: " << plural(validity.flipped_faces.size(), "flipped face") << ", "
               << plural(validity.degenerate_faces.size(), "degenerate face") << ", "
-              << plural(validity.non_injective_vertices.size(), "fold vertex") << ", "
+              << plural(validity.non_injective_vertices.size(), "fold vertex", "fold vertices") << ", "
               << plural(validity.border_intersections.size(), "border intersection") << ", "
               << plural(overlapping.size(), "overlapping face") << " (" << plural(validity.overlaps.size(), "pair")
               << ")" << (cl.allow_invalid ? "" : "; the outputs are written (--allow-invalid to exit 0)") << '\n';

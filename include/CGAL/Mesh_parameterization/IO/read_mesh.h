@@ -24,7 +24,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -52,26 +51,36 @@ Result check_polygon_soup(const std::string& filename, const std::vector<Point>&
          std::count(poly.begin(), poly.end(), poly[k]) > 1)
         return Result(Status::Degenerate_face, "'" + filename + "' has a face with a repeated vertex");
   }
-  // directed uses of every undirected edge
-  std::map<std::pair<std::size_t, std::size_t>, std::pair<int, int>> uses;
+  // every directed edge, sorted by its undirected edge: an edge is manifold when it has at most
+  // two uses, oriented when they run in opposite directions (sorting is several times faster
+  // than a map on large soups)
+  struct Use
+  {
+    std::size_t lo, hi;
+    bool forward;
+    bool operator<(const Use& o) const { return lo != o.lo ? lo < o.lo : hi != o.hi ? hi < o.hi : forward < o.forward; }
+  };
+  std::vector<Use> uses;
   for(const auto& poly : polygons)
     for(std::size_t k = 0; k < poly.size(); ++k) {
       const std::size_t a = poly[k], b = poly[(k + 1) % poly.size()];
-      auto& u = uses[std::minmax(a, b)];
-      (a < b ? u.first : u.second) += 1;
+      uses.push_back({std::min(a, b), std::max(a, b), a < b});
     }
-  for(const auto& e : uses) {
-    if(e.second.first + e.second.second > 2)
+  std::sort(uses.begin(), uses.end());
+  bool oriented = true;
+  for(std::size_t i = 0, j = 0; i < uses.size(); i = j) {
+    while(j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) ++j;
+    if(j - i > 2)
       return Result(Status::Non_manifold_edge,
                     "'" + filename + "' has an edge shared by more than two faces (non-manifold); "
                     "repair it first (CGAL::Polygon_mesh_processing::repair_polygon_soup)");
+    if(j - i == 2 && uses[i].forward == uses[i + 1].forward) oriented = false;
   }
-  for(const auto& e : uses)
-    if(e.second.first > 1 || e.second.second > 1)
-      return Result(Status::Not_oriented,
-                    "'" + filename + "' has faces that are not consistently oriented (or the "
-                    "surface is not orientable); reorient it first "
-                    "(CGAL::Polygon_mesh_processing::orient_polygon_soup)");
+  if(!oriented)
+    return Result(Status::Not_oriented,
+                  "'" + filename + "' has faces that are not consistently oriented (or the "
+                  "surface is not orientable); reorient it first "
+                  "(CGAL::Polygon_mesh_processing::orient_polygon_soup)");
   if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
     return Result(Status::Non_manifold_vertex,
                   "'" + filename + "' has a vertex where several fans of faces meet "
