@@ -234,6 +234,25 @@ BOOST_AUTO_TEST_CASE(obj_uv_and_report_equal_the_library)
   BOOST_TEST(worst < 1e-15);
 }
 
+BOOST_AUTO_TEST_CASE(reads_off_obj_ply_and_stl)
+{
+  const Mesh mesh = read_mesh(data_file("nefertiti.off"));
+  const std::filesystem::path dir = output_dir("formats");
+  double first = -1;
+  for(const char* ext : {".off", ".obj", ".ply", ".stl"}) {
+    const std::filesystem::path file = dir / (std::string("nefertiti") + ext);
+    BOOST_REQUIRE(CGAL::IO::write_polygon_mesh(file.string(), mesh, CGAL::parameters::stream_precision(17)));
+    const Run r = unwrap("-q --report " + shell_arg(dir / (std::string("report") + ext + ".json")) + " " + shell_arg(file));
+    BOOST_TEST(r.code == 0, ext << ": " << r.err);
+    const pt::ptree report = read_json((dir / (std::string("report") + ext + ".json")).string());
+    BOOST_TEST(report.get<std::size_t>("input.faces") == mesh.number_of_faces(), ext);
+    // the same mesh whatever the format (STL repeats the points of every triangle; CGAL merges them)
+    const double shear = report.get<double>("distortion.conformal_distortion.mean");
+    if(first < 0) first = shear;
+    BOOST_TEST(relative_difference(shear, first) < 1e-6, ext);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(report_on_stdout_and_lscm_pins)
 {
   const std::string input = data_file("nefertiti.off");
