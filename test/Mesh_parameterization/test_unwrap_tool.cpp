@@ -13,6 +13,8 @@
 #include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
 #include <CGAL/Mesh_parameterization/validity/uv_validity.h>
 
+#include <CGAL/boost/graph/generators.h>
+
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
@@ -312,6 +314,48 @@ BOOST_AUTO_TEST_CASE(closed_and_broken_meshes_get_their_exit_codes)
   std::ofstream(dir / "garbage.off") << "OFF\n3 1 0\n0 0 zero\n";
   const Run garbage = unwrap(shell_arg(dir / "garbage.off"));
   BOOST_TEST(garbage.code == 2);
+}
+
+// --cut tree: closed meshes, handles and several borders become a disk; the OBJ keeps one v per
+// vertex and splits the vt along the seams, and evaluate gives the same verdict.
+BOOST_AUTO_TEST_CASE(cut_tree_unwraps_any_manifold_mesh)
+{
+  const std::filesystem::path dir = output_dir("cut");
+  Mesh icosahedron;
+  CGAL::make_icosahedron(icosahedron, Point_3(0, 0, 0), 1.0);
+  BOOST_REQUIRE(CGAL::IO::write_polygon_mesh((dir / "icosahedron.off").string(), icosahedron,
+                                             CGAL::parameters::stream_precision(17)));
+  Mesh torus = make_grid(24, 12, [](int i, int j) { return i % 8 == 3 && j % 6 == 2; }, true); // genus 1, 6 holes
+  BOOST_REQUIRE(CGAL::IO::write_polygon_mesh((dir / "torus.off").string(), torus, CGAL::parameters::stream_precision(17)));
+  for(const std::string name : {"icosahedron", "torus"}) {
+    const std::string input = shell_arg(dir / (name + ".off"));
+    BOOST_TEST(unwrap("-q --method mvc " + input).code == 3, name); // not a disk without --cut
+    const Run r = unwrap("--cut tree --method mvc -o " + shell_arg(dir / (name + ".obj")) + " --report " +
+                         shell_arg(dir / (name + ".json")) + " " + input);
+    BOOST_TEST_REQUIRE(r.code == 0, name << ": " << r.err);
+    const pt::ptree report = read_json((dir / (name + ".json")).string());
+    BOOST_TEST(report.get<std::size_t>("cut.seam_edges") > 0u, name);
+    BOOST_TEST(report.get<bool>("validity.bijective"), name);
+    const std::string obj = slurp((dir / (name + ".obj")).string());
+    std::size_t v = 0, vt = 0;
+    std::istringstream is(obj);
+    for(std::string line; std::getline(is, line);) {
+      if(line.rfind("v ", 0) == 0) ++v;
+      if(line.rfind("vt ", 0) == 0) ++vt;
+    }
+    BOOST_TEST(v == read_mesh((dir / (name + ".off")).string()).number_of_vertices(), name);
+    BOOST_TEST(vt > v, name); // the seams split the texture coordinates
+    const Run again = unwrap("--method evaluate --report " + shell_arg(dir / (name + "_again.json")) + " " +
+                             shell_arg(dir / (name + ".obj")));
+    BOOST_TEST(again.code == 0, name << ": " << again.err);
+    BOOST_TEST(read_json((dir / (name + "_again.json")).string()).get<std::size_t>("input.border_loops") ==
+                 report.get<std::size_t>("input.border_loops"), name); // the seams glue: same surface
+  }
+  const std::string torus_file = shell_arg(dir / "torus.off");
+  const int lscm_code = unwrap("--cut tree --method lscm -q " + torus_file).code;
+  BOOST_TEST((lscm_code == 0 || lscm_code == 5)); // computed; LSCM may overlap on a cut torus
+  BOOST_TEST(unwrap("--cut seamster " + torus_file).code == 1);
+  BOOST_TEST(unwrap("--cut tree --method lscm --pin 0:0,0 --pin 1:1,0 " + torus_file).code == 1);
 }
 
 BOOST_AUTO_TEST_CASE(bad_command_lines_are_usage_errors)

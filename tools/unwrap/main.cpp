@@ -98,6 +98,7 @@ struct Command_line
   std::vector<std::pair<std::string, std::array<double, 2>>> pin_indices;
   std::string output, svg, png, report, output_dir;
   std::string color_by = "stretch";
+  std::string cut = "none";
   bool raw_uv = false, allow_invalid = false, quiet = false;
 };
 
@@ -164,6 +165,10 @@ void print_help(std::ostream& os)
         "                         symmetric-dirichlet, or none\n"
         "      --raw-uv           write the method's uv in the OBJ as they are (default: fitted\n"
         "                         into the unit square, keeping the shape)\n\n"
+        "Cutting:\n"
+        "      --cut tree         cut a closed mesh, a mesh with handles or with several borders\n"
+        "                         into a disk first (a shortest-path tree-cotree cut graph,\n"
+        "                         pruned); the seams split the vt of the OBJ, not its vertices\n\n"
         "Method options:\n"
         "      --border S         circle (default), square, polygon, projected\n"
         "      --polygon x,y,...  corners of the convex polygon of --border polygon\n"
@@ -247,6 +252,10 @@ Command_line parse_command_line(int argc, char** argv)
     else if(a == "--report") cl.report = value();
     else if(a == "-d" || a == "--output-dir") cl.output_dir = value();
     else if(a == "--color-by") cl.color_by = value();
+    else if(a == "--cut") {
+      cl.cut = value();
+      if(cl.cut != "none" && cl.cut != "tree") fail(exit_usage, "--cut must be none or tree, not '" + cl.cut + "'");
+    }
     else if(a == "--raw-uv") cl.raw_uv = true;
     else if(a == "--allow-invalid") cl.allow_invalid = true;
     else if(a == "-q" || a == "--quiet") cl.quiet = true;
@@ -315,6 +324,9 @@ Command_line parse_command_line(int argc, char** argv)
                   [&](const Color_quantity& q) { return q.name == cl.color_by; }))
     fail(exit_usage, "unknown --color-by '" + cl.color_by + "' (see --help)");
   if(cl.pin_indices.size() == 1) fail(exit_usage, "one --pin is not enough: give at least two");
+  if(cl.cut != "none" && m->needs == Needs::uv) fail(exit_usage, "--cut is for the methods that compute a map");
+  if(cl.cut != "none" && (!cl.pin_indices.empty() || !cl.corner_indices.empty()))
+    fail(exit_usage, "--pin and --corners name vertices of the input; they cannot be used with --cut");
   return cl;
 }
 
@@ -375,10 +387,10 @@ std::string hint_for(MP::Status s, const Method& m, const Input_stats& stats)
 {
   const std::string free_border = methods_needing(Needs::border);
   switch(s) {
+    case MP::Status::No_border: return "try --cut tree";
     case MP::Status::Several_borders:
-      return "try a free-border method (" + free_border + "), which takes several border loops";
-    case MP::Status::Not_a_disk:
-      return "try a free-border method (" + free_border + "), or cut the handles first";
+      return "try --cut tree, or a free-border method (" + free_border + "), which takes several border loops";
+    case MP::Status::Not_a_disk: return "try --cut tree";
     case MP::Status::Several_components:
       return "the mesh has " + std::to_string(stats.components) +
              " connected components: unwrap them one by one "
@@ -521,6 +533,7 @@ int run(int argc, char** argv)
   Mesh mesh;
   Corner_uv_map corner_uv; // the uv of every face corner, read or computed: what is judged and written
   MP::Result result;
+  Json cut_json = Json::object();
   {
     MP::Result r;
     if(method.needs == Needs::uv) {
@@ -544,15 +557,31 @@ int run(int argc, char** argv)
     if(stats.non_triangle_faces > 0)
       fail(exit_unsupported, cl.input + ": " + hint_for(MP::Status::Not_triangle_mesh, method, stats));
   } else {
-    Vertex_uv_map uv = mesh.add_property_map<Vertex, Point_2>("v:uv", Point_2(0, 0)).first;
-    result = method.run(mesh, uv, cl.options, progress);
+    // with --cut, the method runs on the mesh split along the seams, a disk
+    Cut_mesh cut;
+    if(cl.cut == "tree") {
+      progress.phase("cutting into a disk");
+      if(const MP::Result c = cut_into_disk(mesh, cut); !c)
+        fail(exit_code_of(c.status()), cl.input + ": " + c.message());
+      lap("cut");
+      cut_json.add("method", cl.cut)
+        .add("input_genus", cut.cut.genus)
+        .add("input_border_loops", cut.cut.border_loops)
+        .add("seam_edges", cut.cut.cut_edges)
+        .add("seam_length", cut.cut.cut_length)
+        .add("border_length", cut.cut.border_length);
+    }
+    Mesh& unwrapped = cl.cut == "tree" ? cut.mesh : mesh;
+    Vertex_uv_map uv = unwrapped.add_property_map<Vertex, Point_2>("v:uv", Point_2(0, 0)).first;
+    result = method.run(unwrapped, uv, cl.options, progress);
     if(!result) {
       progress.done();
       const std::string hint = hint_for(result.status(), method, stats);
       fail(exit_code_of(result.status()), cl.input + ": " + result.message() + (hint.empty() ? "" : "; " + hint));
     }
-    for(auto h : halfedges(mesh))
-      if(!mesh.is_border(h)) put(corner_uv, h, get(uv, target(h, mesh)));
+    for(auto h : halfedges(unwrapped))
+      if(!unwrapped.is_border(h))
+        put(corner_uv, cl.cut == "tree" ? cut.original[std::size_t(h)] : h, get(uv, target(h, unwrapped)));
   }
   for(const auto& t : result.timings) seconds.emplace_back(t.first, t.second);
   clock = std::chrono::steady_clock::now();
@@ -667,6 +696,7 @@ int run(int argc, char** argv)
                                      {"nonzeros", result.nonzeros},
                                      {"iterations", result.iterations},
                                      {"negative_weights", result.negative_weights}}));
+    j.add("cut", cut_json);
     j.add("status", std::string(MP::to_string(result.status())));
     Json secs = Json::object();
     double total = 0;

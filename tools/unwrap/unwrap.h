@@ -13,6 +13,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
 #include <CGAL/Mesh_parameterization/result.h>
 
 #include <algorithm>
@@ -101,6 +102,18 @@ inline const Method* find_method(const std::string& name)
     if(m.name == name) return &m;
   return nullptr;
 }
+
+/// The mesh split along the seams of `cut_graph()` (--cut tree): a disk, and for each of its
+/// halfedges the halfedge of the input mesh it comes from.
+struct Cut_mesh
+{
+  Mesh mesh;
+  std::vector<Mesh::Halfedge_index> original;
+  MP::Cut_result cut;
+};
+
+/// Cuts `mesh` into a disk (cut.cpp); on failure the status of cut_graph().
+MP::Result cut_into_disk(const Mesh& mesh, Cut_mesh& out);
 
 } // namespace unwrap
 

@@ -1,0 +1,135 @@
+// cut_graph(): every manifold orientable mesh becomes a disk (a Seam_mesh with Euler
+// characteristic 1 and one border loop) on which Tutte's map with a circle border has no flipped
+// face; generated tori, grids with holes and spheres, and the shared meshes of every class.
+#include "test_utils.h"
+
+#include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
+#include <CGAL/Mesh_parameterization/fixed_border.h>
+
+#include <CGAL/boost/graph/Seam_mesh.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <chrono>
+
+namespace MP = CGAL::Mesh_parameterization;
+using namespace mp_test;
+
+namespace {
+
+using Seam_edge_map = Mesh::Property_map<Mesh::Edge_index, bool>;
+using Seam_vertex_map = Mesh::Property_map<Mesh::Vertex_index, bool>;
+using Seam = CGAL::Seam_mesh<Mesh, Seam_edge_map, Seam_vertex_map>;
+
+struct Cut_check
+{
+  MP::Cut_result cut;
+  std::size_t border_loops = 0;
+  long euler = 0;
+  std::size_t flipped = 0;
+  bool disk = false;
+};
+
+// Cuts `mesh`, builds the seam mesh and unwraps it with Tutte's map on a circle.
+Cut_check cut_and_unwrap(Mesh& mesh)
+{
+  Cut_check c;
+  Seam_edge_map cut = mesh.add_property_map<Mesh::Edge_index, bool>("e:cut", false).first;
+  c.cut = MP::cut_graph(mesh, cut);
+  if(!c.cut) return c;
+  Seam_edge_map seam_edges = mesh.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
+  Seam_vertex_map seam_vertices = mesh.add_property_map<Mesh::Vertex_index, bool>("v:seam", false).first;
+  Seam seam(mesh, seam_edges, seam_vertices);
+  BOOST_TEST(MP::add_seams(seam, mesh, cut) == c.cut.cut_edges);
+  std::size_t nv = 0, nh = 0;
+  for(auto v : vertices(seam)) (void)v, ++nv;
+  for(auto h : halfedges(seam)) (void)h, ++nh;
+  c.euler = long(nv) - long(nh / 2) + long(num_faces(seam));
+  c.border_loops = MP::border_loops(seam).size();
+  c.disk = bool(MP::check_input_mesh(seam, MP::Topology_requirement::Disk));
+  auto uv = get(CGAL::dynamic_vertex_property_t<Point_2>(), seam);
+  const MP::Result r = MP::barycentric_map(seam, uv, MP::parameters::weights(MP::Uniform_weights{}));
+  BOOST_TEST(bool(r), r.message());
+  c.flipped = r ? *r.flipped_faces + *r.degenerate_uv_faces : 1;
+  mesh.remove_property_map(seam_edges);
+  mesh.remove_property_map(seam_vertices);
+  mesh.remove_property_map(cut);
+  return c;
+}
+
+void check_disk(Mesh mesh, const std::string& what, std::size_t genus, std::size_t loops)
+{
+  const Cut_check c = cut_and_unwrap(mesh);
+  BOOST_TEST_REQUIRE(bool(c.cut), what << ": " << c.cut.message());
+  BOOST_TEST(c.cut.genus == genus, what);
+  BOOST_TEST(c.cut.border_loops == loops, what);
+  BOOST_TEST(c.euler == 1, what);
+  BOOST_TEST(c.border_loops == 1u, what);
+  BOOST_TEST(c.disk, what);
+  BOOST_TEST(c.flipped == 0u, what);
+  if(genus == 0 && loops == 1) BOOST_TEST(c.cut.cut_edges == 0u, what); // already a disk
+  BOOST_TEST_MESSAGE(what << ": genus " << c.cut.genus << ", " << c.cut.border_loops << " loops, "
+                          << c.cut.cut_edges << " cut edges, length " << c.cut.cut_length << ", "
+                          << c.cut.total_time() << " s");
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(cutting)
+
+BOOST_AUTO_TEST_CASE(generated_meshes_become_disks)
+{
+  check_disk(make_grid(24, 12, [](int, int) { return false; }, true), "torus", 1, 0);
+  check_disk(make_grid(24, 12, [](int i, int j) { return (i % 8 == 3 && j % 6 == 2); }, true), "torus with holes", 1, 6);
+  check_disk(make_grid(12, 12, [](int i, int j) { return (i % 4 == 1 && j % 4 == 1); }), "grid with holes", 0, 10);
+  check_disk(make_planar_grid(6), "square", 0, 1);
+  Mesh icosahedron;
+  CGAL::make_icosahedron(icosahedron, Point_3(0, 0, 0), 1.0);
+  check_disk(icosahedron, "icosahedron", 0, 0);
+}
+
+BOOST_AUTO_TEST_CASE(bad_input)
+{
+  Mesh two = make_planar_grid(2);
+  Mesh other = make_planar_grid(2);
+  for(auto v : vertices(other)) other.point(v) = Point_3(other.point(v).x() + 5, other.point(v).y(), 0);
+  CGAL::copy_face_graph(other, two);
+  auto cut = two.add_property_map<Mesh::Edge_index, bool>("e:cut", false).first;
+  BOOST_TEST(MP::cut_graph(two, cut).status() == MP::Status::Several_components);
+  Mesh empty;
+  auto cut_empty = empty.add_property_map<Mesh::Edge_index, bool>("e:cut", false).first;
+  BOOST_TEST(MP::cut_graph(empty, cut_empty).status() == MP::Status::Empty_mesh);
+}
+
+BOOST_AUTO_TEST_CASE(shared_meshes_become_disks)
+{
+  if(!shared_meshes_available()) return;
+  struct Case
+  {
+    const char* file;
+    std::size_t genus, loops;
+  };
+  for(const Case& c : std::vector<Case>{{"cow.off", 0, 0},
+                                        {"spot.obj", 0, 0},
+                                        {"bunny.off", 0, 0},
+                                        {"bear.off", 0, 0},
+                                        {"double-torus-example.off", 2, 0},
+                                        {"eight.off", 2, 0},
+                                        {"torus.obj", 1, 0},
+                                        {"fertility.off", 4, 0},
+                                        {"punctured-torus.obj", 1, 1},
+                                        {"head.off", 0, 3},
+                                        {"elephant-with-holes.off", 3, 106},
+                                        {"mech-holes-shark.off", 0, 4},
+                                        {"lion.off", 0, 5},
+                                        {"beetle.off", 0, 11},
+                                        {"camelhead.off", 0, 1},
+                                        {"camel_69k.off", 1, 0}}) {
+    Mesh mesh = read_mesh(shared_file(c.file));
+    BOOST_TEST_REQUIRE(!is_empty(mesh), c.file);
+    check_disk(std::move(mesh), c.file, c.genus, c.loops);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,0 +1,74 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// --cut tree: the seams of cut_graph() make the mesh a disk; the tool splits the mesh along
+// them into a new Surface_mesh (one vertex per wedge of faces between seams), so that every
+// registered method runs on it unchanged, and carries the uv back to the corners of the
+// original mesh, where a seam splits the texture coordinates and not the vertex.
+
+#include "unwrap.h"
+
+#include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
+
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+namespace unwrap {
+
+MP::Result cut_into_disk(const Mesh& mesh, Cut_mesh& out)
+{
+  using Halfedge = Mesh::Halfedge_index;
+  auto seams = get(CGAL::dynamic_edge_property_t<bool>(), mesh);
+  out.cut = MP::cut_graph(mesh, seams);
+  if(!out.cut) return out.cut;
+  auto separates = [&](Halfedge h) { return mesh.is_border(mesh.edge(h)) || get(seams, mesh.edge(h)); };
+
+  // one new vertex per wedge: the corners around a vertex between two seam or border edges
+  std::vector<std::size_t> wedge_of(mesh.number_of_halfedges(), 0); // by incoming halfedge
+  std::vector<Point_3> points;
+  for(auto v : vertices(mesh)) {
+    if(mesh.is_isolated(v)) continue;
+    // start just after a separating edge, if there is one
+    Halfedge start = mesh.halfedge(v);
+    for(Halfedge h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh))
+      if(separates(mesh.next(h))) {
+        start = mesh.opposite(mesh.next(h)); // the incoming halfedge after the edge of next(h)
+        break;
+      }
+    bool new_wedge = true;
+    for(Halfedge h : CGAL::halfedges_around_target(start, mesh)) {
+      if(mesh.is_border(h)) {
+        new_wedge = true;
+        continue;
+      }
+      if(new_wedge) points.push_back(mesh.point(v)), new_wedge = false;
+      wedge_of[std::size_t(h)] = points.size() - 1;
+      if(separates(mesh.next(h))) new_wedge = true;
+    }
+  }
+  std::vector<std::vector<std::size_t>> polygons;
+  std::vector<std::vector<Halfedge>> corners;
+  for(auto f : faces(mesh)) {
+    polygons.emplace_back();
+    corners.emplace_back();
+    for(Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+      polygons.back().push_back(wedge_of[std::size_t(h)]);
+      corners.back().push_back(h);
+    }
+  }
+  out.mesh.clear();
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, out.mesh);
+  // faces of a fresh Surface_mesh come in the order of the polygons, vertices in that of the points
+  out.original.assign(out.mesh.number_of_halfedges(), Halfedge());
+  std::size_t i = 0;
+  for(auto f : faces(out.mesh)) {
+    for(Halfedge h : CGAL::halfedges_around_face(out.mesh.halfedge(f), out.mesh)) {
+      const std::size_t w = std::size_t(out.mesh.target(h));
+      const auto k = std::find(polygons[i].begin(), polygons[i].end(), w) - polygons[i].begin();
+      out.original[std::size_t(h)] = corners[i][std::size_t(k)];
+    }
+    ++i;
+  }
+  return out.cut;
+}
+
+} // namespace unwrap
