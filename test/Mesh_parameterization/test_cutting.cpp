@@ -3,6 +3,7 @@
 // face; generated tori, grids with holes and spheres, and the shared meshes of every class.
 #include "test_utils.h"
 
+#include <CGAL/Mesh_parameterization/IO/seam_selection.h>
 #include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
 #include <CGAL/Mesh_parameterization/fixed_border.h>
 
@@ -12,6 +13,8 @@
 #include <boost/test/unit_test.hpp>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 
 namespace MP = CGAL::Mesh_parameterization;
 using namespace mp_test;
@@ -129,6 +132,41 @@ BOOST_AUTO_TEST_CASE(shared_meshes_become_disks)
     Mesh mesh = read_mesh(shared_file(c.file));
     BOOST_TEST_REQUIRE(!is_empty(mesh), c.file);
     check_disk(std::move(mesh), c.file, c.genus, c.loops);
+  }
+}
+
+// Our reader of CGAL's selection files marks the same seams as CGAL's Seam_mesh::add_seams(),
+// and what we write reads back the same.
+BOOST_AUTO_TEST_CASE(selection_files)
+{
+  Mesh torus = make_grid(24, 12, [](int, int) { return false; }, true);
+  auto cut = torus.add_property_map<Mesh::Edge_index, bool>("e:cut", false).first;
+  BOOST_REQUIRE(MP::cut_graph(torus, cut));
+  const std::string file = (std::filesystem::temp_directory_path() / "mp_torus_cut.selection.txt").string();
+  BOOST_REQUIRE(MP::IO::write_seam_selection(file, torus, cut));
+  auto back = torus.add_property_map<Mesh::Edge_index, bool>("e:back", false).first;
+  BOOST_REQUIRE(MP::IO::read_seam_selection(file, torus, back));
+  std::size_t differ = 0, marked = 0;
+  for(auto e : edges(torus)) differ += get(cut, e) != get(back, e), marked += get(cut, e);
+  BOOST_TEST(differ == 0u);
+  BOOST_TEST(marked > 0u);
+  std::ofstream(file + ".bad.selection.txt") << "\n\n0 1 2\n";
+  BOOST_TEST(MP::IO::read_seam_selection(file + ".bad.selection.txt", torus, back).status() == MP::Status::Unreadable_input);
+
+  if(!shared_meshes_available()) return;
+  for(const char* name : {"lion.selection.txt", "lion2.selection.txt", "lion3.selection.txt", "lion4.selection.txt"}) {
+    Mesh lion = read_mesh(shared_file("lion.off"));
+    auto ours = lion.add_property_map<Mesh::Edge_index, bool>("e:ours", false).first;
+    const std::string selection = shared_file(std::string("cgal_selections/") + name);
+    BOOST_TEST_REQUIRE(bool(MP::IO::read_seam_selection(selection, lion, ours)), name);
+    Seam_edge_map cgal_edges = lion.add_property_map<Mesh::Edge_index, bool>("e:cgal", false).first;
+    Seam_vertex_map cgal_vertices = lion.add_property_map<Mesh::Vertex_index, bool>("v:cgal", false).first;
+    Seam seam(lion, cgal_edges, cgal_vertices);
+    seam.add_seams(selection.c_str());
+    std::size_t mismatches = 0, seams = 0;
+    for(auto e : edges(lion)) mismatches += get(ours, e) != get(cgal_edges, e), seams += get(ours, e);
+    BOOST_TEST(mismatches == 0u, name);
+    BOOST_TEST(seams > 0u, name);
   }
 }
 
