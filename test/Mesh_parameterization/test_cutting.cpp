@@ -5,10 +5,12 @@
 
 #include <CGAL/Mesh_parameterization/IO/seam_selection.h>
 #include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
+#include <CGAL/Mesh_parameterization/cutting/distortion_driven_cut.h>
 #include <CGAL/Mesh_parameterization/fixed_border.h>
 
 #include <CGAL/boost/graph/Seam_mesh.h>
 #include <CGAL/boost/graph/generators.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
 
 #include <boost/test/unit_test.hpp>
 
@@ -132,6 +134,49 @@ BOOST_AUTO_TEST_CASE(shared_meshes_become_disks)
     Mesh mesh = read_mesh(shared_file(c.file));
     BOOST_TEST_REQUIRE(!is_empty(mesh), c.file);
     check_disk(std::move(mesh), c.file, c.genus, c.loops);
+  }
+}
+
+// Gu et al.'s distortion-driven cut: every kept step lowers the largest L-infinity stretch of
+// the mean value map, and the mesh stays a disk with a Tutte map free of flips.
+BOOST_AUTO_TEST_CASE(distortion_driven_cut_lowers_the_stretch)
+{
+  std::vector<Mesh> meshes; // spheres: the tree cut is a short slit, which stretches a lot
+  meshes.push_back(make_grid(24, 12, [](int, int) { return false; }, true)); // a torus, last: no step required
+  Mesh icosahedron;
+  CGAL::make_icosahedron(icosahedron, Point_3(0, 0, 0), 1.0);
+  CGAL::Polygon_mesh_processing::isotropic_remeshing(faces(icosahedron), 0.15, icosahedron);
+  meshes.push_back(icosahedron);
+  if(shared_meshes_available()) meshes.push_back(read_mesh(shared_file("cow.off")));
+  std::rotate(meshes.begin(), meshes.begin() + 1, meshes.end());
+  for(Mesh& mesh : meshes) {
+    const bool sphere = &mesh != &meshes.back();
+    auto seams = mesh.add_property_map<Mesh::Edge_index, bool>("e:gu", false).first;
+    const MP::Cut_result tree = MP::cut_graph(mesh, seams);
+    BOOST_REQUIRE(tree);
+    std::vector<double> worst;
+    const MP::Cut_result gu = MP::distortion_driven_cut(mesh, seams, worst, MP::parameters::maximum_iterations(8));
+    BOOST_TEST_REQUIRE(bool(gu), gu.message());
+    BOOST_TEST(worst.size() == gu.iterations + 1);
+    if(sphere) {
+      BOOST_TEST(gu.iterations >= 1u); // a slit is not the best cut of a sphere
+      BOOST_TEST(gu.cut_edges > tree.cut_edges);
+      BOOST_TEST(worst.back() < worst.front() / 1.2);
+    }
+    for(std::size_t k = 1; k < worst.size(); ++k) BOOST_TEST(worst[k] < worst[k - 1]);
+    BOOST_TEST_MESSAGE(num_faces(mesh) << " faces: Linf stretch " << worst.front() << " -> " << worst.back() << " in "
+                                       << gu.iterations << " steps, " << tree.cut_edges << " -> " << gu.cut_edges
+                                       << " seam edges, " << gu.total_time() << " s");
+    // still a disk, and Tutte's map of it has no flip
+    Seam_edge_map se = mesh.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
+    Seam_vertex_map sv = mesh.add_property_map<Mesh::Vertex_index, bool>("v:seam", false).first;
+    Seam seam(mesh, se, sv);
+    MP::add_seams(seam, mesh, seams);
+    BOOST_TEST(bool(MP::check_input_mesh(seam, MP::Topology_requirement::Disk)));
+    auto uv = get(CGAL::dynamic_vertex_property_t<Point_2>(), seam);
+    const MP::Result r = MP::barycentric_map(seam, uv, MP::parameters::weights(MP::Uniform_weights{}));
+    BOOST_TEST_REQUIRE(bool(r));
+    BOOST_TEST(*r.flipped_faces == 0u);
   }
 }
 

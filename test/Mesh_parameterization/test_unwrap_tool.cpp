@@ -355,6 +355,9 @@ BOOST_AUTO_TEST_CASE(cut_tree_unwraps_any_manifold_mesh)
   const int lscm_code = unwrap("--cut tree --method lscm -q " + torus_file).code;
   BOOST_TEST((lscm_code == 0 || lscm_code == 5)); // computed; LSCM may overlap on a cut torus
   BOOST_TEST(unwrap("--cut seamster " + torus_file).code == 1);
+  const Run gu = unwrap("--cut gu --method mvc -q --report " + shell_arg(dir / "gu.json") + " " + shell_arg(dir / "icosahedron.off"));
+  BOOST_TEST(gu.code == 0, gu.err);
+  BOOST_TEST(read_json((dir / "gu.json").string()).get_child("cut.linf_stretch_per_step").size() >= 1u);
   BOOST_TEST(unwrap("--cut tree --method lscm --pin 0:0,0 --pin 1:1,0 " + torus_file).code == 1);
 }
 

@@ -9,17 +9,26 @@
 #include "unwrap.h"
 
 #include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
+#include <CGAL/Mesh_parameterization/cutting/distortion_driven_cut.h>
 
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 namespace unwrap {
 
-MP::Result cut_into_disk(const Mesh& mesh, Cut_mesh& out)
+MP::Result cut_into_disk(const Mesh& mesh, const std::string& how, Cut_mesh& out)
 {
   using Halfedge = Mesh::Halfedge_index;
   auto seams = get(CGAL::dynamic_edge_property_t<bool>(), mesh);
   out.cut = MP::cut_graph(mesh, seams);
   if(!out.cut) return out.cut;
+  if(how == "gu") { // lengthen the tree cut towards the worst stretch while it helps
+    const MP::Cut_result tree = out.cut;
+    out.cut = MP::distortion_driven_cut(mesh, seams, out.worst_stretch);
+    if(!out.cut) return out.cut;
+    out.cut.genus = tree.genus;
+    out.cut.border_loops = tree.border_loops;
+    out.cut.border_length = tree.border_length - 2 * tree.cut_length + 2 * out.cut.cut_length;
+  }
   auto separates = [&](Halfedge h) { return mesh.is_border(mesh.edge(h)) || get(seams, mesh.edge(h)); };
 
   // one new vertex per wedge: the corners around a vertex between two seam or border edges

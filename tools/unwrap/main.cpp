@@ -168,7 +168,9 @@ void print_help(std::ostream& os)
         "Cutting:\n"
         "      --cut tree         cut a closed mesh, a mesh with handles or with several borders\n"
         "                         into a disk first (a shortest-path tree-cotree cut graph,\n"
-        "                         pruned); the seams split the vt of the OBJ, not its vertices\n\n"
+        "                         pruned); the seams split the vt of the OBJ, not its vertices\n"
+        "      --cut gu           the tree cut, then lengthened towards the worst stretch of the\n"
+        "                         mean value map while that lowers it (Gu et al. 2002)\n\n"
         "Method options:\n"
         "      --border S         circle (default), square, polygon, projected\n"
         "      --polygon x,y,...  corners of the convex polygon of --border polygon\n"
@@ -254,7 +256,8 @@ Command_line parse_command_line(int argc, char** argv)
     else if(a == "--color-by") cl.color_by = value();
     else if(a == "--cut") {
       cl.cut = value();
-      if(cl.cut != "none" && cl.cut != "tree") fail(exit_usage, "--cut must be none or tree, not '" + cl.cut + "'");
+      if(cl.cut != "none" && cl.cut != "tree" && cl.cut != "gu")
+        fail(exit_usage, "--cut must be none, tree or gu, not '" + cl.cut + "'");
     }
     else if(a == "--raw-uv") cl.raw_uv = true;
     else if(a == "--allow-invalid") cl.allow_invalid = true;
@@ -559,9 +562,10 @@ int run(int argc, char** argv)
   } else {
     // with --cut, the method runs on the mesh split along the seams, a disk
     Cut_mesh cut;
-    if(cl.cut == "tree") {
+    const bool cutting = cl.cut != "none";
+    if(cutting) {
       progress.phase("cutting into a disk");
-      if(const MP::Result c = cut_into_disk(mesh, cut); !c)
+      if(const MP::Result c = cut_into_disk(mesh, cl.cut, cut); !c)
         fail(exit_code_of(c.status()), cl.input + ": " + c.message());
       lap("cut");
       cut_json.add("method", cl.cut)
@@ -570,8 +574,13 @@ int run(int argc, char** argv)
         .add("seam_edges", cut.cut.cut_edges)
         .add("seam_length", cut.cut.cut_length)
         .add("border_length", cut.cut.border_length);
+      if(cl.cut == "gu") {
+        Json steps = Json::array();
+        for(double w : cut.worst_stretch) steps.push(w);
+        cut_json.add("linf_stretch_per_step", steps);
+      }
     }
-    Mesh& unwrapped = cl.cut == "tree" ? cut.mesh : mesh;
+    Mesh& unwrapped = cutting ? cut.mesh : mesh;
     Vertex_uv_map uv = unwrapped.add_property_map<Vertex, Point_2>("v:uv", Point_2(0, 0)).first;
     result = method.run(unwrapped, uv, cl.options, progress);
     if(!result) {
@@ -581,7 +590,7 @@ int run(int argc, char** argv)
     }
     for(auto h : halfedges(unwrapped))
       if(!unwrapped.is_border(h))
-        put(corner_uv, cl.cut == "tree" ? cut.original[std::size_t(h)] : h, get(uv, target(h, unwrapped)));
+        put(corner_uv, cutting ? cut.original[std::size_t(h)] : h, get(uv, target(h, unwrapped)));
   }
   for(const auto& t : result.timings) seconds.emplace_back(t.first, t.second);
   clock = std::chrono::steady_clock::now();

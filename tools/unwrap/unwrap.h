@@ -110,10 +110,12 @@ struct Cut_mesh
   Mesh mesh;
   std::vector<Mesh::Halfedge_index> original;
   MP::Cut_result cut;
+  std::vector<double> worst_stretch; // --cut gu: the largest Linf stretch after each kept step
 };
 
-/// Cuts `mesh` into a disk (cut.cpp); on failure the status of cut_graph().
-MP::Result cut_into_disk(const Mesh& mesh, Cut_mesh& out);
+/// Cuts `mesh` into a disk (cut.cpp), `how` being "tree" (cut_graph()) or "gu" (then
+/// distortion_driven_cut()); on failure the status of the cut.
+MP::Result cut_into_disk(const Mesh& mesh, const std::string& how, Cut_mesh& out);
 
 } // namespace unwrap
 

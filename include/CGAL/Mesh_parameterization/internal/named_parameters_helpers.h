@@ -48,6 +48,13 @@ auto halfedge_map(const G& g, const T& init)
   return m;
 }
 template <typename T, typename G>
+auto edge_map(const G& g, const T& init)
+{
+  auto m = get(CGAL::dynamic_edge_property_t<T>(), g);
+  for(auto e : edges(g)) put(m, e, init);
+  return m;
+}
+template <typename T, typename G>
 auto face_map(const G& g, const T& init)
 {
   auto m = get(CGAL::dynamic_face_property_t<T>(), g);
