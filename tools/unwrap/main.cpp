@@ -156,7 +156,7 @@ void print_help(std::ostream& os)
         "  -o, --output FILE.obj  textured mesh: OBJ with v, vt, f v/vt, its MTL and the\n"
         "                         checkerboard.png it maps, next to it\n"
         "      --svg FILE.svg     the uv layout, faces coloured by --color-by, flipped and\n"
-        "                         overlapping faces red, borders black, seams blue\n"
+        "                         overlapping faces red, borders black, seams magenta\n"
         "      --png FILE.png     the mesh textured with the checkerboard, from two views\n"
         "      --report FILE.json the JSON report (input, method, times, metrics, verdict); - for stdout\n"
         "  -d, --output-dir DIR   all four, named after the mesh (NAME.obj, NAME_uv.svg,\n"
