@@ -1,0 +1,69 @@
+// Cutting into a disk: cut_graph() (tree-cotree, pruned) and distortion_driven_cut() (Gu et al.
+// 2002) on the shared meshes, with each cut's time (best of 3), seam edges and length.
+//
+//   cutting_benchmark [mesh folder] [--no-gu]
+//
+// Target (issue 7): igea.off (269K faces, closed) cut in under 2 s on the 2-core machine.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Mesh_parameterization/IO/read_mesh.h>
+#include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
+#include <CGAL/Mesh_parameterization/cutting/distortion_driven_cut.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace MP = CGAL::Mesh_parameterization;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+
+int main(int argc, char** argv)
+{
+  std::string folder = MP_SHARED_MESH_DIR;
+  bool gu = true;
+  for(int i = 1; i < argc; ++i) {
+    if(std::strcmp(argv[i], "--no-gu") == 0) gu = false;
+    else folder = argv[i];
+  }
+  const std::vector<std::string> files{"cow.off", "bunny.off", "bear.off", "fertility.off", "punctured-torus.obj",
+                                       "elephant-with-holes.off", "lion.off", "beetle.off", "camel_69k.off",
+                                       "kitten.obj", "nefertiti_100k.obj", "igea.off"};
+  std::printf("| mesh | faces | genus | loops | tree cut ms | seam edges | seam length | gu ms | gu steps | gu seam edges | Linf stretch before -> after gu |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for(const auto& name : files) {
+    Mesh mesh;
+    if(!MP::IO::read_mesh(folder + "/" + name, mesh)) {
+      std::printf("| %s | (not readable) |\n", name.c_str());
+      continue;
+    }
+    auto seams = mesh.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
+    MP::Cut_result tree;
+    double best = 1e300;
+    for(int k = 0; k < 3; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      tree = MP::cut_graph(mesh, seams);
+      best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    if(!tree) {
+      std::printf("| %s | %zu | %s |\n", name.c_str(), std::size_t(mesh.number_of_faces()), tree.message().c_str());
+      continue;
+    }
+    std::printf("| %s | %zu | %zu | %zu | %.1f | %zu | %.4g |", name.c_str(), std::size_t(mesh.number_of_faces()),
+                tree.genus, tree.border_loops, best, tree.cut_edges, tree.cut_length);
+    if(gu && mesh.number_of_faces() < 120000) {
+      std::vector<double> worst;
+      const auto t0 = std::chrono::steady_clock::now();
+      const MP::Cut_result g = MP::distortion_driven_cut(mesh, seams, worst);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      std::printf(" %.0f | %zu | %zu | %.4g -> %.4g |\n", ms, g.iterations, g.cut_edges, worst.empty() ? 0. : worst.front(),
+                  worst.empty() ? 0. : worst.back());
+    } else {
+      std::printf(" - | - | - | - |\n");
+    }
+    std::fflush(stdout);
+  }
+}
