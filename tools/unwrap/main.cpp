@@ -431,11 +431,18 @@ Json summary_json(const MP::Distortion_summary& s)
   return j;
 }
 
+// faces in at least one overlapping pair
+template <typename Validity>
+std::size_t overlapping_faces(const Validity& v)
+{
+  std::set<Mesh::Face_index> faces;
+  for(const auto& p : v.overlaps) faces.insert(p.first), faces.insert(p.second);
+  return faces.size();
+}
+
 template <typename Validity>
 Json validity_json(const Validity& v)
 {
-  std::set<Mesh::Face_index> overlapping;
-  for(const auto& p : v.overlaps) overlapping.insert(p.first), overlapping.insert(p.second);
   Json j = Json::object();
   j.add("valid", v.is_bijective())
     .add("locally_injective", v.is_locally_injective())
@@ -449,7 +456,7 @@ Json validity_json(const Validity& v)
     .add("global_checked", v.global_checked)
     .add("border_intersections", v.border_intersections.size())
     .add("overlapping_face_pairs", v.overlaps.size())
-    .add("overlapping_faces", overlapping.size())
+    .add("overlapping_faces", overlapping_faces(v))
     .add("overlaps_truncated", v.overlaps_truncated);
   return j;
 }
@@ -621,19 +628,19 @@ int run(int argc, char** argv)
   // red in the pictures: flipped, degenerate, overlapping faces, faces at folds and border crossings
   const std::vector<Mesh::Face_index> marked = MP::invalid_uv_faces(mesh, validity);
 
-  // the OBJ gets the uv fitted into the unit square (what a texture expects) unless --raw-uv
-  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
-  for(auto h : halfedges(mesh))
-    if(!mesh.is_border(h)) {
-      const Point_2& q = get(corner_uv, h);
-      if(!std::isfinite(q.x()) || !std::isfinite(q.y())) continue;
-      xmin = std::min(xmin, q.x()), xmax = std::max(xmax, q.x());
-      ymin = std::min(ymin, q.y()), ymax = std::max(ymax, q.y());
-    }
-  const double extent = std::max(xmax - xmin, ymax - ymin);
-  const bool fit = !cl.raw_uv && extent > 0 && std::isfinite(extent);
   Json outputs = Json::object();
   if(!output.empty()) {
+    // the OBJ gets the uv fitted into the unit square (what a texture expects) unless --raw-uv
+    double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
+    for(auto h : halfedges(mesh))
+      if(!mesh.is_border(h)) {
+        const Point_2& q = get(corner_uv, h);
+        if(!std::isfinite(q.x()) || !std::isfinite(q.y())) continue;
+        xmin = std::min(xmin, q.x()), xmax = std::max(xmax, q.x());
+        ymin = std::min(ymin, q.y()), ymax = std::max(ymax, q.y());
+      }
+    const double extent = std::max(xmax - xmin, ymax - ymin);
+    const bool fit = !cl.raw_uv && extent > 0 && std::isfinite(extent);
     Corner_uv_map fitted = mesh.add_property_map<Mesh::Halfedge_index, Point_2>("h:uv_fitted").first;
     for(auto h : halfedges(mesh))
       if(!mesh.is_border(h)) {
@@ -644,9 +651,10 @@ int run(int argc, char** argv)
     const std::filesystem::path mtl_path = std::filesystem::path(output).replace_extension(".mtl");
     const std::filesystem::path texture_path = obj_path.parent_path() / "checkerboard.png";
     write_or_fail(MP::IO::write_obj_with_uv(output, mesh, fitted, mesh.points(), mtl_path.filename().string()), output);
-    std::ofstream(mtl_path) << "# written by unwrap (CGAL Mesh Parameterization)\nnewmtl checkerboard\n"
-                               "Ka 1 1 1\nKd 1 1 1\nmap_Kd checkerboard.png\n";
-    write_or_fail(std::filesystem::exists(mtl_path), mtl_path.string());
+    std::ofstream mtl(mtl_path);
+    mtl << "# written by unwrap (CGAL Mesh Parameterization)\nnewmtl checkerboard\nKa 1 1 1\nKd 1 1 1\n"
+           "map_Kd checkerboard.png\n";
+    write_or_fail(bool(mtl), mtl_path.string());
     write_or_fail(MP::IO::write_checkerboard_png(texture_path.string()), texture_path.string());
     outputs.add("obj", output).add("mtl", mtl_path.string()).add("texture", texture_path.string());
     mesh.remove_property_map(fitted);
@@ -736,13 +744,11 @@ int run(int argc, char** argv)
     if(!report.empty() && report != "-") std::cerr << "  report:        " << report << '\n';
   }
   if(!valid) {
-    std::set<Mesh::Face_index> overlapping;
-    for(const auto& p : validity.overlaps) overlapping.insert(p.first), overlapping.insert(p.second);
     std::cerr << "unwrap: the map is not valid: " << plural(validity.flipped_faces.size(), "flipped face") << ", "
               << plural(validity.degenerate_faces.size(), "degenerate face") << ", "
               << plural(validity.non_injective_vertices.size(), "fold vertex", "fold vertices") << ", "
               << plural(validity.border_intersections.size(), "border intersection") << ", "
-              << plural(overlapping.size(), "overlapping face") << " (" << plural(validity.overlaps.size(), "pair")
+              << plural(overlapping_faces(validity), "overlapping face") << " (" << plural(validity.overlaps.size(), "pair")
               << ")" << (cl.allow_invalid ? "" : "; the outputs are written (--allow-invalid to exit 0)") << '\n';
     if(!cl.allow_invalid) return exit_invalid_result;
   }

@@ -90,7 +90,11 @@ const Register_method intrinsic{
   {.name = "intrinsic",
    .summary = "Desbrun et al.'s intrinsic map on a fixed border: --lambda 1 conformal (harmonic), 0 authalic "
               "(course 3.3, 4.3)",
-   .options = {"border", "polygon", "distribution", "corners", "lambda"},
+   .options = [] {
+     auto o = border_options;
+     o.push_back("lambda");
+     return o;
+   }(),
    .order = 16,
    .run = [](const Mesh& mesh, Vertex_uv_map uv, const Method_options& o, const Progress& p) {
      return run_barycentric(mesh, uv, o, p, MP::Intrinsic_weights{o.lambda});

@@ -1,10 +1,12 @@
 // Uses the installed package from a separate project: a fixed-border and a free-border map of
-// the mesh given on the command line, judged by the installed validity and metrics headers.
+// the mesh given on the command line, judged by the installed validity and metrics headers, and
+// the cut graph of that disk.
 // Exits non-zero, saying why, when a result is wrong.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Mesh_parameterization/fixed_border.h>
 #include <CGAL/Mesh_parameterization/free_border.h>
+#include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
 #include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
 
 #include <cmath>
@@ -39,5 +41,10 @@ int main(int argc, char** argv)
   check(bool(l) && l.is_bijective(), "lscm failed or folded");
   const MP::Distortion_metrics d = MP::distortion_metrics(mesh, uv);
   check(d.conformal_distortion.mean >= 1 && d.conformal_distortion.mean < 1.2, "LSCM's mean shear is out of range");
+
+  // the installed cutting header: a disk needs no seam, and has genus 0 and one border loop
+  auto seams = mesh.add_property_map<Mesh::Edge_index, bool>("e:seam", true).first;
+  const MP::Cut_result c = MP::cut_graph(mesh, seams);
+  check(bool(c) && c.cut_edges == 0 && c.genus == 0 && c.border_loops == 1, "cut_graph of a disk is wrong");
   return failures == 0 ? 0 : 1;
 }

@@ -8,11 +8,13 @@
 /// Cuts a mesh of any genus and any number of border loops into a topological disk (course
 /// §6.1.2): the seams to give to a `CGAL::Seam_mesh`.
 
+#include <CGAL/Mesh_parameterization/border/border_loops.h>
 #include <CGAL/Mesh_parameterization/concepts.h>
 #include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
 #include <CGAL/Mesh_parameterization/result.h>
 #include <CGAL/Mesh_parameterization/validity/check_input_mesh.h>
 
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
@@ -46,11 +48,11 @@ struct Cut_result : Result
 
 namespace internal {
 
+// the 3D length of the edge of h
 template <typename TM, typename VPM>
 double edge_length(const TM& tm, const VPM& vpm, typename boost::graph_traits<TM>::halfedge_descriptor h)
 {
-  const auto p = to_array(get(vpm, source(h, tm))), q = to_array(get(vpm, target(h, tm)));
-  return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+  return CGAL::to_double(CGAL::Polygon_mesh_processing::edge_length(h, tm, CGAL::parameters::vertex_point_map(vpm)));
 }
 
 // Shortest paths from `root` along the edges (Boost.Graph's Dijkstra on the mesh itself):
@@ -121,26 +123,15 @@ Cut_result cut_graph(const TriangleMesh& tm, SeamEdgeMap seams,
     if(halfedge(v, tm) != GTr::null_halfedge()) ++nv;
   ne = std::size_t(std::distance(edges(tm).begin(), edges(tm).end()));
   nf = std::size_t(std::distance(faces(tm).begin(), faces(tm).end()));
-  vertex_descriptor root = *vertices(tm).begin();
-  bool root_on_border = false;
-  auto visited = internal::halfedge_map<bool>(tm, false);
-  for(auto h : halfedges(tm))
-    if(face(h, tm) == GTr::null_face() && !get(visited, h)) {
-      ++r.border_loops;
-      for(auto g : CGAL::halfedges_around_face(h, tm)) {
-        put(visited, g, true);
-        r.border_length += internal::edge_length(tm, vpm, g);
-      }
-      if(!root_on_border) root = target(h, tm), root_on_border = true;
-    }
+  const auto loops = border_loops(tm);
+  r.border_loops = loops.size();
+  for(auto h : loops) r.border_length += border_loop_length(h, tm, vpm);
   const long chi = long(nv) - long(ne) + long(nf);
   r.genus = std::size_t((2 - long(r.border_loops) - chi) / 2);
-  if(!root_on_border)
-    for(auto v : vertices(tm))
-      if(halfedge(v, tm) != GTr::null_halfedge()) {
-        root = v;
-        break;
-      }
+  // the root: on a border if there is one, else any vertex with a face
+  vertex_descriptor root = loops.empty() ? GTr::null_vertex() : target(loops.front(), tm);
+  for(auto v : vertices(tm))
+    if(root == GTr::null_vertex() && halfedge(v, tm) != GTr::null_halfedge()) root = v;
 
   // 1. the shortest-path tree
   auto predecessor = internal::vertex_map<vertex_descriptor>(tm, GTr::null_vertex());

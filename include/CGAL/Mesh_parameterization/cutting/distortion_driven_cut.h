@@ -32,8 +32,7 @@ double worst_stretch_after_cut(const TM& tm, const SeamEdgeMap& seams, FaceValue
   auto seam_vertices = vertex_map<bool>(tm, false);
   using Seam = CGAL::Seam_mesh<TM, decltype(seam_edges), decltype(seam_vertices)>;
   Seam seam(tm, seam_edges, seam_vertices);
-  for(auto e : edges(tm))
-    if(get(seams, e)) seam.add_seam(source(e, tm), target(e, tm));
+  add_seams(seam, tm, seams);
   // uv on the halfedges of the underlying mesh, the vertices of the seam mesh
   using Point_2 = typename CGAL::GetGeomTraits<TM>::type::Point_2;
   auto uv = halfedge_map<Point_2>(tm, Point_2(0, 0));
