@@ -5,7 +5,9 @@
 #   judges_benchmark       : check_uv_validity() and distortion_metrics() on one-million-face layouts
 #   cutting_benchmark      : cut_graph() and distortion_driven_cut() on the shared meshes
 #   angle_space_benchmark  : abf_plus_plus() and abf() (with lscm() for comparison) on the shared meshes
-# All but judges_benchmark, cutting_benchmark and angle_space_benchmark need SuiteSparse (CHOLMOD, UMFPACK) for
+#   non_linear_benchmark   : minimize_distortion() (MIPS, symmetric Dirichlet, L2 stretch; Newton and
+#                            the classical vertex relaxation) on the shared open disks
+# All but judges_benchmark, cutting_benchmark, angle_space_benchmark and non_linear_benchmark need SuiteSparse (CHOLMOD, UMFPACK) for
 # their bare solves, independently of how the library itself was configured.
 
 # Cutting into a disk (cut_graph, distortion_driven_cut) on the shared meshes; CGAL and Eigen only.
@@ -19,6 +21,13 @@ target_compile_definitions(cutting_benchmark PRIVATE
 add_executable(angle_space_benchmark angle_space_benchmark.cpp)
 target_link_libraries(angle_space_benchmark PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(angle_space_benchmark PRIVATE
+  MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+
+# The non-linear free-border methods (minimize_distortion) on the shared open disks; CGAL and Eigen
+# only (the library's own CHOLMOD when it was configured with it).
+add_executable(non_linear_benchmark non_linear_benchmark.cpp)
+target_link_libraries(non_linear_benchmark PRIVATE CGAL::Mesh_parameterization)
+target_compile_definitions(non_linear_benchmark PRIVATE
   MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
 
 # The judges (validity/ and metrics/) on one-million-face layouts; CGAL and Eigen only.

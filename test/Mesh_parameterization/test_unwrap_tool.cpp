@@ -318,6 +318,36 @@ BOOST_AUTO_TEST_CASE(angle_space_figures_and_convex_border)
   BOOST_TEST(read_json((dir / "one.json").string()).get<std::string>("status") == "not-converged");
 }
 
+// The distortion energies: their figures in the report, their options, and the classical
+// optimizer on a hierarchy.
+BOOST_AUTO_TEST_CASE(distortion_energies_and_their_options)
+{
+  const std::string input = shell_arg(data_file("nefertiti.off"));
+  const std::filesystem::path dir = output_dir("distortion");
+  const Run mips = unwrap("--method mips --report " + shell_arg(dir / "mips.json") + " " + input);
+  BOOST_TEST_REQUIRE(mips.code == 0, mips.err);
+  const pt::ptree m = read_json((dir / "mips.json").string());
+  BOOST_TEST(m.get<double>("method.figures.energy") < m.get<double>("method.figures.initial_energy"));
+  BOOST_TEST(m.get<double>("method.figures.energy") >= 2.); // sigma1/sigma2 + sigma2/sigma1
+  BOOST_TEST(m.get<std::string>("method.figures.stopped_by") == "energy-decrease");
+  BOOST_TEST(m.get<bool>("validity.bijective"));
+
+  const Run linf = unwrap("--method stretch --order 8 --optimizer relaxation --multiresolution --report " +
+                          shell_arg(dir / "linf.json") + " " + input);
+  BOOST_TEST_REQUIRE(linf.code == 0, linf.err);
+  const pt::ptree l = read_json((dir / "linf.json").string());
+  BOOST_TEST(l.get<std::string>("method.options.optimizer") == "relaxation");
+  BOOST_TEST(l.get<double>("method.options.order") == 8.);
+  BOOST_TEST(l.get<bool>("validity.bijective"));
+
+  BOOST_TEST(unwrap("--method mips --order 3 " + input).code == 1);     // mips has no order
+  BOOST_TEST(unwrap("--method combined --theta -1 " + input).code == 1); // theta >= 0
+  BOOST_TEST(unwrap("--method arap --optimizer lbfgs " + input).code == 1);
+  const Run one = unwrap("--method symmetric-dirichlet --iterations 1 " + input);
+  BOOST_TEST(one.code == 0, one.err);
+  BOOST_TEST(one.err.find("warning") != std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(closed_and_broken_meshes_get_their_exit_codes)
 {
   const std::filesystem::path dir = output_dir("broken");

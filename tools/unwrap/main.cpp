@@ -27,6 +27,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -183,7 +184,14 @@ void print_help(std::ostream& os)
         "      --lambda X         conformal weight of the intrinsic family, in [0, 1]\n"
         "      --iterations N     maximum number of iterations of an iterative method\n"
         "      --tolerance X      convergence tolerance of an iterative method\n"
-        "      --convex-border    keep the longest border loop of an angle-space map convex\n\n"
+        "      --convex-border    keep the longest border loop of an angle-space map convex\n"
+        "      --optimizer O      newton (default) or relaxation (vertex by vertex, course\n"
+        "                         Fig. 4.6) for the distortion energies\n"
+        "      --multiresolution  optimize a simplified mesh first, then refine (course Fig. 4.7)\n"
+        "      --order P          order of the stretch and Sorkine energies (P > 0)\n"
+        "      --theta X          exponent of the area term of the combined energy (X >= 0)\n"
+        "      --no-border-barrier let a distortion energy's border overlap itself (the report\n"
+        "                         says whether it does)\n\n"
         "Other:\n"
         "      --allow-invalid    exit 0 even when the map has flips, folds or overlaps\n"
         "  -q, --quiet            no progress line and no summary on stderr (errors still are)\n"
@@ -311,6 +319,25 @@ Command_line parse_command_line(int argc, char** argv)
     } else if(a == "--convex-border") {
       method_option("convex-border");
       cl.options.convex_border = true;
+    } else if(a == "--optimizer") {
+      method_option("optimizer");
+      cl.options.optimizer = value();
+      if(cl.options.optimizer != "newton" && cl.options.optimizer != "relaxation")
+        fail(exit_usage, "--optimizer must be newton or relaxation, not '" + cl.options.optimizer + "'");
+    } else if(a == "--multiresolution") {
+      method_option("multiresolution");
+      cl.options.multiresolution = true;
+    } else if(a == "--order") {
+      method_option("order");
+      cl.options.order = parse_double("--order", value());
+      if(!(*cl.options.order > 0) || !std::isfinite(*cl.options.order)) fail(exit_usage, "--order must be positive");
+    } else if(a == "--theta") {
+      method_option("theta");
+      cl.options.theta = parse_double("--theta", value());
+      if(!(*cl.options.theta >= 0) || !std::isfinite(*cl.options.theta)) fail(exit_usage, "--theta must be non-negative");
+    } else if(a == "--no-border-barrier") {
+      method_option("no-border-barrier");
+      cl.options.border_barrier = false;
     } else if(a.size() > 1 && a[0] == '-') {
       fail(exit_usage, "unknown option " + a);
     } else positional.push_back(a);
@@ -516,6 +543,11 @@ Json options_json(const Command_line& cl, const Method& m)
     else if(name == "iterations") j.add("iterations", o.iterations ? Json(*o.iterations) : Json());
     else if(name == "tolerance") j.add("tolerance", o.tolerance ? Json(*o.tolerance) : Json());
     else if(name == "convex-border") j.add("convex_border", o.convex_border);
+    else if(name == "optimizer") j.add("optimizer", o.optimizer);
+    else if(name == "multiresolution") j.add("multiresolution", o.multiresolution);
+    else if(name == "order") j.add("order", o.order ? Json(*o.order) : Json());
+    else if(name == "theta") j.add("theta", o.theta ? Json(*o.theta) : Json());
+    else if(name == "no-border-barrier") j.add("border_barrier", o.border_barrier);
   }
   return j;
 }
@@ -600,6 +632,7 @@ int run(int argc, char** argv)
     Method_result run = method.run(unwrapped, uv, cl.options, progress);
     result = std::move(run.result);
     for(const auto& f : run.figures) method_figures.add(f.first, f.second);
+    for(const auto& w : run.words) method_figures.add(w.first, w.second);
     if(result.status() == MP::Status::Not_converged) {
       // the uv of the last iterate are written; the judges say what they are worth
       progress.done();

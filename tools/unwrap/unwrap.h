@@ -48,6 +48,11 @@ struct Method_options
   std::optional<int> iterations;        // --iterations
   std::optional<double> tolerance;      // --tolerance
   bool convex_border = false;           // --convex-border
+  std::string optimizer = "newton";     // --optimizer newton|relaxation
+  bool multiresolution = false;         // --multiresolution
+  std::optional<double> order;          // --order P: of the stretch and Sorkine energies
+  std::optional<double> theta;          // --theta X: of the combined energy
+  bool border_barrier = true;           // --no-border-barrier turns it off
 };
 
 /// The progress line on stderr: shown only when stderr is a terminal and --quiet is not given,
@@ -70,14 +75,17 @@ private:
 enum class Needs { disk, border, uv };
 
 /// What a method returns: the library's Result, and the figures of its own that the report
-/// gives under method.figures (e.g. the gradient norm and residuals of the angle-space methods).
+/// gives under method.figures (e.g. the gradient norm and residuals of the angle-space methods),
+/// numbers or words (e.g. why an optimization stopped).
 struct Method_result
 {
-  Method_result(MP::Result r, std::vector<std::pair<std::string, double>> f = {})
-    : result(std::move(r)), figures(std::move(f))
+  Method_result(MP::Result r, std::vector<std::pair<std::string, double>> f = {},
+                std::vector<std::pair<std::string, std::string>> w = {})
+    : result(std::move(r)), figures(std::move(f)), words(std::move(w))
   {}
   MP::Result result;
   std::vector<std::pair<std::string, double>> figures;
+  std::vector<std::pair<std::string, std::string>> words;
 };
 
 /// One method of the tool.

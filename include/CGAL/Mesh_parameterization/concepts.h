@@ -12,7 +12,9 @@
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/property_map.h>
 
+#include <array>
 #include <concepts>
+#include <string>
 #include <string_view>
 #include <type_traits>
 #include <vector>
@@ -156,6 +158,28 @@ concept Weight_policy =
     w.one_ring_weights(v, g, vpm, weights);
     { w.name() } -> std::convertible_to<std::string_view>;
   };
+
+/// \ingroup PkgMeshParameterizationConcepts
+/// A distortion energy of `minimize_distortion()` (course §4.2): a function
+/// \f$f(\sigma_1, \sigma_2)\f$ of the singular values \f$\sigma_1 \ge \sigma_2 > 0\f$ of the
+/// surface → plane Jacobian of a face, symmetric (\f$f(a, b) = f(b, a)\f$, so that it is a smooth
+/// function of the Jacobian), with its gradient \f$(f_{\sigma_1}, f_{\sigma_2})\f$ and Hessian
+/// \f$(f_{\sigma_1\sigma_1}, f_{\sigma_1\sigma_2}, f_{\sigma_2\sigma_2})\f$. The energy of a map is
+/// \f$\sum_T |T| f\f$; the optimizer derives the gradient with respect to the uv and a positive
+/// semidefinite Hessian from these. A model may also have `bool has_valid_parameters() const`,
+/// checked before a run (`Status::Invalid_option` when false), and
+/// `static constexpr bool has_flip_barrier = true` when \f$f \to \infty\f$ as
+/// \f$\sigma_2 \to 0\f$; an energy without this barrier is minimized from the minimizer of
+/// the symmetric Dirichlet energy, since from a strongly distorted start its Newton steps run
+/// into degenerate faces and the flip-free line search stalls there. Models: `Mips_energy`,
+/// `Symmetric_dirichlet_energy`, `L2_stretch_energy`, ... (distortion_energies.h).
+template <typename E>
+concept Distortion_energy = requires(const E& e, double s1, double s2) {
+  { e.value(s1, s2) } -> std::convertible_to<double>;
+  { e.gradient(s1, s2) } -> std::convertible_to<std::array<double, 2>>;
+  { e.hessian(s1, s2) } -> std::convertible_to<std::array<double, 3>>;
+  { e.name() } -> std::convertible_to<std::string>;
+};
 
 } // namespace Mesh_parameterization
 } // namespace CGAL

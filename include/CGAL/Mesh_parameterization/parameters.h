@@ -37,6 +37,11 @@ enum angle_weights_t { angle_weights };
 enum corner_angle_map_t { corner_angle_map };
 enum convex_border_t { convex_border };
 enum keep_angles_positive_t { keep_angles_positive };
+enum start_from_uv_t { start_from_uv };
+enum gradient_tolerance_t { gradient_tolerance };
+enum prevent_border_overlaps_t { prevent_border_overlaps };
+enum optimizer_t { optimizer };
+enum multiresolution_t { multiresolution };
 
 } // namespace internal_np
 
@@ -78,6 +83,11 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_MP_ADD_NAMED_PARAMETER(internal_np::corner_angle_map_t, corner_angle_map)
   CGAL_MP_ADD_NAMED_PARAMETER(internal_np::convex_border_t, convex_border)
   CGAL_MP_ADD_NAMED_PARAMETER(internal_np::keep_angles_positive_t, keep_angles_positive)
+  CGAL_MP_ADD_NAMED_PARAMETER(internal_np::start_from_uv_t, start_from_uv)
+  CGAL_MP_ADD_NAMED_PARAMETER(internal_np::gradient_tolerance_t, gradient_tolerance)
+  CGAL_MP_ADD_NAMED_PARAMETER(internal_np::prevent_border_overlaps_t, prevent_border_overlaps)
+  CGAL_MP_ADD_NAMED_PARAMETER(internal_np::optimizer_t, optimizer)
+  CGAL_MP_ADD_NAMED_PARAMETER(internal_np::multiresolution_t, multiresolution)
   CGAL_MP_ADD_NAMED_PARAMETER(CGAL::internal_np::vertex_point_t, vertex_point_map)
   CGAL_MP_ADD_NAMED_PARAMETER(CGAL::internal_np::geom_traits_t, geom_traits)
 #undef CGAL_MP_ADD_NAMED_PARAMETER
@@ -163,6 +173,23 @@ CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::convex_border_t, convex_border)
 /// (0, π); default `true`. With `false`, the full steps are taken and an angle that leaves
 /// (0, π) gives `Status::Non_positive_angle`
 CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::keep_angles_positive_t, keep_angles_positive)
+/// whether `minimize_distortion()` starts from the uv already in its uv map (which must be
+/// locally injective) instead of computing its default start, the mean-value map on a circle;
+/// default `false`
+CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::start_from_uv_t, start_from_uv)
+/// `minimize_distortion()` stops when the norm of the gradient of its mean energy, in units where
+/// the surface has area 1, falls below this value; default 0 (this criterion is off)
+CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::gradient_tolerance_t, gradient_tolerance)
+/// whether `minimize_distortion()` keeps the uv border from overlapping itself (a barrier
+/// between border vertices and border edges, and a line search that stops before any contact,
+/// Smith & Schaefer 2015); default `true`
+CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::prevent_border_overlaps_t, prevent_border_overlaps)
+/// the optimizer of `minimize_distortion()`, a `Distortion_optimizer`; default
+/// `Distortion_optimizer::newton`
+CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::optimizer_t, optimizer)
+/// whether `minimize_distortion()` first optimizes a simplified mesh and then puts the removed
+/// vertices back level by level (course Fig. 4.7); default `false`
+CGAL_MP_ADD_FREE_NAMED_PARAMETER(internal_np::multiresolution_t, multiresolution)
 /// the vertex → 3D point map; default `get(CGAL::vertex_point, tm)`
 CGAL_MP_ADD_FREE_NAMED_PARAMETER(CGAL::internal_np::vertex_point_t, vertex_point_map)
 /// a CGAL kernel whose predicates decide orientation and collinearity; default the kernel of the

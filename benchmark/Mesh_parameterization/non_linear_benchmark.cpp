@@ -1,0 +1,96 @@
+// The non-linear free-border methods: minimize_distortion() with MIPS, the symmetric Dirichlet
+// energy and Sander's L2 stretch on the shared open disks, by projected Newton (the default) and
+// by the course's classical scheme (vertex relaxation, alone and on a multiresolution hierarchy).
+//
+//   non_linear_benchmark [filter [energies]]   only the meshes whose name contains `filter`, and
+//                                              only the energies among "mips,sd,l2" (default all)
+//
+// Each row: one energy on one mesh, default options (relative energy decrease below 1e-6 or
+// 200 iterations, border barrier on), from the mean-value map on a circle; wall time with
+// check_validity(none), iterations, final mean energy, why it stopped, numeric factorizations,
+// and whether the map is bijective (check_uv_validity(), not timed). The classical variants are
+// run on the meshes under 40K faces only (their sweeps are slow), with at most 200 sweeps.
+// Meshes: mushroom.off (4.6K faces), nefertiti_9k.off (9K), camelhead.off (22.7K), face.obj (34K)
+// and mushroom.off Loop-subdivided twice (74K), the disk nearest to the issue's 70K.
+// Targets (issue): converged in under 0.3 s at 6K faces and under 5 s at 70K faces for MIPS,
+// symmetric Dirichlet and L2 stretch. All times are wall-clock, in one process.
+#include "benchmark_common.h"
+
+#include <CGAL/Mesh_parameterization/IO/read_mesh.h>
+#include <CGAL/Mesh_parameterization/free_border/minimize_distortion.h>
+#include <CGAL/Mesh_parameterization/validity/uv_validity.h>
+
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace MP = CGAL::Mesh_parameterization;
+using namespace mp_bench;
+
+namespace {
+
+const std::string folder = MP_SHARED_MESH_DIR;
+std::string filter, energies = "mips,sd,l2";
+
+template <typename Energy>
+void row(const std::string& name, const Mesh& m, const Energy& energy, MP::Distortion_optimizer optimizer,
+         bool multiresolution)
+{
+  auto uv = get(CGAL::dynamic_vertex_property_t<Point_2>(), m);
+  const double t0 = now_ms();
+  const MP::Distortion_result r = MP::minimize_distortion(
+    m, uv, energy,
+    MP::parameters::optimizer(optimizer).multiresolution(multiresolution).check_validity(MP::Validity_check::none));
+  const double ms = now_ms() - t0;
+  const bool bijective = MP::is_bijective(m, uv);
+  std::printf("| %s | %zu | %s | %s | %.0f | %zu | %.6f | %s | %s | %s |\n", name.c_str(), std::size_t(m.number_of_faces()),
+              energy.name().c_str(),
+              optimizer == MP::Distortion_optimizer::newton ? (multiresolution ? "Newton, multires" : "Newton")
+                                                            : (multiresolution ? "relaxation, multires" : "relaxation"),
+              ms, r.iterations, r.energy, std::string(MP::to_string(r.stop)).c_str(), r ? "ok" : std::string(MP::to_string(r.status())).c_str(),
+              bijective ? "yes" : "NO");
+  std::fflush(stdout);
+}
+
+void mesh_rows(const std::string& name, const Mesh& m)
+{
+  if(!filter.empty() && name.find(filter) == std::string::npos) return;
+  for(int e = 0; e < 3; ++e) {
+    const bool classical = m.number_of_faces() < 40000;
+    for(int variant = 0; variant < (classical ? 4 : 2); ++variant) {
+      const auto optimizer = variant < 2 ? MP::Distortion_optimizer::newton : MP::Distortion_optimizer::vertex_relaxation;
+      const bool multi = variant % 2 == 1;
+      if(e == 0 && energies.find("mips") != std::string::npos) row(name, m, MP::Mips_energy{}, optimizer, multi);
+      if(e == 1 && energies.find("sd") != std::string::npos) row(name, m, MP::Symmetric_dirichlet_energy{}, optimizer, multi);
+      if(e == 2 && energies.find("l2") != std::string::npos) row(name, m, MP::L2_stretch_energy{}, optimizer, multi);
+    }
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if(argc > 1) filter = argv[1];
+  if(argc > 2) energies = argv[2];
+  print_library_config();
+  std::printf("| mesh | faces | energy | optimizer | ms | iterations | energy | stopped by | status | bijective |\n"
+              "|---|---:|---|---|---:|---:|---:|---|---|---|\n");
+  Mesh mushroom;
+  for(const std::string name : {"mushroom.off", "nefertiti_9k.off", "camelhead.off", "face.obj"}) {
+    Mesh m;
+    if(!MP::IO::read_mesh(folder + "/" + name, m)) {
+      std::printf("| %s | (unreadable) |\n", name.c_str());
+      continue;
+    }
+    mesh_rows(name, m);
+    if(name == "mushroom.off") mushroom = m;
+  }
+  if(!is_empty(mushroom)) {
+    CGAL::Subdivision_method_3::Loop_subdivision(mushroom, CGAL::parameters::number_of_iterations(2));
+    mesh_rows("mushroom.off, Loop x2", mushroom);
+  }
+  return 0;
+}

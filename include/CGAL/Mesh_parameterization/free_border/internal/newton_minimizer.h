@@ -1,0 +1,304 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_MESH_PARAMETERIZATION_FREE_BORDER_INTERNAL_NEWTON_MINIMIZER_H
+#define CGAL_MESH_PARAMETERIZATION_FREE_BORDER_INTERNAL_NEWTON_MINIMIZER_H
+
+// The projected Newton method of minimize_distortion() (Teran et al. 2005; Smith & Schaefer
+// 2015 for parameterization): per-face Hessians projected to positive semidefinite
+// (face_energy.h) summed into one sparse matrix over all uv, whose pattern, built once, is the
+// mesh's; the symbolic factorization is kept and only the numeric one redone each iteration.
+// The line search starts below the first step at which a face degenerates (and, with the border
+// barrier, at which the border would touch itself), so that every iterate is locally injective
+// and, with the barrier, has a simple border.
+
+#include <CGAL/Mesh_parameterization/free_border/internal/border_barrier.h>
+#include <CGAL/Mesh_parameterization/free_border/internal/distortion_problem.h>
+#include <CGAL/Mesh_parameterization/solvers/default_solver.h>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_parameterization {
+namespace internal {
+
+// The 2n x 2n pattern: column 2i + a holds the rows 2j, 2j + 1 of i and of its neighbours j, in
+// increasing order, so the block (j, i) of a face is at four known offsets.
+struct Newton_pattern
+{
+  Sparse_matrix H;                          // the matrix; its values are overwritten each iteration
+  std::vector<std::array<int, 9>> blocks;   // per face: offset of (2 c_p, 2 c_q) for p, q in 0..2
+  std::vector<int> column_length;           // per vertex: rows in each of its two columns
+  std::vector<int> diagonal;                // per vertex: offset of (2i, 2i)
+
+  void build(const Distortion_problem& P)
+  {
+    const std::size_t n = P.vertices;
+    std::vector<std::vector<int>> rows(n);
+    for(std::size_t i = 0; i < n; ++i) {
+      auto& r = rows[i];
+      r.push_back(int(i));
+      for(int k = P.vertex_face_offsets[i]; k < P.vertex_face_offsets[i + 1]; ++k)
+        for(int c : P.triangles[std::size_t(P.vertex_faces[std::size_t(k)])]) r.push_back(c);
+      std::sort(r.begin(), r.end());
+      r.erase(std::unique(r.begin(), r.end()), r.end());
+    }
+    std::vector<int> outer(2 * n + 1, 0), inner;
+    std::vector<int> first(n, 0); // offset of column 2i
+    column_length.assign(n, 0);
+    diagonal.assign(n, 0);
+    for(std::size_t i = 0; i < n; ++i) {
+      column_length[i] = int(2 * rows[i].size());
+      for(int a = 0; a < 2; ++a) {
+        if(a == 0) first[i] = int(inner.size());
+        for(int j : rows[i]) {
+          if(a == 0 && j == int(i)) diagonal[i] = int(inner.size());
+          inner.push_back(2 * j);
+          inner.push_back(2 * j + 1);
+        }
+        outer[2 * i + std::size_t(a) + 1] = int(inner.size());
+      }
+    }
+    auto offset_of = [&](int row_vertex, int col_vertex) {
+      const auto& r = rows[std::size_t(col_vertex)];
+      const auto it = std::lower_bound(r.begin(), r.end(), row_vertex);
+      return first[std::size_t(col_vertex)] + 2 * int(it - r.begin());
+    };
+    blocks.resize(P.triangles.size());
+    for(std::size_t f = 0; f < P.triangles.size(); ++f)
+      for(int p = 0; p < 3; ++p)
+        for(int q = 0; q < 3; ++q)
+          blocks[f][std::size_t(3 * p + q)] = offset_of(P.triangles[f][std::size_t(p)], P.triangles[f][std::size_t(q)]);
+    std::vector<double> values(inner.size(), 0.);
+    const Eigen::Map<const Sparse_matrix> M(Eigen::Index(2 * n), Eigen::Index(2 * n), Eigen::Index(inner.size()),
+                                            outer.data(), inner.data(), values.data());
+    H = Sparse_matrix(M);
+  }
+
+  // adds the 2x2 block B at (row vertex of corner p, column vertex of corner q) of face f
+  void add_block(std::size_t f, int p, int q, int column_vertex, const Eigen::Matrix2d& B)
+  {
+    double* v = H.valuePtr();
+    const int o = blocks[f][std::size_t(3 * p + q)], L = column_length[std::size_t(column_vertex)];
+    v[o] += B(0, 0);
+    v[o + 1] += B(1, 0);
+    v[o + L] += B(0, 1);
+    v[o + L + 1] += B(1, 1);
+  }
+};
+
+// Fills g and H with the gradient and projected Hessian of the total energy sum |T| f (not
+// divided by the area); returns the energy (+infinity if a face is flipped).
+template <typename Energy>
+double assemble_newton_system(const Energy& energy, const Distortion_problem& P, const Eigen::VectorXd& x,
+                              Eigen::VectorXd& g, Newton_pattern& pattern)
+{
+  g.setZero(x.size());
+  std::fill(pattern.H.valuePtr(), pattern.H.valuePtr() + pattern.H.nonZeros(), 0.);
+  double e = 0;
+  Eigen::Matrix<double, 6, 1> fg;
+  Eigen::Matrix<double, 6, 6> fh;
+  for(std::size_t f = 0; f < P.triangles.size(); ++f) {
+    const auto& t = P.triangles[f];
+    e += face_energy_derivatives(energy, P.frames[f], face_uv(x, t), fg, &fh);
+    if(!std::isfinite(e)) return e;
+    for(int p = 0; p < 3; ++p) {
+      g.segment<2>(2 * t[std::size_t(p)]) += fg.segment<2>(2 * p);
+      for(int q = 0; q < 3; ++q) pattern.add_block(f, p, q, t[std::size_t(q)], fh.block<2, 2>(2 * p, 2 * q));
+    }
+  }
+  return e;
+}
+
+// Solves H x = -g by the conjugate gradient preconditioned by the factorization the solver
+// holds (of an earlier H); false when the relative residual is still above `tolerance` after
+// `maximum_iterations`.
+template <typename Solver>
+bool preconditioned_cg(const Sparse_matrix& H, const Eigen::VectorXd& g, Solver& solver, Eigen::VectorXd& x,
+                       double tolerance, int maximum_iterations)
+{
+  Dense_matrix r = -g, z, Hp;
+  x.setZero(g.size());
+  const double target = tolerance * g.norm();
+  if(!solver.solve(r, z)) return false;
+  Dense_matrix p = z;
+  double rz = r.col(0).dot(z.col(0));
+  for(int k = 0; k < maximum_iterations; ++k) {
+    Hp = H * p;
+    const double pHp = p.col(0).dot(Hp.col(0));
+    if(!(pHp > 0)) return false;
+    const double alpha = rz / pHp;
+    x += alpha * p.col(0);
+    r -= alpha * Hp;
+    const double residual = r.norm();
+    if(residual <= target) return x.allFinite();
+    // converging too slowly to make it in time: give up early, a factorization is cheaper
+    if(k >= 2 && residual > std::pow(tolerance, double(k + 1) / maximum_iterations) * g.norm()) return false;
+    if(!solver.solve(r, z)) return false;
+    const double rz_next = r.col(0).dot(z.col(0));
+    p = z + (rz_next / rz) * p;
+    rz = rz_next;
+  }
+  return false;
+}
+
+template <typename Energy, typename Solver = Default_solver>
+Minimization_outcome newton_minimize(const Energy& energy, const Distortion_problem& P, Eigen::VectorXd& x,
+                                     const Minimization_options& options, Solver solver = Solver())
+{
+  Minimization_outcome out;
+  if constexpr(requires { solver.set_symmetric(true); }) solver.set_symmetric(true);
+  Newton_pattern pattern;
+  pattern.build(P);
+  const std::size_t n = P.vertices;
+
+  Border_barrier barrier;
+  const bool use_barrier = options.border_barrier && !P.border_loops.empty();
+  if(use_barrier) init_border_barrier(barrier, P.border_loops, x, P.area / double(P.triangles.size()));
+  auto total_energy = [&](const Eigen::VectorXd& y) {
+    double e = 0;
+    for(std::size_t f = 0; f < P.triangles.size(); ++f) {
+      e += face_energy(energy, P.frames[f], face_uv(y, P.triangles[f]));
+      if(!std::isfinite(e)) return e;
+    }
+    return use_barrier ? e + barrier.value(y) : e;
+  };
+
+  Eigen::VectorXd g(2 * n), step;
+  Dense_matrix rhs(Eigen::Index(2 * n), 1), sol;
+  std::vector<Eigen::Matrix2d> barrier_blocks;
+  double E = total_energy(x);
+  out.initial_energy = out.energy = E / P.area;
+  if(!std::isfinite(E)) {
+    out.stop = Minimization_stop::no_descent;
+    return out;
+  }
+  bool factored = false;
+  double damping = 0; // the Levenberg-Marquardt shift (see below)
+  const double sqrt_area = std::sqrt(P.area);
+  for(std::size_t it = 0; it < options.maximum_iterations; ++it) {
+    assemble_newton_system(energy, P, x, g, pattern);
+    if(use_barrier) {
+      barrier_blocks.assign(n, Eigen::Matrix2d::Zero());
+      barrier.add_gradient_and_hessian(x, g, barrier_blocks);
+      for(std::size_t i = 0; i < n; ++i) {
+        if(barrier_blocks[i].isZero(0)) continue;
+        double* v = pattern.H.valuePtr();
+        const int o = pattern.diagonal[i], L = pattern.column_length[i];
+        v[o] += barrier_blocks[i](0, 0);
+        v[o + 1] += barrier_blocks[i](1, 0);
+        v[o + L] += barrier_blocks[i](0, 1);
+        v[o + L + 1] += barrier_blocks[i](1, 1);
+      }
+    }
+    out.gradient_norm = g.norm() / sqrt_area;
+    if(options.gradient_tolerance > 0 && out.gradient_norm < options.gradient_tolerance) {
+      out.stop = Minimization_stop::gradient_norm;
+      return out;
+    }
+    // The translations (and, for scale-invariant energies, the similarities) are in the kernel
+    // of the Hessian: a shift of 1e-10 of its mean diagonal makes it definite without changing
+    // the step elsewhere. `damping` adds a Levenberg-Marquardt shift: the projection leaves the
+    // Hessian singular along the faces whose energy is concave in some direction (compressed
+    // faces of Green-Lagrange or ARAP), where the undamped step is huge and runs straight into
+    // a degenerate face; it grows while the steps get cut short, and shrinks when they do not.
+    double trace = 0;
+    for(std::size_t i = 0; i < n; ++i)
+      trace += pattern.H.valuePtr()[pattern.diagonal[i]] +
+               pattern.H.valuePtr()[pattern.diagonal[i] + pattern.column_length[i] + 1];
+    const double mean_diagonal = trace / double(2 * n);
+    auto shift = [&](double mu) {
+      for(std::size_t i = 0; i < n; ++i) {
+        pattern.H.valuePtr()[pattern.diagonal[i]] += mu;
+        pattern.H.valuePtr()[pattern.diagonal[i] + pattern.column_length[i] + 1] += mu;
+      }
+    };
+    double mu = 1e-10 * mean_diagonal + damping;
+    shift(mu);
+    bool solved = false;
+    // Inexact Newton: first the conjugate gradient on this Hessian, preconditioned by the last
+    // factorization (the Hessian changes little from one iteration to the next near the end);
+    // a new factorization only when it does not reach 1e-3 in a few iterations.
+    if(factored && preconditioned_cg(pattern.H, g, solver, step, 1e-3, 8)) {
+      solved = true;
+      ++out.reused_factorizations;
+    }
+    for(int attempt = 0; attempt < 8 && !solved; ++attempt) {
+      bool ok;
+      if constexpr(requires { solver.refactor(pattern.H); })
+        ok = factored ? solver.refactor(pattern.H) : solver.factor(pattern.H);
+      else
+        ok = solver.factor(pattern.H);
+      factored = factored || ok;
+      rhs.col(0) = -g;
+      if(ok && solver.solve(rhs, sol) && sol.allFinite()) {
+        solved = true;
+        step = sol.col(0);
+        ++out.factorizations;
+        break;
+      }
+      // a failed factorization (round-off on a nearly singular matrix): a larger shift
+      const double more = std::max(1e-6 * mean_diagonal, 100 * mu) - mu;
+      shift(more);
+      mu += more;
+      damping = mu;
+    }
+    if(!solved) {
+      out.stop = Minimization_stop::no_descent;
+      return out;
+    }
+    double slope = g.dot(step);
+    if(!(slope < 0)) { // not a descent direction (round-off): the gradient instead
+      step = -g;
+      slope = -g.squaredNorm();
+    }
+    // the line search: below the first degenerate face and the first border contact
+    double t = std::min(1., 0.9 * first_degenerate_step(P, x, step, 2.));
+    const double t_first = t;
+    if(use_barrier) {
+      const double contact = barrier.max_step(x, step, t);
+      if(contact < t) t = 0.9 * contact;
+    }
+    Eigen::VectorXd y;
+    double Ey = std::numeric_limits<double>::infinity();
+    for(int k = 0; k < 60; ++k, t *= 0.5) {
+      y = x + t * step;
+      Ey = total_energy(y);
+      if(Ey <= E + 1e-4 * t * slope) break;
+    }
+    if(!(Ey < E)) {
+      out.stop = Minimization_stop::no_descent;
+      return out;
+    }
+    x = y;
+    out.relative_decrease = (E - Ey) / std::max(std::abs(E), std::numeric_limits<double>::min());
+    E = Ey;
+    out.energy = E / P.area;
+    out.iterations = it + 1;
+    if(options.callback) options.callback(out.iterations, out.energy);
+    // a step cut to a quarter or less by a degenerate face or the backtracking: more damping;
+    // a small decrease after such a step says nothing about convergence
+    const bool cut = t < 0.25 || t_first < 0.25;
+    if(cut) damping = damping == 0 ? 1e-4 * mean_diagonal : 4 * damping;
+    else if(t >= 0.5) damping = damping < 1e-8 * mean_diagonal ? 0. : damping / 4;
+    if(out.relative_decrease < options.energy_tolerance && (!cut || damping > mean_diagonal)) {
+      out.stop = cut ? Minimization_stop::stalled : Minimization_stop::energy_decrease;
+      return out;
+    }
+  }
+  out.stop = Minimization_stop::iterations;
+  return out;
+}
+
+} // namespace internal
+} // namespace Mesh_parameterization
+} // namespace CGAL
+
+#endif // CGAL_MESH_PARAMETERIZATION_FREE_BORDER_INTERNAL_NEWTON_MINIMIZER_H

@@ -1,0 +1,344 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_MESH_PARAMETERIZATION_FREE_BORDER_MINIMIZE_DISTORTION_H
+#define CGAL_MESH_PARAMETERIZATION_FREE_BORDER_MINIMIZE_DISTORTION_H
+
+/// \file minimize_distortion.h
+/// The non-linear free-border methods (course §4.2): one flip-free optimizer,
+/// `minimize_distortion()`, for every `Distortion_energy`.
+
+#include <CGAL/Mesh_parameterization/concepts.h>
+#include <CGAL/Mesh_parameterization/fixed_border/barycentric_map.h>
+#include <CGAL/Mesh_parameterization/free_border/distortion_energies.h>
+#include <CGAL/Mesh_parameterization/free_border/internal/distortion_problem.h>
+#include <CGAL/Mesh_parameterization/free_border/internal/multiresolution.h>
+#include <CGAL/Mesh_parameterization/free_border/internal/newton_minimizer.h>
+#include <CGAL/Mesh_parameterization/free_border/internal/vertex_relaxation.h>
+#include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
+#include <CGAL/Mesh_parameterization/parameters.h>
+#include <CGAL/Mesh_parameterization/result.h>
+#include <CGAL/Mesh_parameterization/solvers/default_solver.h>
+#include <CGAL/Mesh_parameterization/validity/check_input_mesh.h>
+#include <CGAL/Mesh_parameterization/validity/uv_validity.h>
+
+#include <cmath>
+#include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_parameterization {
+
+/// \ingroup PkgMeshParameterizationNonLinear
+/// How `minimize_distortion()` minimizes.
+enum class Distortion_optimizer {
+  /// Newton's method on all the uv at once, with the per-face Hessians projected to positive
+  /// semidefinite (Teran et al. 2005, Smith & Schaefer 2015); one sparse factorization per
+  /// iteration, whose symbolic analysis is done once
+  newton,
+  /// the course's classical scheme (course Fig. 4.6): vertex by vertex, each one moved by a 2×2
+  /// Newton step inside the kernel of its one-ring; an iteration is a sweep over all vertices
+  vertex_relaxation
+};
+
+/// \ingroup PkgMeshParameterizationNonLinear
+/// Why `minimize_distortion()` stopped.
+enum class Distortion_stop {
+  energy_decrease,    ///< the relative energy decrease of an iteration fell below `tolerance`
+  gradient_norm,      ///< the gradient norm fell below `gradient_tolerance`
+  maximum_iterations, ///< `maximum_iterations` were done (`Status::Not_converged`)
+  no_descent,         ///< no step decreased the energy any more: a minimum to round-off
+  stalled             ///< the energy hardly decreased, but because the steps were cut short by
+                      ///< faces about to degenerate or by border contacts, even with a strong
+                      ///< damping: not a minimum (`Status::Not_converged`)
+};
+
+/// \ingroup PkgMeshParameterizationNonLinear
+/// A short name of a `Distortion_stop`, e.g. `"energy-decrease"`.
+inline std::string_view to_string(Distortion_stop s)
+{
+  switch(s) {
+    case Distortion_stop::energy_decrease: return "energy-decrease";
+    case Distortion_stop::gradient_norm: return "gradient-norm";
+    case Distortion_stop::maximum_iterations: return "maximum-iterations";
+    case Distortion_stop::no_descent: return "no-descent";
+    case Distortion_stop::stalled: return "stalled";
+  }
+  return "unknown";
+}
+
+/// \ingroup PkgMeshParameterizationNonLinear
+/// Writes the name of a `Distortion_stop`.
+inline std::ostream& operator<<(std::ostream& os, Distortion_stop s) { return os << to_string(s); }
+
+/// \ingroup PkgMeshParameterizationNonLinear
+/// The `Result` of `minimize_distortion()`, with the figures of the minimization. Energies are
+/// means over the surface, \f$\sum_T |T| f_T / \sum_T |T|\f$. (What the optimizer minimizes,
+/// and what `iteration_callback` reports, adds the border barrier of `prevent_border_overlaps`,
+/// zero unless two parts of the uv border come closer than a quarter of a border edge.)
+struct Distortion_result : Result
+{
+  using Result::Result;
+  double initial_energy = 0;    ///< the energy of the start
+  double energy = 0;            ///< the energy of the result
+  double relative_decrease = 0; ///< the relative energy decrease of the last iteration
+  double gradient_norm = 0;     ///< the norm of the gradient of the energy at the last iteration, surface of area 1
+  Distortion_stop stop = Distortion_stop::maximum_iterations; ///< why the minimization stopped
+};
+
+namespace internal {
+
+template <typename Energy>
+constexpr bool has_flip_barrier()
+{
+  if constexpr(requires { Energy::has_flip_barrier; }) return Energy::has_flip_barrier;
+  else return false;
+}
+
+inline Distortion_stop to_public(Minimization_stop s)
+{
+  switch(s) {
+    case Minimization_stop::energy_decrease: return Distortion_stop::energy_decrease;
+    case Minimization_stop::gradient_norm: return Distortion_stop::gradient_norm;
+    case Minimization_stop::iterations: return Distortion_stop::maximum_iterations;
+    case Minimization_stop::stalled: return Distortion_stop::stalled;
+    case Minimization_stop::no_descent: break;
+  }
+  return Distortion_stop::no_descent;
+}
+
+} // namespace internal
+
+/// \ingroup PkgMeshParameterizationNonLinear
+/// Minimizes a distortion energy \f$\sum_T |T| f(\sigma_1, \sigma_2)\f$ over the uv of all the
+/// vertices of `tm`, border included (course §4.2), without ever flipping a face: the energy is
+/// one of distortion_energies.h (`Mips_energy`, `L2_stretch_energy`, `Symmetric_dirichlet_energy`,
+/// ...) or a user's model of `Distortion_energy`.
+///
+/// It starts from a locally injective map, by default the mean-value map on a circle (which is
+/// bijective, Floater 2003), scaled to the area of the surface. An energy without a flip barrier
+/// (`Green_lagrange_energy`, `Arap_energy`, see `Distortion_energy`) is minimized from the
+/// minimizer of the symmetric Dirichlet energy, found first (its iterations are counted and
+/// reported to the callback too). Every iterate stays locally
+/// injective: each line search starts below the first step at which some face would degenerate
+/// (a quadratic in the step per face), so no face flips, whatever the energy. With
+/// `prevent_border_overlaps` (the default) the border cannot overlap itself either (a barrier
+/// between border vertices and non-adjacent border edges, and a line search that stops before
+/// any contact; Smith & Schaefer 2015): a bijective start then gives a bijective result.
+///
+/// \tparam TriangleMesh a model of `Triangle_face_graph`
+/// \tparam UvMap a model of `Uv_map`
+/// \tparam Energy a model of `Distortion_energy`
+/// \param tm a connected triangle mesh with a border; a disk unless `start_from_uv` is given;
+///   it is not modified
+/// \param uv receives the uv of every vertex; with `start_from_uv`, it holds the start
+/// \param energy the energy to minimize
+/// \param np optional named parameters among those listed below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{optimizer} \cgalParamDescription{a `Distortion_optimizer`}
+///     \cgalParamDefault{`Distortion_optimizer::newton`} \cgalParamNEnd
+///   \cgalParamNBegin{multiresolution}
+///     \cgalParamDescription{whether to optimize a simplified mesh first (half-edge collapses with
+///       CGAL's Surface_mesh_simplification) and put the vertices back level by level, each level
+///       optimized in turn (course Fig. 4.7); needs a disk}
+///     \cgalParamDefault{`false`} \cgalParamNEnd
+///   \cgalParamNBegin{start_from_uv}
+///     \cgalParamDescription{whether `uv` holds the start, which must be locally injective (not
+///       with `multiresolution`, which starts from the mean-value map of its coarsest level)}
+///     \cgalParamDefault{`false`: the mean-value map on a circle} \cgalParamNEnd
+///   \cgalParamNBegin{maximum_iterations} \cgalParamDefault{200} \cgalParamNEnd
+///   \cgalParamNBegin{tolerance}
+///     \cgalParamDescription{stop when an iteration decreases the energy by less than this
+///       fraction} \cgalParamDefault{1e-6} \cgalParamNEnd
+///   \cgalParamNBegin{gradient_tolerance}
+///     \cgalParamDescription{stop when the gradient norm (surface of area 1) is below it}
+///     \cgalParamDefault{0: off} \cgalParamNEnd
+///   \cgalParamNBegin{prevent_border_overlaps} \cgalParamDefault{`true`} \cgalParamNEnd
+///   \cgalParamNBegin{iteration_callback}
+///     \cgalParamDescription{called as `callback(iteration, energy)` after each iteration, with
+///       `uv` holding the iterate (with `multiresolution`, the levels' iterations are reported
+///       and `uv` is only written at the end); the energy is that of `Distortion_result::energy`
+///       plus the border barrier: what is minimized, so it never increases}
+///     \cgalParamDefault{none} \cgalParamNEnd
+///   \cgalParamNBegin{solver}
+///     \cgalParamDescription{a symmetric model of `Sparse_solver_traits` for the Newton steps;
+///       its `refactor()` is used when it has one}
+///     \cgalParamDefault{`Default_solver`, supernodal from 50000 unknowns} \cgalParamNEnd
+///   \cgalParamNBegin{check_validity} \cgalParamDefault{`Validity_check::full`} \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \return a `Distortion_result`. Reaching `maximum_iterations` gives `Status::Not_converged`
+///   with the last iterate written. On failure (the statuses of `check_input_mesh()`, those of
+///   `barycentric_map()` for the default start, `Status::Invalid_option` for a bad option or a
+///   start that is not locally injective) `uv` is not written.
+template <Triangle_face_graph TriangleMesh, typename UvMap, Distortion_energy Energy,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+  requires Uv_map<UvMap, TriangleMesh>
+Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const Energy& energy,
+                                      const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using Uv_point = typename boost::property_traits<UvMap>::value_type;
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const Distortion_optimizer optimizer =
+    choose_parameter(get_parameter(np, internal_np::optimizer), Distortion_optimizer::newton);
+  const bool multiresolution = choose_parameter(get_parameter(np, internal_np::multiresolution), false);
+  const bool start_from_uv = choose_parameter(get_parameter(np, internal_np::start_from_uv), false);
+  internal::Minimization_options options;
+  options.maximum_iterations = std::size_t(choose_parameter(get_parameter(np, internal_np::maximum_iterations), 200));
+  options.energy_tolerance = double(choose_parameter(get_parameter(np, internal_np::tolerance), 1e-6));
+  options.gradient_tolerance = double(choose_parameter(get_parameter(np, internal_np::gradient_tolerance), 0.));
+  options.border_barrier = choose_parameter(get_parameter(np, internal_np::prevent_border_overlaps), true);
+  const auto callback = choose_parameter(get_parameter(np, internal_np::iteration_callback), [](std::size_t, double) {});
+  auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_solver{});
+  using Solver = std::remove_cv_t<decltype(solver)>;
+  static_assert(Sparse_solver_traits<Solver>, "the `solver` named parameter must be a model of Sparse_solver_traits");
+  // the Newton matrix has full 2x2 blocks, whose fill grows fast: the supernodal factorization
+  // pays off from 50K unknowns (74K-face disk: 1.0 s against 1.5 s per factorization)
+  if constexpr(requires { solver.supernodal_threshold; })
+    if(!internal::has_parameter<NamedParameters, internal_np::solver_t>()) solver.supernodal_threshold = 50000;
+
+  Distortion_result r;
+  r.method = "minimize distortion, " + std::string(energy.name()) +
+             (optimizer == Distortion_optimizer::newton ? ", projected Newton" : ", vertex relaxation") +
+             (multiresolution ? ", multiresolution" : "");
+  internal::Phase_timer timer(r);
+  auto fail = [&r](Status s, std::string m) -> Distortion_result {
+    r.fail(s, std::move(m));
+    return r;
+  };
+  if(!(options.energy_tolerance >= 0) || !(options.gradient_tolerance >= 0) ||
+     !std::isfinite(options.energy_tolerance) || !std::isfinite(options.gradient_tolerance))
+    return fail(Status::Invalid_option, "tolerance and gradient_tolerance must be finite and non-negative");
+  if constexpr(requires { energy.has_valid_parameters(); })
+    if(!energy.has_valid_parameters())
+      return fail(Status::Invalid_option, "the parameters of the " + std::string(energy.name()) + " energy are out of range");
+  if(start_from_uv && multiresolution)
+    return fail(Status::Invalid_option, "multiresolution starts from the mean-value map of its coarsest level: "
+                                        "it cannot be combined with start_from_uv");
+  const Topology_requirement needs = start_from_uv ? Topology_requirement::Has_border : Topology_requirement::Disk;
+  if(Result c = check_input_mesh(tm, needs, np); !c) return fail(c.status(), c.message());
+  timer.lap("input checks");
+
+  // the start
+  if(!start_from_uv) {
+    const Result b = barycentric_map(tm, uv, parameters::vertex_point_map(vpm).check_validity(false));
+    if(!b) return fail(b.status(), "the mean-value start failed: " + b.message());
+    timer.lap("start (mean-value map)");
+  }
+
+  // the arrays of the optimizers
+  auto index = internal::vertex_map<int>(tm, -1);
+  std::vector<vertex_descriptor> vertex_of;
+  std::vector<std::array<double, 3>> points;
+  for(auto v : vertices(tm)) {
+    if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge()) continue;
+    put(index, v, int(vertex_of.size()));
+    vertex_of.push_back(v);
+    points.push_back(internal::to_array(get(vpm, v)));
+  }
+  std::vector<std::array<int, 3>> triangles;
+  triangles.reserve(num_faces(tm));
+  for(auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    triangles.push_back({get(index, source(h, tm)), get(index, source(next(h, tm), tm)), get(index, target(next(h, tm), tm))});
+  }
+  internal::Distortion_problem P;
+  if(!internal::make_distortion_problem(points, triangles, P))
+    return fail(Status::Degenerate_face, "a face has zero area");
+  Eigen::VectorXd x(Eigen::Index(2 * P.vertices));
+  for(std::size_t i = 0; i < P.vertices; ++i) {
+    const auto q = get(uv, vertex_of[i]);
+    x[Eigen::Index(2 * i)] = CGAL::to_double(q.x());
+    x[Eigen::Index(2 * i + 1)] = CGAL::to_double(q.y());
+  }
+  // counterclockwise faces, every one of them, scaled to the area of the surface
+  double uv_area = 0;
+  std::size_t positive = 0, negative = 0;
+  for(const auto& t : P.triangles) {
+    const internal::Face_uv q = internal::face_uv(x, t);
+    const double a = 0.5 * ((q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x());
+    uv_area += a;
+    positive += a > 0;
+    negative += a < 0;
+  }
+  if(uv_area < 0) {
+    for(std::size_t i = 0; i < P.vertices; ++i) x[Eigen::Index(2 * i + 1)] = -x[Eigen::Index(2 * i + 1)];
+    std::swap(positive, negative);
+    uv_area = -uv_area;
+  }
+  if(positive != P.triangles.size())
+    return fail(start_from_uv ? Status::Invalid_option : Status::Solver_failure,
+      "the start is not locally injective: " + std::to_string(P.triangles.size() - positive) +
+        " faces are flipped or degenerate in uv");
+  x *= std::sqrt(P.area / uv_area);
+  // the callback sees the iterate in uv (the optimizers keep x current when they call it); the
+  // coarse levels of the multiresolution have other vertex sets, so there it only gets energies
+  options.callback = [&](std::size_t k, double e) {
+    if(!multiresolution)
+      for(std::size_t i = 0; i < P.vertices; ++i)
+        put(uv, vertex_of[i], Uv_point(x[Eigen::Index(2 * i)], x[Eigen::Index(2 * i + 1)]));
+    callback(k, e);
+  };
+
+  // the minimization
+  auto minimize = [&](const auto& e) {
+    auto optimize_e = [&](const internal::Distortion_problem& Q, Eigen::VectorXd& y, const internal::Minimization_options& o) {
+      if(optimizer == Distortion_optimizer::newton) return internal::newton_minimize(e, Q, y, o, solver);
+      return internal::relax_vertices(e, Q, y, o);
+    };
+    return multiresolution ? internal::multiresolution_minimize(e, points, triangles, x, options, optimize_e)
+                           : optimize_e(P, x, options);
+  };
+  const double initial_energy = internal::mean_energy(energy, P, x);
+  std::size_t warm_up_iterations = 0;
+  if constexpr(!internal::has_flip_barrier<Energy>()) {
+    // without a barrier, Newton's steps from a strongly distorted start head through degenerate
+    // faces, and the line search that keeps them from flipping makes them thinner at each step
+    // (Green-Lagrange from the mean-value map of a long strip: stalled at a thousand times the
+    // optimal energy); the symmetric Dirichlet minimizer, with the same isometric minimum and a
+    // barrier, is a start from which they converge
+    const internal::Minimization_outcome warm = minimize(Symmetric_dirichlet_energy{});
+    warm_up_iterations = warm.iterations;
+    timer.lap("minimization (symmetric Dirichlet start)");
+  }
+  internal::Minimization_outcome out = minimize(energy);
+  timer.lap("minimization");
+  r.iterations = out.iterations + warm_up_iterations;
+  r.initial_energy = initial_energy;
+  r.energy = internal::mean_energy(energy, P, x);
+  r.relative_decrease = out.relative_decrease;
+  r.gradient_norm = out.gradient_norm;
+  r.stop = internal::to_public(out.stop);
+  r.unknowns = 2 * P.vertices;
+  if(optimizer == Distortion_optimizer::newton) r.solver = std::string(solver.name());
+  if(!x.allFinite() || !std::isfinite(out.energy))
+    return fail(Status::Solver_failure, "the minimization gave non-finite uv");
+
+  for(std::size_t i = 0; i < P.vertices; ++i)
+    put(uv, vertex_of[i], Uv_point(x[Eigen::Index(2 * i)], x[Eigen::Index(2 * i + 1)]));
+  internal::record_validity(r, tm, uv, np);
+  if(r.flipped_faces) timer.lap("validity");
+  if(out.stop == internal::Minimization_stop::stalled)
+    r.fail(Status::Not_converged, "stalled after " + std::to_string(out.iterations) +
+                                    " iterations: the steps are cut short by faces about to degenerate or by "
+                                    "border contacts (a start far from the result, e.g. a very concave border "
+                                    "on a circle; try another start)");
+  else if(out.stop == internal::Minimization_stop::iterations)
+    r.fail(Status::Not_converged, "stopped after " + std::to_string(out.iterations) +
+                                    " iterations, the last one decreasing the energy by a fraction " +
+                                    std::to_string(out.relative_decrease) + " (tolerance " +
+                                    std::to_string(options.energy_tolerance) + ")");
+  return r;
+}
+
+} // namespace Mesh_parameterization
+} // namespace CGAL
+
+#endif // CGAL_MESH_PARAMETERIZATION_FREE_BORDER_MINIMIZE_DISTORTION_H

@@ -1,0 +1,122 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The non-linear free-border methods of the unwrap tool (course 4.2): one distortion energy
+// each, all minimized by minimize_distortion() from the mean-value map on a circle, so they
+// take a disk.
+
+#include "unwrap.h"
+
+#include <CGAL/Mesh_parameterization/free_border/minimize_distortion.h>
+
+namespace unwrap {
+namespace {
+
+// Runs minimize_distortion() with the options every energy reads, the library's defaults where
+// the command line is silent, and its figures for the report.
+template <typename Energy>
+Method_result run_energy(const Energy& energy, const Mesh& mesh, Vertex_uv_map uv, const Method_options& o,
+                         const Progress& p)
+{
+  p.phase("minimizing the " + energy.name() + " energy");
+  const MP::Distortion_result r = MP::minimize_distortion(
+    mesh, uv, energy,
+    MP::parameters::maximum_iterations(std::size_t(o.iterations.value_or(200)))
+      .tolerance(o.tolerance.value_or(1e-6))
+      .optimizer(o.optimizer == "relaxation" ? MP::Distortion_optimizer::vertex_relaxation
+                                             : MP::Distortion_optimizer::newton)
+      .multiresolution(o.multiresolution)
+      .prevent_border_overlaps(o.border_barrier)
+      .iteration_callback([&](std::size_t k, double e) { p.iteration(energy.name() + " energy", k, e); })
+      .check_validity(MP::Validity_check::none));
+  return Method_result(r,
+                       {{"initial_energy", r.initial_energy},
+                        {"energy", r.energy},
+                        {"relative_decrease", r.relative_decrease},
+                        {"gradient_norm", r.gradient_norm}},
+                       {{"stopped_by", std::string(MP::to_string(r.stop))}});
+}
+
+const std::vector<std::string> common = {"iterations", "tolerance", "optimizer", "multiresolution", "no-border-barrier"};
+std::vector<std::string> with(std::vector<std::string> extra)
+{
+  extra.insert(extra.begin(), common.begin(), common.end());
+  return extra;
+}
+
+const Register_method mips{{
+  .name = "mips",
+  .summary = "MIPS, Hormann & Greiner 2000: sigma1/sigma2 + sigma2/sigma1, flip-free Newton from "
+             "the mean-value map (course 4.2.2)",
+  .needs = Needs::disk,
+  .options = with({}),
+  .order = 300,
+  .run = [](const Mesh& m, Vertex_uv_map uv, const Method_options& o, const Progress& p) {
+    return run_energy(MP::Mips_energy{}, m, uv, o, p);
+  }}};
+
+const Register_method l2_stretch{{
+  .name = "stretch",
+  .summary = "Sander et al. 2001 stretch, scale-normalized; --order 2 (default) is L2 stretch, larger "
+             "orders approach Linf (course 4.2.3)",
+  .needs = Needs::disk,
+  .options = with({"order"}),
+  .order = 301,
+  .run = [](const Mesh& m, Vertex_uv_map uv, const Method_options& o, const Progress& p) {
+    return run_energy(MP::Stretch_energy{o.order.value_or(2.)}, m, uv, o, p);
+  }}};
+
+const Register_method sorkine{{
+  .name = "sorkine",
+  .summary = "Sorkine et al. 2002 symmetric energy max(sigma1, 1/sigma2), smoothed to order "
+             "--order (default 4) (course 4.2.4)",
+  .needs = Needs::disk,
+  .options = with({"order"}),
+  .order = 302,
+  .run = [](const Mesh& m, Vertex_uv_map uv, const Method_options& o, const Progress& p) {
+    return run_energy(MP::Sorkine_symmetric_energy{o.order.value_or(4.)}, m, uv, o, p);
+  }}};
+
+const Register_method combined{{
+  .name = "combined",
+  .summary = "Degener et al. 2003 combined energy E_angle * E_area^theta, --theta (default 1) "
+             "(course 4.2.5)",
+  .needs = Needs::disk,
+  .options = with({"theta"}),
+  .order = 303,
+  .run = [](const Mesh& m, Vertex_uv_map uv, const Method_options& o, const Progress& p) {
+    return run_energy(MP::Combined_energy{o.theta.value_or(1.)}, m, uv, o, p);
+  }}};
+
+const Register_method green_lagrange{{
+  .name = "green-lagrange",
+  .summary = "Maillot et al. 1993: |J^T J - Id|^2, flip-free Newton (course 4.2.1)",
+  .needs = Needs::disk,
+  .options = with({}),
+  .order = 304,
+  .run = [](const Mesh& m, Vertex_uv_map uv, const Method_options& o, const Progress& p) {
+    return run_energy(MP::Green_lagrange_energy{}, m, uv, o, p);
+  }}};
+
+const Register_method symmetric_dirichlet{{
+  .name = "symmetric-dirichlet",
+  .summary = "symmetric Dirichlet energy (Smith & Schaefer 2015), flip-free Newton",
+  .needs = Needs::disk,
+  .options = with({}),
+  .order = 305,
+  .run = [](const Mesh& m, Vertex_uv_map uv, const Method_options& o, const Progress& p) {
+    return run_energy(MP::Symmetric_dirichlet_energy{}, m, uv, o, p);
+  }}};
+
+const Register_method arap{{
+  .name = "arap",
+  .summary = "as-rigid-as-possible energy (Liu et al. 2008), flip-free Newton",
+  .needs = Needs::disk,
+  .options = with({}),
+  .order = 306,
+  .run = [](const Mesh& m, Vertex_uv_map uv, const Method_options& o, const Progress& p) {
+    return run_energy(MP::Arap_energy{}, m, uv, o, p);
+  }}};
+
+} // namespace
+} // namespace unwrap
