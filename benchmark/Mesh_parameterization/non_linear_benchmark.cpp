@@ -7,9 +7,10 @@
 //
 // Each row: one energy on one mesh, default options (relative energy decrease below 1e-6 or
 // 200 iterations, border barrier on), from the mean-value map on a circle; wall time with
-// check_validity(none), iterations, final mean energy, why it stopped, numeric factorizations,
-// and whether the map is bijective (check_uv_validity(), not timed). The classical variants are
-// run on the meshes under 40K faces only (their sweeps are slow), with at most 200 sweeps.
+// check_validity(none), iterations, final mean energy, why it stopped, the status, and whether
+// the map is bijective (check_uv_validity(), not timed). The classical variants are run on the
+// meshes under 40K faces only (their sweeps are slow); at most 200 sweeps at the finest level
+// (the iterations of the multiresolution runs add those of the coarser levels).
 // Meshes: mushroom.off (4.6K faces), nefertiti_9k.off (9K), camelhead.off (22.7K), face.obj (34K)
 // and mushroom.off Loop-subdivided twice (74K), the disk nearest to the issue's 70K.
 // Targets (issue): converged in under 0.3 s at 6K faces and under 5 s at 70K faces for MIPS,

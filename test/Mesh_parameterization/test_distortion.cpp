@@ -319,6 +319,8 @@ BOOST_AUTO_TEST_CASE(vertex_relaxation_and_multiresolution)
   Uv uv = fresh_uv(m);
   const MP::Distortion_result newton = MP::minimize_distortion(m, uv, MP::Mips_energy{});
   BOOST_REQUIRE(bool(newton));
+  BOOST_TEST(newton.factorizations >= 1u);
+  BOOST_TEST(newton.factorizations <= newton.iterations);
   std::size_t flipped = 0, increases = 0;
   double last = std::numeric_limits<double>::infinity();
   const MP::Distortion_result relaxed = MP::minimize_distortion(

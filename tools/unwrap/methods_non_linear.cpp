@@ -33,7 +33,8 @@ Method_result run_energy(const Energy& energy, const Mesh& mesh, Vertex_uv_map u
                        {{"initial_energy", r.initial_energy},
                         {"energy", r.energy},
                         {"relative_decrease", r.relative_decrease},
-                        {"gradient_norm", r.gradient_norm}},
+                        {"gradient_norm", r.gradient_norm},
+                        {"factorizations", double(r.factorizations)}},
                        {{"stopped_by", std::string(MP::to_string(r.stop))}});
 }
 

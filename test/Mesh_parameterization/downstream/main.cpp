@@ -1,6 +1,6 @@
 // Uses the installed package from a separate project: a fixed-border and a free-border map of
 // the mesh given on the command line, judged by the installed validity and metrics headers, and
-// the cut graph of that disk.
+// the cut graph of that disk, ABF++ and MIPS.
 // Exits non-zero, saying why, when a result is wrong.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -8,6 +8,7 @@
 #include <CGAL/Mesh_parameterization/free_border.h>
 #include <CGAL/Mesh_parameterization/angle_space.h>
 #include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
+#include <CGAL/Mesh_parameterization/free_border/minimize_distortion.h>
 #include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
 
 #include <cmath>
@@ -51,5 +52,10 @@ int main(int argc, char** argv)
   // the installed angle-space headers
   const MP::Angle_space_result a = MP::abf_plus_plus(mesh, uv);
   check(bool(a) && a.gradient_norm < 1e-6 && a.is_locally_injective(), "abf_plus_plus failed, did not converge or folded");
+
+  // the installed non-linear free-border header
+  const MP::Distortion_result m = MP::minimize_distortion(mesh, uv, MP::Mips_energy{});
+  check(bool(m) && m.energy <= m.initial_energy && m.energy >= 2 && m.is_bijective(),
+        "minimize_distortion (MIPS) failed, raised the energy or folded");
   return failures == 0 ? 0 : 1;
 }

@@ -85,6 +85,7 @@ struct Distortion_result : Result
   double energy = 0;            ///< the energy of the result
   double relative_decrease = 0; ///< the relative energy decrease of the last iteration
   double gradient_norm = 0;     ///< the norm of the gradient of the energy at the last iteration, surface of area 1
+  std::size_t factorizations = 0; ///< Newton: numeric factorizations (the other steps reused the last one in a conjugate gradient; with `multiresolution`, those of the finest level)
   Distortion_stop stop = Distortion_stop::maximum_iterations; ///< why the minimization stopped
 };
 
@@ -301,11 +302,12 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   if constexpr(!internal::has_flip_barrier<Energy>()) {
     // without a barrier, Newton's steps from a strongly distorted start head through degenerate
     // faces, and the line search that keeps them from flipping makes them thinner at each step
-    // (Green-Lagrange from the mean-value map of a long strip: stalled at a thousand times the
-    // optimal energy); the symmetric Dirichlet minimizer, with the same isometric minimum and a
+    // (Green-Lagrange from the mean-value map of a developable strip: stalled at a mean energy of
+    // 2923, where the minimum is 0); the symmetric Dirichlet minimizer, with the same isometric minimum and a
     // barrier, is a start from which they converge
     const internal::Minimization_outcome warm = minimize(Symmetric_dirichlet_energy{});
     warm_up_iterations = warm.iterations;
+    r.factorizations = warm.factorizations;
     timer.lap("minimization (symmetric Dirichlet start)");
   }
   internal::Minimization_outcome out = minimize(energy);
@@ -315,6 +317,7 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   r.energy = internal::mean_energy(energy, P, x);
   r.relative_decrease = out.relative_decrease;
   r.gradient_norm = out.gradient_norm;
+  r.factorizations += out.factorizations;
   r.stop = internal::to_public(out.stop);
   r.unknowns = 2 * P.vertices;
   if(optimizer == Distortion_optimizer::newton) r.solver = std::string(solver.name());

@@ -122,26 +122,20 @@ public:
     return best;
   }
 
-private:
-  using Vec = Eigen::Vector2d;
-  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, int>;
-
-  static Vec at(const Eigen::VectorXd& x, int k) { return Vec(x[2 * k], x[2 * k + 1]); }
-  static double cross(const Vec& u, const Vec& v) { return u.x() * v.y() - u.y() * v.x(); }
-
   // The distance from p to the segment ab, with u, the gradient of d in p, and t in [0, 1], the
   // parameter of the closest point: the gradient is then -(1 - t) u in a and -t u in b.
-  static double distance(const Vec& p, const Vec& a, const Vec& b, Vec& u, double& t)
+  static double distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                         Eigen::Vector2d& u, double& t)
   {
-    const Vec e = b - a, w = p - a;
+    const Eigen::Vector2d e = b - a, w = p - a;
     const double l2 = e.squaredNorm();
     const double s = l2 > 0 ? w.dot(e) / l2 : 0;
     if(s > 0 && s < 1) {
       // the interior: d = |cross(e, w)| / |e| (better than |w - s e| near the line). In p, grad d
       // is the unit normal of ab on the side of p; the line moves under p by (1 - s) of a's
       // motion and s of b's, which gives the gradients in a and b
-      const double l = std::sqrt(l2), c = cross(e, w);
-      u = Vec(-e.y(), e.x()) * ((c < 0 ? -1 : 1) / l);
+      const double l = std::sqrt(l2), c = e.x() * w.y() - e.y() * w.x();
+      u = Eigen::Vector2d(-e.y(), e.x()) * ((c < 0 ? -1 : 1) / l);
       t = s;
       return std::abs(c) / l;
     }
@@ -149,11 +143,30 @@ private:
     // opposite in q, zero in the other endpoint. Both cases agree (value and gradient) at
     // s = 0 and s = 1, so the energy is C^1
     t = s <= 0 ? 0 : 1;
-    const Vec r = t == 0 ? w : Vec(p - b);
+    const Eigen::Vector2d r = t == 0 ? w : Eigen::Vector2d(p - b);
     const double dist = r.norm();
-    u = dist > 0 ? Vec(r / dist) : Vec::Zero();
+    u = dist > 0 ? Eigen::Vector2d(r / dist) : Eigen::Vector2d::Zero();
     return dist;
   }
+
+  // phi(d) = (epsilon / d - 1)^2 and its derivatives, for 0 < d < epsilon:
+  // phi'(d) = -2 eps (eps - d) / d^3, phi''(d) = 2 eps (3 eps - 2 d) / d^4 > 0
+  struct Terms
+  {
+    double phi, first, second;
+  };
+  static Terms terms(double d, double eps)
+  {
+    const double r = eps / d - 1, d2 = d * d;
+    return {r * r, -2 * eps * (eps - d) / (d2 * d), 2 * eps * (3 * eps - 2 * d) / (d2 * d2)};
+  }
+
+private:
+  using Vec = Eigen::Vector2d;
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, int>;
+
+  static Vec at(const Eigen::VectorXd& x, int k) { return Vec(x[2 * k], x[2 * k + 1]); }
+  static double cross(const Vec& u, const Vec& v) { return u.x() * v.y() - u.y() * v.x(); }
 
   // The pairs (index in points_, index in segments_), p not an endpoint, whose point is in the
   // box of the segment inflated by epsilon: all those with d < epsilon. Sorted, so that value()
@@ -202,13 +215,10 @@ private:
       const double d = distance(at(x, p), at(x, a), at(x, b), u, t);
       if(d >= eps) continue;
       if(d == 0) return std::numeric_limits<double>::infinity();
-      const double r = eps / d - 1;
-      sum += r * r;
+      const Terms phi = terms(d, eps);
+      sum += phi.phi;
       if(g == nullptr) continue;
-      // phi'(d) = -2 eps (eps - d) / d^3, phi''(d) = 2 eps (3 eps - 2 d) / d^4 > 0 for d < eps
-      const double d2 = d * d;
-      const double phi1 = weight_ * -2 * eps * (eps - d) / (d2 * d);
-      const double phi2 = weight_ * 2 * eps * (3 * eps - 2 * d) / (d2 * d2);
+      const double phi1 = weight_ * phi.first, phi2 = weight_ * phi.second;
       const std::array<std::pair<int, double>, 3> grads = {{{p, 1.}, {a, -(1 - t)}, {b, -t}}};
       for(const auto& [k, c] : grads) {
         if(c == 0) continue; // the far endpoint, in the endpoint case

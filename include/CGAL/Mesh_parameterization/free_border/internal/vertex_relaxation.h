@@ -279,10 +279,10 @@ public:
       if(!q.energy) continue;
       Eigen::Vector2d n;
       double t;
-      const double d = distance(at(x, q.p), at(x, q.a), at(x, q.b), n, t);
+      const double d = Border_barrier::distance(at(x, q.p), at(x, q.a), at(x, q.b), n, t);
       if(d >= epsilon_) continue;
       if(d == 0) return std::numeric_limits<double>::infinity();
-      sum += (epsilon_ / d - 1) * (epsilon_ / d - 1);
+      sum += Border_barrier::terms(d, epsilon_).phi;
     }
     return weight_ * sum;
   }
@@ -295,11 +295,10 @@ public:
       if(!q.energy) continue;
       Eigen::Vector2d n;
       double t;
-      const double d = distance(at(x, q.p), at(x, q.a), at(x, q.b), n, t);
+      const double d = Border_barrier::distance(at(x, q.p), at(x, q.a), at(x, q.b), n, t);
       if(!(d < eps) || !(d > 0)) continue;
-      const double d2 = d * d;
-      const double phi1 = weight_ * -2 * eps * (eps - d) / (d2 * d);
-      const double phi2 = weight_ * 2 * eps * (3 * eps - 2 * d) / (d2 * d2);
+      const Border_barrier::Terms phi = Border_barrier::terms(d, eps);
+      const double phi1 = weight_ * phi.first, phi2 = weight_ * phi.second;
       const double c = q.p == v ? 1. : (q.a == v ? -(1 - t) : -t); // grad d in v = c n
       const Eigen::Vector2d gv = c * n;
       g += phi1 * gv;
@@ -428,28 +427,6 @@ private:
         if(it != cells_.end())
           for(int a : it->second) f(a);
       }
-  }
-
-  // The distance from p to the segment ab, n its gradient in p and t in [0, 1] the parameter of
-  // the closest point (the gradient in a is -(1 - t) n, in b -t n): across the segment, the
-  // distance to its line; beyond an end, to that end.
-  static double distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                         Eigen::Vector2d& n, double& t)
-  {
-    const Eigen::Vector2d e = b - a, w = p - a;
-    const double l2 = e.squaredNorm();
-    const double s = l2 > 0 ? w.dot(e) / l2 : 0;
-    if(s > 0 && s < 1) {
-      const double l = std::sqrt(l2), c = cross(e, w);
-      n = Eigen::Vector2d(-e.y(), e.x()) * ((c < 0 ? -1 : 1) / l);
-      t = s;
-      return std::abs(c) / l;
-    }
-    t = s <= 0 ? 0 : 1;
-    const Eigen::Vector2d r = t == 0 ? w : Eigen::Vector2d(p - b);
-    const double dist = r.norm();
-    n = dist > 0 ? Eigen::Vector2d(r / dist) : Eigen::Vector2d::Zero();
-    return dist;
   }
 
   double epsilon_ = 0, weight_ = 0;
