@@ -9,6 +9,7 @@
 
 #include <CGAL/Mesh_parameterization/angle_space/internal/angle_system.h>
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -159,7 +160,8 @@ public:
       rhs_(r, 0) += constraint[std::size_t(r)];
       norm2 += constraint[std::size_t(r)] * constraint[std::size_t(r)];
     }
-    return std::sqrt(norm2);
+    gradient_norm_ = std::sqrt(norm2);
+    return gradient_norm_;
   }
 
   bool step(const Angle_problem<TM>& P, const Angle_state& S, Angle_state& D)
@@ -200,14 +202,16 @@ private:
   // After the first steps the reduced matrix changes little (the angles hardly move; the
   // multipliers do, and they are not in it): conjugate gradients preconditioned by the last
   // factorization solve the new system in a few triangular solves, instead of a factorization.
-  // False if they do not reach a relative residual of 1e-9 within 12 iterations: factor anew.
-  // (An inexact step of that accuracy does not slow the outer iteration, whose own rate is
-  // linear. On face.obj, 34K faces: 2 factorizations and 5 such solves of about 9 iterations
-  // for 7 steps, instead of 7 factorizations.)
+  // False if they do not reach the relative residual min(1e-2, |grad L|) within 12 iterations:
+  // factor anew. The outer iteration converges linearly (Gauss-Newton), so a step solved to 1e-2
+  // gives the same gradients to 2-3 digits as one solved to 1e-9 (an inexact Newton method,
+  // Eisenstat & Walker); the tolerance follows the gradient down so that the constraints the
+  // last step leaves are 1e-10 or less, not 1e-2 of the last gradient. On face.obj (34K faces)
+  // that is 2 solves per step instead of 7, and camelhead.off 0.57 s instead of 0.72 s.
   template <typename Matrix>
   bool solve_with_last_factor(const Matrix& M, Dense_matrix& x)
   {
-    constexpr double relative_residual = 1e-9;
+    const double relative_residual = std::min(1e-2, gradient_norm_);
     const double b_norm = rhs_.norm();
     if(b_norm == 0) return true; // x = 0
     Dense_matrix &r = r_, &z = z_, &p = p_, &Mp = Mp_;
@@ -286,6 +290,7 @@ private:
 
   Solver solver_;
   bool factored_ = false;
+  double gradient_norm_ = 0; // of the last gradient(): the tolerance of solve_with_last_factor()
   int rows_ = 0;
   std::vector<int> outer_, inner_, face_offsets_;
   Sparse_matrix A_;
