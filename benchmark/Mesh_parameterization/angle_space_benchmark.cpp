@@ -1,15 +1,17 @@
-// Angle space: abf_plus_plus() (Gauss-Newton on the reduced system of Sheffer et al. 2005) and
+// Angle space: abf_plus_plus() (Gauss-Newton, then Newton near the solution, on the reduced
+// system of Sheffer et al. 2005) and
 // abf() (Newton on the full KKT system) on the shared meshes, with lscm() on the same meshes.
 //
 //   angle_space_benchmark [filter]     only the meshes whose file name contains `filter`
 //
 // 1. The open disks: ABF++ wall time with check_validity(none) (best of 3 under 50K faces, one
-//    run above), the wall time of the default call (full validity check), its iterations, final
+//    run above), the wall time of the default call (full validity check), its iterations (of
+//    which Newton steps), final
 //    gradient norm, residuals of eqs. 5.1-5.3 (faces / planarity / sine rule), flipped faces and
 //    overlapping pairs (default call), mean angle error and L2 stretch (distortion_metrics());
 //    then lscm(): time (check_validity(none), same repetitions), angle error, flipped faces.
 // 2. On nefertiti_9k.off and face.obj: the phases of that ABF++ run (Result::timings), and the time
-//    of each Gauss-Newton step (one more run, with an iteration_callback).
+//    of each step (one more run, with an iteration_callback).
 // 3. Growth, one check_validity(none) run each: face.obj, stanford-bunny.obj (69K faces, five
 //    border loops), face.obj Loop-subdivided once (136K) and twice (546K), camelhead.off
 //    subdivided twice (363K), and nefertiti_100k.obj, which is closed (MANIFEST.md): it is cut
@@ -132,8 +134,8 @@ void disk_row(const std::string& name)
   ld = MP::lscm(m, uv);
   const MP::Distortion_metrics dl = MP::distortion_metrics(m, uv);
 
-  std::printf("| %s | %zu | %.1f | %.1f | %zu | %.1e | %.0e / %.0e / %.0e | %s / %s | %.2f | %.4f | %s | %.1f | %.2f | %s / %s | %.4f |\n",
-              name.c_str(), std::size_t(m.number_of_faces()), fast_ms, full_ms, full.iterations, full.gradient_norm,
+  std::printf("| %s | %zu | %.1f | %.1f | %zu (%zu) | %.1e | %.0e / %.0e / %.0e | %s / %s | %.2f | %.4f | %s | %.1f | %.2f | %s / %s | %.4f |\n",
+              name.c_str(), std::size_t(m.number_of_faces()), fast_ms, full_ms, full.iterations, full.newton_steps, full.gradient_norm,
               full.triangle_residual, full.planarity_residual, full.reconstruction_residual,
               opt(full.flipped_faces).c_str(), opt(full.overlapping_face_pairs).c_str(), d.angle_error_degrees.mean,
               d.l2_stretch.rms, status(full).c_str(), lscm_ms, dl.angle_error_degrees.mean, opt(ld.flipped_faces).c_str(),
@@ -148,8 +150,8 @@ void growth_row(const std::string& label, const TM& tm, Uv uv)
   MP::Angle_space_result r;
   const double ms = best_of(1, r, [&] { return MP::abf_plus_plus(tm, uv, MP::parameters::check_validity(MP::Validity_check::none)); });
   const std::size_t faces = std::size_t(num_faces(tm));
-  std::printf("| %s | %zu | %zu | %.2f | %.2f | %zu | %.1e | %.2f | %.2f | %s |\n", label.c_str(), faces, r.unknowns,
-              ms / 1e3, ms / 1e3 / (double(faces) / 1e5), r.iterations, r.gradient_norm,
+  std::printf("| %s | %zu | %zu | %.2f | %.2f | %zu (%zu) | %.1e | %.2f | %.2f | %s |\n", label.c_str(), faces, r.unknowns,
+              ms / 1e3, ms / 1e3 / (double(faces) / 1e5), r.iterations, r.newton_steps, r.gradient_norm,
               ms_of_phase(r, "iterations") / 1e3, (ms - ms_of_phase(r, "iterations")) / 1e3, status(r).c_str());
   std::fflush(stdout);
 }
@@ -213,7 +215,7 @@ int main(int argc, char** argv)
                                        "camelhead.off", "mannequin-devil.off", "face.obj"};
   std::printf("\n## ABF++ and LSCM on the open disks\n\n");
   std::printf("ABF++ ms: check_validity(none), best of 3 (1 run at >= 50K faces); full ms: the default call (full validity "
-              "check), one run; its iterations, gradient norm, residuals (faces / planarity / sine rule, radians and log), "
+              "check), one run; its iterations (in brackets: of them Newton steps), gradient norm, residuals (faces / planarity / sine rule, radians and log), "
               "flipped / overlapping pairs, mean angle error (degrees) and L2 stretch; LSCM likewise.\n\n");
   std::printf("| mesh | faces | ABF++ ms | full ms | iter | gradient | residuals | flipped / overlaps | angle err ° | L2 | "
               "status | LSCM ms | LSCM angle err ° | LSCM flipped / overlaps | LSCM L2 |\n");

@@ -24,7 +24,7 @@ int main(int argc, char** argv)
   }
   auto uv = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:uv").first;
   auto newton = mesh.add_property_map<Mesh::Halfedge_index, double>("h:abf").first;
-  auto gauss_newton = mesh.add_property_map<Mesh::Halfedge_index, double>("h:abf++").first;
+  auto abf_pp_angles = mesh.add_property_map<Mesh::Halfedge_index, double>("h:abf++").first;
   const MP::Angle_space_result r = MP::abf(mesh, uv, MP::parameters::corner_angle_map(newton));
   if(!r) {
     std::cerr << r.message() << '\n';
@@ -33,11 +33,11 @@ int main(int argc, char** argv)
   std::cout << r.method << ": " << r.iterations << " Newton steps on " << r.unknowns << " unknowns, gradient norm "
             << r.gradient_norm << ", " << (r.is_bijective() ? "bijective" : "not bijective") << ", "
             << r.total_time() << " s\n";
-  const MP::Angle_space_result s = MP::abf_plus_plus(mesh, uv, MP::parameters::corner_angle_map(gauss_newton));
+  const MP::Angle_space_result s = MP::abf_plus_plus(mesh, uv, MP::parameters::corner_angle_map(abf_pp_angles));
   double difference = 0;
   for(auto h : halfedges(mesh))
-    if(!is_border(h, mesh)) difference = std::max(difference, std::abs(newton[h] - gauss_newton[h]));
-  std::cout << s.method << ": " << s.iterations << " Gauss-Newton steps on " << s.unknowns
+    if(!is_border(h, mesh)) difference = std::max(difference, std::abs(newton[h] - abf_pp_angles[h]));
+  std::cout << s.method << ": " << s.iterations << " steps (" << s.newton_steps << " of them Newton's) on " << s.unknowns
             << " unknowns; largest angle difference " << difference << " rad\n";
   return r && s && difference < 1e-6 ? 0 : 1;
 }

@@ -1,5 +1,5 @@
 // ABF++ (Sheffer et al. 2005): the planar angles closest to the 3D ones, then their uv. The
-// result gives the Gauss-Newton iterations, the gradient norm and the constraint residuals;
+// result gives the iterations (Gauss-Newton, then Newton), the gradient norm and the constraint residuals;
 // with convex_border(true) the border comes out convex, and the map of a disk bijective.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

@@ -160,10 +160,10 @@ BOOST_AUTO_TEST_CASE(converges_on_the_open_disks)
     files.clear(); // the shared list has these two
     for(const std::string& f : shared_open_disks()) files.push_back(shared_file(f));
   }
-  // Gauss-Newton leaves out the curvature of the sine-rule constraints: its rate is linear, and
-  // slow where that curvature is large. three_peaks.off has sharp peaks (12 steps),
-  // mannequin-devil.off needles of 0.026 degrees (33 steps, a rate of about 0.6).
-  const std::map<std::string, std::size_t> known_slow = {{"three_peaks.off", 14}, {"mannequin-devil.off", 40}};
+  // Gauss-Newton alone leaves out the curvature of the sine-rule constraints and converges
+  // linearly, slowly where that curvature is large (mannequin-devil.off, needles of 0.026
+  // degrees: 33 steps; three_peaks.off: 12); the Newton steps near the solution bring both to
+  // 10 or less.
   for(const std::string& file : files) {
     BOOST_TEST_CONTEXT(file)
     {
@@ -172,9 +172,10 @@ BOOST_AUTO_TEST_CASE(converges_on_the_open_disks)
       Uv uv = fresh_uv(m), lscm_uv = fresh_uv(m, "v:lscm");
       const MP::Angle_space_result r = MP::abf_plus_plus(m, uv, MP::parameters::check_validity(MP::Validity_check::local));
       check_converged(r);
-      const auto slow = known_slow.find(std::filesystem::path(file).filename().string());
-      BOOST_TEST(r.iterations <= (slow == known_slow.end() ? 10u : slow->second));
+      BOOST_TEST(r.iterations <= 10u);
       BOOST_TEST(r.iterations >= 1u);
+      BOOST_TEST(r.newton_steps <= r.iterations);
+      if(r.iterations >= 4) BOOST_TEST(r.newton_steps >= 1u); // the last steps start below the switch
       BOOST_REQUIRE(MP::lscm(m, lscm_uv, MP::parameters::check_validity(MP::Validity_check::none)));
       const double abf = abf_energy(m, uv), lscm = abf_energy(m, lscm_uv);
       BOOST_TEST_MESSAGE(file << ": " << r.iterations << " iterations, ABF energy " << abf << " (LSCM " << lscm << ")");
@@ -183,9 +184,8 @@ BOOST_AUTO_TEST_CASE(converges_on_the_open_disks)
   }
 }
 
-// Newton on the whole Lagrangian (products of sines) and Gauss-Newton on the reduced system
-// (logarithms) solve the same constrained problem: the same angles. Newton converges
-// quadratically, in fewer steps.
+// Newton on the whole Lagrangian (products of sines) and Gauss-Newton then Newton on the reduced
+// system (logarithms) solve the same constrained problem: the same angles.
 BOOST_AUTO_TEST_CASE(abf_and_abf_plus_plus_agree)
 {
   std::vector<std::string> files = {data_file("nefertiti.off"), data_file("cat_head.obj")};
@@ -201,7 +201,8 @@ BOOST_AUTO_TEST_CASE(abf_and_abf_plus_plus_agree)
       check_converged(a);
       check_converged(b);
       BOOST_TEST(a.iterations <= 6u);
-      BOOST_TEST(a.iterations <= b.iterations);
+      BOOST_TEST(b.iterations <= 6u);
+      BOOST_TEST(a.newton_steps == a.iterations);
       BOOST_TEST(a.unknowns > 4 * num_faces(m)); // the whole system; ABF++'s is 2 per interior vertex
       BOOST_TEST(b.unknowns < num_faces(m));
       double worst = 0;

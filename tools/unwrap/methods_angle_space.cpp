@@ -20,7 +20,8 @@ Method_result with_figures(const MP::Angle_space_result& r)
                            {"reconstruction_residual", r.reconstruction_residual},
                            {"smallest_angle", r.smallest_angle},
                            {"largest_angle", r.largest_angle},
-                           {"convex_border_constraints", double(r.convex_border_constraints)}});
+                           {"convex_border_constraints", double(r.convex_border_constraints)},
+                           {"newton_steps", double(r.newton_steps)}});
 }
 
 // Runs an angle-space method (abf_plus_plus or abf) with the options both read, the library's

@@ -130,6 +130,11 @@ concept Readable_uv_map = Vertex_uv_read_map<Map, G> || Corner_uv_map<Map, G>;
 /// A model may also have `bool refactor(const Matrix& A)`, which factors a matrix with the
 /// pattern of the last one factored and keeps its symbolic analysis; the iterative methods call
 /// it when it exists (`Default_solver`, `Eigen_simplicial_ldlt`, `Cholmod_supernodal_llt` have it).
+/// It may also have `bool is_positive_definite() const` and `std::size_t negative_pivots() const`:
+/// whether the symmetric matrix last factored was positive definite, and how many negative
+/// eigenvalues it has (the largest `std::size_t` when the factorization cannot tell);
+/// `abf_plus_plus()` takes Newton steps only with a solver that has `negative_pivots()` (the same
+/// three have both).
 template <typename S>
 concept Sparse_solver_traits =
   requires(S s, const typename S::Matrix& A, const typename S::Dense_matrix& B,

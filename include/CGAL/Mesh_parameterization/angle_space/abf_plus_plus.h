@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,24 @@ namespace internal {
 // J2_t^T. Everything else is per face. The logarithms make the reconstruction rows as well
 // scaled as the planarity ones, whatever the valence; the constraint set is the same as with
 // products of sines, and so is the solution.
+//
+// Newton steps near the solution. With logarithms, the curvature of the constraints is
+// diagonal in the angles too: d^2 log sin(a) / da^2 = -1 / sin^2 a, so the Hessian of the
+// Lagrangian is Lambda = diag(2 w + (lambda_R(next vertex) - lambda_R(previous vertex)) / sin^2 a)
+// (lambda_R the multipliers of the reconstruction rows), and the same elimination gives the
+// Newton step, which converges quadratically where Gauss-Newton is linear, slow at needles
+// (mannequin-devil.off: 33 steps at a rate of 0.6 with diag(2 w)). This Lambda has negative
+// entries at needles (about 1% of the corners), and with the multipliers still far off the
+// step may go to a saddle or, having no line search, overshoot. So a step is Newton's only
+// - once the gradient is below 10 (10 to 100 times below the first one on the shared disks;
+//   from 100 on, mannequin-devil.off diverges),
+// - if the inertia of the KKT matrix is that of a minimum (has_minimum_inertia(), told by the
+//   solver's count of negative pivots, see `Sparse_solver_traits`),
+// - and until a Newton step makes the gradient larger;
+// otherwise it is Gauss-Newton's. The shared open disks then take 1 to 10 steps (mannequin 10
+// instead of 33, three_peaks 6 instead of 12, face.obj 5 instead of 7). Clamping the negative
+// entries instead (to keep the matrix definite) was tried: it does not converge faster than
+// Gauss-Newton, and on mannequin-devil.off not at all in 50 steps.
 template <typename TM, typename Solver>
 class Abf_plus_plus_iteration
 {
@@ -53,6 +72,8 @@ public:
   {
     rows_ = P.row_count;
     factored_ = false;
+    last_step_newton_ = false;
+    newton_allowed_ = true;
     const std::size_t nv = P.vertex_count();
     std::vector<std::vector<int>> neighbours(nv);
     for(std::size_t t = 0; t < P.face_count; ++t)
@@ -96,8 +117,100 @@ public:
         }
   }
 
-  // The gradient of the Lagrangian at S, and the reduced system of the step from S.
+  // The gradient of the Lagrangian at S, and the reduced system of the step from S: Newton's
+  // when the gradient is below newton_below_gradient (not at the start, where the multipliers
+  // are 0 and both systems are the same) and no Newton step has made it larger, else
+  // Gauss-Newton's. The system is assembled as the last gradient says, and again if this one
+  // says otherwise (once or twice in a run).
   double gradient(const Angle_problem<TM>& P, const Angle_state& S)
+  {
+    constexpr bool can_count_pivots =
+      requires(const Solver& s) { { s.negative_pivots() } -> std::convertible_to<std::size_t>; };
+    const double before = gradient_norm_; // 0 at the start
+    auto wants_newton = [&](double norm) {
+      return can_count_pivots && newton_allowed_ && before > 0 && norm < newton_below_gradient;
+    };
+    newton_ = wants_newton(before);
+    double norm = assemble(P, S);
+    // a Newton step that made the gradient larger (no line search: far from the solution, the
+    // multipliers overshoot): Gauss-Newton from here on, which does not diverge
+    if(last_step_newton_ && norm > before) newton_allowed_ = false;
+    if(wants_newton(norm) != newton_) {
+      newton_ = !newton_;
+      norm = assemble(P, S);
+    }
+    return norm;
+  }
+
+  bool step(const Angle_problem<TM>& P, const Angle_state& S, Angle_state& D)
+  {
+    Dense_matrix& x = x_;
+    x.setZero(rows_, 1);
+    if(rows_ > 0 && (!factored_ || !close_to_last_factor(S) || !solve_with_last_factor(A_, x))) {
+      alpha_at_factor_ = S.alpha;
+      bool ok = factor();
+      if(newton_ && !(ok && has_minimum_inertia())) {
+        // the Newton model has no minimum on the constraints: a Gauss-Newton step instead
+        newton_ = false;
+        assemble(P, S);
+        ok = factor();
+      }
+      factored_ = ok;
+      if(!ok || !solver_.solve(rhs_, x)) return false;
+    }
+    last_step_newton_ = newton_;
+    if(newton_) ++newton_steps_;
+    D.alpha.resize(P.corner_count());
+    D.tri.resize(P.face_count);
+    D.rows.assign(x.data(), x.data() + rows_);
+    for(std::size_t t = 0; t < P.face_count; ++t) {
+      Face_rows F(P, S, t, newton_);
+      std::array<double, 3> y{0., 0., 0.};
+      double sum_inv = 0, iy = 0;
+      for(int k = 0; k < 3; ++k) {
+        for(int r = 0; r < F.count; ++r) y[std::size_t(k)] += F.J[r][k] * x(F.row[r], 0);
+        sum_inv += F.inv[k];
+        iy += F.inv[k] * y[std::size_t(k)];
+      }
+      const double d_tri = -(bstar_[t] + iy) / sum_inv;
+      D.tri[t] = d_tri;
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t c = 3 * t + std::size_t(k);
+        D.alpha[c] = -(b1_[c] + d_tri + y[std::size_t(k)]) * F.inv[k];
+      }
+    }
+    return true;
+  }
+
+  // steps taken as Newton steps (the others are Gauss-Newton)
+  std::size_t newton_steps() const { return newton_steps_; }
+
+private:
+  static constexpr double newton_below_gradient = 10;
+
+  bool factor()
+  {
+    if constexpr(requires { solver_.refactor(A_); }) return factored_ ? solver_.refactor(A_) : solver_.factor(A_);
+    else return solver_.factor(A_);
+  }
+  // Whether the Hessian of the Lagrangian is positive definite on the tangent space of the
+  // constraints, i.e. whether the step goes to a minimum of the Newton model: by the inertia of
+  // the whole KKT matrix, which must have as many positive eigenvalues as there are angles.
+  // Eliminating the angles and the triangle multipliers splits it into the inertia of Lambda,
+  // of minus the face sums of Lambda^-1 and of minus the reduced matrix, so the reduced matrix
+  // must have exactly (negative entries of Lambda) - (faces whose sum of Lambda^-1 is negative)
+  // negative eigenvalues (0 with Gauss-Newton's Lambda: positive definite).
+  bool has_minimum_inertia() const
+  {
+    if constexpr(requires(const Solver& s) { { s.negative_pivots() } -> std::convertible_to<std::size_t>; })
+      return solver_.negative_pivots() == negative_corners_ - negative_faces_;
+    else
+      return false;
+  }
+
+  // The gradient of the Lagrangian at S, and the reduced system of the step from S (Newton's
+  // if newton_, else Gauss-Newton's).
+  double assemble(const Angle_problem<TM>& P, const Angle_state& S)
   {
     double* values = A_.valuePtr();
     std::fill(values, values + A_.nonZeros(), 0.);
@@ -107,11 +220,13 @@ public:
     b1_.resize(P.corner_count());
     bstar_.resize(P.face_count);
     double norm2 = 0;
+    negative_corners_ = negative_faces_ = 0;
     for(std::size_t t = 0; t < P.face_count; ++t) {
-      Face_rows F(P, S, t);
+      Face_rows F(P, S, t, newton_);
       double b2 = -std::numbers::pi, sum_inv = 0, bstar = 0;
       for(int k = 0; k < 3; ++k) {
         const std::size_t c = 3 * t + std::size_t(k);
+        negative_corners_ += F.inv[k] < 0;
         double g = 2 * P.weight[c] * (S.alpha[c] - P.beta[c]) + S.tri[t];
         for(int r = 0; r < F.count; ++r) g += F.J[r][k] * S.rows[std::size_t(F.row[r])];
         b1_[c] = g;
@@ -121,6 +236,7 @@ public:
         norm2 += g * g;
       }
       norm2 += b2 * b2;
+      negative_faces_ += sum_inv < 0;
       bstar -= b2;
       bstar_[t] = bstar;
       std::array<double, 3> z;
@@ -164,50 +280,15 @@ public:
     return gradient_norm_;
   }
 
-  bool step(const Angle_problem<TM>& P, const Angle_state& S, Angle_state& D)
-  {
-    Dense_matrix& x = x_;
-    x.setZero(rows_, 1);
-    if(rows_ > 0 && (!factored_ || !close_to_last_factor(S) || !solve_with_last_factor(A_, x))) {
-      alpha_at_factor_ = S.alpha;
-      bool ok;
-      if constexpr(requires { solver_.refactor(A_); }) ok = factored_ ? solver_.refactor(A_) : solver_.factor(A_);
-      else ok = solver_.factor(A_);
-      factored_ = ok;
-      if(!ok || !solver_.solve(rhs_, x)) return false;
-    }
-    D.alpha.resize(P.corner_count());
-    D.tri.resize(P.face_count);
-    D.rows.assign(x.data(), x.data() + rows_);
-    for(std::size_t t = 0; t < P.face_count; ++t) {
-      Face_rows F(P, S, t);
-      std::array<double, 3> y{0., 0., 0.};
-      double sum_inv = 0, iy = 0;
-      for(int k = 0; k < 3; ++k) {
-        for(int r = 0; r < F.count; ++r) y[std::size_t(k)] += F.J[r][k] * x(F.row[r], 0);
-        sum_inv += F.inv[k];
-        iy += F.inv[k] * y[std::size_t(k)];
-      }
-      const double d_tri = -(bstar_[t] + iy) / sum_inv;
-      D.tri[t] = d_tri;
-      for(int k = 0; k < 3; ++k) {
-        const std::size_t c = 3 * t + std::size_t(k);
-        D.alpha[c] = -(b1_[c] + d_tri + y[std::size_t(k)]) * F.inv[k];
-      }
-    }
-    return true;
-  }
-
-private:
   // After the first steps the reduced matrix changes little (the angles hardly move; the
   // multipliers do, and they are not in it): conjugate gradients preconditioned by the last
   // factorization solve the new system in a few triangular solves, instead of a factorization.
   // False if they do not reach the relative residual min(1e-2, |grad L|) within 12 iterations:
-  // factor anew. The outer iteration converges linearly (Gauss-Newton), so a step solved to 1e-2
-  // gives the same gradients to 2-3 digits as one solved to 1e-9 (an inexact Newton method,
-  // Eisenstat & Walker); the tolerance follows the gradient down so that the constraints the
-  // last step leaves are 1e-10 or less, not 1e-2 of the last gradient. On face.obj (34K faces)
-  // that is 2 solves per step instead of 7, and camelhead.off 0.57 s instead of 0.72 s.
+  // factor anew. A step solved to 1e-2 far from the solution, and to |grad L| near it, gives
+  // the same gradients to 2-3 digits as one solved to 1e-9 (an inexact Newton method, Eisenstat
+  // & Walker: the forcing term follows the gradient, which keeps Newton's quadratic rate). With
+  // Gauss-Newton steps only, on face.obj (34K faces) that was 2 solves per step instead of 7,
+  // and camelhead.off 0.57 s instead of 0.72 s.
   template <typename Matrix>
   bool solve_with_last_factor(const Matrix& M, Dense_matrix& x)
   {
@@ -258,15 +339,29 @@ private:
     double J[6][3];
     double inv[3], log_sin[3];
 
-    Face_rows(const Angle_problem<TM>& P, const Angle_state& S, std::size_t t)
+    // inv: the inverse of Lambda on the corners, Gauss-Newton's or (newton) Newton's
+    Face_rows(const Angle_problem<TM>& P, const Angle_state& S, std::size_t t, bool newton)
     {
       double cot[3];
+      // the multiplier of the reconstruction row of the vertex of corner k (0 if it has none)
+      auto reconstruction_multiplier = [&](int k) {
+        const int v = P.corner_vertex[3 * t + std::size_t(k)];
+        return P.rows_of(v) == 2 ? S.rows[std::size_t(P.row_start[std::size_t(v)] + 1)] : 0.;
+      };
       for(int k = 0; k < 3; ++k) {
         const std::size_t c = 3 * t + std::size_t(k);
         const double s = std::sin(S.alpha[c]);
         cot[k] = std::cos(S.alpha[c]) / s;
         log_sin[k] = std::log(s);
-        inv[k] = 1. / (2 * P.weight[c]);
+        double h = 2 * P.weight[c];
+        if(newton) {
+          // corner k is the next corner of vertex k + 2 and the previous one of vertex k + 1;
+          // an entry near 0 is kept at 1e-3 of the energy's, with its sign
+          const double floor = 1e-3 * h;
+          h += (reconstruction_multiplier((k + 1) % 3) - reconstruction_multiplier((k + 2) % 3)) / (s * s);
+          if(std::abs(h) < floor) h = h < 0 ? -floor : floor;
+        }
+        inv[k] = 1. / h;
       }
       for(int k = 0; k < 3; ++k) {
         const int v = P.corner_vertex[3 * t + std::size_t(k)];
@@ -290,6 +385,10 @@ private:
 
   Solver solver_;
   bool factored_ = false;
+  bool newton_ = false; // the system assembled last is Newton's
+  bool last_step_newton_ = false, newton_allowed_ = true;
+  std::size_t newton_steps_ = 0;
+  std::size_t negative_corners_ = 0, negative_faces_ = 0; // of the Lambda assembled last
   double gradient_norm_ = 0; // of the last gradient(): the tolerance of solve_with_last_factor()
   int rows_ = 0;
   std::vector<int> outer_, inner_, face_offsets_;
@@ -309,13 +408,19 @@ private:
 /// eqs. 5.1–5.3 (each face sums to π, each interior vertex to 2π, and the sine rule closes
 /// around each interior vertex), then the uv of these angles by `angles_to_uv()`.
 ///
-/// The constrained minimum is found by Gauss-Newton steps on the Lagrangian. The angle block and
-/// the triangle constraints are eliminated in closed form, so the matrix factored at each step
-/// is the symmetric positive definite one of the vertex constraints: 2 rows per interior vertex,
-/// about the number of faces (the symbolic factorization is done once). The reconstruction
-/// constraint is written with logarithms, \f$\sum \log\sin\alpha_{k\oplus 1} = \sum
-/// \log\sin\alpha_{k\ominus 1}\f$: the same constraint, better scaled at high valences. The
-/// iteration stops when the norm of the gradient of the Lagrangian is below `tolerance`.
+/// The constrained minimum is found by Gauss-Newton steps on the Lagrangian (the Hessian of the
+/// energy in place of the Lagrangian's), then, near the solution, Newton steps (the Lagrangian's,
+/// which is diagonal in the angles too). The angle block and the triangle constraints are
+/// eliminated in closed form, so the matrix factored at each step is the symmetric one of the
+/// vertex constraints: 2 rows per interior vertex, about the number of faces (the symbolic
+/// factorization is done once). The reconstruction constraint is written with logarithms,
+/// \f$\sum \log\sin\alpha_{k\oplus 1} = \sum \log\sin\alpha_{k\ominus 1}\f$: the same
+/// constraint, better scaled at high valences. A step is Newton's only when the solver can count
+/// the negative pivots of its factorization (`Default_solver`, `Eigen_simplicial_ldlt`; with
+/// `Cholmod_supernodal_llt` only where the reduced matrix is positive definite) and they show a
+/// minimum; `Angle_space_result::newton_steps` tells how many were. The iteration stops when the
+/// norm of the gradient of the Lagrangian is below `tolerance` and the constraint residuals are
+/// below a hundredth of it.
 ///
 /// The map has no flipped face when the constraints are met and the angles are in (0, π)
 /// (local injectivity); the border is free and may overlap itself unless `convex_border` is

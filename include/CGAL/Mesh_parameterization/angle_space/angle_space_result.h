@@ -39,6 +39,9 @@ struct Angle_space_result : Result
   /// the number of border vertices whose angle sum was constrained to keep the border convex
   /// (named parameter `convex_border`)
   std::size_t convex_border_constraints = 0;
+  /// `abf_plus_plus()`: how many of the `iterations` were Newton steps (the Hessian of the
+  /// Lagrangian, near the solution); the others were Gauss-Newton steps. `abf()`: all of them.
+  std::size_t newton_steps = 0;
 };
 
 } // namespace Mesh_parameterization

@@ -13,6 +13,8 @@
 
 #include <Eigen/CholmodSupport>
 
+#include <cstddef>
+#include <limits>
 #include <memory>
 #include <string_view>
 
@@ -76,6 +78,12 @@ struct Cholmod_supernodal_llt
     X = solver->solve(B);
     return solver->info() == Eigen::Success && X.allFinite();
   }
+
+  /// whether the matrix last factored is positive definite (an \f$ LL^T \f$ factorization
+  /// fails on any other)
+  bool is_positive_definite() const { return solver && solver->info() == Eigen::Success; }
+  /// 0 if the matrix last factored is positive definite, else unknown: the largest `std::size_t`
+  std::size_t negative_pivots() const { return is_positive_definite() ? 0 : std::numeric_limits<std::size_t>::max(); }
 
   using Solver = Eigen::CholmodSupernodalLLT<Sparse_matrix, Eigen::Lower>;
   std::shared_ptr<Solver> solver; // created by factor(): Eigen's solvers are not copyable

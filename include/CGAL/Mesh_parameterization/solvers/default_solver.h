@@ -16,6 +16,8 @@
 #include <CGAL/Mesh_parameterization/solvers/umfpack_solver.h>
 #endif
 
+#include <cstddef>
+#include <limits>
 #include <string_view>
 
 namespace CGAL {
@@ -99,6 +101,28 @@ struct Default_solver
     if(use_supernodal) return supernodal.solve(B, X);
 #endif
     return simplicial.solve(B, X);
+  }
+  /// whether the symmetric matrix last factored is positive definite (false after a
+  /// non-symmetric one)
+  bool is_positive_definite() const
+  {
+    if(!symmetric) return false;
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+    if(use_supernodal) return supernodal.is_positive_definite();
+#endif
+    return simplicial.is_positive_definite();
+  }
+  /// the number of negative eigenvalues of the symmetric matrix last factored, when the
+  /// factorization tells it (`Eigen_simplicial_ldlt::negative_pivots()`); the largest
+  /// `std::size_t` when it does not (a failed or non-symmetric factorization, or the supernodal
+  /// \f$ LL^T \f$ of an indefinite matrix)
+  std::size_t negative_pivots() const
+  {
+    if(!symmetric) return std::numeric_limits<std::size_t>::max();
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+    if(use_supernodal) return supernodal.negative_pivots();
+#endif
+    return simplicial.negative_pivots();
   }
 
 private:

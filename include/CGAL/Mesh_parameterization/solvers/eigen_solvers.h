@@ -13,6 +13,8 @@
 #include <Eigen/SparseLU>
 
 #include <algorithm>
+#include <cstddef>
+#include <limits>
 #include <memory>
 #include <string_view>
 
@@ -73,6 +75,17 @@ struct Eigen_direct_solver
 struct Eigen_simplicial_ldlt : internal::Eigen_direct_solver<Eigen::SimplicialLDLT<Sparse_matrix>, true>
 {
   std::string_view name() const { return "Eigen SimplicialLDLT"; }
+  /// whether the matrix last factored is positive definite: every pivot of \f$ LDL^T \f$ is
+  /// positive (the factorization itself also goes through for some indefinite matrices)
+  bool is_positive_definite() const { return negative_pivots() == 0; }
+  /// the number of pivots of \f$ LDL^T \f$ that are not positive: the number of negative
+  /// eigenvalues of the matrix last factored (Sylvester's law of inertia) when none is zero;
+  /// the largest `std::size_t` if the factorization failed
+  std::size_t negative_pivots() const
+  {
+    if(!solver || solver->info() != Eigen::Success) return std::numeric_limits<std::size_t>::max();
+    return std::size_t((solver->vectorD().array() <= 0).count());
+  }
 };
 
 /// \ingroup PkgMeshParameterizationSolvers

@@ -281,6 +281,15 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
         }
         if(k > 0) callback(r.iterations, r.gradient_norm);
         converged = r.gradient_norm < tolerance;
+        if(converged) {
+          // A Newton step from a gradient of 1e-3 ends below the tolerance with constraint
+          // residuals of about 1e-7 (its linearization error): the gradient norm does not tell
+          // them apart from the angle part. One more step, while they are above a hundredth of
+          // the tolerance (cheap: near the solution a step is a few triangular solves).
+          measure_angle_residuals(P, S.alpha, r);
+          converged = std::max({r.triangle_residual, r.planarity_residual, r.reconstruction_residual}) <
+                      std::max(1e-2 * tolerance, 1e-11);
+        }
         // A gradient 10^4 times the smallest one seen: the steps run into the positivity
         // safeguard again and again, the multipliers grow tenfold per step (a closed cow cut
         // along one short path: 21 to 6e23 in 50 steps). Stop rather than iterate on.
@@ -323,6 +332,8 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
   r.solver = method.solver_name();
   r.unknowns = method.system_size();
   r.nonzeros = method.system_nonzeros();
+  if constexpr(requires { method.newton_steps(); }) r.newton_steps = method.newton_steps();
+  else r.newton_steps = r.iterations;
   measure_angle_residuals(P, S.alpha, r);
 
   auto angles = halfedge_map<double>(tm, 0.);
