@@ -17,9 +17,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace MP = CGAL::Mesh_parameterization;
@@ -404,3 +407,60 @@ BOOST_AUTO_TEST_CASE(statuses)
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// The negative pivots that decide ABF++'s Newton steps: the solver traits count them, and a
+// solver that cannot gets Gauss-Newton steps only, which reach the same angles in more steps.
+namespace {
+struct Ldlt_without_pivot_count
+{
+  using Matrix = MP::Sparse_matrix;
+  using Dense_matrix = MP::Dense_matrix;
+  static constexpr bool requires_symmetric = true;
+  MP::Eigen_simplicial_ldlt ldlt;
+  bool factor(const Matrix& A) { return ldlt.factor(A); }
+  bool refactor(const Matrix& A) { return ldlt.refactor(A); }
+  bool solve(const Dense_matrix& B, Dense_matrix& X) { return ldlt.solve(B, X); }
+  std::string_view name() const { return "LDLT, no pivot count"; }
+};
+} // namespace
+
+BOOST_AUTO_TEST_CASE(newton_steps_need_a_pivot_count)
+{
+  MP::Sparse_matrix definite(3, 3), indefinite(3, 3);
+  for(int i = 0; i < 3; ++i) {
+    definite.insert(i, i) = 1. + i;
+    indefinite.insert(i, i) = i == 1 ? -2. : 1. + i;
+  }
+  MP::Eigen_simplicial_ldlt ldlt;
+  BOOST_REQUIRE(ldlt.factor(definite));
+  BOOST_TEST(ldlt.negative_pivots() == 0u);
+  BOOST_TEST(ldlt.is_positive_definite());
+  BOOST_REQUIRE(ldlt.factor(indefinite));
+  BOOST_TEST(ldlt.negative_pivots() == 1u);
+  BOOST_TEST(!ldlt.is_positive_definite());
+  MP::Default_solver solver;
+  solver.set_symmetric(true);
+  BOOST_REQUIRE(solver.factor(indefinite));
+  BOOST_TEST(solver.negative_pivots() == 1u);
+  solver.supernodal_threshold = 1; // CHOLMOD's LL^T when it is there: it cannot count
+  if(!solver.factor(indefinite)) BOOST_TEST(solver.negative_pivots() == std::numeric_limits<std::size_t>::max());
+  BOOST_REQUIRE(solver.factor(definite));
+  BOOST_TEST(solver.negative_pivots() == 0u);
+  BOOST_TEST(solver.is_positive_definite());
+
+  Mesh m = read_mesh(shared_meshes_available() ? shared_file("three_peaks.off") : data_file("nefertiti.off"));
+  Uv uv = fresh_uv(m), uv2 = fresh_uv(m, "v:uv2");
+  Angles newton = fresh_angles(m, "h:newton"), gauss_newton = fresh_angles(m, "h:gauss_newton");
+  const MP::Angle_space_result a = MP::abf_plus_plus(m, uv, MP::parameters::corner_angle_map(newton));
+  const MP::Angle_space_result b =
+    MP::abf_plus_plus(m, uv2, MP::parameters::corner_angle_map(gauss_newton).solver(Ldlt_without_pivot_count{}));
+  check_converged(a);
+  check_converged(b);
+  BOOST_TEST(a.newton_steps >= 1u);
+  BOOST_TEST(b.newton_steps == 0u);
+  BOOST_TEST(a.iterations < b.iterations);
+  double worst = 0;
+  for(auto h : halfedges(m))
+    if(!is_border(h, m)) worst = std::max(worst, std::abs(get(newton, h) - get(gauss_newton, h)));
+  BOOST_TEST(worst < 1e-6);
+}

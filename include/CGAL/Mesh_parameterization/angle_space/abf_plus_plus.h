@@ -46,10 +46,11 @@ namespace internal {
 // - once the gradient is below 10 (10 to 100 times below the first one on the shared disks;
 //   from 100 on, mannequin-devil.off diverges),
 // - if the inertia of the KKT matrix is that of a minimum (has_minimum_inertia(), told by the
-//   solver's count of negative pivots, see `Sparse_solver_traits`),
+//   solver's count of negative pivots, see `Sparse_solver_traits`; a step solved by conjugate
+//   gradients on an earlier factorization is not checked again, the next rule covers it),
 // - and until a Newton step makes the gradient larger;
-// otherwise it is Gauss-Newton's. The shared open disks then take 1 to 10 steps (mannequin 10
-// instead of 33, three_peaks 6 instead of 12, face.obj 5 instead of 7). Clamping the negative
+// otherwise it is Gauss-Newton's. The shared open disks then take 1 to 9 steps (mannequin 9
+// instead of 33, three_peaks 5 instead of 12, face.obj 5 instead of 7). Clamping the negative
 // entries instead (to keep the matrix definite) was tried: it does not converge faster than
 // Gauss-Newton, and on mannequin-devil.off not at all in 50 steps.
 template <typename TM, typename Solver>
