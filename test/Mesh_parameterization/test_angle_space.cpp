@@ -406,8 +406,6 @@ BOOST_AUTO_TEST_CASE(statuses)
   }
 }
 
-BOOST_AUTO_TEST_SUITE_END()
-
 // The negative pivots that decide ABF++'s Newton steps: the solver traits count them, and a
 // solver that cannot gets Gauss-Newton steps only, which reach the same angles in more steps.
 namespace {
@@ -464,3 +462,5 @@ BOOST_AUTO_TEST_CASE(newton_steps_need_a_pivot_count)
     if(!is_border(h, m)) worst = std::max(worst, std::abs(get(newton, h) - get(gauss_newton, h)));
   BOOST_TEST(worst < 1e-6);
 }
+
+BOOST_AUTO_TEST_SUITE_END()
