@@ -41,10 +41,10 @@ namespace internal {
 // (lambda_R the multipliers of the reconstruction rows), and the same elimination gives the
 // Newton step, which converges quadratically where Gauss-Newton is linear, slow at needles
 // (mannequin-devil.off: 33 steps at a rate of 0.6 with diag(2 w)). This Lambda has negative
-// entries at needles (about 1% of the corners), and with the multipliers still far off the
-// step may go to a saddle or, having no line search, overshoot. So a step is Newton's only
-// - once the gradient is below 10 (10 to 100 times below the first one on the shared disks;
-//   from 100 on, mannequin-devil.off diverges),
+// entries at needles (200 to 450 corners on camelhead.off and mannequin-devil.off, under 1%),
+// and with the multipliers still far off the step may go to a saddle or, having no line search,
+// overshoot. So a step is Newton's only
+// - once the gradient is below 10 (with 100, mannequin-devil.off diverges),
 // - if the inertia of the KKT matrix is that of a minimum (has_minimum_inertia(), told by the
 //   solver's count of negative pivots, see `Sparse_solver_traits`; a step solved by conjugate
 //   gradients on an earlier factorization is not checked again, the next rule covers it),
@@ -125,8 +125,6 @@ public:
   // says otherwise (once or twice in a run).
   double gradient(const Angle_problem<TM>& P, const Angle_state& S)
   {
-    constexpr bool can_count_pivots =
-      requires(const Solver& s) { { s.negative_pivots() } -> std::convertible_to<std::size_t>; };
     const double before = gradient_norm_; // 0 at the start
     auto wants_newton = [&](double norm) {
       return can_count_pivots && newton_allowed_ && before > 0 && norm < newton_below_gradient;
@@ -188,6 +186,8 @@ public:
 
 private:
   static constexpr double newton_below_gradient = 10;
+  static constexpr bool can_count_pivots =
+    requires(const Solver& s) { { s.negative_pivots() } -> std::convertible_to<std::size_t>; };
 
   bool factor()
   {
@@ -203,7 +203,7 @@ private:
   // negative eigenvalues (0 with Gauss-Newton's Lambda: positive definite).
   bool has_minimum_inertia() const
   {
-    if constexpr(requires(const Solver& s) { { s.negative_pivots() } -> std::convertible_to<std::size_t>; })
+    if constexpr(can_count_pivots)
       return solver_.negative_pivots() == negative_corners_ - negative_faces_;
     else
       return false;

@@ -282,10 +282,10 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
         if(k > 0) callback(r.iterations, r.gradient_norm);
         converged = r.gradient_norm < tolerance;
         if(converged) {
-          // A Newton step from a gradient of 1e-3 ends below the tolerance with constraint
-          // residuals of about 1e-7 (its linearization error): the gradient norm does not tell
-          // them apart from the angle part. One more step, while they are above a hundredth of
-          // the tolerance (cheap: near the solution a step is a few triangular solves).
+          // A Newton step can end below the tolerance with constraint residuals up to 4e-7
+          // (nefertiti.off; its linearization error): the gradient norm does not tell them apart
+          // from the angle part. One more step, while they are above a hundredth of the
+          // tolerance (cheap: near the solution a step is a few triangular solves).
           measure_angle_residuals(P, S.alpha, r);
           converged = std::max({r.triangle_residual, r.planarity_residual, r.reconstruction_residual}) <
                       std::max(1e-2 * tolerance, 1e-11);
@@ -334,7 +334,7 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
   r.nonzeros = method.system_nonzeros();
   if constexpr(requires { method.newton_steps(); }) r.newton_steps = method.newton_steps();
   else r.newton_steps = r.iterations;
-  measure_angle_residuals(P, S.alpha, r);
+  if(!converged) measure_angle_residuals(P, S.alpha, r); // else measured by the convergence test
 
   auto angles = halfedge_map<double>(tm, 0.);
   for(std::size_t c = 0; c < P.corner_count(); ++c) put(angles, P.corner_halfedge[c], S.alpha[c]);
