@@ -315,7 +315,11 @@ static Report run_bare(const Mesh& mesh, Weights wt, int reps, double* uv_out)
     const double t2 = now_ms();
     double t3, t4;
     const char* solver;
+    // the process settings the library's SuiteSparse traits use (CHOLMOD: one thread; both:
+    // huge pages), so that ours/bare compares the work done and not the settings
+    MP::internal::use_huge_pages_in_suitesparse();
     if(is_symmetric(wt)) {
+      MP::internal::Scoped_solver_threads one_thread(1);
       Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> s;
       s.cholmod().nmethods = 1;
       s.cholmod().method[0].ordering = CHOLMOD_AMD;

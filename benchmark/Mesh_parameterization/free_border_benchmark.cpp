@@ -288,6 +288,10 @@ static Report run_bare(const Mesh& m, int reps, double* uv_out)
     outer[N] = int(pos);
     A.resizeNonZeros(pos);
     const double t2 = now_ms();
+    // the process settings the library's CHOLMOD traits use (one thread, huge pages), so that
+    // ours/bare compares the work done and not the settings
+    MP::internal::use_huge_pages_in_suitesparse();
+    MP::internal::Scoped_solver_threads one_thread(1);
     Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> s;
     s.cholmod().nmethods = 1;
     s.cholmod().method[0].ordering = CHOLMOD_AMD;

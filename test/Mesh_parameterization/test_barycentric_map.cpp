@@ -248,6 +248,10 @@ BOOST_AUTO_TEST_CASE(every_solver_gives_the_same_map)
     s.ordering = o;
     agree(s, 1e-10);
   }
+  MP::Cholmod_supernodal_llt threaded; // the process's own thread settings, 4 KB pages
+  threaded.threads = 0;
+  threaded.huge_pages = false;
+  agree(threaded, 1e-10);
 #endif
   agree(MP::Unpivoted_ldu{}, 1e-10);
   // non-symmetric weights: LU, LDU, BiCGSTAB and SOR agree too
@@ -263,6 +267,69 @@ BOOST_AUTO_TEST_CASE(every_solver_gives_the_same_map)
   BOOST_REQUIRE(MP::barycentric_map(m, other, mean_value.solver(MP::SOR_solver{})));
   BOOST_TEST(max_difference(m, reference, other) < 1e-7);
 }
+
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+// The thread limit of Cholmod_supernodal_llt holds inside a call and is undone after it, nested
+// scopes included; the huge-page allocators replace SuiteSparse's only if they are its defaults.
+BOOST_AUTO_TEST_CASE(cholmod_thread_limit_is_scoped)
+{
+  const MP::internal::Thread_control_functions& f = MP::internal::Thread_control_functions::instance();
+  if(!f.blas_set) BOOST_TEST_MESSAGE("OpenBLAS is not the BLAS here: its thread limit is not tested");
+  if(!f.omp_set_levels) BOOST_TEST_MESSAGE("no OpenMP runtime is loaded: its limit is not tested");
+  if(f.blas_set) f.blas_set(2);
+  const int blas_before = f.blas_set ? f.blas_get() : 0;
+  const int levels_before = f.omp_set_levels ? f.omp_get_levels() : 0;
+  {
+    MP::internal::Scoped_solver_threads outer(1);
+    if(f.blas_set) BOOST_TEST(f.blas_get() == 1);
+    if(f.omp_set_levels) BOOST_TEST(f.omp_get_levels() == 0);
+    {
+      MP::internal::Scoped_solver_threads inner(1);
+      if(f.blas_set) BOOST_TEST(f.blas_get() == 1);
+    }
+    if(f.blas_set) BOOST_TEST(f.blas_get() == 1); // the outer scope still holds
+    if(f.omp_set_levels) BOOST_TEST(f.omp_get_levels() == 0);
+  }
+  if(f.blas_set) BOOST_TEST(f.blas_get() == blas_before);
+  if(f.omp_set_levels) BOOST_TEST(f.omp_get_levels() == levels_before);
+  {
+    MP::internal::Scoped_solver_threads untouched(0);
+    if(f.blas_set) BOOST_TEST(f.blas_get() == blas_before);
+    if(f.omp_set_levels) BOOST_TEST(f.omp_get_levels() == levels_before);
+  }
+
+  // a factorization and a solve leave the settings as they found them, and solve correctly
+  MP::Sparse_matrix A(3, 3);
+  A.insert(0, 0) = 4;
+  A.insert(1, 0) = 1;
+  A.insert(0, 1) = 1;
+  A.insert(1, 1) = 3;
+  A.insert(2, 2) = 2;
+  A.makeCompressed();
+  MP::Dense_matrix B(3, 1), X;
+  B << 1, 2, 3;
+  MP::Cholmod_supernodal_llt s;
+  BOOST_REQUIRE(s.factor(A));
+  BOOST_REQUIRE(s.solve(B, X));
+  BOOST_TEST((A * X - B).norm() < 1e-14);
+  if(f.blas_set) BOOST_TEST(f.blas_get() == blas_before);
+  if(f.omp_set_levels) BOOST_TEST(f.omp_get_levels() == levels_before);
+
+  // the allocators: installed over the C library's (this test program installs no other)
+  BOOST_TEST(SuiteSparse_config.free_func == static_cast<void (*)(void*)>(std::free));
+#if defined(__linux__) && defined(MADV_HUGEPAGE) && SUITESPARSE_MAIN_VERSION < 7
+  BOOST_TEST(SuiteSparse_config.malloc_func == &MP::internal::huge_page_malloc);
+  BOOST_TEST(SuiteSparse_config.calloc_func == &MP::internal::huge_page_calloc);
+  BOOST_TEST(SuiteSparse_config.realloc_func == &MP::internal::huge_page_realloc);
+#endif
+  void* p = MP::internal::huge_page_calloc(std::size_t(3) << 20, 4); // 12 MB, advised, zeroed
+  BOOST_REQUIRE(p != nullptr);
+  BOOST_TEST(static_cast<unsigned char*>(p)[(std::size_t(3) << 20) * 4 - 1] == 0);
+  p = MP::internal::huge_page_realloc(p, std::size_t(16) << 20);
+  BOOST_REQUIRE(p != nullptr);
+  std::free(p);
+}
+#endif
 
 BOOST_AUTO_TEST_CASE(unpivoted_ldu_refuses_a_zero_pivot_and_the_default_solver_falls_back)
 {

@@ -10,6 +10,7 @@
 /// links CHOLMOD and defines `CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD` when it is found.
 
 #include <CGAL/Mesh_parameterization/solvers/eigen_solvers.h>
+#include <CGAL/Mesh_parameterization/solvers/internal/suitesparse_tuning.h>
 
 #include <Eigen/CholmodSupport>
 
@@ -46,10 +47,29 @@ struct Cholmod_supernodal_llt
   /// benchmark/Mesh_parameterization/solver_study.cpp)
   Cholmod_ordering ordering = Cholmod_ordering::Amd;
 
+  /// the threads the factorization and the solves may use: the limit set on OpenBLAS (when it is
+  /// the BLAS) and, at 1, on the OpenMP parallel regions of CHOLMOD, for the duration of each call
+  /// (the process's settings are restored after it); 0 leaves the process's settings alone.
+  /// One is the default because it is the fastest measured: on the 2-core test machine the
+  /// supernodes of mesh matrices are too small for threads to pay for their synchronization
+  /// (34K unknowns: 80 ms against 115 to 150 ms; 547K unknowns: 2.0 to 2.2 s against 2.8 to
+  /// 3.1 s). Where a machine has many cores and the meshes are large, try 0 or more.
+  int threads = 1;
+
+  /// whether SuiteSparse allocates its large blocks on transparent huge pages (Linux): the first
+  /// factorization of a pattern touches every page of the factor, and with 4 KB pages that costs
+  /// about as much as the factorization itself on the test machine (547K unknowns: 4.1 to 5.1 s
+  /// for the first factorization, 2.2 s for the next). The allocators are installed in SuiteSparse
+  /// once, process-wide, and only if SuiteSparse still uses the C library's `malloc`, `calloc`
+  /// and `realloc`; the memory still comes from them.
+  bool huge_pages = true;
+
   std::string_view name() const { return "CHOLMOD supernodal LLT"; }
 
   bool factor(const Matrix& A)
   {
+    if(huge_pages) internal::use_huge_pages_in_suitesparse();
+    internal::Scoped_solver_threads limit(threads);
     solver = std::make_shared<Solver>();
     cholmod_common& c = solver->cholmod();
     switch(ordering) {
@@ -68,6 +88,7 @@ struct Cholmod_supernodal_llt
   bool refactor(const Matrix& A)
   {
     if(!solver) return factor(A);
+    internal::Scoped_solver_threads limit(threads);
     solver->factorize(A);
     return solver->info() == Eigen::Success;
   }
@@ -75,6 +96,7 @@ struct Cholmod_supernodal_llt
   bool solve(const Dense_matrix& B, Dense_matrix& X)
   {
     if(!solver) return false;
+    internal::Scoped_solver_threads limit(threads);
     X = solver->solve(B);
     return solver->info() == Eigen::Success && X.allFinite();
   }

@@ -26,8 +26,9 @@ namespace Mesh_parameterization {
 /// \ingroup PkgMeshParameterizationSolvers
 /// The default solver traits, chosen by measurement (benchmark/Mesh_parameterization):
 /// - a symmetric system of fewer than `supernodal_threshold` unknowns: `Eigen_simplicial_ldlt`
-///   (on meshes of 20K to 35K faces it is 1.4 to 1.7 times faster than a supernodal
-///   factorization, whose set-up does not pay off there);
+///   (below 100K unknowns neither wins throughout: on the LSCM systems of 9K to 40K faces each
+///   is up to 1.5 times faster than the other on some mesh, e.g. face.obj 74 ms simplicial
+///   against 106 ms supernodal, camelhead.off 102 ms against 72 ms);
 /// - a larger symmetric system: `Cholmod_supernodal_llt` (AMD ordering) when the package was
 ///   configured with CHOLMOD (`CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD`), else
 ///   `Eigen_simplicial_ldlt`;
