@@ -85,7 +85,7 @@ Result spectral_conformal_map(const TriangleMesh& tm, UvMap uv,
     return r.fail(Status::Degenerate_face, "a face has zero area");
   internal::add_border_area_term(tm, offsets, 1., S);
   const Eigen::Index N = S.size();
-  const Sparse_matrix E = internal::to_sparse_matrix(S);
+  const Sparse_matrix& E = S.matrix;
   // lumped border mass
   Eigen::VectorXd mass = Eigen::VectorXd::Zero(N);
   for(auto h : halfedges(tm)) {

@@ -54,15 +54,16 @@ struct Block_system
   using vertex_descriptor = typename boost::graph_traits<TM>::vertex_descriptor;
 
   std::vector<vertex_descriptor> vertices; // vertex of index i; its unknowns are 2i (u), 2i + 1 (v)
-  std::vector<int> outer, inner;           // CSC of the 2n x 2n matrix
-  std::vector<double> values;
+  // the 2n x 2n matrix, assembled in place in its compressed columns (no triplets and no copy:
+  // on the 1M-face disk a copy of its 7M entries is 84 MB of new memory to fault in)
+  Sparse_matrix matrix;
   Dense_matrix rhs;
   std::vector<std::array<int, 2>> diagonal; // offsets of (u_i, u_i) and (v_i, v_i)
 
   Eigen::Index size() const { return Eigen::Index(2 * vertices.size()); }
   void add(int offset, double x)
   {
-    if(offset >= 0) values[std::size_t(offset)] += x;
+    if(offset >= 0) matrix.valuePtr()[offset] += x;
   }
 };
 
@@ -79,10 +80,23 @@ void build_block_pattern(const TM& tm, VertexIndex& index, HalfedgeOffsets& offs
     S.vertices.push_back(v);
   }
   const int n = int(S.vertices.size());
-  S.outer.assign(std::size_t(2 * n + 1), 0);
-  S.inner.clear();
-  // two columns per vertex, each with the vertex, its neighbours and the border cross entries
-  S.inner.reserve(2 * (std::size_t(n) + 2 * std::size_t(num_halfedges(tm))));
+  auto on_border = [&](typename GTr::halfedge_descriptor h) {
+    return face(h, tm) == GTr::null_face() || face(opposite(h, tm), tm) == GTr::null_face();
+  };
+  // column sizes first, so that the pattern is written once into the matrix's own storage; both
+  // columns of a vertex have the vertex, its neighbours and a cross entry per border edge
+  S.matrix.resize(2 * n, 2 * n);
+  int* outer = S.matrix.outerIndexPtr();
+  outer[0] = 0;
+  for(int c = 0; c < n; ++c) {
+    int count = 1;
+    for(auto hin : CGAL::halfedges_around_target(halfedge(S.vertices[std::size_t(c)], tm), tm))
+      count += on_border(hin) ? 2 : 1;
+    outer[2 * c + 1] = outer[2 * c] + count;
+    outer[2 * c + 2] = outer[2 * c + 1] + count;
+  }
+  S.matrix.resizeNonZeros(outer[2 * n]);
+  int* inner = S.matrix.innerIndexPtr();
   S.diagonal.assign(std::size_t(n), {-1, -1});
   // a row of a column: its index, the halfedge from the column's vertex (null: the diagonal)
   // and which entry of Edge_offsets it is (0 uu, 1 vv, 2 vu, 3 uv)
@@ -102,25 +116,23 @@ void build_block_pattern(const TM& tm, VertexIndex& index, HalfedgeOffsets& offs
         const typename GTr::halfedge_descriptor h = opposite(hin, tm); // from v to the neighbour
         const int r = get(index, target(h, tm));
         rows.push_back({2 * r + b, h, b});
-        if(face(h, tm) == GTr::null_face() || face(hin, tm) == GTr::null_face())
-          rows.push_back({2 * r + 1 - b, h, 2 + b});
+        if(on_border(hin)) rows.push_back({2 * r + 1 - b, h, 2 + b});
       }
       std::sort(rows.begin(), rows.end(), [](const Row& x, const Row& y) { return x.row < y.row; });
+      int offset = outer[2 * c + b];
       for(const Row& row : rows) {
-        const int offset = int(S.inner.size());
-        S.inner.push_back(row.row);
+        inner[offset] = row.row;
         if(row.h == GTr::null_halfedge()) {
-          S.diagonal[std::size_t(c)][std::size_t(b)] = offset;
+          S.diagonal[std::size_t(c)][std::size_t(b)] = offset++;
           continue;
         }
         Edge_offsets e = get(offsets, row.h);
-        (row.which == 0 ? e.uu : row.which == 1 ? e.vv : row.which == 2 ? e.vu : e.uv) = offset;
+        (row.which == 0 ? e.uu : row.which == 1 ? e.vv : row.which == 2 ? e.vu : e.uv) = offset++;
         put(offsets, row.h, e);
       }
-      S.outer[std::size_t(2 * c + b + 1)] = int(S.inner.size());
     }
   }
-  S.values.assign(S.inner.size(), 0.);
+  std::fill(S.matrix.valuePtr(), S.matrix.valuePtr() + S.matrix.nonZeros(), 0.);
   S.rhs = Dense_matrix::Zero(2 * n, 1);
 }
 
@@ -198,27 +210,22 @@ void eliminate_pins(Block_system<TM>& S, const std::vector<std::pair<int, std::a
       is_pinned[std::size_t(2 * p.first + a)] = 1;
       fixed[std::size_t(2 * p.first + a)] = p.second[std::size_t(a)];
     }
+  const int* outer = S.matrix.outerIndexPtr();
+  const int* inner = S.matrix.innerIndexPtr();
+  double* values = S.matrix.valuePtr();
   for(Eigen::Index col = 0; col < N; ++col) {
-    for(int k = S.outer[std::size_t(col)]; k < S.outer[std::size_t(col + 1)]; ++k) {
-      const int row = S.inner[std::size_t(k)];
+    for(int k = outer[col]; k < outer[col + 1]; ++k) {
+      const int row = inner[k];
       if(is_pinned[std::size_t(col)]) {
-        if(!is_pinned[std::size_t(row)]) S.rhs(row, 0) -= S.values[std::size_t(k)] * fixed[std::size_t(col)];
-        S.values[std::size_t(k)] = row == col ? 1. : 0.;
+        if(!is_pinned[std::size_t(row)]) S.rhs(row, 0) -= values[k] * fixed[std::size_t(col)];
+        values[k] = row == col ? 1. : 0.;
       } else if(is_pinned[std::size_t(row)]) {
-        S.values[std::size_t(k)] = 0.;
+        values[k] = 0.;
       }
     }
   }
   for(Eigen::Index i = 0; i < N; ++i)
     if(is_pinned[std::size_t(i)]) S.rhs(i, 0) = fixed[std::size_t(i)];
-}
-
-template <typename TM>
-Sparse_matrix to_sparse_matrix(const Block_system<TM>& S)
-{
-  const Eigen::Map<const Sparse_matrix> A(S.size(), S.size(), Eigen::Index(S.inner.size()), S.outer.data(),
-                                          S.inner.data(), S.values.data());
-  return Sparse_matrix(A);
 }
 
 // Adds, for the border halfedges of `tm` (face on the left, from s to t), -scale times the
@@ -305,7 +312,7 @@ void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool symmetric, F
   if(Result p = read_pins(tm, vpm, index, np, pins); !p) { r.fail(p.status(), p.message()); return; }
   if(Result f = fill(S, index, offsets, vpm); !f) { r.fail(f.status(), f.message()); return; }
   eliminate_pins(S, pins);
-  const Sparse_matrix A = to_sparse_matrix(S);
+  const Sparse_matrix& A = S.matrix;
   r.unknowns = std::size_t(A.rows());
   r.nonzeros = std::size_t(A.nonZeros());
   timer.lap("assembly");
