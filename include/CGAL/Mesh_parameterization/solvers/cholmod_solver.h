@@ -52,14 +52,16 @@ struct Cholmod_supernodal_llt
   /// (the process's settings are restored after it); 0 leaves the process's settings alone.
   /// One is the default because it is the fastest measured: on the 2-core test machine the
   /// supernodes of mesh matrices are too small for threads to pay for their synchronization
-  /// (34K unknowns: 80 ms against 115 to 150 ms; 547K unknowns: 2.0 to 2.2 s against 2.8 to
-  /// 3.1 s). Where a machine has many cores and the meshes are large, try 0 or more.
+  /// (refactorizations at 34K unknowns: 82 to 108 ms against 149 to 176 ms; at 547K unknowns:
+  /// 2.2 to 2.7 s against 3.1 to 3.6 s). Where a machine has many cores and the meshes are
+  /// large, try 0 or more.
   int threads = 1;
 
   /// whether SuiteSparse allocates its large blocks on transparent huge pages (Linux): the first
   /// factorization of a pattern touches every page of the factor, and with 4 KB pages that costs
-  /// about as much as the factorization itself on the test machine (547K unknowns: 4.1 to 5.1 s
-  /// for the first factorization, 2.2 s for the next). The allocators are installed in SuiteSparse
+  /// about as much as the factorization itself on the test machine (547K unknowns: ordering and
+  /// first factorization 4.9 to 5.6 s, 3.1 to 3.6 s with huge pages; the next factorization 2.2
+  /// to 2.7 s). The allocators are installed in SuiteSparse
   /// once, process-wide, and only if SuiteSparse still uses the C library's `malloc`, `calloc`
   /// and `realloc`; the memory still comes from them.
   bool huge_pages = true;

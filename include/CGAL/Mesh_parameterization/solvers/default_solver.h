@@ -26,9 +26,9 @@ namespace Mesh_parameterization {
 /// \ingroup PkgMeshParameterizationSolvers
 /// The default solver traits, chosen by measurement (benchmark/Mesh_parameterization):
 /// - a symmetric system of fewer than `supernodal_threshold` unknowns: `Eigen_simplicial_ldlt`
-///   (below 100K unknowns neither wins throughout: on the LSCM systems of 9K to 40K faces each
-///   is up to 1.5 times faster than the other on some mesh, e.g. face.obj 74 ms simplicial
-///   against 106 ms supernodal, camelhead.off 102 ms against 72 ms);
+///   (below 100K unknowns neither wins throughout: on the LSCM systems of 4.6K to 69K faces each
+///   is up to 1.5 times faster than the other on some mesh, e.g. face.obj 66 ms simplicial
+///   against 99 ms supernodal, beetle.off 247 ms against 164 ms, best of 5 `lscm()` calls);
 /// - a larger symmetric system: `Cholmod_supernodal_llt` (AMD ordering) when the package was
 ///   configured with CHOLMOD (`CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD`), else
 ///   `Eigen_simplicial_ldlt`;

@@ -31,8 +31,8 @@ struct Umfpack_lu : internal::Eigen_direct_solver<Eigen::UmfPackLU<Sparse_matrix
 
   /// whether SuiteSparse allocates its large blocks on transparent huge pages (Linux), as
   /// `Cholmod_supernodal_llt::huge_pages` does. On the test machine, where the first touch of a
-  /// 4 KB page is slow, the LU of a 17K-vertex mesh matrix takes 49 ms instead of 83 ms, and of a
-  /// 273K-vertex one 1.5 to 1.7 s (2.5 s for the first of the process) instead of 2.4 s
+  /// 4 KB page is slow, the LU of a 17K-vertex mesh matrix takes 48 to 67 ms instead of 78 to
+  /// 83 ms, and of a 273K-vertex one 1.5 to 2.5 s instead of 2.4 to 2.5 s
   bool huge_pages = true;
 
   std::string_view name() const { return "UMFPACK LU"; }

@@ -5,40 +5,44 @@
 #define CGAL_MESH_PARAMETERIZATION_SOLVERS_INTERNAL_SUITESPARSE_TUNING_H
 
 // Two process-level settings that decide how fast CHOLMOD and UMFPACK run on mesh matrices, and
-// that a caller cannot reach through Eigen's wrappers:
+// that a caller cannot reach through Eigen's wrappers (figures: refactorizations of face.obj's
+// LSCM matrix, 34K unknowns, and of its Loop subdivision, 547K, on the 2-core test machine):
 //
 // - Threads. Debian's CHOLMOD opens OpenMP parallel regions with a thread count fixed when it was
 //   built (OMP_NUM_THREADS does not lower it), and OpenBLAS runs its own thread pool. On the
 //   supernodes of a 2D mesh matrix, which are small, waking and joining those threads costs more
-//   than they compute: on the 2-core test machine one thread of each factors face.obj's LSCM
-//   matrix (34K unknowns) in 80 ms instead of 115-150 ms, and its Loop subdivision (547K
-//   unknowns) in 2.0-2.2 s instead of 2.8-3.1 s (measured with the environment variables
-//   OMP_THREAD_LIMIT and OPENBLAS_NUM_THREADS, then through this class).
-//   `Scoped_solver_threads` sets both limits for its lifetime and restores them after.
+//   than they compute: with one thread of each, 82-108 ms instead of 149-176 ms at 34K unknowns,
+//   2.2-2.7 s instead of 3.1-3.6 s at 547K. `Scoped_solver_threads` sets both limits for its
+//   lifetime and restores them after.
 //
-// - Huge pages. A factor of hundreds of megabytes is first touched page by page; on a virtual
-//   machine each 4 KB page fault is expensive: the first factorization of the 547K-unknown
-//   matrix takes 4.1-5.1 s against 2.2 s for the next one of the same pattern. Asking for
-//   transparent huge pages on large blocks (2 MB pages, 512 times fewer faults) cut it to
-//   2.6-3.4 s. `use_huge_pages_in_suitesparse()` routes SuiteSparse's allocations through malloc
-//   followed by madvise(MADV_HUGEPAGE) on blocks of 4 MB and more. The memory still comes from
-//   malloc and is released by free, so SuiteSparse users elsewhere in the process are unaffected
-//   but for the hint; an allocator the user installed is left in place.
+// - Huge pages. Touching a new 4 KB page costs a page fault, about 11 us on the test machine
+//   (first writing 1 GB: 3 s; writing it again: 0.05 s; with 2 MB pages 0.1 to 2 s, depending on
+//   how much the kernel must compact). A new factor is touched page by page: at 547K unknowns the
+//   ordering and first factorization take 4.9-5.6 s with 4 KB pages, 3.1-3.6 s with huge pages.
+//   `use_huge_pages_in_suitesparse()` routes SuiteSparse's allocations through malloc followed by
+//   madvise(MADV_HUGEPAGE) on the aligned interior of blocks of 4 MB and more. The memory still
+//   comes from malloc and is released by free, so SuiteSparse users elsewhere in the process are
+//   unaffected but for the hint; an allocator the user installed is left in place. Only
+//   SuiteSparse's blocks get the advice: they are fresh mappings every time, while the same
+//   advice on Eigen's factor made the calls after the first slower once malloc reuses memory
+//   (face.obj LSCM, best of 5: factorization 70 ms instead of 53 ms).
 //
 // Both are no-ops where the functions they need do not exist (another BLAS, no OpenMP, not
 // Linux).
 
-#include <CGAL/Mesh_parameterization/internal/huge_pages.h>
-
 #include <SuiteSparse_config.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <mutex>
 
 #if __has_include(<dlfcn.h>)
 #include <dlfcn.h>
 #define CGAL_MESH_PARAMETERIZATION_HAS_DLSYM 1
+#endif
+#if defined(__linux__) && __has_include(<sys/mman.h>)
+#include <sys/mman.h>
 #endif
 
 namespace CGAL {
@@ -131,7 +135,44 @@ private:
   int saved_levels = 0;
 };
 
-// Installs the allocators of huge_pages.h in SuiteSparse, once, if SuiteSparse still uses the C library's.
+// Asks Linux for 2 MB pages on the aligned interior of a block of 4 MB or more that is allocated
+// but not yet written; a hint, harmless where it is refused.
+inline void advise_huge_pages(void* p, std::size_t n)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
+  if(p == nullptr || n < 2 * huge) return;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + huge - 1) & ~(huge - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + n) & ~(huge - 1);
+  if(end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE); // a hint: failure is harmless
+#else
+  (void)p;
+  (void)n;
+#endif
+}
+
+// The allocators SuiteSparse gets: the C library's, then the hint.
+inline void* huge_page_malloc(std::size_t n)
+{
+  void* p = std::malloc(n);
+  advise_huge_pages(p, n);
+  return p;
+}
+inline void* huge_page_calloc(std::size_t count, std::size_t size)
+{
+  // calloc hands large blocks over as fresh, untouched zero pages, so the advice still applies
+  void* p = std::calloc(count, size);
+  if(size != 0 && count <= std::size_t(-1) / size) advise_huge_pages(p, count * size);
+  return p;
+}
+inline void* huge_page_realloc(void* old, std::size_t n)
+{
+  void* p = std::realloc(old, n);
+  advise_huge_pages(p, n);
+  return p;
+}
+
+// Installs the allocators above in SuiteSparse, once, if SuiteSparse still uses the C library's.
 inline void use_huge_pages_in_suitesparse()
 {
 #if defined(__linux__) && defined(MADV_HUGEPAGE) && defined(SUITESPARSE_MAIN_VERSION) && SUITESPARSE_MAIN_VERSION < 7
