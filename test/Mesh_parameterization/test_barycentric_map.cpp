@@ -14,6 +14,11 @@
 #include <map>
 #include <set>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#if defined(__unix__)
+#include <unistd.h>
+#endif
 
 namespace MP = CGAL::Mesh_parameterization;
 using namespace mp_test;
@@ -328,6 +333,47 @@ BOOST_AUTO_TEST_CASE(cholmod_thread_limit_is_scoped)
   p = MP::internal::huge_page_realloc(p, std::size_t(16) << 20);
   BOOST_REQUIRE(p != nullptr);
   std::free(p);
+}
+
+// An indefinite matrix: the factorization says so by its return value, and CHOLMOD writes
+// nothing on standard output (minimize_distortion() factors such matrices before shifting them).
+BOOST_AUTO_TEST_CASE(cholmod_refuses_an_indefinite_matrix_quietly)
+{
+  MP::Sparse_matrix A(2, 2), P(2, 2);
+  A.insert(0, 0) = 1;
+  A.insert(1, 0) = 2;
+  A.insert(0, 1) = 2;
+  A.insert(1, 1) = 1; // eigenvalues 3 and -1
+  A.makeCompressed();
+  P = A;
+  P.coeffRef(1, 1) = 5; // definite, same pattern
+  MP::Cholmod_supernodal_llt s;
+#if defined(__unix__)
+  std::fflush(stdout);
+  std::FILE* sink = std::tmpfile();
+  BOOST_REQUIRE(sink != nullptr);
+  const int saved = dup(1);
+  BOOST_REQUIRE(saved >= 0);
+  BOOST_REQUIRE(dup2(fileno(sink), 1) >= 0);
+#endif
+  const bool factored = s.factor(A);
+  const bool positive = s.is_positive_definite();
+  const bool refactored_definite = s.refactor(P);
+  const bool refactored_indefinite = s.refactor(A);
+#if defined(__unix__)
+  std::fflush(stdout);
+  dup2(saved, 1);
+  close(saved);
+  std::fseek(sink, 0, SEEK_END);
+  const long printed = std::ftell(sink);
+  std::fclose(sink);
+  BOOST_TEST(printed == 0);
+#endif
+  BOOST_TEST(!factored);
+  BOOST_TEST(!positive);
+  BOOST_TEST(refactored_definite);
+  BOOST_TEST(!refactored_indefinite);
+  BOOST_TEST(s.negative_pivots() == std::numeric_limits<std::size_t>::max());
 }
 #endif
 

@@ -81,6 +81,12 @@ struct Cholmod_supernodal_llt
       case Cholmod_ordering::Nesdis: c.nmethods = 1; c.method[0].ordering = CHOLMOD_NESDIS; break;
     }
     c.postorder = 1;
+    // A library does not print: CHOLMOD would write "warning: not definite" on standard output
+    // for every indefinite matrix (minimize_distortion() factors some on purpose, then shifts
+    // them); the caller learns it from the return value. An indefinite matrix also stops the
+    // factorization at the first bad pivot instead of finishing a factor nobody uses.
+    c.print = 0;
+    c.quick_return_if_not_posdef = 1;
     solver->compute(A);
     return solver->info() == Eigen::Success;
   }
