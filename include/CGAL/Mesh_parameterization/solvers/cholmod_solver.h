@@ -34,7 +34,9 @@ enum class Cholmod_ordering {
 /// \ingroup PkgMeshParameterizationSolvers
 /// CHOLMOD's supernodal \f$ LL^T \f$ factorization for symmetric positive definite matrices; with
 /// an optimized BLAS (OpenBLAS) it is the fastest solver of the package on large meshes, and the
-/// default for symmetric systems when CHOLMOD is found. Model of `Sparse_solver_traits`.
+/// default for symmetric systems when CHOLMOD is found. It prints nothing (CHOLMOD's messages are
+/// off: a matrix that is not positive definite is told by `factor()` returning false). Model of
+/// `Sparse_solver_traits`.
 struct Cholmod_supernodal_llt
 {
   using Matrix = Sparse_matrix;
