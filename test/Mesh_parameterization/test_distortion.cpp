@@ -366,6 +366,31 @@ BOOST_AUTO_TEST_CASE(start_from_uv)
   BOOST_TEST(r.energy < lscm_mips);
 }
 
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+// From 20K unknowns the default Newton solver is CHOLMOD's LL^T (the tests' meshes are smaller).
+// Given explicitly on a small disk, it finds the same minimum as the default simplicial LDL^T,
+// for MIPS and for Green-Lagrange (whose projected Hessian is singular on compressed faces,
+// minimized from the symmetric Dirichlet minimizer).
+BOOST_AUTO_TEST_CASE(supernodal_solver_gives_the_same_minimum)
+{
+  Mesh m = read_mesh(data_file("nefertiti.off"));
+  Uv uv = fresh_uv(m), other = fresh_uv(m, "v:uv_supernodal");
+  auto compare = [&](const auto& energy) {
+    const MP::Distortion_result by_default = MP::minimize_distortion(m, uv, energy);
+    const MP::Distortion_result supernodal =
+      MP::minimize_distortion(m, other, energy, MP::parameters::solver(MP::Cholmod_supernodal_llt{}));
+    BOOST_TEST_MESSAGE("  " << energy.name() << ": " << by_default.iterations << " and " << supernodal.iterations
+                            << " iterations, energies " << by_default.energy << " and " << supernodal.energy);
+    BOOST_TEST(bool(by_default), by_default.message());
+    BOOST_TEST(bool(supernodal), supernodal.message());
+    BOOST_TEST(supernodal.is_bijective());
+    BOOST_TEST(supernodal.energy == by_default.energy, boost::test_tools::tolerance(1e-6));
+  };
+  compare(MP::Mips_energy{});
+  compare(MP::Green_lagrange_energy{});
+}
+#endif
+
 BOOST_AUTO_TEST_CASE(statuses)
 {
   Mesh empty;
