@@ -367,7 +367,7 @@ BOOST_AUTO_TEST_CASE(start_from_uv)
 }
 
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
-// From 20K unknowns the default Newton solver is CHOLMOD's LL^T (the tests' meshes are smaller).
+// From 20K unknowns the default Newton solver is CHOLMOD's LL^T (the bundled meshes are smaller).
 // Given explicitly on a small disk, it finds the same minimum as the default simplicial LDL^T,
 // for MIPS and for Green-Lagrange (whose projected Hessian is singular on compressed faces,
 // minimized from the symmetric Dirichlet minimizer).
