@@ -26,9 +26,10 @@ namespace Mesh_parameterization {
 /// \ingroup PkgMeshParameterizationSolvers
 /// The default solver traits, chosen by measurement (benchmark/Mesh_parameterization):
 /// - a symmetric system of fewer than `supernodal_threshold` unknowns: `Eigen_simplicial_ldlt`
-///   (below 100K unknowns neither wins throughout: on the LSCM systems of 4.6K to 69K faces each
-///   is up to 1.5 times faster than the other on some mesh, e.g. face.obj 66 ms simplicial
-///   against 99 ms supernodal, beetle.off 247 ms against 164 ms, best of 5 `lscm()` calls);
+///   (below 100K unknowns neither wins throughout on the LSCM systems: `lscm()` on face.obj,
+///   34K faces, best of 5 in one process, 59 ms simplicial against 89 ms supernodal; on
+///   stanford-bunny.obj, 69K faces, one call in each of 5 fresh processes, 433 to 637 ms against
+///   273 to 412 ms, while up to beetle.off, 39K faces, the simplicial one still wins there);
 /// - a larger symmetric system: `Cholmod_supernodal_llt` (AMD ordering) when the package was
 ///   configured with CHOLMOD (`CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD`), else
 ///   `Eigen_simplicial_ldlt`;
