@@ -14,6 +14,7 @@
 #include <map>
 #include <set>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <limits>
 #if defined(__unix__)
@@ -376,6 +377,50 @@ BOOST_AUTO_TEST_CASE(cholmod_refuses_an_indefinite_matrix_quietly)
   BOOST_TEST(s.negative_pivots() == std::numeric_limits<std::size_t>::max());
 }
 #endif
+
+// The Hermitian factorizations of the solver traits solve a complex Hermitian system, reading
+// its lower triangle only.
+BOOST_AUTO_TEST_CASE(hermitian_factorizations_solve)
+{
+  using C = std::complex<double>;
+  const int n = 40;
+  std::vector<Eigen::Triplet<C>> t;
+  for(int i = 0; i < n; ++i) {
+    t.emplace_back(i, i, C(4 + 0.1 * i, 0));
+    if(i + 1 < n) t.emplace_back(i + 1, i, C(-1, 0.3 * std::sin(i)));
+    if(i + 7 < n) t.emplace_back(i + 7, i, C(0.2 * std::cos(i), -0.5));
+  }
+  MP::Complex_sparse_matrix lower(n, n);
+  lower.setFromTriplets(t.begin(), t.end());
+  const Eigen::MatrixXcd full = Eigen::MatrixXcd(lower).selfadjointView<Eigen::Lower>();
+  MP::Complex_dense_matrix B(n, 2), X;
+  for(int i = 0; i < n; ++i) B(i, 0) = C(1, i), B(i, 1) = C(std::sin(i), -1);
+  auto check = [&](auto solver, const std::string& expected) {
+    BOOST_TEST_CONTEXT(expected)
+    {
+      BOOST_REQUIRE(solver.factor_hermitian(lower));
+      BOOST_REQUIRE(solver.solve_hermitian(B, X));
+      BOOST_TEST((full * X - B).norm() < 1e-12 * B.norm());
+      BOOST_TEST(std::string(solver.name()) == expected);
+    }
+  };
+  check(MP::Eigen_simplicial_ldlt{}, "Eigen SimplicialLDLT");
+  check(MP::Default_solver{}, "Eigen SimplicialLDLT");
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+  check(MP::Cholmod_supernodal_llt{}, "CHOLMOD supernodal LLT");
+  MP::Default_solver supernodal;
+  supernodal.hermitian_supernodal_threshold = n;
+  check(supernodal, "CHOLMOD supernodal LLT");
+  // an indefinite Hermitian matrix: the LL^T refuses it
+  MP::Complex_sparse_matrix indefinite = lower;
+  indefinite.coeffRef(5, 5) = C(-3, 0);
+  MP::Cholmod_supernodal_llt s;
+  BOOST_TEST(!s.factor_hermitian(indefinite));
+#endif
+  // nothing factored yet
+  MP::Eigen_simplicial_ldlt fresh;
+  BOOST_TEST(!fresh.solve_hermitian(B, X));
+}
 
 BOOST_AUTO_TEST_CASE(unpivoted_ldu_refuses_a_zero_pivot_and_the_default_solver_falls_back)
 {

@@ -36,7 +36,7 @@ enum class Cholmod_ordering {
 /// an optimized BLAS (OpenBLAS) it is the fastest solver of the package on large meshes, and the
 /// default for symmetric systems when CHOLMOD is found. It prints nothing (CHOLMOD's messages are
 /// off: a matrix that is not positive definite is told by `factor()` returning false). Model of
-/// `Sparse_solver_traits`.
+/// `Sparse_solver_traits` and `Hermitian_solver_traits`.
 struct Cholmod_supernodal_llt
 {
   using Matrix = Sparse_matrix;
@@ -70,27 +70,38 @@ struct Cholmod_supernodal_llt
 
   std::string_view name() const { return "CHOLMOD supernodal LLT"; }
 
+  using Complex_matrix = Complex_sparse_matrix;
+  using Complex_dense_matrix = Mesh_parameterization::Complex_dense_matrix;
+
   bool factor(const Matrix& A)
   {
     if(huge_pages) internal::use_huge_pages_in_suitesparse();
     internal::Scoped_solver_threads limit(threads);
     solver = std::make_shared<Solver>();
-    cholmod_common& c = solver->cholmod();
-    switch(ordering) {
-      case Cholmod_ordering::Automatic: c.nmethods = 0; break;
-      case Cholmod_ordering::Amd: c.nmethods = 1; c.method[0].ordering = CHOLMOD_AMD; break;
-      case Cholmod_ordering::Metis: c.nmethods = 1; c.method[0].ordering = CHOLMOD_METIS; break;
-      case Cholmod_ordering::Nesdis: c.nmethods = 1; c.method[0].ordering = CHOLMOD_NESDIS; break;
-    }
-    c.postorder = 1;
-    // A library does not print: CHOLMOD would write "warning: not definite" on standard output
-    // for every indefinite matrix (minimize_distortion() factors some on purpose, then shifts
-    // them); the caller learns it from the return value. An indefinite matrix also stops the
-    // factorization at the first bad pivot instead of finishing a factor nobody uses.
-    c.print = 0;
-    c.quick_return_if_not_posdef = 1;
+    configure(solver->cholmod());
     solver->compute(A);
     return solver->info() == Eigen::Success;
+  }
+
+  /// factors a complex Hermitian matrix, of which only the lower triangle is read (see
+  /// `Hermitian_solver_traits`), with the same options
+  bool factor_hermitian(const Complex_matrix& A)
+  {
+    if(huge_pages) internal::use_huge_pages_in_suitesparse();
+    internal::Scoped_solver_threads limit(threads);
+    hermitian = std::make_shared<Hermitian_solver>();
+    configure(hermitian->cholmod());
+    hermitian->compute(A);
+    return hermitian->info() == Eigen::Success;
+  }
+
+  /// solves with the Hermitian matrix last factored
+  bool solve_hermitian(const Complex_dense_matrix& B, Complex_dense_matrix& X)
+  {
+    if(!hermitian) return false;
+    internal::Scoped_solver_threads limit(threads);
+    X = hermitian->solve(B);
+    return hermitian->info() == Eigen::Success && X.allFinite();
   }
 
   /// factors a matrix with the same pattern as the last one, keeping its ordering and symbolic
@@ -119,6 +130,26 @@ struct Cholmod_supernodal_llt
 
   using Solver = Eigen::CholmodSupernodalLLT<Sparse_matrix, Eigen::Lower>;
   std::shared_ptr<Solver> solver; // created by factor(): Eigen's solvers are not copyable
+  using Hermitian_solver = Eigen::CholmodSupernodalLLT<Complex_matrix, Eigen::Lower>;
+  std::shared_ptr<Hermitian_solver> hermitian; // created by factor_hermitian()
+
+private:
+  void configure(cholmod_common& c) const
+  {
+    switch(ordering) {
+      case Cholmod_ordering::Automatic: c.nmethods = 0; break;
+      case Cholmod_ordering::Amd: c.nmethods = 1; c.method[0].ordering = CHOLMOD_AMD; break;
+      case Cholmod_ordering::Metis: c.nmethods = 1; c.method[0].ordering = CHOLMOD_METIS; break;
+      case Cholmod_ordering::Nesdis: c.nmethods = 1; c.method[0].ordering = CHOLMOD_NESDIS; break;
+    }
+    c.postorder = 1;
+    // A library does not print: CHOLMOD would write "warning: not definite" on standard output
+    // for every indefinite matrix (minimize_distortion() factors some on purpose, then shifts
+    // them); the caller learns it from the return value. An indefinite matrix also stops the
+    // factorization at the first bad pivot instead of finishing a factor nobody uses.
+    c.print = 0;
+    c.quick_return_if_not_posdef = 1;
+  }
 };
 
 } // namespace Mesh_parameterization

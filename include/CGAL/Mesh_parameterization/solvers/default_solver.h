@@ -38,10 +38,13 @@ namespace Mesh_parameterization {
 ///   meets a pivot that is not clearly non-zero, a pivoting LU;
 /// - a larger non-symmetric system, or that fallback: `Umfpack_lu` when configured with UMFPACK
 ///   (`CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK`), else `Eigen_sparse_lu` (the simplicial
-///   \f$ LDU \f$ does not scale to a million faces as the multifrontal LU does).
+///   \f$ LDU \f$ does not scale to a million faces as the multifrontal LU does);
+/// - a complex Hermitian system (`factor_hermitian()`: the conformal systems, see
+///   `Hermitian_solver_traits`): `Eigen_simplicial_ldlt` below `hermitian_supernodal_threshold`
+///   complex unknowns, else `Cholmod_supernodal_llt` when configured with CHOLMOD.
 ///
 /// The algorithm says which through `set_symmetric()`; `name()` names the solver that ran.
-/// Model of `Sparse_solver_traits`.
+/// Model of `Sparse_solver_traits` and `Hermitian_solver_traits`.
 struct Default_solver
 {
   using Matrix = Sparse_matrix;
@@ -96,6 +99,35 @@ struct Default_solver
 #endif
     return simplicial.refactor(A);
   }
+  using Complex_matrix = Complex_sparse_matrix;
+  using Complex_dense_matrix = Mesh_parameterization::Complex_dense_matrix;
+
+  /// Hermitian systems with at least this many (complex) unknowns use the supernodal Cholesky
+  /// factorization. Measured on the LSCM systems, best of 5 `lscm()` calls: the simplicial
+  /// \f$ LDL^T \f$ is faster up to beetle.off (19.9K unknowns: 81 ms against 93 ms), the
+  /// supernodal one from stanford-bunny.obj (35.9K: 196 ms against 352 ms); between them they
+  /// are within 10% (camelhead.off, face.obj)
+  Eigen::Index hermitian_supernodal_threshold = 25000;
+
+  /// factors a complex Hermitian matrix (its lower triangle), see `Hermitian_solver_traits`
+  bool factor_hermitian(const Complex_matrix& A)
+  {
+    symmetric = true;
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+    use_supernodal = A.rows() >= hermitian_supernodal_threshold;
+    if(use_supernodal) return supernodal.factor_hermitian(A);
+#endif
+    return simplicial.factor_hermitian(A);
+  }
+  /// solves with the Hermitian matrix last factored
+  bool solve_hermitian(const Complex_dense_matrix& B, Complex_dense_matrix& X)
+  {
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+    if(use_supernodal) return supernodal.solve_hermitian(B, X);
+#endif
+    return simplicial.solve_hermitian(B, X);
+  }
+
   bool solve(const Dense_matrix& B, Dense_matrix& X)
   {
     if(!symmetric) return use_ldu ? ldu.solve(B, X) : general.solve(B, X);

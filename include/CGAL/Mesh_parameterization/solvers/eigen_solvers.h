@@ -13,6 +13,7 @@
 #include <Eigen/SparseLU>
 
 #include <algorithm>
+#include <complex>
 #include <cstddef>
 #include <limits>
 #include <memory>
@@ -27,6 +28,12 @@ using Sparse_matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 /// \ingroup PkgMeshParameterizationSolvers
 /// The dense right-hand-side and solution type: one column per coordinate (u and v).
 using Dense_matrix = Eigen::MatrixXd;
+/// \ingroup PkgMeshParameterizationSolvers
+/// The complex sparse matrix type of the Hermitian factorizations (`Hermitian_solver_traits`).
+using Complex_sparse_matrix = Eigen::SparseMatrix<std::complex<double>, Eigen::ColMajor, int>;
+/// \ingroup PkgMeshParameterizationSolvers
+/// The complex dense right-hand-side and solution type of the Hermitian solves.
+using Complex_dense_matrix = Eigen::MatrixXcd;
 
 namespace internal {
 
@@ -71,10 +78,30 @@ struct Eigen_direct_solver
 /// \ingroup PkgMeshParameterizationSolvers
 /// Eigen's `SimplicialLDLT` (AMD ordering): a sparse Cholesky factorization for symmetric
 /// positive definite matrices. The default symmetric solver when CHOLMOD is not available.
-/// Model of `Sparse_solver_traits`.
+/// Model of `Sparse_solver_traits` and `Hermitian_solver_traits`.
 struct Eigen_simplicial_ldlt : internal::Eigen_direct_solver<Eigen::SimplicialLDLT<Sparse_matrix>, true>
 {
+  using Complex_matrix = Complex_sparse_matrix;
+  using Complex_dense_matrix = Mesh_parameterization::Complex_dense_matrix;
+
   std::string_view name() const { return "Eigen SimplicialLDLT"; }
+
+  /// factors a complex Hermitian matrix, of which only the lower triangle is read (see
+  /// `Hermitian_solver_traits`)
+  bool factor_hermitian(const Complex_matrix& A)
+  {
+    hermitian = std::make_shared<Hermitian_solver>();
+    hermitian->compute(A);
+    return hermitian->info() == Eigen::Success;
+  }
+  /// solves with the Hermitian matrix last factored
+  bool solve_hermitian(const Complex_dense_matrix& B, Complex_dense_matrix& X)
+  {
+    if(!hermitian) return false;
+    X = hermitian->solve(B);
+    return hermitian->info() == Eigen::Success && X.allFinite();
+  }
+
   /// whether the matrix last factored is positive definite: every pivot of \f$ LDL^T \f$ is
   /// positive (the factorization itself also goes through for some indefinite matrices)
   bool is_positive_definite() const { return negative_pivots() == 0; }
@@ -86,6 +113,9 @@ struct Eigen_simplicial_ldlt : internal::Eigen_direct_solver<Eigen::SimplicialLD
     if(!solver || solver->info() != Eigen::Success) return std::numeric_limits<std::size_t>::max();
     return std::size_t((solver->vectorD().array() <= 0).count());
   }
+
+  using Hermitian_solver = Eigen::SimplicialLDLT<Complex_matrix>;
+  std::shared_ptr<Hermitian_solver> hermitian; // created by factor_hermitian()
 };
 
 /// \ingroup PkgMeshParameterizationSolvers
