@@ -463,4 +463,26 @@ BOOST_AUTO_TEST_CASE(newton_steps_need_a_pivot_count)
   BOOST_TEST(worst < 1e-6);
 }
 
+// The conversion's system is solved in its Hermitian form by the default solver, as the real
+// one by a solver without it: the same uv.
+BOOST_AUTO_TEST_CASE(angles_to_uv_hermitian_and_real)
+{
+  Mesh m = read_mesh(data_file("nefertiti.off"));
+  Uv uv = fresh_uv(m), uv2 = fresh_uv(m, "v:uv2");
+  Angles angles = fresh_angles(m, "h:angles");
+  check_converged(MP::abf_plus_plus(m, uv, MP::parameters::corner_angle_map(angles)));
+  const MP::Result a = MP::angles_to_uv(m, angles, uv);
+  const MP::Result b = MP::angles_to_uv(m, angles, uv2, MP::parameters::solver(Ldlt_without_pivot_count{}));
+  BOOST_REQUIRE_MESSAGE(bool(a), a.message());
+  BOOST_REQUIRE_MESSAGE(bool(b), b.message());
+  BOOST_TEST(a.solver == "Eigen SimplicialLDLT (complex Hermitian)");
+  BOOST_TEST(b.solver == "LDLT, no pivot count");
+  double worst = 0, size = 0;
+  for(auto v : vertices(m)) {
+    worst = std::max({worst, std::abs(get(uv, v).x() - get(uv2, v).x()), std::abs(get(uv, v).y() - get(uv2, v).y())});
+    size = std::max({size, std::abs(get(uv, v).x()), std::abs(get(uv, v).y())});
+  }
+  BOOST_TEST(worst < 1e-10 * size);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

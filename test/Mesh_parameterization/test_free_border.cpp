@@ -90,6 +90,37 @@ std::vector<Mesh_with_uv> developable_meshes()
   return {make_cylinder_patch(24, 10), make_cone_patch(10, 30), make_spiral_strip()};
 }
 
+// A symmetric solver without the Hermitian factorization: the methods solve their real
+// 2n x 2n systems with it.
+struct Real_only_ldlt
+{
+  using Matrix = MP::Sparse_matrix;
+  using Dense_matrix = MP::Dense_matrix;
+  static constexpr bool requires_symmetric = true;
+  MP::Eigen_simplicial_ldlt ldlt;
+  bool factor(const Matrix& A) { return ldlt.factor(A); }
+  bool solve(const Dense_matrix& B, Dense_matrix& X) { return ldlt.solve(B, X); }
+  std::string_view name() const { return "real LDLT"; }
+};
+static_assert(!MP::Hermitian_solver_traits<Real_only_ldlt>);
+static_assert(MP::Hermitian_solver_traits<MP::Default_solver>);
+static_assert(MP::Hermitian_solver_traits<MP::Eigen_simplicial_ldlt>);
+
+double max_uv_difference(const Mesh& m, const Uv& a, const Uv& b)
+{
+  double worst = 0;
+  for(auto v : vertices(m))
+    worst = std::max(worst, std::hypot(get(a, v).x() - get(b, v).x(), get(a, v).y() - get(b, v).y()));
+  return worst;
+}
+
+double uv_size(const Mesh& m, const Uv& a)
+{
+  double size = 0;
+  for(auto v : vertices(m)) size = std::max(size, std::hypot(get(a, v).x(), get(a, v).y()));
+  return size;
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_SUITE(free_border)
@@ -138,6 +169,105 @@ BOOST_AUTO_TEST_CASE(lscm_and_dcp_agree)
     }
     BOOST_TEST(worst < 1e-8 * size, file);
   }
+}
+
+// The conformal systems are solved as n x n Hermitian ones when the solver can: the same uv as
+// the real 2n x 2n system, with each factorization the Default_solver may choose.
+BOOST_AUTO_TEST_CASE(hermitian_and_real_systems_give_the_same_uv)
+{
+  std::vector<Mesh> meshes;
+  for(const char* f : {"nefertiti.off", "cat_head.obj"}) meshes.push_back(read_mesh(data_file(f)));
+  meshes.push_back(make_spiral_strip().mesh);
+  meshes.push_back(make_grid(12, 12, [](int i, int j) { return (i == 3 && j == 3) || (i == 8 && (j == 7 || j == 8)); }));
+  if(shared_meshes_available())
+    for(const char* f : {"camelhead.off", "three_peaks.off"}) meshes.push_back(read_mesh(shared_file(f)));
+  int k = 0;
+  for(Mesh& m : meshes) {
+    BOOST_TEST_CONTEXT("mesh " << k++ << ", " << num_faces(m) << " faces")
+    {
+      Uv real = fresh_uv(m);
+      auto herm = m.add_property_map<vertex_descriptor, Point_2>("v:uv2", Point_2(0, 0)).first;
+      const MP::Result a = MP::lscm(m, real, MP::parameters::solver(Real_only_ldlt{}));
+      BOOST_REQUIRE_MESSAGE(bool(a), a.message());
+      BOOST_TEST(a.solver == "real LDLT");
+      BOOST_TEST(a.unknowns == 2 * num_vertices(m));
+      const double tol = 1e-9 * uv_size(m, real);
+      MP::Default_solver supernodal;
+      supernodal.hermitian_supernodal_threshold = 1;
+      const MP::Result b = MP::lscm(m, herm);
+      BOOST_REQUIRE_MESSAGE(bool(b), b.message());
+      BOOST_TEST(b.solver == "Eigen SimplicialLDLT (complex Hermitian)");
+      BOOST_TEST(b.unknowns == num_vertices(m));
+      BOOST_TEST(b.nonzeros == num_vertices(m) + num_edges(m)); // the lower triangle
+      BOOST_TEST(max_uv_difference(m, real, herm) < tol);
+      BOOST_TEST(*b.flipped_faces == *a.flipped_faces);
+      const MP::Result c = MP::lscm(m, herm, MP::parameters::solver(supernodal));
+      BOOST_REQUIRE_MESSAGE(bool(c), c.message());
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+      BOOST_TEST(c.solver == "CHOLMOD supernodal LLT (complex Hermitian)");
+#endif
+      BOOST_TEST(max_uv_difference(m, real, herm) < tol);
+      // the discrete conformal map assembles the same energy from the cotangents and the border
+      BOOST_REQUIRE(MP::discrete_conformal_map(m, herm));
+      BOOST_TEST(max_uv_difference(m, real, herm) < tol);
+      BOOST_REQUIRE(MP::discrete_conformal_map(m, real, MP::parameters::solver(Real_only_ldlt{})));
+      BOOST_TEST(max_uv_difference(m, real, herm) < tol);
+      // the intrinsic mix is not symmetric: the real system, by LU
+      const MP::Result d = MP::discrete_conformal_map(m, herm, MP::parameters::conformal_weight(0.5));
+      BOOST_REQUIRE_MESSAGE(bool(d), d.message());
+      BOOST_TEST(d.solver.find("Hermitian") == std::string::npos);
+      BOOST_TEST(d.unknowns == 2 * num_vertices(m));
+    }
+  }
+}
+
+// to_hermitian() takes exactly the matrices with conformal 2x2 blocks.
+BOOST_AUTO_TEST_CASE(hermitian_form_of_a_conformal_matrix)
+{
+  using C = std::complex<double>;
+  // H = [[2, conj(h)], [h, 3]] with h = -1 + 0.5i: M(u1, u0) = -1, M(v1, u0) = 0.5,
+  // M(u1, v0) = -0.5, M(v1, v0) = -1, and M symmetric
+  auto conformal = [] {
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(4, 4);
+    M(0, 0) = M(1, 1) = 2;
+    M(2, 2) = M(3, 3) = 3;
+    M(2, 0) = M(3, 1) = -1;
+    M(3, 0) = 0.5;
+    M(2, 1) = -0.5;
+    return Eigen::MatrixXd(M.selfadjointView<Eigen::Lower>());
+  };
+  auto sparse = [](const Eigen::MatrixXd& M) {
+    MP::Sparse_matrix S = M.sparseView();
+    S.makeCompressed();
+    return S;
+  };
+  MP::Complex_sparse_matrix H;
+  const Eigen::MatrixXd M = conformal();
+  BOOST_REQUIRE(MP::internal::to_hermitian(sparse(M), H));
+  BOOST_TEST(H.rows() == 2);
+  BOOST_TEST(H.nonZeros() == 3); // the lower triangle
+  BOOST_TEST(H.coeff(0, 0) == C(2, 0));
+  BOOST_TEST(H.coeff(1, 0) == C(-1, 0.5));
+  BOOST_TEST(H.coeff(1, 1) == C(3, 0));
+  // the same solution: M x = y and H z = w
+  const Eigen::Vector4d y(1, -2, 0.5, 3);
+  const Eigen::Vector4d x = M.ldlt().solve(y);
+  Eigen::Matrix2cd Hd = Eigen::Matrix2cd(H).selfadjointView<Eigen::Lower>();
+  const Eigen::Vector2cd z = Hd.ldlt().solve(Eigen::Vector2cd(C(1, -2), C(0.5, 3)));
+  BOOST_TEST(std::abs(z(0) - C(x(0), x(1))) < 1e-14);
+  BOOST_TEST(std::abs(z(1) - C(x(2), x(3))) < 1e-14);
+  // u-u and v-v entries that differ, u-v and v-u entries that do not cancel, a cross entry in
+  // a diagonal block: no Hermitian form
+  Eigen::MatrixXd bad = M;
+  bad(3, 1) = bad(1, 3) = -1.1;
+  BOOST_TEST(!MP::internal::to_hermitian(sparse(bad), H));
+  bad = M;
+  bad(2, 1) = bad(1, 2) = 0.5;
+  BOOST_TEST(!MP::internal::to_hermitian(sparse(bad), H));
+  bad = M;
+  bad(1, 0) = bad(0, 1) = 0.25;
+  BOOST_TEST(!MP::internal::to_hermitian(sparse(bad), H));
+  BOOST_TEST(!MP::internal::to_hermitian(sparse(Eigen::MatrixXd::Identity(3, 3)), H)); // odd size
 }
 
 // The LSCM energy of course eq. 4.10, sum_T |T| |grad v - rot90 grad u|^2, of a uv map.
@@ -371,7 +501,8 @@ BOOST_AUTO_TEST_CASE(polyhedron_and_seam_mesh)
   auto huv = g.add_property_map<Mesh::Halfedge_index, Point_2>("h:uv").first;
   const MP::Result rs = MP::lscm(seam, huv);
   BOOST_REQUIRE_MESSAGE(bool(rs), rs.message());
-  BOOST_TEST(rs.unknowns == 2 * (num_vertices(g) + 5)); // the 5 slit vertices but the tip are doubled
+  // one (complex) unknown per vertex, the 5 slit vertices but the tip doubled
+  BOOST_TEST(rs.unknowns == num_vertices(g) + 5);
   const auto d = MP::distortion_metrics(seam, huv);
   BOOST_TEST(d.conformal_distortion.max - 1 < 1e-8);
   // the two copies of each slit vertex land on the same point, to rounding; the exact judge

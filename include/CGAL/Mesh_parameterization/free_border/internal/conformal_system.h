@@ -279,6 +279,65 @@ bool add_dirichlet_energy(const TM& tm, const VPM& vpm, const VertexIndex& index
   return true;
 }
 
+// The 2n x 2n symmetric matrix M of a conformal energy over (u_0, v_0, u_1, v_1, ...) has 2x2
+// blocks [[a, -b], [b, a]], the real form of the complex number a + ib acting on u + iv: the
+// u-u and v-v entries of an edge are equal, its u-v and v-u entries opposite (the area term).
+// Then M x = y is H z = w over z_i = u_i + i v_i, w_i = y_(2i) + i y_(2i+1), with the n x n
+// Hermitian H(r, c) = M(u_r, u_c) + i M(v_r, u_c). Writes the lower triangle of H (all that the
+// Hermitian factorizations read) and returns true; false, with H unspecified, if a block is not
+// of that form. The entries of a block are sums of the same terms, so they agree to rounding
+// (exactly unless the compiler contracts some products into fused multiply-adds); H takes their
+// means. M's columns are sorted.
+template <typename ComplexMatrix>
+bool to_hermitian(const Sparse_matrix& M, ComplexMatrix& H)
+{
+  using Complex = typename ComplexMatrix::Scalar;
+  const Eigen::Index n = M.rows() / 2;
+  if(M.rows() != 2 * n || M.cols() != M.rows()) return false;
+  const int* outer = M.outerIndexPtr();
+  const int* inner = M.innerIndexPtr();
+  const double* values = M.valuePtr();
+  // calls block(r, uu, vu, uv, vv) for each block row r >= c of the columns (u_c, v_c), in order
+  auto for_each_block = [&](Eigen::Index c, auto&& block) {
+    int i = outer[2 * c], j = outer[2 * c + 1];
+    const int i_end = outer[2 * c + 1], j_end = outer[2 * c + 2];
+    while(i < i_end && inner[i] < 2 * c) ++i;
+    while(j < j_end && inner[j] < 2 * c) ++j;
+    while(i < i_end || j < j_end) {
+      const int r = std::min(i < i_end ? inner[i] / 2 : int(n), j < j_end ? inner[j] / 2 : int(n));
+      double e[4] = {0., 0., 0., 0.}; // uu, vu, uv, vv
+      for(; i < i_end && inner[i] / 2 == r; ++i) e[inner[i] % 2] = values[i];
+      for(; j < j_end && inner[j] / 2 == r; ++j) e[2 + inner[j] % 2] = values[j];
+      if(!block(r, e[0], e[1], e[2], e[3])) return false;
+    }
+    return true;
+  };
+  H.resize(n, n);
+  int* h_outer = H.outerIndexPtr();
+  h_outer[0] = 0;
+  for(Eigen::Index c = 0; c < n; ++c) {
+    int count = 0;
+    for_each_block(c, [&](int, double, double, double, double) { return ++count > 0; });
+    h_outer[c + 1] = h_outer[c] + count;
+  }
+  H.resizeNonZeros(h_outer[n]);
+  int* h_inner = H.innerIndexPtr();
+  Complex* h_values = H.valuePtr();
+  for(Eigen::Index c = 0; c < n; ++c) {
+    // rounding scale: the diagonal of the column
+    const double scale = 1e-12 * std::abs(M.coeff(2 * c, 2 * c)) + 1e-300;
+    int k = h_outer[c];
+    const bool ok = for_each_block(c, [&](int r, double uu, double vu, double uv, double vv) {
+      if(!(std::abs(uu - vv) <= scale && std::abs(vu + uv) <= scale)) return false;
+      h_inner[k] = r;
+      h_values[k++] = r == c ? Complex(0.5 * (uu + vv), 0.) : Complex(0.5 * (uu + vv), 0.5 * (vu - uv));
+      return true;
+    });
+    if(!ok) return false;
+  }
+  return true;
+}
+
 // Solves the linear system of a free-border method over all the vertices with pins, on a mesh
 // already checked: pattern, `fill(S, index, offsets, vpm)` (which adds the energy and returns a
 // failed Result if it cannot), pins, one factorization, uv, validity. The status, figures and
@@ -313,6 +372,32 @@ void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool symmetric, F
   if(Result f = fill(S, index, offsets, vpm); !f) { r.fail(f.status(), f.message()); return; }
   eliminate_pins(S, pins);
   const Sparse_matrix& A = S.matrix;
+  if constexpr(Hermitian_solver_traits<Solver>) {
+    // half the unknowns; lscm() 1.1 to 1.7 times faster, 1.9 at a million faces (results.md)
+    typename Solver::Complex_matrix H;
+    if(symmetric && to_hermitian(A, H)) {
+      S.matrix = Sparse_matrix(); // not needed any more
+      r.unknowns = std::size_t(H.rows());
+      r.nonzeros = std::size_t(H.nonZeros());
+      timer.lap("assembly");
+      const bool factored = solver.factor_hermitian(H);
+      r.solver = std::string(solver.name()) + " (complex Hermitian)";
+      if(!factored) { r.fail(Status::Solver_failure, "the factorization failed (" + r.solver + ")"); return; }
+      timer.lap("factorization");
+      typename Solver::Complex_dense_matrix W(H.rows(), 1), Z;
+      for(Eigen::Index i = 0; i < H.rows(); ++i) W(i, 0) = {S.rhs(2 * i, 0), S.rhs(2 * i + 1, 0)};
+      if(!solver.solve_hermitian(W, Z)) {
+        r.fail(Status::Solver_failure, "the solve failed or gave non-finite values (" + r.solver + ")");
+        return;
+      }
+      timer.lap("solve");
+      for(std::size_t i = 0; i < S.vertices.size(); ++i)
+        put(uv, S.vertices[i], Uv_point(Z(Eigen::Index(i), 0).real(), Z(Eigen::Index(i), 0).imag()));
+      record_validity(r, tm, uv, np);
+      if(r.flipped_faces) timer.lap("validity");
+      return;
+    }
+  }
   r.unknowns = std::size_t(A.rows());
   r.nonzeros = std::size_t(A.nonZeros());
   timer.lap("assembly");
