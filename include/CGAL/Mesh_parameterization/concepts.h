@@ -156,8 +156,9 @@ concept Sparse_solver_traits =
 /// \f$\begin{pmatrix} a & -b \\ b & a \end{pmatrix}\f$, those of the complex number \f$a + ib\f$
 /// (Lévy et al. 2002 write LSCM in complex numbers): with such a solver they are solved as the
 /// \f$n \times n\f$ Hermitian system over \f$z = u + iv\f$ (`lscm()` 1.1 to 1.7 times faster on
-/// the shared meshes, its factorization 1.9 times on a million faces). `Default_solver`, `Eigen_simplicial_ldlt` and `Cholmod_supernodal_llt` are
-/// models; with any other solver the real system is solved.
+/// the shared meshes, its factorization 1.9 times on a million faces). `Default_solver`,
+/// `Eigen_simplicial_ldlt` and `Cholmod_supernodal_llt` are models; with any other solver the
+/// real system is solved.
 template <typename S>
 concept Hermitian_solver_traits =
   Sparse_solver_traits<S> &&

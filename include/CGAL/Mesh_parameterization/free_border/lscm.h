@@ -91,9 +91,10 @@ Result add_lscm_energy(const TM& tm, const VPM& vpm, const VertexIndex& index,
 /// least two pinned vertices. The energy is assembled per face, straight into the
 /// \f$2n \times 2n\f$ symmetric positive semidefinite matrix over \f$(u, v)\f$; the pins make it
 /// definite, and one Cholesky factorization solves it, of its \f$n \times n\f$ complex Hermitian
-/// form when the solver is a model of `Hermitian_solver_traits` (the default is). The border is free: its shape comes out
-/// of the minimization. The result is the same as `discrete_conformal_map()`'s with a free
-/// border (course §4.3 shows that both minimize the same energy, assembled differently).
+/// form when the solver is a model of `Hermitian_solver_traits` (the default is). The border is
+/// free: its shape comes out of the minimization. The result is the same as
+/// `discrete_conformal_map()`'s with a free border (course §4.3 shows that both minimize the
+/// same energy, assembled differently).
 ///
 /// The map is not guaranteed to be injective: the `Result` says how many faces fold and
 /// overlap (`check_validity`).
