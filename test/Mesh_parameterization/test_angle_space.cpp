@@ -407,21 +407,8 @@ BOOST_AUTO_TEST_CASE(statuses)
 }
 
 // The negative pivots that decide ABF++'s Newton steps: the solver traits count them, and a
-// solver that cannot gets Gauss-Newton steps only, which reach the same angles in more steps.
-namespace {
-struct Ldlt_without_pivot_count
-{
-  using Matrix = MP::Sparse_matrix;
-  using Dense_matrix = MP::Dense_matrix;
-  static constexpr bool requires_symmetric = true;
-  MP::Eigen_simplicial_ldlt ldlt;
-  bool factor(const Matrix& A) { return ldlt.factor(A); }
-  bool refactor(const Matrix& A) { return ldlt.refactor(A); }
-  bool solve(const Dense_matrix& B, Dense_matrix& X) { return ldlt.solve(B, X); }
-  std::string_view name() const { return "LDLT, no pivot count"; }
-};
-} // namespace
-
+// solver that cannot (Plain_ldlt) gets Gauss-Newton steps only, which reach the same angles in
+// more steps.
 BOOST_AUTO_TEST_CASE(newton_steps_need_a_pivot_count)
 {
   MP::Sparse_matrix definite(3, 3), indefinite(3, 3);
@@ -451,7 +438,7 @@ BOOST_AUTO_TEST_CASE(newton_steps_need_a_pivot_count)
   Angles newton = fresh_angles(m, "h:newton"), gauss_newton = fresh_angles(m, "h:gauss_newton");
   const MP::Angle_space_result a = MP::abf_plus_plus(m, uv, MP::parameters::corner_angle_map(newton));
   const MP::Angle_space_result b =
-    MP::abf_plus_plus(m, uv2, MP::parameters::corner_angle_map(gauss_newton).solver(Ldlt_without_pivot_count{}));
+    MP::abf_plus_plus(m, uv2, MP::parameters::corner_angle_map(gauss_newton).solver(Plain_ldlt{}));
   check_converged(a);
   check_converged(b);
   BOOST_TEST(a.newton_steps >= 1u);
@@ -472,11 +459,11 @@ BOOST_AUTO_TEST_CASE(angles_to_uv_hermitian_and_real)
   Angles angles = fresh_angles(m, "h:angles");
   check_converged(MP::abf_plus_plus(m, uv, MP::parameters::corner_angle_map(angles)));
   const MP::Result a = MP::angles_to_uv(m, angles, uv);
-  const MP::Result b = MP::angles_to_uv(m, angles, uv2, MP::parameters::solver(Ldlt_without_pivot_count{}));
+  const MP::Result b = MP::angles_to_uv(m, angles, uv2, MP::parameters::solver(Plain_ldlt{}));
   BOOST_REQUIRE_MESSAGE(bool(a), a.message());
   BOOST_REQUIRE_MESSAGE(bool(b), b.message());
   BOOST_TEST(a.solver == "Eigen SimplicialLDLT (complex Hermitian)");
-  BOOST_TEST(b.solver == "LDLT, no pivot count");
+  BOOST_TEST(b.solver == "plain LDLT");
   double worst = 0, size = 0;
   for(auto v : vertices(m)) {
     worst = std::max({worst, std::abs(get(uv, v).x() - get(uv2, v).x()), std::abs(get(uv, v).y() - get(uv2, v).y())});

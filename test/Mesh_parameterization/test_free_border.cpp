@@ -90,19 +90,7 @@ std::vector<Mesh_with_uv> developable_meshes()
   return {make_cylinder_patch(24, 10), make_cone_patch(10, 30), make_spiral_strip()};
 }
 
-// A symmetric solver without the Hermitian factorization: the methods solve their real
-// 2n x 2n systems with it.
-struct Real_only_ldlt
-{
-  using Matrix = MP::Sparse_matrix;
-  using Dense_matrix = MP::Dense_matrix;
-  static constexpr bool requires_symmetric = true;
-  MP::Eigen_simplicial_ldlt ldlt;
-  bool factor(const Matrix& A) { return ldlt.factor(A); }
-  bool solve(const Dense_matrix& B, Dense_matrix& X) { return ldlt.solve(B, X); }
-  std::string_view name() const { return "real LDLT"; }
-};
-static_assert(!MP::Hermitian_solver_traits<Real_only_ldlt>);
+static_assert(!MP::Hermitian_solver_traits<Plain_ldlt>);
 static_assert(MP::Hermitian_solver_traits<MP::Default_solver>);
 static_assert(MP::Hermitian_solver_traits<MP::Eigen_simplicial_ldlt>);
 
@@ -162,12 +150,7 @@ BOOST_AUTO_TEST_CASE(lscm_and_dcp_agree)
     BOOST_REQUIRE(MP::discrete_conformal_map(m, b));
     BOOST_TEST(similarity_distance(m, a, b) < 1e-8, file);
     // with the same pins, not even a similarity apart
-    double worst = 0, size = 0;
-    for(auto v : vertices(m)) {
-      worst = std::max(worst, std::hypot(get(a, v).x() - get(b, v).x(), get(a, v).y() - get(b, v).y()));
-      size = std::max(size, std::hypot(get(a, v).x(), get(a, v).y()));
-    }
-    BOOST_TEST(worst < 1e-8 * size, file);
+    BOOST_TEST(max_uv_difference(m, a, b) < 1e-8 * uv_size(m, a), file);
   }
 }
 
@@ -187,9 +170,9 @@ BOOST_AUTO_TEST_CASE(hermitian_and_real_systems_give_the_same_uv)
     {
       Uv real = fresh_uv(m);
       auto herm = m.add_property_map<vertex_descriptor, Point_2>("v:uv2", Point_2(0, 0)).first;
-      const MP::Result a = MP::lscm(m, real, MP::parameters::solver(Real_only_ldlt{}));
+      const MP::Result a = MP::lscm(m, real, MP::parameters::solver(Plain_ldlt{}));
       BOOST_REQUIRE_MESSAGE(bool(a), a.message());
-      BOOST_TEST(a.solver == "real LDLT");
+      BOOST_TEST(a.solver == "plain LDLT");
       BOOST_TEST(a.unknowns == 2 * num_vertices(m));
       const double tol = 1e-9 * uv_size(m, real);
       MP::Default_solver supernodal;
@@ -210,7 +193,7 @@ BOOST_AUTO_TEST_CASE(hermitian_and_real_systems_give_the_same_uv)
       // the discrete conformal map assembles the same energy from the cotangents and the border
       BOOST_REQUIRE(MP::discrete_conformal_map(m, herm));
       BOOST_TEST(max_uv_difference(m, real, herm) < tol);
-      BOOST_REQUIRE(MP::discrete_conformal_map(m, real, MP::parameters::solver(Real_only_ldlt{})));
+      BOOST_REQUIRE(MP::discrete_conformal_map(m, real, MP::parameters::solver(Plain_ldlt{})));
       BOOST_TEST(max_uv_difference(m, real, herm) < tol);
       // the intrinsic mix is not symmetric: the real system, by LU
       const MP::Result d = MP::discrete_conformal_map(m, herm, MP::parameters::conformal_weight(0.5));

@@ -5,10 +5,12 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Mesh_parameterization/solvers/eigen_solvers.h>
 
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace mp_test {
@@ -18,6 +20,21 @@ using Point_2 = Kernel::Point_2;
 using Point_3 = Kernel::Point_3;
 using Mesh = CGAL::Surface_mesh<Point_3>;
 using vertex_descriptor = Mesh::Vertex_index;
+
+// An LDL^T with only what Sparse_solver_traits requires, and refactor(): no Hermitian form (the
+// methods solve their real systems) and no count of negative pivots (abf_plus_plus() takes no
+// Newton step).
+struct Plain_ldlt
+{
+  using Matrix = CGAL::Mesh_parameterization::Sparse_matrix;
+  using Dense_matrix = CGAL::Mesh_parameterization::Dense_matrix;
+  static constexpr bool requires_symmetric = true;
+  CGAL::Mesh_parameterization::Eigen_simplicial_ldlt ldlt;
+  bool factor(const Matrix& A) { return ldlt.factor(A); }
+  bool refactor(const Matrix& A) { return ldlt.refactor(A); }
+  bool solve(const Dense_matrix& B, Dense_matrix& X) { return ldlt.solve(B, X); }
+  std::string_view name() const { return "plain LDLT"; }
+};
 
 // a mesh of the bundled data/ folder
 inline std::string data_file(const std::string& name) { return std::string(MP_TEST_DATA_DIR) + "/" + name; }

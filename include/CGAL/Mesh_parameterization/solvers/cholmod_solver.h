@@ -73,36 +73,14 @@ struct Cholmod_supernodal_llt
   using Complex_matrix = Complex_sparse_matrix;
   using Complex_dense_matrix = Mesh_parameterization::Complex_dense_matrix;
 
-  bool factor(const Matrix& A)
-  {
-    if(huge_pages) internal::use_huge_pages_in_suitesparse();
-    internal::Scoped_solver_threads limit(threads);
-    solver = std::make_shared<Solver>();
-    configure(solver->cholmod());
-    solver->compute(A);
-    return solver->info() == Eigen::Success;
-  }
+  bool factor(const Matrix& A) { return compute(solver, A); }
 
   /// factors a complex Hermitian matrix, of which only the lower triangle is read (see
   /// `Hermitian_solver_traits`), with the same options
-  bool factor_hermitian(const Complex_matrix& A)
-  {
-    if(huge_pages) internal::use_huge_pages_in_suitesparse();
-    internal::Scoped_solver_threads limit(threads);
-    hermitian = std::make_shared<Hermitian_solver>();
-    configure(hermitian->cholmod());
-    hermitian->compute(A);
-    return hermitian->info() == Eigen::Success;
-  }
+  bool factor_hermitian(const Complex_matrix& A) { return compute(hermitian, A); }
 
   /// solves with the Hermitian matrix last factored
-  bool solve_hermitian(const Complex_dense_matrix& B, Complex_dense_matrix& X)
-  {
-    if(!hermitian) return false;
-    internal::Scoped_solver_threads limit(threads);
-    X = hermitian->solve(B);
-    return hermitian->info() == Eigen::Success && X.allFinite();
-  }
+  bool solve_hermitian(const Complex_dense_matrix& B, Complex_dense_matrix& X) { return solve_with(hermitian, B, X); }
 
   /// factors a matrix with the same pattern as the last one, keeping its ordering and symbolic
   /// analysis (the iterations of `abf_plus_plus()` do this)
@@ -114,13 +92,7 @@ struct Cholmod_supernodal_llt
     return solver->info() == Eigen::Success;
   }
 
-  bool solve(const Dense_matrix& B, Dense_matrix& X)
-  {
-    if(!solver) return false;
-    internal::Scoped_solver_threads limit(threads);
-    X = solver->solve(B);
-    return solver->info() == Eigen::Success && X.allFinite();
-  }
+  bool solve(const Dense_matrix& B, Dense_matrix& X) { return solve_with(solver, B, X); }
 
   /// whether the matrix last factored is positive definite (an \f$ LL^T \f$ factorization
   /// fails on any other)
@@ -134,6 +106,25 @@ struct Cholmod_supernodal_llt
   std::shared_ptr<Hermitian_solver> hermitian; // created by factor_hermitian()
 
 private:
+  // a new factorization (real or complex) with this object's options
+  template <typename S, typename M>
+  bool compute(std::shared_ptr<S>& s, const M& A)
+  {
+    if(huge_pages) internal::use_huge_pages_in_suitesparse();
+    internal::Scoped_solver_threads limit(threads);
+    s = std::make_shared<S>();
+    configure(s->cholmod());
+    s->compute(A);
+    return s->info() == Eigen::Success;
+  }
+  template <typename S, typename D>
+  bool solve_with(const std::shared_ptr<S>& s, const D& B, D& X) const
+  {
+    if(!s) return false;
+    internal::Scoped_solver_threads limit(threads);
+    X = s->solve(B);
+    return s->info() == Eigen::Success && X.allFinite();
+  }
   void configure(cholmod_common& c) const
   {
     switch(ordering) {

@@ -104,9 +104,9 @@ struct Default_solver
 
   /// Hermitian systems with at least this many (complex) unknowns use the supernodal Cholesky
   /// factorization. Measured on the LSCM systems, best of 5 `lscm()` calls: the simplicial
-  /// \f$ LDL^T \f$ is faster up to beetle.off (19.9K unknowns: 81 ms against 93 ms), the
-  /// supernodal one from stanford-bunny.obj (34.8K: 196 ms against 352 ms); between them they
-  /// are within 10% (camelhead.off, face.obj)
+  /// \f$ LDL^T \f$ is faster or within 10% up to beetle.off (19.9K unknowns: 81 ms against
+  /// 93 ms; camelhead.off, 11.4K, and face.obj, 17.2K, within 10%), the supernodal one from
+  /// stanford-bunny.obj (34.8K: 196 ms against 352 ms)
   Eigen::Index hermitian_supernodal_threshold = 25000;
 
   /// factors a complex Hermitian matrix (its lower triangle), see `Hermitian_solver_traits`

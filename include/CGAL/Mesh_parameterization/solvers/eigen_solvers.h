@@ -39,12 +39,13 @@ namespace internal {
 
 inline bool all_finite(const Dense_matrix& X) { return X.allFinite(); }
 
-// A direct Eigen solver: analyze + factorize once, then solve every column.
+// A direct Eigen solver: analyze + factorize once, then solve every column. Its matrices are
+// those of the Eigen solver (real, or complex for the Hermitian factorization).
 template <typename Solver, bool symmetric>
 struct Eigen_direct_solver
 {
-  using Matrix = Sparse_matrix;
-  using Dense_matrix = Mesh_parameterization::Dense_matrix;
+  using Matrix = typename Solver::MatrixType;
+  using Dense_matrix = Eigen::Matrix<typename Matrix::Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   static constexpr bool requires_symmetric = symmetric;
 
   bool factor(const Matrix& A)
@@ -65,7 +66,7 @@ struct Eigen_direct_solver
   {
     if(!solver) return false;
     X = solver->solve(B);
-    return solver->info() == Eigen::Success && all_finite(X);
+    return solver->info() == Eigen::Success && X.allFinite();
   }
 
   // Eigen's solvers are not copyable; traits are (they are passed by value as options), so the
@@ -88,19 +89,9 @@ struct Eigen_simplicial_ldlt : internal::Eigen_direct_solver<Eigen::SimplicialLD
 
   /// factors a complex Hermitian matrix, of which only the lower triangle is read (see
   /// `Hermitian_solver_traits`)
-  bool factor_hermitian(const Complex_matrix& A)
-  {
-    hermitian = std::make_shared<Hermitian_solver>();
-    hermitian->compute(A);
-    return hermitian->info() == Eigen::Success;
-  }
+  bool factor_hermitian(const Complex_matrix& A) { return hermitian.factor(A); }
   /// solves with the Hermitian matrix last factored
-  bool solve_hermitian(const Complex_dense_matrix& B, Complex_dense_matrix& X)
-  {
-    if(!hermitian) return false;
-    X = hermitian->solve(B);
-    return hermitian->info() == Eigen::Success && X.allFinite();
-  }
+  bool solve_hermitian(const Complex_dense_matrix& B, Complex_dense_matrix& X) { return hermitian.solve(B, X); }
 
   /// whether the matrix last factored is positive definite: every pivot of \f$ LDL^T \f$ is
   /// positive (the factorization itself also goes through for some indefinite matrices)
@@ -114,8 +105,7 @@ struct Eigen_simplicial_ldlt : internal::Eigen_direct_solver<Eigen::SimplicialLD
     return std::size_t((solver->vectorD().array() <= 0).count());
   }
 
-  using Hermitian_solver = Eigen::SimplicialLDLT<Complex_matrix>;
-  std::shared_ptr<Hermitian_solver> hermitian; // created by factor_hermitian()
+  internal::Eigen_direct_solver<Eigen::SimplicialLDLT<Complex_matrix>, true> hermitian;
 };
 
 /// \ingroup PkgMeshParameterizationSolvers

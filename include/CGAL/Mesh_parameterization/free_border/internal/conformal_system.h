@@ -371,44 +371,43 @@ void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool symmetric, F
   if(Result p = read_pins(tm, vpm, index, np, pins); !p) { r.fail(p.status(), p.message()); return; }
   if(Result f = fill(S, index, offsets, vpm); !f) { r.fail(f.status(), f.message()); return; }
   eliminate_pins(S, pins);
-  const Sparse_matrix& A = S.matrix;
+  auto factorization_failed = [&] { r.fail(Status::Solver_failure, "the factorization failed (" + r.solver + ")"); };
+  auto solve_failed = [&] {
+    r.fail(Status::Solver_failure, "the solve failed or gave non-finite values (" + r.solver + ")");
+  };
+  Dense_matrix X;
+  bool hermitian = false;
   if constexpr(Hermitian_solver_traits<Solver>) {
-    // half the unknowns; lscm() 1.1 to 1.7 times faster, 1.9 at a million faces (results.md)
+    // half the unknowns; lscm() 1.1 to 1.7 times faster, its factorization 1.9 times at a
+    // million faces (results.md)
     typename Solver::Complex_matrix H;
-    if(symmetric && to_hermitian(A, H)) {
+    hermitian = symmetric && to_hermitian(S.matrix, H);
+    if(hermitian) {
       S.matrix = Sparse_matrix(); // not needed any more
       r.unknowns = std::size_t(H.rows());
       r.nonzeros = std::size_t(H.nonZeros());
       timer.lap("assembly");
       const bool factored = solver.factor_hermitian(H);
       r.solver = std::string(solver.name()) + " (complex Hermitian)";
-      if(!factored) { r.fail(Status::Solver_failure, "the factorization failed (" + r.solver + ")"); return; }
+      if(!factored) return factorization_failed();
       timer.lap("factorization");
       typename Solver::Complex_dense_matrix W(H.rows(), 1), Z;
       for(Eigen::Index i = 0; i < H.rows(); ++i) W(i, 0) = {S.rhs(2 * i, 0), S.rhs(2 * i + 1, 0)};
-      if(!solver.solve_hermitian(W, Z)) {
-        r.fail(Status::Solver_failure, "the solve failed or gave non-finite values (" + r.solver + ")");
-        return;
-      }
-      timer.lap("solve");
-      for(std::size_t i = 0; i < S.vertices.size(); ++i)
-        put(uv, S.vertices[i], Uv_point(Z(Eigen::Index(i), 0).real(), Z(Eigen::Index(i), 0).imag()));
-      record_validity(r, tm, uv, np);
-      if(r.flipped_faces) timer.lap("validity");
-      return;
+      if(!solver.solve_hermitian(W, Z)) return solve_failed();
+      X.resize(2 * H.rows(), 1);
+      for(Eigen::Index i = 0; i < H.rows(); ++i) X(2 * i, 0) = Z(i, 0).real(), X(2 * i + 1, 0) = Z(i, 0).imag();
     }
   }
-  r.unknowns = std::size_t(A.rows());
-  r.nonzeros = std::size_t(A.nonZeros());
-  timer.lap("assembly");
-  const bool factored = solver.factor(A);
-  r.solver = std::string(solver.name());
-  if(!factored) { r.fail(Status::Solver_failure, "the factorization failed (" + r.solver + ")"); return; }
-  timer.lap("factorization");
-  Dense_matrix X;
-  if(!solver.solve(S.rhs, X)) {
-    r.fail(Status::Solver_failure, "the solve failed or gave non-finite values (" + r.solver + ")");
-    return;
+  if(!hermitian) {
+    const Sparse_matrix& A = S.matrix;
+    r.unknowns = std::size_t(A.rows());
+    r.nonzeros = std::size_t(A.nonZeros());
+    timer.lap("assembly");
+    const bool factored = solver.factor(A);
+    r.solver = std::string(solver.name());
+    if(!factored) return factorization_failed();
+    timer.lap("factorization");
+    if(!solver.solve(S.rhs, X)) return solve_failed();
   }
   timer.lap("solve");
   for(std::size_t i = 0; i < S.vertices.size(); ++i)
