@@ -7,6 +7,7 @@
 #   angle_space_benchmark  : abf_plus_plus() and abf() (with lscm() for comparison) on the shared meshes
 #   non_linear_benchmark   : minimize_distortion() (MIPS, symmetric Dirichlet, L2 stretch; Newton and
 #                            the classical vertex relaxation) on the shared open disks
+#   supernodal_study       : the package's symmetric systems, Eigen simplicial LDL^T vs CHOLMOD supernodal
 # All but judges_benchmark, cutting_benchmark, angle_space_benchmark and non_linear_benchmark need SuiteSparse (CHOLMOD, UMFPACK) for
 # their bare solves, independently of how the library itself was configured.
 
@@ -82,3 +83,11 @@ endif()
 
 add_executable(solver_study solver_study.cpp)
 target_link_libraries(solver_study PRIVATE CGAL::CGAL Eigen3::Eigen mp_benchmark_suitesparse)
+
+# The package's symmetric systems (captured from the algorithms) factored by Eigen's simplicial
+# LDL^T and by CHOLMOD's supernodal LL^T with two amalgamation settings: the measurements behind
+# the solver thresholds and Cholmod_supernodal_llt::amalgamation_columns.
+add_executable(supernodal_study supernodal_study.cpp)
+target_link_libraries(supernodal_study PRIVATE CGAL::Mesh_parameterization mp_benchmark_suitesparse)
+target_compile_definitions(supernodal_study PRIVATE
+  MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")

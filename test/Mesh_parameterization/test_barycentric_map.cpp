@@ -422,6 +422,74 @@ BOOST_AUTO_TEST_CASE(hermitian_factorizations_solve)
   BOOST_TEST(!fresh.solve_hermitian(B, X));
 }
 
+// The default solver factors a system whose factor is sparse simplicially, and one whose factor
+// is dense supernodally (when CHOLMOD is there), or simplicially when the caller needs the
+// inertia; moving between the two on one pattern gives the right answers.
+BOOST_AUTO_TEST_CASE(default_solver_chooses_by_fill_and_inertia)
+{
+  // a path (its factor has one entry per column) and a dense matrix (119 per column in the
+  // first): diagonally dominant, so the signs of the diagonal are those of the eigenvalues
+  auto matrix = [](int n, bool dense, int negative) {
+    std::vector<Eigen::Triplet<double>> t;
+    for(int j = 0; j < n; ++j)
+      for(int i = j; i < n; ++i) {
+        if(i == j) t.emplace_back(i, j, j < negative ? -double(n) : double(n));
+        else if(dense || i == j + 1) t.emplace_back(i, j, 1. / (1 + i - j));
+      }
+    MP::Sparse_matrix lower(n, n);
+    lower.setFromTriplets(t.begin(), t.end());
+    return MP::Sparse_matrix(lower.selfadjointView<Eigen::Lower>());
+  };
+  const int n = 120;
+  const MP::Sparse_matrix path = matrix(n, false, 0), dense = matrix(n, true, 0), indefinite = matrix(n, true, 5);
+  const MP::Dense_matrix B = MP::Dense_matrix::Ones(n, 1);
+  MP::Dense_matrix X;
+  auto solves = [&](MP::Default_solver& s, const MP::Sparse_matrix& A) {
+    return s.solve(B, X) && (A * X - B).norm() < 1e-12 * B.norm();
+  };
+  MP::Default_solver s;
+  s.set_symmetric(true);
+  BOOST_REQUIRE(s.factor(path));
+  BOOST_TEST(std::string(s.name()) == "Eigen SimplicialLDLT");
+  BOOST_TEST(solves(s, path));
+  BOOST_REQUIRE(s.factor(dense));
+  BOOST_TEST(solves(s, dense));
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+  BOOST_TEST(std::string(s.name()) == "CHOLMOD supernodal LLT");
+  BOOST_TEST(s.negative_pivots() == 0u);
+  // the same pattern with 5 negative eigenvalues: the LL^T refuses it, the LDL^T counts them
+  BOOST_TEST(!s.refactor(indefinite));
+  s.set_inertia_needed(true);
+  BOOST_REQUIRE(s.refactor(indefinite));
+  BOOST_TEST(std::string(s.name()) == "Eigen SimplicialLDLT");
+  BOOST_TEST(s.negative_pivots() == 5u);
+  BOOST_TEST(solves(s, indefinite));
+  s.set_inertia_needed(false);
+  BOOST_REQUIRE(s.refactor(dense));
+  BOOST_TEST(std::string(s.name()) == "CHOLMOD supernodal LLT");
+  BOOST_TEST(solves(s, dense));
+  // a higher fill threshold keeps the simplicial factorization
+  MP::Default_solver t;
+  t.set_symmetric(true);
+  t.supernodal_fill = n;
+  BOOST_REQUIRE(t.factor(dense));
+  BOOST_TEST(std::string(t.name()) == "Eigen SimplicialLDLT");
+  // the Hermitian factorization chooses likewise
+  const MP::Complex_sparse_matrix path_c = path.cast<std::complex<double>>().triangularView<Eigen::Lower>();
+  const MP::Complex_sparse_matrix dense_c = dense.cast<std::complex<double>>().triangularView<Eigen::Lower>();
+  const MP::Complex_dense_matrix Bc = MP::Complex_dense_matrix::Ones(n, 1);
+  MP::Complex_dense_matrix Xc;
+  BOOST_REQUIRE(s.factor_hermitian(path_c));
+  BOOST_TEST(std::string(s.name()) == "Eigen SimplicialLDLT");
+  BOOST_REQUIRE(s.factor_hermitian(dense_c));
+  BOOST_TEST(std::string(s.name()) == "CHOLMOD supernodal LLT");
+  BOOST_REQUIRE(s.solve_hermitian(Bc, Xc));
+  BOOST_TEST((dense.cast<std::complex<double>>() * Xc - Bc).norm() < 1e-12 * Bc.norm());
+#else
+  BOOST_TEST(std::string(s.name()) == "Eigen SimplicialLDLT");
+#endif
+}
+
 BOOST_AUTO_TEST_CASE(unpivoted_ldu_refuses_a_zero_pivot_and_the_default_solver_falls_back)
 {
   // [[0, 1], [1, 1]] has an LU factorization only with a row exchange

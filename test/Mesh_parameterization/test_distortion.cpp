@@ -321,6 +321,8 @@ BOOST_AUTO_TEST_CASE(vertex_relaxation_and_multiresolution)
   BOOST_REQUIRE(bool(newton));
   BOOST_TEST(newton.factorizations >= 1u);
   BOOST_TEST(newton.factorizations <= newton.iterations);
+  // the solver that factored the (symmetric) Newton matrices, not an LU
+  BOOST_TEST((newton.solver == "Eigen SimplicialLDLT" || newton.solver == "CHOLMOD supernodal LLT"), newton.solver);
   std::size_t flipped = 0, increases = 0;
   double last = std::numeric_limits<double>::infinity();
   const MP::Distortion_result relaxed = MP::minimize_distortion(
@@ -385,6 +387,7 @@ BOOST_AUTO_TEST_CASE(supernodal_solver_gives_the_same_minimum)
     BOOST_TEST(bool(supernodal), supernodal.message());
     BOOST_TEST(supernodal.is_bijective());
     BOOST_TEST(supernodal.energy == by_default.energy, boost::test_tools::tolerance(1e-6));
+    BOOST_TEST(supernodal.solver == "CHOLMOD supernodal LLT");
   };
   compare(MP::Mips_energy{});
   compare(MP::Green_lagrange_energy{});

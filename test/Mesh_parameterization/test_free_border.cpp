@@ -177,7 +177,7 @@ BOOST_AUTO_TEST_CASE(hermitian_and_real_systems_give_the_same_uv)
       const double tol = 1e-9 * uv_size(m, real);
       MP::Default_solver supernodal;
       supernodal.hermitian_supernodal_threshold = 1;
-      const MP::Result b = MP::lscm(m, herm);
+      const MP::Result b = MP::lscm(m, herm, MP::parameters::solver(MP::Eigen_simplicial_ldlt{}));
       BOOST_REQUIRE_MESSAGE(bool(b), b.message());
       BOOST_TEST(b.solver == "Eigen SimplicialLDLT (complex Hermitian)");
       BOOST_TEST(b.unknowns == num_vertices(m));
@@ -189,6 +189,11 @@ BOOST_AUTO_TEST_CASE(hermitian_and_real_systems_give_the_same_uv)
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
       BOOST_TEST(c.solver == "CHOLMOD supernodal LLT (complex Hermitian)");
 #endif
+      BOOST_TEST(max_uv_difference(m, real, herm) < tol);
+      // the default solver picks one of the two by the fill of the factor
+      const MP::Result by_default = MP::lscm(m, herm);
+      BOOST_REQUIRE_MESSAGE(bool(by_default), by_default.message());
+      BOOST_TEST((by_default.solver == b.solver || by_default.solver == c.solver), by_default.solver);
       BOOST_TEST(max_uv_difference(m, real, herm) < tol);
       // the discrete conformal map assembles the same energy from the cotangents and the border
       BOOST_REQUIRE(MP::discrete_conformal_map(m, herm));

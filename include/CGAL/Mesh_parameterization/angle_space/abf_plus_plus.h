@@ -191,6 +191,11 @@ private:
 
   bool factor()
   {
+    // A Newton matrix that must have negative eigenvalues (negative_corners_ > negative_faces_,
+    // see has_minimum_inertia(): three_peaks.off, mannequin-devil.off) needs a factorization
+    // that counts them; otherwise a successful LL^T shows that there are none, as it must.
+    if constexpr(requires { solver_.set_inertia_needed(true); })
+      solver_.set_inertia_needed(newton_ && negative_corners_ > negative_faces_);
     if constexpr(requires { solver_.refactor(A_); }) return factored_ ? solver_.refactor(A_) : solver_.factor(A_);
     else return solver_.factor(A_);
   }
@@ -418,8 +423,11 @@ private:
 /// \f$\sum \log\sin\alpha_{k\oplus 1} = \sum \log\sin\alpha_{k\ominus 1}\f$: the same
 /// constraint, better scaled at high valences. A step is Newton's only when the solver can count
 /// the negative pivots of its factorization (`Default_solver`, `Eigen_simplicial_ldlt`; with
-/// `Cholmod_supernodal_llt` only where the reduced matrix is positive definite) and they show a
-/// minimum; `Angle_space_result::newton_steps` tells how many were. The iteration stops when the
+/// `Cholmod_supernodal_llt` only where the reduced matrix must be positive definite) and they
+/// show a minimum; `Angle_space_result::newton_steps` tells how many were. `Default_solver`
+/// factors the reduced matrix supernodally where its fill says so, except the Newton matrices
+/// that must have negative eigenvalues, whose count only the simplicial \f$ LDL^T \f$ tells
+/// (`Default_solver::set_inertia_needed()`). The iteration stops when the
 /// norm of the gradient of the Lagrangian is below `tolerance` and the constraint residuals are
 /// below a hundredth of it.
 ///
@@ -473,11 +481,6 @@ Angle_space_result abf_plus_plus(const TriangleMesh& tm, UvMap uv,
   auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_solver{});
   using Solver = std::remove_cv_t<decltype(solver)>;
   static_assert(Sparse_solver_traits<Solver>, "the `solver` named parameter must be a model of Sparse_solver_traits");
-  // The reduced matrix has full 2x2 blocks per edge: more fill than the systems the default
-  // threshold was measured on, and the supernodal factorization pays off earlier (69K faces:
-  // 2.1 s instead of 2.9 s; 34K faces: no change; 9K faces: slower).
-  if constexpr(std::is_same_v<Solver, Default_solver>)
-    if(!internal::has_parameter<NamedParameters, internal_np::solver_t>()) solver.supernodal_threshold = 50000;
   internal::Abf_plus_plus_iteration<TriangleMesh, Solver> iteration(solver);
   return internal::run_angle_method(tm, uv, np, "ABF++", iteration);
 }

@@ -166,7 +166,7 @@ inline Distortion_stop to_public(Minimization_stop s)
 ///   \cgalParamNBegin{solver}
 ///     \cgalParamDescription{a symmetric model of `Sparse_solver_traits` for the Newton steps;
 ///       its `refactor()` is used when it has one}
-///     \cgalParamDefault{`Default_solver`, supernodal from 20000 unknowns} \cgalParamNEnd
+///     \cgalParamDefault{`Default_solver`} \cgalParamNEnd
 ///   \cgalParamNBegin{check_validity} \cgalParamDefault{`Validity_check::full`} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
 /// \cgalNamedParamsEnd
@@ -200,13 +200,6 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_solver{});
   using Solver = std::remove_cv_t<decltype(solver)>;
   static_assert(Sparse_solver_traits<Solver>, "the `solver` named parameter must be a model of Sparse_solver_traits");
-  // The Newton matrix has full 2x2 blocks, whose fill grows fast: the supernodal factorization
-  // (on one thread) pays off from about 20K unknowns. Whole runs, best of 3, supernodal against
-  // simplicial: camelhead.off (22.7K unknowns) MIPS 0.86 s against 1.45 s, face.obj (34K) 1.25 s
-  // against 1.98 s, mannequin-devil.off (26K) 0.90 s against 1.10 s; below, neither wins
-  // throughout (maze.obj, 12K: 0.24 s against 0.12 s; mushroom.off, 4.7K: 0.11 s against 0.14 s).
-  if constexpr(requires { solver.supernodal_threshold; })
-    if(!internal::has_parameter<NamedParameters, internal_np::solver_t>()) solver.supernodal_threshold = 20000;
 
   Distortion_result r;
   r.method = "minimize distortion, " + std::string(energy.name()) +
@@ -323,7 +316,8 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   r.factorizations += out.factorizations;
   r.stop = internal::to_public(out.stop);
   r.unknowns = 2 * P.vertices;
-  if(optimizer == Distortion_optimizer::newton) r.solver = std::string(solver.name());
+  // the name of the solver that ran (the copy the optimizer used), not of the unused original
+  if(optimizer == Distortion_optimizer::newton) r.solver = out.solver.empty() ? std::string(solver.name()) : out.solver;
   if(!x.allFinite() || !std::isfinite(out.energy))
     return fail(Status::Solver_failure, "the minimization gave non-finite uv");
 

@@ -14,6 +14,7 @@
 
 #include <Eigen/CholmodSupport>
 
+#include <array>
 #include <cstddef>
 #include <limits>
 #include <memory>
@@ -67,6 +68,18 @@ struct Cholmod_supernodal_llt
   /// once, process-wide, and only if SuiteSparse still uses the C library's `malloc`, `calloc`
   /// and `realloc`; the memory still comes from them.
   bool huge_pages = true;
+
+  /// CHOLMOD's relaxed supernodal amalgamation (its `nrelax`): a supernode and its parent are
+  /// merged when the result has at most `amalgamation_columns[0]` columns, or at most
+  /// `amalgamation_columns[1]` and at most 80% explicit zeros, or at most
+  /// `amalgamation_columns[2]` and at most 10% (CHOLMOD's `zrelax`, kept at its defaults). The
+  /// supernodes of mesh matrices are small, and larger ones make the dense kernels efficient
+  /// enough to pay for the zeros: with {16, 48, 128} instead of CHOLMOD's {4, 16, 48}, the
+  /// factorizations of the package's systems take 0.6 to 0.85 times as long (LSCM in Hermitian
+  /// form at 17K unknowns: 31 ms instead of 47; ABF++'s reduced system at 69K: 133 ms instead of
+  /// 204; the 1M-face LSCM: see results.md), for a factor with 1.3 to 1.5 times the entries and
+  /// solves 1.1 to 1.4 times as long (benchmark/Mesh_parameterization/supernodal_study.cpp)
+  std::array<std::size_t, 3> amalgamation_columns = {16, 48, 128};
 
   std::string_view name() const { return "CHOLMOD supernodal LLT"; }
 
@@ -134,6 +147,7 @@ private:
       case Cholmod_ordering::Nesdis: c.nmethods = 1; c.method[0].ordering = CHOLMOD_NESDIS; break;
     }
     c.postorder = 1;
+    for(int k = 0; k < 3; ++k) c.nrelax[k] = amalgamation_columns[std::size_t(k)];
     // A library does not print: CHOLMOD would write "warning: not definite" on standard output
     // for every indefinite matrix (minimize_distortion() factors some on purpose, then shifts
     // them); the caller learns it from the return value. An indefinite matrix also stops the

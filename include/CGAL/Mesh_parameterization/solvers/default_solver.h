@@ -24,24 +24,26 @@ namespace CGAL {
 namespace Mesh_parameterization {
 
 /// \ingroup PkgMeshParameterizationSolvers
-/// The default solver traits, chosen by measurement (benchmark/Mesh_parameterization):
-/// - a symmetric system of fewer than `supernodal_threshold` unknowns: `Eigen_simplicial_ldlt`
-///   (below 100K unknowns neither wins throughout on the LSCM systems: `lscm()` on face.obj,
-///   34K faces, best of 5 in one process, 59 ms simplicial against 89 ms supernodal; on
-///   stanford-bunny.obj, 69K faces, one call in each of 5 fresh processes, 433 to 637 ms against
-///   273 to 412 ms, while up to beetle.off, 39K faces, the simplicial one still wins there);
-/// - a larger symmetric system: `Cholmod_supernodal_llt` (AMD ordering) when the package was
-///   configured with CHOLMOD (`CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD`), else
-///   `Eigen_simplicial_ldlt`;
-/// - a non-symmetric system of fewer than `supernodal_threshold` unknowns: `Unpivoted_ldu`
+/// The default solver traits, chosen by measurement (benchmark/Mesh_parameterization,
+/// `supernodal_study.cpp` and results.md):
+/// - a symmetric system: `Eigen_simplicial_ldlt`, unless the package was configured with CHOLMOD
+///   (`CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD`) and the system has `supernodal_threshold`
+///   unknowns or more, or its factor would be dense enough: at least `supernodal_fill` entries
+///   per column, as the symbolic analysis of the simplicial factorization tells. Then
+///   `Cholmod_supernodal_llt`. The size alone does not tell: a long strip (maze.obj, 12K
+///   unknowns, 9 entries per column) factors 3 times faster simplicial, a disk of a third of its
+///   size (mushroom.off's Newton matrix, 4.7K unknowns, 51 per column) 1.6 times faster
+///   supernodal. When the caller needs the count of negative pivots (`set_inertia_needed()`),
+///   `Eigen_simplicial_ldlt` below `inertia_threshold`;
+/// - a non-symmetric system of fewer than `multifrontal_threshold` unknowns: `Unpivoted_ldu`
 ///   (0.36 to 0.40 times the time of UMFPACK on meshes of 22K to 34K faces), and if it
 ///   meets a pivot that is not clearly non-zero, a pivoting LU;
 /// - a larger non-symmetric system, or that fallback: `Umfpack_lu` when configured with UMFPACK
 ///   (`CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK`), else `Eigen_sparse_lu` (the simplicial
 ///   \f$ LDU \f$ does not scale to a million faces as the multifrontal LU does);
 /// - a complex Hermitian system (`factor_hermitian()`: the conformal systems, see
-///   `Hermitian_solver_traits`): `Eigen_simplicial_ldlt` below `hermitian_supernodal_threshold`
-///   complex unknowns, else `Cholmod_supernodal_llt` when configured with CHOLMOD.
+///   `Hermitian_solver_traits`): likewise, with `hermitian_supernodal_threshold` and
+///   `hermitian_supernodal_fill`.
 ///
 /// The algorithm says which through `set_symmetric()`; `name()` names the solver that ran.
 /// Model of `Sparse_solver_traits` and `Hermitian_solver_traits`.
@@ -57,15 +59,38 @@ struct Default_solver
   using General_solver = Eigen_sparse_lu;
 #endif
 
-  /// systems with at least this many unknowns use the supernodal Cholesky (symmetric) or the
-  /// multifrontal LU (non-symmetric) factorization
-  Eigen::Index supernodal_threshold = 100000;
+  /// symmetric systems with at least this many unknowns use the supernodal Cholesky
+  /// factorization without a symbolic analysis to choose: every symmetric system of the package
+  /// measured from 19K unknowns on factors faster supernodally (results.md), and the analysis,
+  /// which the supernodal factorization does again, costs 250 to 300 ms on ABF++'s reduced matrix
+  /// of stanford-bunny.obj (69K unknowns), a fifth of the whole call
+  Eigen::Index supernodal_threshold = 20000;
+
+  /// non-symmetric systems with at least this many unknowns use the multifrontal LU
+  Eigen::Index multifrontal_threshold = 100000;
+
+  /// below `supernodal_threshold`, a symmetric system whose simplicial factor has at least this
+  /// many entries per column uses the supernodal Cholesky factorization. Measured on the systems
+  /// of the package (fixed-border Laplacians, ABF++'s reduced matrices, Newton matrices), the
+  /// supernodal one is faster from 38 entries per column on (face.obj subdivided once, 68K
+  /// unknowns: 1.27 times; ABF++ on mushroom.off, 4.5K unknowns, 53 per column: 1.18 times), the
+  /// simplicial one up to 33 (camelhead.off's Laplacian: 1.1 times; three_peaks.off's Newton
+  /// matrix, 31 per column: 1.2 times)
+  double supernodal_fill = 36;
 
   /// tells whether the next matrix to factor is symmetric
   void set_symmetric(bool s) { symmetric = s; }
   /// tells that the next non-symmetric matrix may need pivoting (it is not an M-matrix like
   /// those of positive barycentric weights), so that `Unpivoted_ldu` is not tried
   void set_pivoting_needed(bool p) { pivoting_needed = p; }
+  /// tells that the caller needs `negative_pivots()` of the next symmetric factorizations (the
+  /// Newton steps of `abf_plus_plus()` on an indefinite matrix), which only the simplicial
+  /// \f$ LDL^T \f$ counts: it is used below `inertia_threshold` unknowns
+  void set_inertia_needed(bool n) { inertia_needed = n; }
+  /// with `set_inertia_needed(true)`, systems of fewer unknowns are factored by the simplicial
+  /// \f$ LDL^T \f$, larger ones by the supernodal \f$ LL^T \f$ as usual (which tells whether there
+  /// is no negative eigenvalue, not how many there are)
+  Eigen::Index inertia_threshold = 100000;
 
   std::string_view name() const
   {
@@ -79,14 +104,24 @@ struct Default_solver
   bool factor(const Matrix& A)
   {
     if(!symmetric) {
-      use_ldu = !pivoting_needed && A.rows() < supernodal_threshold && ldu.factor(A);
+      use_ldu = !pivoting_needed && A.rows() < multifrontal_threshold && ldu.factor(A);
       return use_ldu || general.factor(A);
     }
-#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
-    use_supernodal = A.rows() >= supernodal_threshold;
-    if(use_supernodal) return supernodal.factor(A);
-#endif
+#ifndef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
     return simplicial.factor(A);
+#else
+    supernodal_has_pattern = false;
+    simplicial_has_pattern = false;
+    if(A.rows() >= supernodal_threshold) {
+      prefers_supernodal = true;
+    } else {
+      // the symbolic analysis tells the fill; it is kept when the simplicial factorization wins
+      if(!simplicial.analyze(A)) return false;
+      simplicial_has_pattern = true;
+      prefers_supernodal = double(simplicial.factor_entries()) >= supernodal_fill * double(A.rows());
+    }
+    return factor_same_pattern(A);
+#endif
   }
 
   /// factors a matrix with the same pattern and symmetry as the last one, keeping the
@@ -94,20 +129,22 @@ struct Default_solver
   bool refactor(const Matrix& A)
   {
     if(!symmetric) return factor(A);
-#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
-    if(use_supernodal) return supernodal.refactor(A);
-#endif
-    return simplicial.refactor(A);
+    return factor_same_pattern(A);
   }
   using Complex_matrix = Complex_sparse_matrix;
   using Complex_dense_matrix = Mesh_parameterization::Complex_dense_matrix;
 
   /// Hermitian systems with at least this many (complex) unknowns use the supernodal Cholesky
-  /// factorization. Measured on the LSCM systems, best of 5 `lscm()` calls: the simplicial
-  /// \f$ LDL^T \f$ is faster or within 10% up to beetle.off (19.9K unknowns: 81 ms against
-  /// 93 ms; camelhead.off, 11.4K, and face.obj, 17.2K, within 10%), the supernodal one from
-  /// stanford-bunny.obj (34.8K: 196 ms against 352 ms)
+  /// factorization, without a symbolic analysis to choose
   Eigen::Index hermitian_supernodal_threshold = 25000;
+
+  /// below `hermitian_supernodal_threshold`, a Hermitian system whose simplicial factor has at
+  /// least this many entries per column uses the supernodal Cholesky factorization. Measured on
+  /// the LSCM systems: the supernodal one is faster from 29 entries per column on (face.obj,
+  /// 17K unknowns: 1.26 times; camelhead.off, 11K unknowns, 33 per column: 1.37 times), the
+  /// simplicial one up to 26 (mannequin-devil.off, 13K unknowns, 25 per column: 1.1 times;
+  /// beetle.off, 20K unknowns, 22 per column: 1.05 times; maze.obj, 5 per column: 5 times)
+  double hermitian_supernodal_fill = 27;
 
   /// factors a complex Hermitian matrix (its lower triangle), see `Hermitian_solver_traits`
   bool factor_hermitian(const Complex_matrix& A)
@@ -115,9 +152,15 @@ struct Default_solver
     symmetric = true;
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
     use_supernodal = A.rows() >= hermitian_supernodal_threshold;
+    if(!use_supernodal) {
+      if(!simplicial.hermitian.analyze(A)) return false;
+      use_supernodal = double(simplicial.hermitian.solver->factor_entries()) >= hermitian_supernodal_fill * double(A.rows());
+    }
     if(use_supernodal) return supernodal.factor_hermitian(A);
-#endif
+    return simplicial.hermitian.refactor(A);
+#else
     return simplicial.factor_hermitian(A);
+#endif
   }
   /// solves with the Hermitian matrix last factored
   bool solve_hermitian(const Complex_dense_matrix& B, Complex_dense_matrix& X)
@@ -147,9 +190,9 @@ struct Default_solver
     return simplicial.is_positive_definite();
   }
   /// the number of negative eigenvalues of the symmetric matrix last factored, when the
-  /// factorization tells it (`Eigen_simplicial_ldlt::negative_pivots()`); the largest
-  /// `std::size_t` when it does not (a failed or non-symmetric factorization, or the supernodal
-  /// \f$ LL^T \f$ of an indefinite matrix)
+  /// factorization tells it (`Eigen_simplicial_ldlt::negative_pivots()`, or 0 after a
+  /// successful supernodal \f$ LL^T \f$); the largest `std::size_t` when it does not (a failed or
+  /// non-symmetric factorization, or the supernodal \f$ LL^T \f$ of an indefinite matrix)
   std::size_t negative_pivots() const
   {
     if(!symmetric) return std::numeric_limits<std::size_t>::max();
@@ -160,10 +203,35 @@ struct Default_solver
   }
 
 private:
+  // A symmetric matrix with the pattern of the last factor(): by the factorization that pattern
+  // prefers, or the simplicial one when the inertia is needed; each analyzes the pattern the
+  // first time it factors it.
+  bool factor_same_pattern(const Matrix& A)
+  {
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+    use_supernodal = prefers_supernodal && !(inertia_needed && A.rows() < inertia_threshold);
+    if(use_supernodal) {
+      const bool ok = supernodal_has_pattern ? supernodal.refactor(A) : supernodal.factor(A);
+      supernodal_has_pattern = true;
+      return ok;
+    }
+    const bool ok = simplicial_has_pattern ? simplicial.refactor(A) : simplicial.factor(A);
+    simplicial_has_pattern = true;
+    return ok;
+#else
+    return simplicial.refactor(A);
+#endif
+  }
+
   bool symmetric = false;
   bool pivoting_needed = false;
+  bool inertia_needed = false;
   bool use_supernodal = false;
   bool use_ldu = false;
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+  bool prefers_supernodal = false;                                 // by the fill of the pattern
+  bool simplicial_has_pattern = false, supernodal_has_pattern = false; // of the last factor()
+#endif
   Unpivoted_ldu ldu;
   Eigen_simplicial_ldlt simplicial;
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD

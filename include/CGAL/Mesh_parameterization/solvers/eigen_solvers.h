@@ -54,8 +54,15 @@ struct Eigen_direct_solver
     solver->compute(A);
     return solver->info() == Eigen::Success;
   }
-  // A matrix with the pattern of the last one factored: the ordering and symbolic analysis are
-  // kept, only the numeric factorization is redone.
+  // The ordering and symbolic analysis alone; refactor() then factors a matrix of this pattern.
+  bool analyze(const Matrix& A)
+  {
+    solver = std::make_shared<Solver>();
+    solver->analyzePattern(A);
+    return solver->info() == Eigen::Success;
+  }
+  // A matrix with the pattern of the last one factored (or analyzed): the ordering and symbolic
+  // analysis are kept, only the numeric factorization is redone.
   bool refactor(const Matrix& A)
   {
     if(!solver) return factor(A);
@@ -74,13 +81,21 @@ struct Eigen_direct_solver
   std::shared_ptr<Solver> solver;
 };
 
+// Eigen's SimplicialLDLT, which also tells the size of its factor once the pattern is analyzed.
+template <typename M>
+struct Simplicial_ldlt : Eigen::SimplicialLDLT<M>
+{
+  // the entries of L below the diagonal, known from analyzePattern() on
+  Eigen::Index factor_entries() const { return this->m_matrix.nonZeros(); }
+};
+
 } // namespace internal
 
 /// \ingroup PkgMeshParameterizationSolvers
 /// Eigen's `SimplicialLDLT` (AMD ordering): a sparse Cholesky factorization for symmetric
 /// positive definite matrices. The default symmetric solver when CHOLMOD is not available.
 /// Model of `Sparse_solver_traits` and `Hermitian_solver_traits`.
-struct Eigen_simplicial_ldlt : internal::Eigen_direct_solver<Eigen::SimplicialLDLT<Sparse_matrix>, true>
+struct Eigen_simplicial_ldlt : internal::Eigen_direct_solver<internal::Simplicial_ldlt<Sparse_matrix>, true>
 {
   using Complex_matrix = Complex_sparse_matrix;
   using Complex_dense_matrix = Mesh_parameterization::Complex_dense_matrix;
@@ -92,6 +107,10 @@ struct Eigen_simplicial_ldlt : internal::Eigen_direct_solver<Eigen::SimplicialLD
   bool factor_hermitian(const Complex_matrix& A) { return hermitian.factor(A); }
   /// solves with the Hermitian matrix last factored
   bool solve_hermitian(const Complex_dense_matrix& B, Complex_dense_matrix& X) { return hermitian.solve(B, X); }
+
+  /// the number of entries below the diagonal of the factor of the matrix last factored (known
+  /// from its symbolic analysis on)
+  std::size_t factor_entries() const { return solver ? std::size_t(solver->factor_entries()) : 0; }
 
   /// whether the matrix last factored is positive definite: every pivot of \f$ LDL^T \f$ is
   /// positive (the factorization itself also goes through for some indefinite matrices)
@@ -105,7 +124,7 @@ struct Eigen_simplicial_ldlt : internal::Eigen_direct_solver<Eigen::SimplicialLD
     return std::size_t((solver->vectorD().array() <= 0).count());
   }
 
-  internal::Eigen_direct_solver<Eigen::SimplicialLDLT<Complex_matrix>, true> hermitian;
+  internal::Eigen_direct_solver<internal::Simplicial_ldlt<Complex_matrix>, true> hermitian;
 };
 
 /// \ingroup PkgMeshParameterizationSolvers

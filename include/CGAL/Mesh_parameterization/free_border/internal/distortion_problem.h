@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <utility>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -137,6 +138,7 @@ struct Minimization_outcome
   std::size_t factorizations = 0;        // Newton: numeric factorizations
   std::size_t reused_factorizations = 0; // Newton: steps solved by the conjugate gradient on an earlier one
   Minimization_stop stop = Minimization_stop::iterations;
+  std::string solver; // Newton: the name of the solver that factored last
 };
 
 } // namespace internal

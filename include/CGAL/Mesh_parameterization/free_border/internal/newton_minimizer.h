@@ -236,6 +236,7 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
         ok = factored ? solver.refactor(pattern.H) : solver.factor(pattern.H);
       else
         ok = solver.factor(pattern.H);
+      out.solver = std::string(solver.name());
       factored = factored || ok;
       rhs.col(0) = -g;
       if(ok && solver.solve(rhs, sol) && sol.allFinite()) {
