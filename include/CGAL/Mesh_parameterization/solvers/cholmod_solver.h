@@ -75,10 +75,11 @@ struct Cholmod_supernodal_llt
   /// `amalgamation_columns[2]` and at most 10% (CHOLMOD's `zrelax`, kept at its defaults). The
   /// supernodes of mesh matrices are small, and larger ones make the dense kernels efficient
   /// enough to pay for the zeros: with {16, 48, 128} instead of CHOLMOD's {4, 16, 48}, the
-  /// factorizations of the package's systems take 0.6 to 0.85 times as long (LSCM in Hermitian
+  /// refactorizations of the package's systems take 0.5 to 0.8 times as long (LSCM in Hermitian
   /// form at 17K unknowns: 31 ms instead of 47; ABF++'s reduced system at 69K: 133 ms instead of
-  /// 204; the 1M-face LSCM: see results.md), for a factor with 1.3 to 1.5 times the entries and
-  /// solves 1.1 to 1.4 times as long (benchmark/Mesh_parameterization/supernodal_study.cpp)
+  /// 204), for a factor with 1.3 to 1.7 times the entries from 10K unknowns on (up to 2.2 below)
+  /// and solves 1.1 to 1.4 times as long (benchmark/Mesh_parameterization/supernodal_study.cpp,
+  /// results.md)
   std::array<std::size_t, 3> amalgamation_columns = {16, 48, 128};
 
   std::string_view name() const { return "CHOLMOD supernodal LLT"; }

@@ -60,10 +60,10 @@ struct Default_solver
 #endif
 
   /// symmetric systems with at least this many unknowns use the supernodal Cholesky
-  /// factorization without a symbolic analysis to choose: every symmetric system of the package
-  /// measured from 19K unknowns on factors faster supernodally (results.md), and the analysis,
-  /// which the supernodal factorization does again, costs 250 to 300 ms on ABF++'s reduced matrix
-  /// of stanford-bunny.obj (69K unknowns), a fifth of the whole call
+  /// factorization without a symbolic analysis to choose: every real symmetric system of the
+  /// package measured from 19K unknowns on factors faster supernodally (results.md), and the
+  /// analysis, which the supernodal factorization does again, costs 250 to 300 ms on ABF++'s
+  /// reduced matrix of stanford-bunny.obj (69K unknowns), a fifth of the whole call
   Eigen::Index supernodal_threshold = 20000;
 
   /// non-symmetric systems with at least this many unknowns use the multifrontal LU
