@@ -62,7 +62,7 @@ struct Default_solver
   /// symmetric systems with at least this many unknowns use the supernodal Cholesky
   /// factorization without a symbolic analysis to choose: every real symmetric system of the
   /// package measured from 19K unknowns on factors faster supernodally (results.md), and the
-  /// analysis, which the supernodal factorization does again, costs 250 to 300 ms on ABF++'s
+  /// analysis, which the supernodal factorization does again, costs 235 to 305 ms on ABF++'s
   /// reduced matrix of stanford-bunny.obj (69K unknowns), a fifth of the whole call
   Eigen::Index supernodal_threshold = 20000;
 
@@ -115,10 +115,9 @@ struct Default_solver
     if(A.rows() >= supernodal_threshold) {
       prefers_supernodal = true;
     } else {
-      // the symbolic analysis tells the fill; it is kept when the simplicial factorization wins
-      if(!simplicial.analyze(A)) return false;
+      // the analysis is kept when the simplicial factorization wins
+      if(!analyze_fill(simplicial, A, supernodal_fill, prefers_supernodal)) return false;
       simplicial_has_pattern = true;
-      prefers_supernodal = double(simplicial.factor_entries()) >= supernodal_fill * double(A.rows());
     }
     return factor_same_pattern(A);
 #endif
@@ -152,10 +151,7 @@ struct Default_solver
     symmetric = true;
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
     use_supernodal = A.rows() >= hermitian_supernodal_threshold;
-    if(!use_supernodal) {
-      if(!simplicial.hermitian.analyze(A)) return false;
-      use_supernodal = double(simplicial.hermitian.solver->factor_entries()) >= hermitian_supernodal_fill * double(A.rows());
-    }
+    if(!use_supernodal && !analyze_fill(simplicial.hermitian, A, hermitian_supernodal_fill, use_supernodal)) return false;
     if(use_supernodal) return supernodal.factor_hermitian(A);
     return simplicial.hermitian.refactor(A);
 #else
@@ -203,6 +199,18 @@ struct Default_solver
   }
 
 private:
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+  // The symbolic analysis of A by the simplicial factorization `part`, and whether its factor has
+  // at least `fill` entries per column (then `dense`: the supernodal factorization is faster).
+  template <typename Part, typename M>
+  static bool analyze_fill(Part& part, const M& A, double fill, bool& dense)
+  {
+    if(!part.analyze(A)) return false;
+    dense = double(part.solver->factor_entries()) >= fill * double(A.rows());
+    return true;
+  }
+#endif
+
   // A symmetric matrix with the pattern of the last factor(): by the factorization that pattern
   // prefers, or the simplicial one when the inertia is needed; each analyzes the pattern the
   // first time it factors it.

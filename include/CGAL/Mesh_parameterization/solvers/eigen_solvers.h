@@ -108,10 +108,6 @@ struct Eigen_simplicial_ldlt : internal::Eigen_direct_solver<internal::Simplicia
   /// solves with the Hermitian matrix last factored
   bool solve_hermitian(const Complex_dense_matrix& B, Complex_dense_matrix& X) { return hermitian.solve(B, X); }
 
-  /// the number of entries below the diagonal of the factor of the matrix last factored (known
-  /// from its symbolic analysis on)
-  std::size_t factor_entries() const { return solver ? std::size_t(solver->factor_entries()) : 0; }
-
   /// whether the matrix last factored is positive definite: every pivot of \f$ LDL^T \f$ is
   /// positive (the factorization itself also goes through for some indefinite matrices)
   bool is_positive_definite() const { return negative_pivots() == 0; }
