@@ -75,19 +75,27 @@ public:
     factored_ = false;
     last_step_newton_ = false;
     newton_allowed_ = true;
+    // the vertices that share a face with each vertex (with repeats), in one flat array: a
+    // vector per vertex was 35K allocations on stanford-bunny.obj
     const std::size_t nv = P.vertex_count();
-    std::vector<std::vector<int>> neighbours(nv);
+    std::vector<int> first(nv + 1, 0), neighbours(6 * P.face_count);
+    for(std::size_t c = 0; c < P.corner_count(); ++c) first[std::size_t(P.corner_vertex[c]) + 1] += 2;
+    for(std::size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
+    std::vector<int> fill(first.begin(), first.end() - 1);
     for(std::size_t t = 0; t < P.face_count; ++t)
-      for(int a = 0; a < 3; ++a)
-        for(int b = 0; b < 3; ++b)
-          if(a != b) neighbours[std::size_t(P.corner_vertex[3 * t + std::size_t(a)])].push_back(P.corner_vertex[3 * t + std::size_t(b)]);
+      for(int a = 0; a < 3; ++a) {
+        const std::size_t va = std::size_t(P.corner_vertex[3 * t + std::size_t(a)]);
+        neighbours[std::size_t(fill[va]++)] = P.corner_vertex[3 * t + std::size_t(a + 1) % 3];
+        neighbours[std::size_t(fill[va]++)] = P.corner_vertex[3 * t + std::size_t(a + 2) % 3];
+      }
     outer_.assign(std::size_t(rows_) + 1, 0);
     inner_.clear();
+    std::vector<int> list;
     int col = 0;
     for(std::size_t v = 0; v < nv; ++v) {
       const int n = P.rows_of(int(v));
       if(n == 0) continue;
-      auto& list = neighbours[v];
+      list.assign(neighbours.begin() + first[v], neighbours.begin() + first[v + 1]);
       list.push_back(int(v));
       std::sort(list.begin(), list.end()); // row_start grows with the vertex index
       list.erase(std::unique(list.begin(), list.end()), list.end());
@@ -118,26 +126,20 @@ public:
         }
   }
 
-  // The gradient of the Lagrangian at S, and the reduced system of the step from S: Newton's
+  // The gradient of the Lagrangian at S, then the reduced system of the step from S: Newton's
   // when the gradient is below newton_below_gradient (not at the start, where the multipliers
   // are 0 and both systems are the same) and no Newton step has made it larger, else
-  // Gauss-Newton's. The system is assembled as the last gradient says, and again if this one
-  // says otherwise (once or twice in a run).
+  // Gauss-Newton's. The gradient does not depend on that choice, so it comes first and the
+  // system is assembled once.
   double gradient(const Angle_problem<TM>& P, const Angle_state& S)
   {
     const double before = gradient_norm_; // 0 at the start
-    auto wants_newton = [&](double norm) {
-      return can_count_pivots && newton_allowed_ && before > 0 && norm < newton_below_gradient;
-    };
-    newton_ = wants_newton(before);
-    double norm = assemble(P, S);
+    const double norm = gradient_at(P, S);
     // a Newton step that made the gradient larger (no line search: far from the solution, the
     // multipliers overshoot): Gauss-Newton from here on, which does not diverge
     if(last_step_newton_ && norm > before) newton_allowed_ = false;
-    if(wants_newton(norm) != newton_) {
-      newton_ = !newton_;
-      norm = assemble(P, S);
-    }
+    newton_ = can_count_pivots && newton_allowed_ && before > 0 && norm < newton_below_gradient;
+    assemble_system(P, S);
     return norm;
   }
 
@@ -151,7 +153,7 @@ public:
       if(newton_ && !(ok && has_minimum_inertia())) {
         // the Newton model has no minimum on the constraints: a Gauss-Newton step instead
         newton_ = false;
-        assemble(P, S);
+        assemble_system(P, S);
         ok = factor();
       }
       factored_ = ok;
@@ -163,7 +165,7 @@ public:
     D.tri.resize(P.face_count);
     D.rows.assign(x.data(), x.data() + rows_);
     for(std::size_t t = 0; t < P.face_count; ++t) {
-      Face_rows F(P, S, t, newton_);
+      const Face_rows F(P, S, t, newton_, cot_.data() + 3 * t, inverse_square_sine_.data() + 3 * t);
       std::array<double, 3> y{0., 0., 0.};
       double sum_inv = 0, iy = 0;
       for(int k = 0; k < 3; ++k) {
@@ -214,34 +216,75 @@ private:
       return false;
   }
 
-  // The gradient of the Lagrangian at S, and the reduced system of the step from S (Newton's
-  // if newton_, else Gauss-Newton's).
-  double assemble(const Angle_problem<TM>& P, const Angle_state& S)
+  // The gradient of the Lagrangian at S; its norm is returned (and kept as gradient_norm_), the
+  // angle part is kept in b1_ and the constraint values in constraint_. The sines of the angles
+  // are computed here only: the cotangents and 1 / sin^2 of every corner are kept for
+  // assemble_system() and step() (on the 69K faces of stanford-bunny.obj, three evaluations of
+  // them per step were a tenth of the call).
+  double gradient_at(const Angle_problem<TM>& P, const Angle_state& S)
   {
-    double* values = A_.valuePtr();
-    std::fill(values, values + A_.nonZeros(), 0.);
-    rhs_.setZero(rows_, 1);
     constraint_.assign(std::size_t(rows_), 0.);
     std::vector<double>& constraint = constraint_;
     b1_.resize(P.corner_count());
-    bstar_.resize(P.face_count);
+    cot_.resize(P.corner_count());
+    inverse_square_sine_.resize(P.corner_count());
     double norm2 = 0;
-    negative_corners_ = negative_faces_ = 0;
     for(std::size_t t = 0; t < P.face_count; ++t) {
-      Face_rows F(P, S, t, newton_);
-      double b2 = -std::numbers::pi, sum_inv = 0, bstar = 0;
+      double log_sin[3];
+      for(std::size_t k = 0; k < 3; ++k) {
+        const std::size_t c = 3 * t + k;
+        const double sine = std::sin(S.alpha[c]);
+        cot_[c] = std::cos(S.alpha[c]) / sine;
+        inverse_square_sine_[c] = 1. / (sine * sine);
+        log_sin[k] = std::log(sine);
+      }
+      const Face_rows F(P, t, cot_.data() + 3 * t);
+      double b2 = -std::numbers::pi;
       for(int k = 0; k < 3; ++k) {
         const std::size_t c = 3 * t + std::size_t(k);
-        negative_corners_ += F.inv[k] < 0;
         double g = 2 * P.weight[c] * (S.alpha[c] - P.beta[c]) + S.tri[t];
         for(int r = 0; r < F.count; ++r) g += F.J[r][k] * S.rows[std::size_t(F.row[r])];
         b1_[c] = g;
         b2 += S.alpha[c];
-        sum_inv += F.inv[k];
-        bstar += F.inv[k] * g;
         norm2 += g * g;
       }
       norm2 += b2 * b2;
+      // the constraint value: the angle sum, or the log ratio of the sines
+      for(int r = 0; r < F.count; ++r) {
+        const int k = F.corner[r];
+        constraint[std::size_t(F.row[r])] +=
+          F.is_reconstruction[r] ? log_sin[(k + 1) % 3] - log_sin[(k + 2) % 3] : S.alpha[3 * t + std::size_t(k)];
+      }
+    }
+    for(std::size_t v = 0; v < P.vertex_count(); ++v) {
+      if(P.rows_of(int(v)) == 0) continue;
+      constraint[std::size_t(P.row_start[v])] -= P.planarity_target(int(v));
+    }
+    for(int r = 0; r < rows_; ++r) norm2 += constraint[std::size_t(r)] * constraint[std::size_t(r)];
+    gradient_norm_ = std::sqrt(norm2);
+    return gradient_norm_;
+  }
+
+  // The reduced system of the step from S (Newton's if newton_, else Gauss-Newton's), from the
+  // gradient_at() S.
+  void assemble_system(const Angle_problem<TM>& P, const Angle_state& S)
+  {
+    double* values = A_.valuePtr();
+    std::fill(values, values + A_.nonZeros(), 0.);
+    rhs_.resize(rows_, 1);
+    for(int r = 0; r < rows_; ++r) rhs_(r, 0) = constraint_[std::size_t(r)];
+    bstar_.resize(P.face_count);
+    negative_corners_ = negative_faces_ = 0;
+    for(std::size_t t = 0; t < P.face_count; ++t) {
+      const Face_rows F(P, S, t, newton_, cot_.data() + 3 * t, inverse_square_sine_.data() + 3 * t);
+      double b2 = -std::numbers::pi, sum_inv = 0, bstar = 0;
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t c = 3 * t + std::size_t(k);
+        negative_corners_ += F.inv[k] < 0;
+        b2 += S.alpha[c];
+        sum_inv += F.inv[k];
+        bstar += F.inv[k] * b1_[c];
+      }
       negative_faces_ += sum_inv < 0;
       bstar -= b2;
       bstar_[t] = bstar;
@@ -251,10 +294,6 @@ private:
         double jz = 0;
         for(int k = 0; k < 3; ++k) jz += F.J[r][k] * z[std::size_t(k)];
         rhs_(F.row[r], 0) -= jz;
-        // the constraint value: the angle sum, or the log ratio of the sines
-        const int k = F.corner[r];
-        constraint[std::size_t(F.row[r])] +=
-          F.is_reconstruction[r] ? F.log_sin[(k + 1) % 3] - F.log_sin[(k + 2) % 3] : S.alpha[3 * t + std::size_t(k)];
       }
       // J2_t (D - d d^T / sum d) J2_t^T, through JD = J2_t D
       double JD[6][3], Jd[6];
@@ -274,16 +313,6 @@ private:
         }
       }
     }
-    for(std::size_t v = 0; v < P.vertex_count(); ++v) {
-      if(P.rows_of(int(v)) == 0) continue;
-      constraint[std::size_t(P.row_start[v])] -= P.planarity_target(int(v));
-    }
-    for(int r = 0; r < rows_; ++r) {
-      rhs_(r, 0) += constraint[std::size_t(r)];
-      norm2 += constraint[std::size_t(r)] * constraint[std::size_t(r)];
-    }
-    gradient_norm_ = std::sqrt(norm2);
-    return gradient_norm_;
   }
 
   // After the first steps the reduced matrix changes little (the angles hardly move; the
@@ -343,32 +372,11 @@ private:
     int row[6], corner[6], index_in_vertex[6];
     bool is_reconstruction[6];
     double J[6][3];
-    double inv[3], log_sin[3];
+    double inv[3]; // the inverse of Lambda on the corners (second constructor only)
 
-    // inv: the inverse of Lambda on the corners, Gauss-Newton's or (newton) Newton's
-    Face_rows(const Angle_problem<TM>& P, const Angle_state& S, std::size_t t, bool newton)
+    // cot: the cotangents of the face's 3 angles
+    Face_rows(const Angle_problem<TM>& P, std::size_t t, const double* cot)
     {
-      double cot[3];
-      // the multiplier of the reconstruction row of the vertex of corner k (0 if it has none)
-      auto reconstruction_multiplier = [&](int k) {
-        const int v = P.corner_vertex[3 * t + std::size_t(k)];
-        return P.rows_of(v) == 2 ? S.rows[std::size_t(P.row_start[std::size_t(v)] + 1)] : 0.;
-      };
-      for(int k = 0; k < 3; ++k) {
-        const std::size_t c = 3 * t + std::size_t(k);
-        const double s = std::sin(S.alpha[c]);
-        cot[k] = std::cos(S.alpha[c]) / s;
-        log_sin[k] = std::log(s);
-        double h = 2 * P.weight[c];
-        if(newton) {
-          // corner k is the next corner of vertex k + 2 and the previous one of vertex k + 1;
-          // an entry near 0 is kept at 1e-3 of the energy's, with its sign
-          const double floor = 1e-3 * h;
-          h += (reconstruction_multiplier((k + 1) % 3) - reconstruction_multiplier((k + 2) % 3)) / (s * s);
-          if(std::abs(h) < floor) h = h < 0 ? -floor : floor;
-        }
-        inv[k] = 1. / h;
-      }
       for(int k = 0; k < 3; ++k) {
         const int v = P.corner_vertex[3 * t + std::size_t(k)];
         const int n = P.rows_of(v);
@@ -387,6 +395,29 @@ private:
         }
       }
     }
+
+    // and inv, Gauss-Newton's or (newton) Newton's; inverse_square_sine: 1 / sin^2 of the angles
+    Face_rows(const Angle_problem<TM>& P, const Angle_state& S, std::size_t t, bool newton, const double* cot,
+              const double* inverse_square_sine)
+      : Face_rows(P, t, cot)
+    {
+      // the multiplier of the reconstruction row of the vertex of corner k (0 if it has none)
+      auto reconstruction_multiplier = [&](int k) {
+        const int v = P.corner_vertex[3 * t + std::size_t(k)];
+        return P.rows_of(v) == 2 ? S.rows[std::size_t(P.row_start[std::size_t(v)] + 1)] : 0.;
+      };
+      for(int k = 0; k < 3; ++k) {
+        double h = 2 * P.weight[3 * t + std::size_t(k)];
+        if(newton) {
+          // corner k is the next corner of vertex k + 2 and the previous one of vertex k + 1;
+          // an entry near 0 is kept at 1e-3 of the energy's, with its sign
+          const double floor = 1e-3 * h;
+          h += (reconstruction_multiplier((k + 1) % 3) - reconstruction_multiplier((k + 2) % 3)) * inverse_square_sine[k];
+          if(std::abs(h) < floor) h = h < 0 ? -floor : floor;
+        }
+        inv[k] = 1. / h;
+      }
+    }
   };
 
   Solver solver_;
@@ -401,6 +432,7 @@ private:
   Sparse_matrix A_;
   std::vector<double> alpha_at_factor_; // the angles of the last factorization
   std::vector<double> b1_, bstar_, constraint_;
+  std::vector<double> cot_, inverse_square_sine_; // of each corner, at the S of the last gradient_at()
   Dense_matrix rhs_, x_, r_, z_, p_, Mp_; // kept from step to step: no allocation per step
 };
 
