@@ -219,8 +219,8 @@ private:
   // The gradient of the Lagrangian at S; its norm is returned (and kept as gradient_norm_), the
   // angle part is kept in b1_ and the constraint values in constraint_. The sines of the angles
   // are computed here only: the cotangents and 1 / sin^2 of every corner are kept for
-  // assemble_system() and step() (on the 69K faces of stanford-bunny.obj, three evaluations of
-  // them per step were a tenth of the call).
+  // assemble_system() and step() (they were evaluated up to four times per step; sin, cos and
+  // log were 5% of a profile of stanford-bunny.obj's calls).
   double gradient_at(const Angle_problem<TM>& P, const Angle_state& S)
   {
     constraint_.assign(std::size_t(rows_), 0.);
