@@ -16,6 +16,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <cstdint>
 #include <limits>
 #if defined(__unix__)
 #include <unistd.h>
@@ -322,18 +323,46 @@ BOOST_AUTO_TEST_CASE(cholmod_thread_limit_is_scoped)
   if(f.omp_set_levels) BOOST_TEST(f.omp_get_levels() == levels_before);
 
   // the allocators: installed over the C library's (this test program installs no other)
-  BOOST_TEST(SuiteSparse_config.free_func == static_cast<void (*)(void*)>(std::free));
 #if defined(__linux__) && defined(MADV_HUGEPAGE) && SUITESPARSE_MAIN_VERSION < 7
   BOOST_TEST(SuiteSparse_config.malloc_func == &MP::internal::huge_page_malloc);
   BOOST_TEST(SuiteSparse_config.calloc_func == &MP::internal::huge_page_calloc);
   BOOST_TEST(SuiteSparse_config.realloc_func == &MP::internal::huge_page_realloc);
+  BOOST_TEST(SuiteSparse_config.free_func == &MP::internal::huge_page_free);
+  // a large block: a mapping of its own, aligned on 2 MB, zeroed by calloc, its content kept
+  // by realloc whichever way it goes
+  MP::internal::Huge_page_blocks& blocks = MP::internal::Huge_page_blocks::instance();
+  const std::size_t n = std::size_t(3) << 20;
+  auto* p = static_cast<unsigned char*>(MP::internal::huge_page_calloc(n, 4)); // 12 MB
+  BOOST_REQUIRE(p != nullptr);
+  BOOST_TEST(reinterpret_cast<std::uintptr_t>(p) % (std::uintptr_t(2) << 20) == 0);
+  BOOST_TEST(blocks.size_of(p) == 4 * n);
+  BOOST_TEST(p[0] == 0);
+  BOOST_TEST(p[4 * n - 1] == 0);
+  p[0] = 7;
+  p[4 * n - 1] = 9;
+  p = static_cast<unsigned char*>(MP::internal::huge_page_realloc(p, 5 * n)); // grows
+  BOOST_REQUIRE(p != nullptr);
+  BOOST_TEST(p[0] == 7);
+  BOOST_TEST(p[4 * n - 1] == 9);
+  p = static_cast<unsigned char*>(MP::internal::huge_page_realloc(p, 1000)); // to the C library's
+  BOOST_REQUIRE(p != nullptr);
+  BOOST_TEST(blocks.size_of(p) == 0);
+  BOOST_TEST(p[0] == 7);
+  MP::internal::huge_page_free(p);
+  // a small block is the C library's, and stays one when it grows
+  void* q = MP::internal::huge_page_malloc(100);
+  BOOST_REQUIRE(q != nullptr);
+  BOOST_TEST(blocks.size_of(q) == 0);
+  q = MP::internal::huge_page_realloc(q, 4 * n);
+  BOOST_REQUIRE(q != nullptr);
+  BOOST_TEST(blocks.size_of(q) == 0);
+  MP::internal::huge_page_free(q);
+  MP::internal::huge_page_free(nullptr);
+  void* r = MP::internal::huge_page_malloc(4 * n);
+  BOOST_TEST(blocks.size_of(r) == 4 * n);
+  MP::internal::huge_page_free(r);
+  BOOST_TEST(blocks.size_of(r) == 0);
 #endif
-  void* p = MP::internal::huge_page_calloc(std::size_t(3) << 20, 4); // 12 MB, advised, zeroed
-  BOOST_REQUIRE(p != nullptr);
-  BOOST_TEST(static_cast<unsigned char*>(p)[(std::size_t(3) << 20) * 4 - 1] == 0);
-  p = MP::internal::huge_page_realloc(p, std::size_t(16) << 20);
-  BOOST_REQUIRE(p != nullptr);
-  std::free(p);
 }
 
 // An indefinite matrix: the factorization says so by its return value, and CHOLMOD writes

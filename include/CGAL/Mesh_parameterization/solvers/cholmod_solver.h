@@ -64,9 +64,10 @@ struct Cholmod_supernodal_llt
   /// factorization of a pattern touches every page of the factor, and with 4 KB pages that costs
   /// about as much as the factorization itself on the test machine (547K unknowns: ordering and
   /// first factorization 4.9 to 5.6 s, 3.1 to 3.6 s with huge pages; the next factorization 2.2
-  /// to 2.7 s). The allocators are installed in SuiteSparse
-  /// once, process-wide, and only if SuiteSparse still uses the C library's `malloc`, `calloc`
-  /// and `realloc`; the memory still comes from them.
+  /// to 2.7 s). Each block of 2 MB and more gets a mapping of its own, aligned on 2 MB, advised
+  /// to huge pages and unmapped when freed; smaller blocks come from `malloc`. The allocators
+  /// are installed in SuiteSparse once, process-wide, and only if SuiteSparse still uses the C
+  /// library's `malloc`, `calloc`, `realloc` and `free`.
   bool huge_pages = true;
 
   /// CHOLMOD's relaxed supernodal amalgamation (its `nrelax`): a supernode and its parent are

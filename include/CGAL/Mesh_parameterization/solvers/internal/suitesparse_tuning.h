@@ -19,23 +19,34 @@
 //   (first writing 1 GB: 3 s; writing it again: 0.05 s; with 2 MB pages 0.1 to 2 s, depending on
 //   how much the kernel must compact). A new factor is touched page by page: at 547K unknowns the
 //   ordering and first factorization take 4.9-5.6 s with 4 KB pages, 3.1-3.6 s with huge pages.
-//   `use_huge_pages_in_suitesparse()` routes SuiteSparse's allocations through malloc followed by
-//   madvise(MADV_HUGEPAGE) on the aligned interior of blocks of 4 MB and more. The memory still
-//   comes from malloc and is released by free, so SuiteSparse users elsewhere in the process are
-//   unaffected but for the hint; an allocator the user installed is left in place. Only
-//   SuiteSparse's blocks get the advice: they are fresh mappings every time, while the same
-//   advice on Eigen's factor made the calls after the first slower once malloc reuses memory
-//   (face.obj LSCM, best of 5: factorization 70 ms instead of 53 ms).
+//   And every factorization allocates the permuted copies of its matrix and its workspace
+//   afresh: ABF++ on stanford-bunny.obj (69K rows) asked SuiteSparse for 240 MB of blocks of
+//   64 KB and more in one call, and faulted about 20K pages. `use_huge_pages_in_suitesparse()`
+//   gives SuiteSparse's blocks of 2 MB and more a mapping each, aligned on 2 MB and advised to
+//   huge pages as a whole (`Huge_page_blocks`), and the smaller ones to malloc. The advice used
+//   to go only to the aligned interior of blocks of 4 MB and more from malloc, so that blocks of
+//   2 to 4 MB (the index arrays of the permuted copies of a 69K-row matrix) stayed on 4 KB pages,
+//   as did the first and last pages of the others. The bunny's ABF++ call now faults 10K pages
+//   instead of 20K and takes 0.87-0.89 of the time (alternated in one process); from 256 KB
+//   on, the faults were about as few but smaller meshes were up to 7% slower: a fresh 2 MB page
+//   is zeroed for each small block, where malloc may reuse memory already touched.
+//   The blocks never come from the C library's heap: the same advice on Eigen's factor, which
+//   malloc reuses, made the calls after the first slower (face.obj LSCM, best of 5:
+//   factorization 70 ms instead of 53 ms). The allocators are process-wide, so other SuiteSparse
+//   users in the process get them too; one the user installed is left in place.
 //
 // Both are no-ops where the functions they need do not exist (another BLAS, no OpenMP, not
 // Linux).
 
 #include <SuiteSparse_config.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
+#include <vector>
 
 #if __has_include(<dlfcn.h>)
 #include <dlfcn.h>
@@ -135,42 +146,110 @@ private:
   int saved_levels = 0;
 };
 
-// Asks Linux for 2 MB pages on the aligned interior of a block of 4 MB or more that is allocated
-// but not yet written; a hint, harmless where it is refused.
-inline void advise_huge_pages(void* p, std::size_t n)
-{
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
-  if(p == nullptr || n < 2 * huge) return;
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + huge - 1) & ~(huge - 1);
-  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + n) & ~(huge - 1);
-  if(end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE); // a hint: failure is harmless
-#else
-  (void)p;
-  (void)n;
-#endif
-}
+// SuiteSparse's blocks of `smallest` (2 MB) and more, each in a mapping of its own, aligned on
+// 2 MB and advised to huge pages as a whole, so that its first touch costs one fault per 2 MB and
+// its release gives it back at once. They never come from, nor go to, the C library's heap
+// (the advice on reused heap memory made later calls slower, see above). The mappings are
+// recorded, to tell them from the C library's blocks on free and realloc.
+class Huge_page_blocks
+{
+public:
+  static constexpr std::size_t smallest = std::size_t(2) << 20;
 
-// The allocators SuiteSparse gets: the C library's, then the hint.
+  static Huge_page_blocks& instance()
+  {
+    static Huge_page_blocks b;
+    return b;
+  }
+
+  // a block of n bytes (zero, as every fresh mapping), or nullptr
+  void* allocate(std::size_t n)
+  {
+    constexpr std::size_t huge = std::size_t(2) << 20;
+    if(n > std::size_t(-1) - 2 * huge) return nullptr;
+    const std::size_t size = (n + huge - 1) & ~(huge - 1);
+    // map one huge page more, to cut the aligned part out of it
+    char* raw = static_cast<char*>(mmap(nullptr, size + huge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0));
+    if(raw == MAP_FAILED) return nullptr;
+    char* p = reinterpret_cast<char*>((reinterpret_cast<std::uintptr_t>(raw) + huge - 1) & ~std::uintptr_t(huge - 1));
+    if(p > raw) munmap(raw, std::size_t(p - raw));
+    if(raw + huge > p) munmap(p + size, std::size_t(raw + huge - p));
+    madvise(p, size, MADV_HUGEPAGE); // a hint: failure is harmless
+    std::lock_guard<std::mutex> lock(mutex_);
+    blocks_.push_back({p, size, n});
+    return p;
+  }
+
+  // the requested size of p if it is one of these blocks, else 0
+  std::size_t size_of(void* p)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for(const Block& b : blocks_)
+      if(b.p == p) return b.requested;
+    return 0;
+  }
+
+  // releases p if it is one of these blocks
+  bool release(void* p)
+  {
+    std::size_t size = 0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for(std::size_t k = blocks_.size(); k-- > 0;)
+        if(blocks_[k].p == p) {
+          size = blocks_[k].size;
+          blocks_[k] = blocks_.back();
+          blocks_.pop_back();
+          break;
+        }
+    }
+    if(size == 0) return false;
+    munmap(p, size);
+    return true;
+  }
+
+private:
+  struct Block
+  {
+    void* p;
+    std::size_t size, requested;
+  };
+  std::mutex mutex_;
+  std::vector<Block> blocks_; // a few dozen at most: a factorization's arrays and workspace
+};
+
+// The allocators SuiteSparse gets: the blocks above from `smallest` bytes on, the C library's
+// below.
 inline void* huge_page_malloc(std::size_t n)
 {
-  void* p = std::malloc(n);
-  advise_huge_pages(p, n);
-  return p;
+  if(n >= Huge_page_blocks::smallest)
+    if(void* p = Huge_page_blocks::instance().allocate(n)) return p;
+  return std::malloc(n);
 }
 inline void* huge_page_calloc(std::size_t count, std::size_t size)
 {
-  // calloc hands large blocks over as fresh, untouched zero pages, so the advice still applies
-  void* p = std::calloc(count, size);
-  if(size != 0 && count <= std::size_t(-1) / size) advise_huge_pages(p, count * size);
-  return p;
+  if(size != 0 && count > std::size_t(-1) / size) return nullptr;
+  if(count * size >= Huge_page_blocks::smallest)
+    if(void* p = Huge_page_blocks::instance().allocate(count * size)) return p; // already zero
+  return std::calloc(count, size);
 }
 inline void* huge_page_realloc(void* old, std::size_t n)
 {
-  void* p = std::realloc(old, n);
-  advise_huge_pages(p, n);
+  if(old == nullptr) return huge_page_malloc(n);
+  const std::size_t old_size = Huge_page_blocks::instance().size_of(old);
+  if(old_size == 0) return std::realloc(old, n); // a C library block stays one
+  void* p = huge_page_malloc(n);
+  if(p == nullptr) return nullptr;
+  std::memcpy(p, old, std::min(old_size, n));
+  Huge_page_blocks::instance().release(old);
   return p;
 }
+inline void huge_page_free(void* p)
+{
+  if(p != nullptr && !Huge_page_blocks::instance().release(p)) std::free(p);
+}
+#endif
 
 // Installs the allocators above in SuiteSparse, once, if SuiteSparse still uses the C library's.
 inline void use_huge_pages_in_suitesparse()
@@ -180,13 +259,15 @@ inline void use_huge_pages_in_suitesparse()
     using Malloc = void* (*)(std::size_t);
     using Calloc = void* (*)(std::size_t, std::size_t);
     using Realloc = void* (*)(void*, std::size_t);
+    using Free = void (*)(void*);
     SuiteSparse_config_struct& c = SuiteSparse_config;
     if(c.malloc_func != static_cast<Malloc>(std::malloc) || c.calloc_func != static_cast<Calloc>(std::calloc) ||
-       c.realloc_func != static_cast<Realloc>(std::realloc))
+       c.realloc_func != static_cast<Realloc>(std::realloc) || c.free_func != static_cast<Free>(std::free))
       return false;
     c.malloc_func = huge_page_malloc;
     c.calloc_func = huge_page_calloc;
     c.realloc_func = huge_page_realloc;
+    c.free_func = huge_page_free;
     return true;
   }();
   (void)installed;
