@@ -75,55 +75,70 @@ public:
     factored_ = false;
     last_step_newton_ = false;
     newton_allowed_ = true;
-    // the vertices that share a face with each vertex (with repeats), in one flat array: a
-    // vector per vertex was 35K allocations on stanford-bunny.obj
+    // the corners of each vertex, in one flat array (a vector per vertex was 35K allocations on
+    // stanford-bunny.obj)
     const std::size_t nv = P.vertex_count();
-    std::vector<int> first(nv + 1, 0), neighbours(6 * P.face_count);
-    for(std::size_t c = 0; c < P.corner_count(); ++c) first[std::size_t(P.corner_vertex[c]) + 1] += 2;
+    std::vector<int> first(nv + 1, 0), corners(P.corner_count());
+    for(std::size_t c = 0; c < P.corner_count(); ++c) ++first[std::size_t(P.corner_vertex[c]) + 1];
     for(std::size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
-    std::vector<int> fill(first.begin(), first.end() - 1);
-    for(std::size_t t = 0; t < P.face_count; ++t)
-      for(int a = 0; a < 3; ++a) {
-        const std::size_t va = std::size_t(P.corner_vertex[3 * t + std::size_t(a)]);
-        neighbours[std::size_t(fill[va]++)] = P.corner_vertex[3 * t + std::size_t(a + 1) % 3];
-        neighbours[std::size_t(fill[va]++)] = P.corner_vertex[3 * t + std::size_t(a + 2) % 3];
+    {
+      std::vector<int> next(first.begin(), first.end() - 1);
+      for(std::size_t c = 0; c < P.corner_count(); ++c) corners[std::size_t(next[std::size_t(P.corner_vertex[c])]++)] = int(c);
+    }
+    // the vertices that share a face with v, v included, sorted (row_start grows with the
+    // vertex index); those with rows make the rows of each column of v
+    auto neighbours_of = [&](std::size_t v, std::vector<int>& list) {
+      list.assign(1, int(v));
+      for(int k = first[v]; k < first[v + 1]; ++k) {
+        const std::size_t t = std::size_t(corners[std::size_t(k)]) / 3, i = std::size_t(corners[std::size_t(k)]) % 3;
+        list.push_back(P.corner_vertex[3 * t + (i + 1) % 3]);
+        list.push_back(P.corner_vertex[3 * t + (i + 2) % 3]);
       }
-    outer_.assign(std::size_t(rows_) + 1, 0);
-    inner_.clear();
-    std::vector<int> list;
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+    };
+    // the matrix the solver factors, with this pattern, written in place; its values are
+    // rewritten each step (allocating per step costs page faults on large meshes)
+    std::vector<int> list, column_size(nv, 0);
+    Eigen::Index nonzeros = 0;
+    for(std::size_t v = 0; v < nv; ++v) {
+      if(P.rows_of(int(v)) == 0) continue;
+      neighbours_of(v, list);
+      for(int u : list) column_size[v] += P.rows_of(u);
+      nonzeros += Eigen::Index(P.rows_of(int(v))) * column_size[v];
+    }
+    A_.resize(rows_, rows_);
+    A_.resizeNonZeros(nonzeros);
+    int* outer = A_.outerIndexPtr();
+    int* inner = A_.innerIndexPtr();
+    outer[0] = 0;
+    // face_offsets_ through the offset of each neighbour's rows in a column of v (position_in_column)
+    face_offsets_.assign(18 * P.face_count, -1);
+    std::vector<int> position_in_column(nv, -1);
     int col = 0;
     for(std::size_t v = 0; v < nv; ++v) {
       const int n = P.rows_of(int(v));
       if(n == 0) continue;
-      list.assign(neighbours.begin() + first[v], neighbours.begin() + first[v + 1]);
-      list.push_back(int(v));
-      std::sort(list.begin(), list.end()); // row_start grows with the vertex index
-      list.erase(std::unique(list.begin(), list.end()), list.end());
+      neighbours_of(v, list);
       for(int j = 0; j < n; ++j, ++col) {
-        for(int u : list)
-          for(int i = 0; i < P.rows_of(u); ++i) inner_.push_back(P.row_start[std::size_t(u)] + i);
-        outer_[std::size_t(col) + 1] = int(inner_.size());
+        int offset = outer[col];
+        for(int u : list) {
+          if(j == 0) position_in_column[std::size_t(u)] = offset - outer[col];
+          for(int i = 0; i < P.rows_of(u); ++i) inner[offset++] = P.row_start[std::size_t(u)] + i;
+        }
+        outer[col + 1] = offset;
+      }
+      for(int k = first[v]; k < first[v + 1]; ++k) { // v is the vertex of corner b of face t
+        const std::size_t t = std::size_t(corners[std::size_t(k)]) / 3;
+        const int b = corners[std::size_t(k)] % 3;
+        for(int a = 0; a < 3; ++a) {
+          const int va = P.corner_vertex[3 * t + std::size_t(a)];
+          if(P.rows_of(va) == 0) continue;
+          for(int j = 0; j < n; ++j)
+            face_offsets_[18 * t + std::size_t(6 * a + 2 * b + j)] = outer[P.row_start[v] + j] + position_in_column[std::size_t(va)];
+        }
       }
     }
-    // the matrix the solver factors, with this pattern; its values are rewritten each step
-    // (allocating per step costs page faults on large meshes)
-    A_.resize(rows_, rows_);
-    A_.resizeNonZeros(Eigen::Index(inner_.size()));
-    std::copy(outer_.begin(), outer_.end(), A_.outerIndexPtr());
-    std::copy(inner_.begin(), inner_.end(), A_.innerIndexPtr());
-    face_offsets_.assign(18 * P.face_count, -1);
-    for(std::size_t t = 0; t < P.face_count; ++t)
-      for(int a = 0; a < 3; ++a)
-        for(int b = 0; b < 3; ++b) {
-          const int va = P.corner_vertex[3 * t + std::size_t(a)], vb = P.corner_vertex[3 * t + std::size_t(b)];
-          if(P.rows_of(va) == 0) continue;
-          for(int j = 0; j < P.rows_of(vb); ++j) {
-            const int c = P.row_start[std::size_t(vb)] + j;
-            const auto first = inner_.begin() + outer_[std::size_t(c)], last = inner_.begin() + outer_[std::size_t(c) + 1];
-            const auto it = std::lower_bound(first, last, P.row_start[std::size_t(va)]);
-            face_offsets_[18 * t + std::size_t(6 * a + 2 * b + j)] = int(it - inner_.begin());
-          }
-        }
   }
 
   // The gradient of the Lagrangian at S, then the reduced system of the step from S: Newton's
@@ -428,7 +443,7 @@ private:
   std::size_t negative_corners_ = 0, negative_faces_ = 0; // of the Lambda assembled last
   double gradient_norm_ = 0; // of the last gradient(): the tolerance of solve_with_last_factor()
   int rows_ = 0;
-  std::vector<int> outer_, inner_, face_offsets_;
+  std::vector<int> face_offsets_;
   Sparse_matrix A_;
   std::vector<double> alpha_at_factor_; // the angles of the last factorization
   std::vector<double> b1_, bstar_, constraint_;
