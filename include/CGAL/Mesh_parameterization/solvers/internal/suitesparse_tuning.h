@@ -176,8 +176,13 @@ public:
     if(p > raw) munmap(raw, std::size_t(p - raw));
     if(raw + huge > p) munmap(p + size, std::size_t(raw + huge - p));
     madvise(p, size, MADV_HUGEPAGE); // a hint: failure is harmless
-    std::lock_guard<std::mutex> lock(mutex_);
-    blocks_.push_back({p, size, n});
+    try {
+      std::lock_guard<std::mutex> lock(mutex_);
+      blocks_.push_back({p, size, n});
+    } catch(...) { // no exception may leave a C allocator: the request fails instead
+      munmap(p, size);
+      return nullptr;
+    }
     return p;
   }
 
