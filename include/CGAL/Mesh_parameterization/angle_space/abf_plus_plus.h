@@ -86,27 +86,30 @@ public:
       for(std::size_t c = 0; c < P.corner_count(); ++c) corners[std::size_t(next[std::size_t(P.corner_vertex[c])]++)] = int(c);
     }
     // the vertices that share a face with v, v included, sorted (row_start grows with the
-    // vertex index); those with rows make the rows of each column of v
-    auto neighbours_of = [&](std::size_t v, std::vector<int>& list) {
-      list.assign(1, int(v));
-      for(int k = first[v]; k < first[v + 1]; ++k) {
-        const std::size_t t = std::size_t(corners[std::size_t(k)]) / 3, i = std::size_t(corners[std::size_t(k)]) % 3;
-        list.push_back(P.corner_vertex[3 * t + (i + 1) % 3]);
-        list.push_back(P.corner_vertex[3 * t + (i + 2) % 3]);
-      }
-      std::sort(list.begin(), list.end());
-      list.erase(std::unique(list.begin(), list.end()), list.end());
-    };
-    // the matrix the solver factors, with this pattern, written in place; its values are
-    // rewritten each step (allocating per step costs page faults on large meshes)
-    std::vector<int> list, column_size(nv, 0);
+    // vertex index), for each v with rows, one after the other; those with rows make the rows of
+    // each column of v
+    std::vector<int> list_start(nv + 1, 0), lists;
+    lists.reserve(7 * nv);
     Eigen::Index nonzeros = 0;
     for(std::size_t v = 0; v < nv; ++v) {
+      list_start[v] = int(lists.size());
       if(P.rows_of(int(v)) == 0) continue;
-      neighbours_of(v, list);
-      for(int u : list) column_size[v] += P.rows_of(u);
-      nonzeros += Eigen::Index(P.rows_of(int(v))) * column_size[v];
+      lists.push_back(int(v));
+      for(int k = first[v]; k < first[v + 1]; ++k) {
+        const std::size_t t = std::size_t(corners[std::size_t(k)]) / 3, i = std::size_t(corners[std::size_t(k)]) % 3;
+        lists.push_back(P.corner_vertex[3 * t + (i + 1) % 3]);
+        lists.push_back(P.corner_vertex[3 * t + (i + 2) % 3]);
+      }
+      const auto begin = lists.begin() + list_start[v];
+      std::sort(begin, lists.end());
+      lists.erase(std::unique(begin, lists.end()), lists.end());
+      int column_size = 0;
+      for(auto u = begin; u != lists.end(); ++u) column_size += P.rows_of(*u);
+      nonzeros += Eigen::Index(P.rows_of(int(v))) * column_size;
     }
+    list_start[nv] = int(lists.size());
+    // the matrix the solver factors, with this pattern, written in place; its values are
+    // rewritten each step (allocating per step costs page faults on large meshes)
     A_.resize(rows_, rows_);
     A_.resizeNonZeros(nonzeros);
     int* outer = A_.outerIndexPtr();
@@ -119,10 +122,10 @@ public:
     for(std::size_t v = 0; v < nv; ++v) {
       const int n = P.rows_of(int(v));
       if(n == 0) continue;
-      neighbours_of(v, list);
       for(int j = 0; j < n; ++j, ++col) {
         int offset = outer[col];
-        for(int u : list) {
+        for(int l = list_start[v]; l < list_start[v + 1]; ++l) {
+          const int u = lists[std::size_t(l)];
           if(j == 0) position_in_column[std::size_t(u)] = offset - outer[col];
           for(int i = 0; i < P.rows_of(u); ++i) inner[offset++] = P.row_start[std::size_t(u)] + i;
         }

@@ -27,7 +27,7 @@
 //   to go only to the aligned interior of blocks of 4 MB and more from malloc, so that blocks of
 //   2 to 4 MB (the index arrays of the permuted copies of a 69K-row matrix) stayed on 4 KB pages,
 //   as did the first and last pages of the others. The bunny's ABF++ call now faults 10K pages
-//   instead of 20K and takes 0.87-0.89 of the time (alternated in one process); from 256 KB
+//   instead of 20K and takes 0.87-0.90 of the time (alternated in one process); from 256 KB
 //   on, the faults were about as few but smaller meshes were up to 7% slower: a fresh 2 MB page
 //   is zeroed for each small block, where malloc may reuse memory already touched.
 //   The blocks never come from the C library's heap: the same advice on Eigen's factor, which
@@ -155,7 +155,8 @@ private:
 class Huge_page_blocks
 {
 public:
-  static constexpr std::size_t smallest = std::size_t(2) << 20;
+  static constexpr std::size_t huge_page = std::size_t(2) << 20;
+  static constexpr std::size_t smallest = huge_page;
 
   static Huge_page_blocks& instance()
   {
@@ -166,7 +167,7 @@ public:
   // a block of n bytes (zero, as every fresh mapping), or nullptr
   void* allocate(std::size_t n)
   {
-    constexpr std::size_t huge = std::size_t(2) << 20;
+    constexpr std::size_t huge = huge_page;
     if(n > std::size_t(-1) - 2 * huge) return nullptr;
     const std::size_t size = (n + huge - 1) & ~(huge - 1);
     // map one huge page more, to cut the aligned part out of it
