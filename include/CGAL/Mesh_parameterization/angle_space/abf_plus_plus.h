@@ -204,6 +204,17 @@ public:
   // steps taken as Newton steps (the others are Gauss-Newton)
   std::size_t newton_steps() const { return newton_steps_; }
 
+  // frees the matrix, the factorization and the work arrays (after the last step)
+  void release()
+  {
+    solver_ = Solver();
+    factored_ = false;
+    A_ = Sparse_matrix();
+    for(auto* v : {&alpha_at_factor_, &b1_, &bstar_, &constraint_, &cot_, &inverse_square_sine_}) std::vector<double>().swap(*v);
+    std::vector<int>().swap(face_offsets_);
+    for(auto* m : {&rhs_, &x_, &r_, &z_, &p_, &Mp_}) *m = Dense_matrix();
+  }
+
 private:
   static constexpr double newton_below_gradient = 10;
   static constexpr bool can_count_pivots =

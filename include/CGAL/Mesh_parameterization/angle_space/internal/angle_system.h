@@ -342,6 +342,11 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
     auto out = CGAL::parameters::get_parameter(np, internal_np::corner_angle_map);
     for(std::size_t c = 0; c < P.corner_count(); ++c) put(out, P.corner_halfedge[c], S.alpha[c]);
   }
+  // The conversion allocates a system of its own: the memory of the iterations, given back
+  // first, is where it goes, instead of pages the system would have to fault in afresh.
+  if constexpr(requires { method.release(); }) method.release();
+  P = Angle_problem<TM>();
+  S = D = Angle_state();
   const std::string iterate_solver = r.solver;
   const std::size_t iterate_unknowns = r.unknowns, iterate_nonzeros = r.nonzeros;
   solve_uv_from_angles(tm, angles, uv, np, r);
