@@ -2,8 +2,9 @@
 // energy and Sander's L2 stretch on the shared open disks, by projected Newton (the default) and
 // by the course's classical scheme (vertex relaxation, alone and on a multiresolution hierarchy).
 //
-//   non_linear_benchmark [filter [energies]]   only the meshes whose name contains `filter`, and
-//                                              only the energies among "mips,sd,l2" (default all)
+//   non_linear_benchmark [filter [energies [optimizers]]]
+//       only the meshes whose name contains `filter`, only the energies among "mips,sd,l2" and
+//       only the optimizers among "newton,relaxation" (default all of each)
 //
 // Each row: one energy on one mesh, default options (relative energy decrease below 1e-6 or
 // 200 iterations, border barrier on), from the mean-value map on a circle; wall time with
@@ -33,7 +34,7 @@ using namespace mp_bench;
 namespace {
 
 const std::string folder = MP_SHARED_MESH_DIR;
-std::string filter, energies = "mips,sd,l2";
+std::string filter, energies = "mips,sd,l2", optimizers = "newton,relaxation";
 
 template <typename Energy>
 void row(const std::string& name, const Mesh& m, const Energy& energy, MP::Distortion_optimizer optimizer,
@@ -63,6 +64,7 @@ void mesh_rows(const std::string& name, const Mesh& m)
     for(int variant = 0; variant < (classical ? 4 : 2); ++variant) {
       const auto optimizer = variant < 2 ? MP::Distortion_optimizer::newton : MP::Distortion_optimizer::vertex_relaxation;
       const bool multi = variant % 2 == 1;
+      if(optimizers.find(variant < 2 ? "newton" : "relaxation") == std::string::npos) continue;
       if(e == 0 && energies.find("mips") != std::string::npos) row(name, m, MP::Mips_energy{}, optimizer, multi);
       if(e == 1 && energies.find("sd") != std::string::npos) row(name, m, MP::Symmetric_dirichlet_energy{}, optimizer, multi);
       if(e == 2 && energies.find("l2") != std::string::npos) row(name, m, MP::L2_stretch_energy{}, optimizer, multi);
@@ -76,6 +78,7 @@ int main(int argc, char** argv)
 {
   if(argc > 1) filter = argv[1];
   if(argc > 2) energies = argv[2];
+  if(argc > 3) optimizers = argv[3];
   print_library_config();
   std::printf("| mesh | faces | energy | optimizer | ms | iterations | energy | stopped by | status | bijective |\n"
               "|---|---:|---|---|---:|---:|---:|---|---|---|\n");

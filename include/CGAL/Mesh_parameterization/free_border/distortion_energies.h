@@ -101,14 +101,26 @@ struct Stretch_energy
   }
   /// `p > 0`
   bool has_valid_parameters() const { return p > 0 && std::isfinite(p); }
-  double value(double s1, double s2) const { return (std::pow(s1, -p) + std::pow(s2, -p)) / p + s1 * s2; }
+  double value(double s1, double s2) const { return (power(s1, -p) + power(s2, -p)) / p + s1 * s2; }
   std::array<double, 2> gradient(double s1, double s2) const
   {
-    return {-std::pow(s1, -p - 1) + s2, -std::pow(s2, -p - 1) + s1};
+    return {-power(s1, -p - 1) + s2, -power(s2, -p - 1) + s1};
   }
   std::array<double, 3> hessian(double s1, double s2) const
   {
-    return {(p + 1) * std::pow(s1, -p - 2), 1., (p + 1) * std::pow(s2, -p - 2)};
+    return {(p + 1) * power(s1, -p - 2), 1., (p + 1) * power(s2, -p - 2)};
+  }
+
+private:
+  // x^e; for Sander's L2 stretch (p = 2, e in {-2, -3, -4}) by products, 5 times as fast as
+  // std::pow, which took 7% of a minimization
+  double power(double x, double exponent) const
+  {
+    if(p == 2) {
+      const double inverse = 1 / x, square = inverse * inverse;
+      return exponent == -2 ? square : exponent == -3 ? square * inverse : square * square;
+    }
+    return std::pow(x, exponent);
   }
 };
 

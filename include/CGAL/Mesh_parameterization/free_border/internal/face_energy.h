@@ -57,21 +57,34 @@ inline Eigen::Matrix2d face_jacobian_matrix(const Face_frame& F, const Face_uv& 
   return q[0] * F.g[0].transpose() + q[1] * F.g[1].transpose() + q[2] * F.g[2].transpose();
 }
 
-// Singular values of J with det J > 0 (s1 >= s2 > 0), from its conformal and anticonformal
-// parts: J = q R(theta) + r R(gamma) diag(1, -1), s1 = q + r, s2 = q - r.
+// Singular values of J with det J > 0 (s1 >= s2 > 0) and its singular vectors, from its
+// conformal and anticonformal parts: J = q R(theta) + r R(gamma) diag(1, -1), s1 = q + r,
+// s2 = q - r, J = U diag(s1, s2) V^T with U = R(alpha), V = R(alpha - theta), alpha =
+// (theta + gamma) / 2. No trigonometric function: the rotations come from (e, f) / q and
+// (g, h) / r, and alpha from the half-angle formulas.
 struct Rotation_svd
 {
   double s1, s2;
-  double alpha, beta; // J = R(alpha) diag(s1, s2) R(beta)^T
+  Eigen::Vector2d u1, v1; // the first columns of U and V; the second ones are u1, v1 turned by 90 degrees
 };
 
 inline Rotation_svd rotation_svd(const Eigen::Matrix2d& J)
 {
   const double e = 0.5 * (J(0, 0) + J(1, 1)), f = 0.5 * (J(1, 0) - J(0, 1));
   const double g = 0.5 * (J(0, 0) - J(1, 1)), h = 0.5 * (J(1, 0) + J(0, 1));
-  const double q = std::sqrt(e * e + f * f), r = std::sqrt(g * g + h * h);
-  const double theta = std::atan2(f, e), gamma = r > 0 ? std::atan2(h, g) : 0.;
-  return {q + r, q - r, 0.5 * (theta + gamma), 0.5 * (gamma - theta)};
+  const double q = std::sqrt(e * e + f * f), r = std::sqrt(g * g + h * h); // q > r: det J = q^2 - r^2 > 0
+  const double ct = e / q, st = f / q;
+  const double cg = r > 0 ? g / r : 1., sg = r > 0 ? h / r : 0.;
+  const double cp = ct * cg - st * sg, sp = st * cg + ct * sg; // theta + gamma
+  double c, s; // alpha = (theta + gamma) / 2, on the stable side of the half-angle formulas
+  if(cp >= 0) {
+    c = std::sqrt(0.5 * (1 + cp));
+    s = sp / (2 * c);
+  } else {
+    s = std::copysign(std::sqrt(0.5 * (1 - cp)), sp);
+    c = sp / (2 * s);
+  }
+  return {q + r, q - r, Eigen::Vector2d(c, s), Eigen::Vector2d(ct * c + st * s, ct * s - st * c)};
 }
 
 // |T| f of a face; +infinity when its uv triangle is degenerate or flipped, so that no line
@@ -102,8 +115,8 @@ double face_energy_derivatives(const Energy& energy, const Face_frame& F, const 
   const double s1 = svd.s1, s2 = svd.s2;
   const double value = F.area * energy.value(s1, s2);
   if(!std::isfinite(value)) return std::numeric_limits<double>::infinity();
-  const Eigen::Vector2d u1(std::cos(svd.alpha), std::sin(svd.alpha)), u2(-u1.y(), u1.x());
-  const Eigen::Vector2d v1(std::cos(svd.beta), std::sin(svd.beta)), v2(-v1.y(), v1.x());
+  const Eigen::Vector2d u1 = svd.u1, u2(-u1.y(), u1.x());
+  const Eigen::Vector2d v1 = svd.v1, v2(-v1.y(), v1.x());
   const std::array<double, 2> df = energy.gradient(s1, s2);
   // dE/dq_k = |T| (df/dJ) g_k, df/dJ = U diag(f1, f2) V^T
   const Eigen::Matrix2d P = df[0] * u1 * v1.transpose() + df[1] * u2 * v2.transpose();

@@ -225,8 +225,11 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
     bool solved = false;
     // Inexact Newton: first the conjugate gradient on this Hessian, preconditioned by the last
     // factorization (the Hessian changes little from one iteration to the next near the end);
-    // a new factorization only when it does not reach 1e-3 in a few iterations.
-    if(factored && preconditioned_cg(pattern.H, g, solver, step, 1e-3, 8)) {
+    // a new factorization only when it does not reach a relative residual of 3e-2 within 16
+    // iterations. (1e-3 within 8 before: the same iterations and final energies to 1e-6 on the
+    // shared disks, but 31 factorizations instead of 14 for the L2 stretch on mushroom.off, 7
+    // instead of 5 for MIPS on camelhead.off; results.md.)
+    if(factored && preconditioned_cg(pattern.H, g, solver, step, 3e-2, 16)) {
       solved = true;
       ++out.reused_factorizations;
     }
