@@ -129,6 +129,15 @@ public:
     return true;
   }
 
+  // frees the factorization and the work arrays (after the last step)
+  void release()
+  {
+    solver_ = Solver();
+    for(auto* v : {&first_, &corners_}) std::vector<int>().swap(*v);
+    for(auto* v : {&next_, &prev_}) std::vector<double>().swap(*v);
+    residual_ = Dense_matrix();
+  }
+
 private:
   // the corner after (side 0) or before (side 1) corner c in its face
   static std::size_t neighbour_corner(std::size_t c, int side)
