@@ -226,9 +226,11 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
     // Inexact Newton: first the conjugate gradient on this Hessian, preconditioned by the last
     // factorization (the Hessian changes little from one iteration to the next near the end);
     // a new factorization only when it does not reach a relative residual of 3e-2 within 16
-    // iterations. (1e-3 within 8 before: the same iterations and final energies to 1e-6 on the
-    // shared disks, but 31 factorizations instead of 14 for the L2 stretch on mushroom.off, 7
-    // instead of 5 for MIPS on camelhead.off; results.md.)
+    // iterations. (1e-3 within 8 before: for MIPS and the symmetric Dirichlet energy the same
+    // iterations, within one, and final energies to 1e-6 on the shared disks, with fewer
+    // factorizations, 5 instead of 7 for MIPS on camelhead.off; the L2 stretch takes another
+    // path along its slow valley, 49 iterations and 14 factorizations instead of 57 and 31 on
+    // mushroom.off; results.md.)
     if(factored && preconditioned_cg(pattern.H, g, solver, step, 3e-2, 16)) {
       solved = true;
       ++out.reused_factorizations;
