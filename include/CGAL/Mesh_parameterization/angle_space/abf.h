@@ -11,6 +11,7 @@
 
 #include <Eigen/SparseCore>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -129,15 +130,6 @@ public:
     return true;
   }
 
-  // frees the factorization and the work arrays (after the last step)
-  void release()
-  {
-    solver_ = Solver();
-    for(auto* v : {&first_, &corners_}) std::vector<int>().swap(*v);
-    for(auto* v : {&next_, &prev_}) std::vector<double>().swap(*v);
-    residual_ = Dense_matrix();
-  }
-
 private:
   // the corner after (side 0) or before (side 1) corner c in its face
   static std::size_t neighbour_corner(std::size_t c, int side)
@@ -209,7 +201,7 @@ Angle_space_result abf(const TriangleMesh& tm, UvMap uv, const NamedParameters& 
            r.solver + " needs a symmetric positive definite matrix; ABF's Newton system is indefinite");
     return r;
   } else {
-    internal::Abf_newton_iteration<TriangleMesh, Solver> iteration(solver);
+    std::optional<internal::Abf_newton_iteration<TriangleMesh, Solver>> iteration(std::in_place, solver);
     return internal::run_angle_method(tm, uv, np, "ABF", iteration);
   }
 }

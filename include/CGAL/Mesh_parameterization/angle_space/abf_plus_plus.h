@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -203,17 +204,6 @@ public:
 
   // steps taken as Newton steps (the others are Gauss-Newton)
   std::size_t newton_steps() const { return newton_steps_; }
-
-  // frees the matrix, the factorization and the work arrays (after the last step)
-  void release()
-  {
-    solver_ = Solver();
-    factored_ = false;
-    A_ = Sparse_matrix();
-    for(auto* v : {&alpha_at_factor_, &b1_, &bstar_, &constraint_, &cot_, &inverse_square_sine_}) std::vector<double>().swap(*v);
-    std::vector<int>().swap(face_offsets_);
-    for(auto* m : {&rhs_, &x_, &r_, &z_, &p_, &Mp_}) *m = Dense_matrix();
-  }
 
 private:
   static constexpr double newton_below_gradient = 10;
@@ -542,7 +532,7 @@ Angle_space_result abf_plus_plus(const TriangleMesh& tm, UvMap uv,
   auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_solver{});
   using Solver = std::remove_cv_t<decltype(solver)>;
   static_assert(Sparse_solver_traits<Solver>, "the `solver` named parameter must be a model of Sparse_solver_traits");
-  internal::Abf_plus_plus_iteration<TriangleMesh, Solver> iteration(solver);
+  std::optional<internal::Abf_plus_plus_iteration<TriangleMesh, Solver>> iteration(std::in_place, solver);
   return internal::run_angle_method(tm, uv, np, "ABF++", iteration);
 }
 

@@ -30,6 +30,18 @@ inline std::string energy_parameter(double x)
   return s.str();
 }
 
+// x^e: by products for an integer exponent of magnitude up to 32 (the orders of the energies
+// below are), std::pow otherwise; std::pow took 7% of an L2 stretch minimization
+inline double power(double x, double e)
+{
+  const double n = std::abs(e);
+  if(n > 32 || n != std::floor(n)) return std::pow(x, e);
+  double r = 1, b = x;
+  for(unsigned k = unsigned(n); k > 0; k >>= 1, b *= b)
+    if(k & 1) r *= b;
+  return e < 0 ? 1 / r : r;
+}
+
 } // namespace internal
 
 /// \ingroup PkgMeshParameterizationNonLinear
@@ -101,26 +113,14 @@ struct Stretch_energy
   }
   /// `p > 0`
   bool has_valid_parameters() const { return p > 0 && std::isfinite(p); }
-  double value(double s1, double s2) const { return (power(s1, -p) + power(s2, -p)) / p + s1 * s2; }
+  double value(double s1, double s2) const { return (internal::power(s1, -p) + internal::power(s2, -p)) / p + s1 * s2; }
   std::array<double, 2> gradient(double s1, double s2) const
   {
-    return {-power(s1, -p - 1) + s2, -power(s2, -p - 1) + s1};
+    return {-internal::power(s1, -p - 1) + s2, -internal::power(s2, -p - 1) + s1};
   }
   std::array<double, 3> hessian(double s1, double s2) const
   {
-    return {(p + 1) * power(s1, -p - 2), 1., (p + 1) * power(s2, -p - 2)};
-  }
-
-private:
-  // x^e; for Sander's L2 stretch (p = 2, e in {-2, -3, -4}) by products, 5 times as fast as
-  // std::pow, which took 7% of a minimization
-  double power(double x, double exponent) const
-  {
-    if(p == 2) {
-      const double inverse = 1 / x, square = inverse * inverse;
-      return exponent == -2 ? square : exponent == -3 ? square * inverse : square * square;
-    }
-    return std::pow(x, exponent);
+    return {(p + 1) * internal::power(s1, -p - 2), 1., (p + 1) * internal::power(s2, -p - 2)};
   }
 };
 
@@ -163,16 +163,16 @@ struct Sorkine_symmetric_energy
   bool has_valid_parameters() const { return p > 0 && std::isfinite(p); }
   double value(double s1, double s2) const
   {
-    return std::pow(s1, p) + std::pow(s2, p) + std::pow(s1, -p) + std::pow(s2, -p);
+    return internal::power(s1, p) + internal::power(s2, p) + internal::power(s1, -p) + internal::power(s2, -p);
   }
   std::array<double, 2> gradient(double s1, double s2) const
   {
-    return {p * (std::pow(s1, p - 1) - std::pow(s1, -p - 1)), p * (std::pow(s2, p - 1) - std::pow(s2, -p - 1))};
+    return {p * (internal::power(s1, p - 1) - internal::power(s1, -p - 1)), p * (internal::power(s2, p - 1) - internal::power(s2, -p - 1))};
   }
   std::array<double, 3> hessian(double s1, double s2) const
   {
-    return {p * ((p - 1) * std::pow(s1, p - 2) + (p + 1) * std::pow(s1, -p - 2)), 0.,
-            p * ((p - 1) * std::pow(s2, p - 2) + (p + 1) * std::pow(s2, -p - 2))};
+    return {p * ((p - 1) * internal::power(s1, p - 2) + (p + 1) * internal::power(s1, -p - 2)), 0.,
+            p * ((p - 1) * internal::power(s2, p - 2) + (p + 1) * internal::power(s2, -p - 2))};
   }
 };
 
@@ -196,7 +196,7 @@ struct Combined_energy
   double value(double s1, double s2) const
   {
     const double d = s1 * s2;
-    return (s1 / s2 + s2 / s1) * std::pow(d + 1 / d, theta);
+    return (s1 / s2 + s2 / s1) * internal::power(d + 1 / d, theta);
   }
   std::array<double, 2> gradient(double s1, double s2) const
   {
@@ -230,9 +230,9 @@ private:
     t.a22 = ha[2];
     // b = g(d)^theta, g = d + 1/d, d = s1 s2
     const double d = s1 * s2, g = d + 1 / d, g1 = 1 - 1 / (d * d), g2 = 2 / (d * d * d);
-    const double b = std::pow(g, theta);
-    const double bd = theta * std::pow(g, theta - 1) * g1;                                        // db/dd
-    const double bdd = theta * ((theta - 1) * std::pow(g, theta - 2) * g1 * g1 + std::pow(g, theta - 1) * g2);
+    const double b = internal::power(g, theta);
+    const double bd = theta * internal::power(g, theta - 1) * g1;                                        // db/dd
+    const double bdd = theta * ((theta - 1) * internal::power(g, theta - 2) * g1 * g1 + internal::power(g, theta - 1) * g2);
     t.b = b;
     t.b1 = bd * s2;
     t.b2 = bd * s1;

@@ -27,6 +27,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -225,14 +226,16 @@ void measure_angle_residuals(const Angle_problem<TM>& P, const std::vector<doubl
 //                                                  the (Gauss-)Newton step at the state of the
 //                                                  last gradient(); false: the solver failed
 //   std::string solver_name(), std::size_t system_size(), std::size_t system_nonzeros()
-//   void release()                                 frees its matrices and factorization (after
-//                                                  the last step, before the conversion to uv)
+// It comes in an optional, which is emptied after the last step: its matrices and factorization
+// are freed before the conversion to uv.
 // The iteration stops when the gradient norm is below `tolerance` or after
 // `maximum_iterations` steps; with `convex_border`, reflex border vertices are then constrained
 // and the iteration goes on from the same state, until no vertex is reflex.
 template <typename TM, typename UvMap, typename NP, typename Method>
-Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::string name, Method& method)
+Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::string name,
+                                    std::optional<Method>& iteration)
 {
+  Method& method = *iteration;
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   Angle_space_result r;
@@ -346,7 +349,7 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
   }
   // The conversion allocates a system of its own: the memory of the iterations, given back
   // first, is where it goes, instead of pages the system would have to fault in afresh.
-  method.release();
+  iteration.reset();
   P = Angle_problem<TM>();
   S = D = Angle_state();
   const std::string iterate_solver = r.solver;
