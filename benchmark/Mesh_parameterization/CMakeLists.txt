@@ -8,7 +8,10 @@
 #   non_linear_benchmark   : minimize_distortion() (MIPS, symmetric Dirichlet, L2 stretch; Newton and
 #                            the classical vertex relaxation) on the shared open disks
 #   supernodal_study       : the package's symmetric systems, Eigen simplicial LDL^T vs CHOLMOD supernodal
-# All but judges_benchmark, cutting_benchmark, angle_space_benchmark and non_linear_benchmark need SuiteSparse (CHOLMOD, UMFPACK) for
+#   newton_curvature_study : the quadratic model of minimize_distortion()'s Newton steps against the
+#                            energy's curvature along them
+# All but judges_benchmark, cutting_benchmark, angle_space_benchmark, non_linear_benchmark and
+# newton_curvature_study need SuiteSparse (CHOLMOD, UMFPACK) for
 # their bare solves, independently of how the library itself was configured.
 
 # Cutting into a disk (cut_graph, distortion_driven_cut) on the shared meshes; CGAL and Eigen only.
@@ -29,6 +32,13 @@ target_compile_definitions(angle_space_benchmark PRIVATE
 add_executable(non_linear_benchmark non_linear_benchmark.cpp)
 target_link_libraries(non_linear_benchmark PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(non_linear_benchmark PRIVATE
+  MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+
+# The projected Newton steps of minimize_distortion() against the exact curvature of the energy
+# along them (results.md); CGAL and Eigen only.
+add_executable(newton_curvature_study newton_curvature_study.cpp)
+target_link_libraries(newton_curvature_study PRIVATE CGAL::Mesh_parameterization)
+target_compile_definitions(newton_curvature_study PRIVATE
   MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
 
 # The judges (validity/ and metrics/) on one-million-face layouts; CGAL and Eigen only.
