@@ -13,7 +13,8 @@
 // meshes under 40K faces only (their sweeps are slow); at most 200 sweeps at the finest level
 // (the iterations of the multiresolution runs add those of the coarser levels).
 // Meshes: mushroom.off (4.6K faces), nefertiti_9k.off (9K), camelhead.off (22.7K), face.obj (34K)
-// and mushroom.off Loop-subdivided twice (74K), the disk nearest to the issue's 70K.
+// and, near the issue's 70K, two disks Loop-subdivided twice: mushroom.off (74K faces; folded, the
+// L2 stretch's hard case) and hemisphere.obj (64K; smooth).
 // Targets (issue): converged in under 0.3 s at 6K faces and under 5 s at 70K faces for MIPS,
 // symmetric Dirichlet and L2 stretch. All times are wall-clock, in one process.
 #include "benchmark_common.h"
@@ -82,19 +83,24 @@ int main(int argc, char** argv)
   print_library_config();
   std::printf("| mesh | faces | energy | optimizer | ms | iterations | energy | stopped by | status | bijective |\n"
               "|---|---:|---|---|---:|---:|---:|---|---|---|\n");
-  Mesh mushroom;
-  for(const std::string name : {"mushroom.off", "nefertiti_9k.off", "camelhead.off", "face.obj"}) {
+  Mesh mushroom, hemisphere;
+  for(const std::string name : {"mushroom.off", "nefertiti_9k.off", "camelhead.off", "face.obj", "hemisphere.obj"}) {
     Mesh m;
     if(!MP::IO::read_mesh(folder + "/" + name, m)) {
       std::printf("| %s | (unreadable) |\n", name.c_str());
       continue;
     }
+    if(name == "hemisphere.obj") { // only as the 64K-face disk below
+      hemisphere = m;
+      continue;
+    }
     mesh_rows(name, m);
     if(name == "mushroom.off") mushroom = m;
   }
-  if(!is_empty(mushroom)) {
-    CGAL::Subdivision_method_3::Loop_subdivision(mushroom, CGAL::parameters::number_of_iterations(2));
-    mesh_rows("mushroom.off, Loop x2", mushroom);
+  for(auto [name, m] : {std::pair{"mushroom.off, Loop x2", &mushroom}, std::pair{"hemisphere.obj, Loop x2", &hemisphere}}) {
+    if(is_empty(*m)) continue;
+    CGAL::Subdivision_method_3::Loop_subdivision(*m, CGAL::parameters::number_of_iterations(2));
+    mesh_rows(name, *m);
   }
   return 0;
 }
