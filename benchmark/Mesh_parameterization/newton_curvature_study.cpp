@@ -44,14 +44,6 @@ struct Step_figures
 };
 
 template <typename Energy>
-double energy_at(const Energy& energy, const MPI::Distortion_problem& P, const Eigen::VectorXd& x)
-{
-  double e = 0;
-  for(std::size_t f = 0; f < P.triangles.size(); ++f) e += MPI::face_energy(energy, P.frames[f], MPI::face_uv(x, P.triangles[f]));
-  return e;
-}
-
-template <typename Energy>
 Step_figures step_figures(const Energy& energy, const MPI::Distortion_problem& P, const std::vector<char>& on_border,
                           const Eigen::VectorXd& x, const Eigen::VectorXd& d)
 {
@@ -92,6 +84,13 @@ Step_figures step_figures(const Energy& energy, const MPI::Distortion_problem& P
     s.tangential /= total;
   }
   return s;
+}
+
+// the total energy sum |T| f, as the minimizer's line search sees it
+template <typename Energy>
+double energy_at(const Energy& energy, const MPI::Distortion_problem& P, const Eigen::VectorXd& x)
+{
+  return P.area * MPI::mean_energy(energy, P, x);
 }
 
 template <typename Energy>

@@ -13,6 +13,8 @@
 /// Sorkine's and Degener's) are written here with \f$\sigma'_1 = 1/\sigma_2\f$ and
 /// \f$\sigma'_2 = 1/\sigma_1\f$.
 
+#include <CGAL/ipower.h>
+
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -30,15 +32,13 @@ inline std::string energy_parameter(double x)
   return s.str();
 }
 
-// x^e: by products for an integer exponent of magnitude up to 32 (the orders of the energies
-// below are), std::pow otherwise; std::pow took 7% of an L2 stretch minimization
+// x^e: by CGAL's square-and-multiply for an integer exponent of magnitude up to 32 (the orders
+// of the energies below are), std::pow otherwise; std::pow took 7% of an L2 stretch minimization
 inline double power(double x, double e)
 {
   const double n = std::abs(e);
   if(n > 32 || n != std::floor(n)) return std::pow(x, e);
-  double r = 1, b = x;
-  for(unsigned k = unsigned(n); k > 0; k >>= 1, b *= b)
-    if(k & 1) r *= b;
+  const double r = CGAL::ipower(x, int(n));
   return e < 0 ? 1 / r : r;
 }
 
