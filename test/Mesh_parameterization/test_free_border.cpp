@@ -209,53 +209,49 @@ BOOST_AUTO_TEST_CASE(hermitian_and_real_systems_give_the_same_uv)
   }
 }
 
-// to_hermitian() takes exactly the matrices with conformal 2x2 blocks.
-BOOST_AUTO_TEST_CASE(hermitian_form_of_a_conformal_matrix)
+// The Hermitian assembly writes exactly H(r, c) = M(u_r, u_c) + i M(v_r, u_c) of the real one,
+// r >= c, and the real matrix has the conformal form that this relies on: M(v_r, v_c) =
+// M(u_r, u_c), M(u_r, v_c) = -M(v_r, u_c).
+BOOST_AUTO_TEST_CASE(hermitian_assembly_is_the_real_one_in_complex_form)
 {
   using C = std::complex<double>;
-  // H = [[2, conj(h)], [h, 3]] with h = -1 + 0.5i: M(u1, u0) = -1, M(v1, u0) = 0.5,
-  // M(u1, v0) = -0.5, M(v1, v0) = -1, and M symmetric
-  auto conformal = [] {
-    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(4, 4);
-    M(0, 0) = M(1, 1) = 2;
-    M(2, 2) = M(3, 3) = 3;
-    M(2, 0) = M(3, 1) = -1;
-    M(3, 0) = 0.5;
-    M(2, 1) = -0.5;
-    return Eigen::MatrixXd(M.selfadjointView<Eigen::Lower>());
-  };
-  auto sparse = [](const Eigen::MatrixXd& M) {
-    MP::Sparse_matrix S = M.sparseView();
-    S.makeCompressed();
-    return S;
-  };
-  MP::Complex_sparse_matrix H;
-  const Eigen::MatrixXd M = conformal();
-  BOOST_REQUIRE(MP::internal::to_hermitian(sparse(M), H));
-  BOOST_TEST(H.rows() == 2);
-  BOOST_TEST(H.nonZeros() == 3); // the lower triangle
-  BOOST_TEST(H.coeff(0, 0) == C(2, 0));
-  BOOST_TEST(H.coeff(1, 0) == C(-1, 0.5));
-  BOOST_TEST(H.coeff(1, 1) == C(3, 0));
-  // the same solution: M x = y and H z = w
-  const Eigen::Vector4d y(1, -2, 0.5, 3);
-  const Eigen::Vector4d x = M.ldlt().solve(y);
-  Eigen::Matrix2cd Hd = Eigen::Matrix2cd(H).selfadjointView<Eigen::Lower>();
-  const Eigen::Vector2cd z = Hd.ldlt().solve(Eigen::Vector2cd(C(1, -2), C(0.5, 3)));
-  BOOST_TEST(std::abs(z(0) - C(x(0), x(1))) < 1e-14);
-  BOOST_TEST(std::abs(z(1) - C(x(2), x(3))) < 1e-14);
-  // u-u and v-v entries that differ, u-v and v-u entries that do not cancel, a cross entry in
-  // a diagonal block: no Hermitian form
-  Eigen::MatrixXd bad = M;
-  bad(3, 1) = bad(1, 3) = -1.1;
-  BOOST_TEST(!MP::internal::to_hermitian(sparse(bad), H));
-  bad = M;
-  bad(2, 1) = bad(1, 2) = 0.5;
-  BOOST_TEST(!MP::internal::to_hermitian(sparse(bad), H));
-  bad = M;
-  bad(1, 0) = bad(0, 1) = 0.25;
-  BOOST_TEST(!MP::internal::to_hermitian(sparse(bad), H));
-  BOOST_TEST(!MP::internal::to_hermitian(sparse(Eigen::MatrixXd::Identity(3, 3)), H)); // odd size
+  std::vector<Mesh> meshes;
+  meshes.push_back(read_mesh(data_file("cat_head.obj")));
+  meshes.push_back(make_grid(6, 5, [](int i, int j) { return i == 2 && j == 2; })); // two border loops
+  for(const Mesh& m : meshes) {
+    auto energy = [&](auto& S, const auto& index, const auto& offsets) {
+      const MP::Result e = MP::internal::add_lscm_energy(m, get(CGAL::vertex_point, m), index, offsets, S);
+      BOOST_REQUIRE(bool(e));
+      // and the discrete conformal map's terms, which write other entries (vv, uv)
+      BOOST_REQUIRE(MP::internal::add_dirichlet_energy(m, get(CGAL::vertex_point, m), index, offsets, 0.5, S));
+      MP::internal::add_border_area_term(m, offsets, 0.5, S);
+    };
+    MP::internal::Block_system<Mesh> real, herm;
+    auto real_index = MP::internal::vertex_map<int>(m, -1), herm_index = MP::internal::vertex_map<int>(m, -1);
+    auto real_offsets = MP::internal::halfedge_map<MP::internal::Edge_offsets>(m, MP::internal::Edge_offsets{});
+    auto herm_offsets = MP::internal::halfedge_map<MP::internal::Edge_offsets>(m, MP::internal::Edge_offsets{});
+    MP::internal::build_block_pattern(m, real_index, real_offsets, real);
+    MP::internal::build_hermitian_pattern(m, herm_index, herm_offsets, herm);
+    energy(real, real_index, real_offsets);
+    energy(herm, herm_index, herm_offsets);
+    const Eigen::Index n = Eigen::Index(num_vertices(m));
+    BOOST_REQUIRE_EQUAL(herm.hermitian.rows(), n);
+    BOOST_TEST(herm.hermitian.nonZeros() == n + Eigen::Index(num_edges(m))); // the lower triangle
+    const Eigen::MatrixXd M(real.matrix);
+    const Eigen::MatrixXcd H(herm.hermitian);
+    double largest = 0, form = 0, difference = 0;
+    for(Eigen::Index c = 0; c < n; ++c)
+      for(Eigen::Index r = 0; r < n; ++r) {
+        largest = std::max(largest, std::abs(M(2 * r, 2 * c)));
+        form = std::max({form, std::abs(M(2 * r + 1, 2 * c + 1) - M(2 * r, 2 * c)),
+                         std::abs(M(2 * r, 2 * c + 1) + M(2 * r + 1, 2 * c))});
+        const C expected = r >= c ? C(M(2 * r, 2 * c), M(2 * r + 1, 2 * c)) : C(0, 0);
+        difference = std::max(difference, std::abs(H(r, c) - expected));
+      }
+    BOOST_TEST(largest > 0);
+    BOOST_TEST(form <= 1e-13 * largest);
+    BOOST_TEST(difference <= 1e-13 * largest);
+  }
 }
 
 // The LSCM energy of course eq. 4.10, sum_T |T| |grad v - rot90 grad u|^2, of a uv map.

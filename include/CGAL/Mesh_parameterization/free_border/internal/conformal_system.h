@@ -7,7 +7,9 @@
 // The linear systems of the free-border methods over the unknowns (u_0, v_0, u_1, v_1, ...):
 // a compressed-column pattern built from the halfedges (u-u and v-v entries per edge, u-v
 // entries on border edges only), filled straight by faces or edges (no triplets: a million
-// faces would make 36 million), the pins, and their elimination.
+// faces would make 36 million), the pins, and their elimination. A conformal energy is
+// assembled straight into the lower triangle of its n x n complex Hermitian form instead,
+// when the solver can factor that.
 
 #include <CGAL/Mesh_parameterization/border/border_loops.h>
 #include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
@@ -20,6 +22,7 @@
 #include <CGAL/Mesh_parameterization/validity/check_input_mesh.h>
 #include <CGAL/Mesh_parameterization/validity/uv_validity.h>
 
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <Eigen/Core>
@@ -28,6 +31,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <complex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,6 +52,19 @@ struct Edge_offsets
   int uu = -1, vv = -1, vu = -1, uv = -1;
 };
 
+//
+// The 2n x 2n matrix M of a conformal energy has 2x2 blocks [[a, -b], [b, a]], the real form of
+// the complex number a + ib acting on u + iv: the u-u and v-v entries of an edge are equal, its
+// u-v and v-u entries opposite (the area term). Then M x = y is H z = w over z_i = u_i + i v_i,
+// w_i = y_(2i) + i y_(2i+1), with the n x n Hermitian H(r, c) = M(u_r, u_c) + i M(v_r, u_c).
+// build_hermitian_pattern() lays out the lower triangle of H (all that the Hermitian
+// factorizations read) and gives the same fill code offsets into it, seen as (real, imaginary)
+// pairs of doubles: uu of a halfedge towards a higher index is the real part of its entry, vu
+// the imaginary part (border edges only, as above); the entries the form makes redundant (vv,
+// uv, the upper triangle) get no offset and are dropped. Half the unknowns and a quarter of
+// the matrix entries of the real system: lscm() 1.1 to 1.7 times faster, its factorization 1.9
+// times at a million faces (results.md), and its assembly writes 2.6 times less memory than
+// building the real matrix and converting it.
 template <typename TM>
 struct Block_system
 {
@@ -57,15 +74,31 @@ struct Block_system
   // the 2n x 2n matrix, assembled in place in its compressed columns (no triplets and no copy:
   // on the 1M-face disk a copy of its 7M entries is 84 MB of new memory to fault in)
   Sparse_matrix matrix;
-  Dense_matrix rhs;
-  std::vector<std::array<int, 2>> diagonal; // offsets of (u_i, u_i) and (v_i, v_i)
+  // or the lower triangle of the n x n Hermitian form (build_hermitian_pattern())
+  Complex_sparse_matrix hermitian;
+  Dense_matrix rhs; // 2n rows in both cases
+  std::vector<std::array<int, 2>> diagonal; // offsets of (u_i, u_i) and (v_i, v_i); -1: none
+  double* values = nullptr; // where the offsets point: the values of `matrix` or of `hermitian`
 
   Eigen::Index size() const { return Eigen::Index(2 * vertices.size()); }
   void add(int offset, double x)
   {
-    if(offset >= 0) matrix.valuePtr()[offset] += x;
+    if(offset >= 0) values[offset] += x;
   }
 };
+
+// Numbers the vertices that have a face (in `index`, and S.vertices).
+template <typename TM, typename VertexIndex>
+void number_vertices(const TM& tm, VertexIndex& index, Block_system<TM>& S)
+{
+  S.vertices.clear();
+  for(auto v : vertices(tm)) {
+    if(halfedge(v, tm) == boost::graph_traits<TM>::null_halfedge()) continue;
+    put(index, v, int(S.vertices.size()));
+    S.vertices.push_back(v);
+  }
+}
+
 
 // Builds the pattern: each vertex with a face gets an index (in `index`), each halfedge its
 // Edge_offsets (in `offsets`).
@@ -73,16 +106,9 @@ template <typename TM, typename VertexIndex, typename HalfedgeOffsets>
 void build_block_pattern(const TM& tm, VertexIndex& index, HalfedgeOffsets& offsets, Block_system<TM>& S)
 {
   using GTr = boost::graph_traits<TM>;
-  S.vertices.clear();
-  for(auto v : vertices(tm)) {
-    if(halfedge(v, tm) == GTr::null_halfedge()) continue;
-    put(index, v, int(S.vertices.size()));
-    S.vertices.push_back(v);
-  }
+  number_vertices(tm, index, S);
   const int n = int(S.vertices.size());
-  auto on_border = [&](typename GTr::halfedge_descriptor h) {
-    return face(h, tm) == GTr::null_face() || face(opposite(h, tm), tm) == GTr::null_face();
-  };
+  auto on_border = [&](typename GTr::halfedge_descriptor h) { return CGAL::is_border_edge(h, tm); };
   // column sizes first, so that the pattern is written once into the matrix's own storage; both
   // columns of a vertex have the vertex, its neighbours and a cross entry per border edge
   S.matrix.resize(2 * n, 2 * n);
@@ -133,6 +159,55 @@ void build_block_pattern(const TM& tm, VertexIndex& index, HalfedgeOffsets& offs
     }
   }
   std::fill(S.matrix.valuePtr(), S.matrix.valuePtr() + S.matrix.nonZeros(), 0.);
+  S.values = S.matrix.valuePtr();
+  S.rhs = Dense_matrix::Zero(2 * n, 1);
+}
+
+// The pattern of the lower triangle of the Hermitian form (see Block_system): column c has the
+// diagonal, then the neighbours of higher index, sorted. Each halfedge from c to a higher
+// index gets the offsets of its entry (uu: real part; vu: imaginary part, on border edges),
+// every other halfedge none.
+template <typename TM, typename VertexIndex, typename HalfedgeOffsets>
+void build_hermitian_pattern(const TM& tm, VertexIndex& index, HalfedgeOffsets& offsets, Block_system<TM>& S)
+{
+  using halfedge_descriptor = typename boost::graph_traits<TM>::halfedge_descriptor;
+  number_vertices(tm, index, S);
+  const int n = int(S.vertices.size());
+  Complex_sparse_matrix& H = S.hermitian;
+  H.resize(n, n);
+  int* outer = H.outerIndexPtr();
+  outer[0] = 0;
+  for(int c = 0; c < n; ++c) {
+    int count = 1;
+    for(auto hin : CGAL::halfedges_around_target(halfedge(S.vertices[std::size_t(c)], tm), tm))
+      count += get(index, source(hin, tm)) > c;
+    outer[c + 1] = outer[c] + count;
+  }
+  H.resizeNonZeros(outer[n]);
+  int* inner = H.innerIndexPtr();
+  S.diagonal.assign(std::size_t(n), {-1, -1});
+  std::vector<std::pair<int, halfedge_descriptor>> rows; // a neighbour of higher index, the halfedge to it
+  for(int c = 0; c < n; ++c) {
+    rows.clear();
+    for(auto hin : CGAL::halfedges_around_target(halfedge(S.vertices[std::size_t(c)], tm), tm)) {
+      const int r = get(index, source(hin, tm));
+      if(r > c) rows.emplace_back(r, opposite(hin, tm));
+    }
+    std::sort(rows.begin(), rows.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    int offset = outer[c];
+    inner[offset] = c;
+    S.diagonal[std::size_t(c)][0] = 2 * offset++;
+    for(const auto& [r, h] : rows) {
+      inner[offset] = r;
+      Edge_offsets e;
+      e.uu = 2 * offset;
+      if(CGAL::is_border_edge(h, tm)) e.vu = 2 * offset + 1;
+      put(offsets, h, e);
+      ++offset;
+    }
+  }
+  S.values = reinterpret_cast<double*>(H.valuePtr()); // std::complex is an array of 2 doubles
+  std::fill(S.values, S.values + 2 * H.nonZeros(), 0.);
   S.rhs = Dense_matrix::Zero(2 * n, 1);
 }
 
@@ -228,6 +303,41 @@ void eliminate_pins(Block_system<TM>& S, const std::vector<std::pair<int, std::a
     if(is_pinned[std::size_t(i)]) S.rhs(i, 0) = fixed[std::size_t(i)];
 }
 
+// The same for the Hermitian form: `w` receives the complex right-hand side (from S.rhs). An
+// entry h = H(r, c), r >= c, stands for H(c, r) = conj(h) as well.
+template <typename TM, typename ComplexVector>
+void eliminate_pins_hermitian(Block_system<TM>& S, const std::vector<std::pair<int, std::array<double, 2>>>& pins,
+                              ComplexVector& w)
+{
+  using Complex = std::complex<double>;
+  const Eigen::Index n = S.hermitian.rows();
+  w.resize(n, 1);
+  for(Eigen::Index i = 0; i < n; ++i) w(i, 0) = Complex(S.rhs(2 * i, 0), S.rhs(2 * i + 1, 0));
+  std::vector<Complex> fixed(std::size_t(n), 0.);
+  std::vector<char> is_pinned(std::size_t(n), 0);
+  for(const auto& p : pins) {
+    is_pinned[std::size_t(p.first)] = 1;
+    fixed[std::size_t(p.first)] = Complex(p.second[0], p.second[1]);
+  }
+  const int* outer = S.hermitian.outerIndexPtr();
+  const int* inner = S.hermitian.innerIndexPtr();
+  Complex* values = S.hermitian.valuePtr();
+  for(Eigen::Index col = 0; col < n; ++col) {
+    for(int k = outer[col]; k < outer[col + 1]; ++k) {
+      const int row = inner[k];
+      if(is_pinned[std::size_t(col)]) {
+        if(!is_pinned[std::size_t(row)]) w(row, 0) -= values[k] * fixed[std::size_t(col)];
+        values[k] = row == col ? 1. : 0.;
+      } else if(is_pinned[std::size_t(row)]) {
+        w(col, 0) -= std::conj(values[k]) * fixed[std::size_t(row)];
+        values[k] = 0.;
+      }
+    }
+  }
+  for(Eigen::Index i = 0; i < n; ++i)
+    if(is_pinned[std::size_t(i)]) w(i, 0) = fixed[std::size_t(i)];
+}
+
 // Adds, for the border halfedges of `tm` (face on the left, from s to t), -scale times the
 // quadratic form of the signed uv area of the border polygon: A = 1/2 sum (u_s v_t - u_t v_s).
 // In 1/2 x^T M x, the term -scale * 1/2 u_s v_t is the pair M(u_s, v_t) = M(v_t, u_s) = -scale / 2.
@@ -279,71 +389,15 @@ bool add_dirichlet_energy(const TM& tm, const VPM& vpm, const VertexIndex& index
   return true;
 }
 
-// The 2n x 2n symmetric matrix M of a conformal energy over (u_0, v_0, u_1, v_1, ...) has 2x2
-// blocks [[a, -b], [b, a]], the real form of the complex number a + ib acting on u + iv: the
-// u-u and v-v entries of an edge are equal, its u-v and v-u entries opposite (the area term).
-// Then M x = y is H z = w over z_i = u_i + i v_i, w_i = y_(2i) + i y_(2i+1), with the n x n
-// Hermitian H(r, c) = M(u_r, u_c) + i M(v_r, u_c). Writes the lower triangle of H (all that the
-// Hermitian factorizations read) and returns true; false, with H unspecified, if a block is not
-// of that form. The entries of a block are sums of the same terms, so they agree to rounding
-// (exactly unless the compiler contracts some products into fused multiply-adds); H takes their
-// means. M's columns are sorted.
-template <typename ComplexMatrix>
-bool to_hermitian(const Sparse_matrix& M, ComplexMatrix& H)
-{
-  using Complex = typename ComplexMatrix::Scalar;
-  const Eigen::Index n = M.rows() / 2;
-  if(M.rows() != 2 * n || M.cols() != M.rows()) return false;
-  const int* outer = M.outerIndexPtr();
-  const int* inner = M.innerIndexPtr();
-  const double* values = M.valuePtr();
-  // calls block(r, uu, vu, uv, vv) for each block row r >= c of the columns (u_c, v_c), in order
-  auto for_each_block = [&](Eigen::Index c, auto&& block) {
-    int i = outer[2 * c], j = outer[2 * c + 1];
-    const int i_end = outer[2 * c + 1], j_end = outer[2 * c + 2];
-    while(i < i_end && inner[i] < 2 * c) ++i;
-    while(j < j_end && inner[j] < 2 * c) ++j;
-    while(i < i_end || j < j_end) {
-      const int r = std::min(i < i_end ? inner[i] / 2 : int(n), j < j_end ? inner[j] / 2 : int(n));
-      double e[4] = {0., 0., 0., 0.}; // uu, vu, uv, vv
-      for(; i < i_end && inner[i] / 2 == r; ++i) e[inner[i] % 2] = values[i];
-      for(; j < j_end && inner[j] / 2 == r; ++j) e[2 + inner[j] % 2] = values[j];
-      if(!block(r, e[0], e[1], e[2], e[3])) return false;
-    }
-    return true;
-  };
-  H.resize(n, n);
-  int* h_outer = H.outerIndexPtr();
-  h_outer[0] = 0;
-  for(Eigen::Index c = 0; c < n; ++c) {
-    int count = 0;
-    for_each_block(c, [&](int, double, double, double, double) { return ++count > 0; });
-    h_outer[c + 1] = h_outer[c] + count;
-  }
-  H.resizeNonZeros(h_outer[n]);
-  int* h_inner = H.innerIndexPtr();
-  Complex* h_values = H.valuePtr();
-  for(Eigen::Index c = 0; c < n; ++c) {
-    // rounding scale: the diagonal of the column
-    const double scale = 1e-12 * std::abs(M.coeff(2 * c, 2 * c)) + 1e-300;
-    int k = h_outer[c];
-    const bool ok = for_each_block(c, [&](int r, double uu, double vu, double uv, double vv) {
-      if(!(std::abs(uu - vv) <= scale && std::abs(vu + uv) <= scale)) return false;
-      h_inner[k] = r;
-      h_values[k++] = r == c ? Complex(0.5 * (uu + vv), 0.) : Complex(0.5 * (uu + vv), 0.5 * (vu - uv));
-      return true;
-    });
-    if(!ok) return false;
-  }
-  return true;
-}
-
 // Solves the linear system of a free-border method over all the vertices with pins, on a mesh
 // already checked: pattern, `fill(S, index, offsets, vpm)` (which adds the energy and returns a
-// failed Result if it cannot), pins, one factorization, uv, validity. The status, figures and
-// timings go to `r` (a Result or a class derived from it).
+// failed Result if it cannot), pins, one factorization, uv, validity. `conformal`: the energy
+// is symmetric with conformal 2x2 blocks (see Block_system), so that with a
+// `Hermitian_solver_traits` solver it is assembled and solved in Hermitian form; otherwise the
+// real 2n x 2n system, symmetric or not. The status, figures and timings go to `r` (a Result or
+// a class derived from it).
 template <typename TM, typename UvMap, typename NP, typename Fill>
-void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool symmetric, Fill fill, Result& r)
+void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool conformal, Fill fill, Result& r)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -354,6 +408,7 @@ void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool symmetric, F
   using Solver = std::remove_cv_t<decltype(solver)>;
   static_assert(Sparse_solver_traits<Solver>, "the `solver` named parameter must be a model of Sparse_solver_traits");
   Phase_timer timer(r);
+  const bool symmetric = conformal;
   if(!symmetric && Solver::requires_symmetric) {
     r.fail(Status::Solver_not_applicable,
            std::string(solver.name()) + " needs a symmetric matrix; this system is not symmetric");
@@ -362,43 +417,43 @@ void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool symmetric, F
   if constexpr(requires { solver.set_symmetric(true); }) solver.set_symmetric(symmetric);
   // the non-symmetric systems here are not M-matrices: no LU without pivoting
   if constexpr(requires { solver.set_pivoting_needed(true); }) solver.set_pivoting_needed(!symmetric);
+  bool hermitian = false;
+  if constexpr(Hermitian_solver_traits<Solver>) hermitian = conformal;
 
   Block_system<TM> S;
   auto index = vertex_map<int>(tm, -1);
   auto offsets = halfedge_map<Edge_offsets>(tm, Edge_offsets{});
-  build_block_pattern(tm, index, offsets, S);
+  if(hermitian) build_hermitian_pattern(tm, index, offsets, S);
+  else build_block_pattern(tm, index, offsets, S);
   std::vector<std::pair<int, std::array<double, 2>>> pins;
   if(Result p = read_pins(tm, vpm, index, np, pins); !p) { r.fail(p.status(), p.message()); return; }
   if(Result f = fill(S, index, offsets, vpm); !f) { r.fail(f.status(), f.message()); return; }
-  eliminate_pins(S, pins);
   auto factorization_failed = [&] { r.fail(Status::Solver_failure, "the factorization failed (" + r.solver + ")"); };
   auto solve_failed = [&] {
     r.fail(Status::Solver_failure, "the solve failed or gave non-finite values (" + r.solver + ")");
   };
   Dense_matrix X;
-  bool hermitian = false;
   if constexpr(Hermitian_solver_traits<Solver>) {
-    // half the unknowns; lscm() 1.1 to 1.7 times faster, its factorization 1.9 times at a
-    // million faces (results.md)
-    typename Solver::Complex_matrix H;
-    hermitian = symmetric && to_hermitian(S.matrix, H);
     if(hermitian) {
-      S.matrix = Sparse_matrix(); // not needed any more
+      typename Solver::Complex_dense_matrix W, Z;
+      eliminate_pins_hermitian(S, pins, W);
+      const Complex_sparse_matrix& H = S.hermitian;
       r.unknowns = std::size_t(H.rows());
       r.nonzeros = std::size_t(H.nonZeros());
       timer.lap("assembly");
-      const bool factored = solver.factor_hermitian(H);
+      bool factored;
+      if constexpr(std::is_same_v<typename Solver::Complex_matrix, Complex_sparse_matrix>) factored = solver.factor_hermitian(H);
+      else factored = solver.factor_hermitian(typename Solver::Complex_matrix(H));
       r.solver = std::string(solver.name()) + " (complex Hermitian)";
       if(!factored) return factorization_failed();
       timer.lap("factorization");
-      typename Solver::Complex_dense_matrix W(H.rows(), 1), Z;
-      for(Eigen::Index i = 0; i < H.rows(); ++i) W(i, 0) = {S.rhs(2 * i, 0), S.rhs(2 * i + 1, 0)};
       if(!solver.solve_hermitian(W, Z)) return solve_failed();
       X.resize(2 * H.rows(), 1);
       for(Eigen::Index i = 0; i < H.rows(); ++i) X(2 * i, 0) = Z(i, 0).real(), X(2 * i + 1, 0) = Z(i, 0).imag();
     }
   }
   if(!hermitian) {
+    eliminate_pins(S, pins);
     const Sparse_matrix& A = S.matrix;
     r.unknowns = std::size_t(A.rows());
     r.nonzeros = std::size_t(A.nonZeros());
@@ -419,7 +474,7 @@ void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool symmetric, F
 // The run of a free-border method whose uv minimize (or solve) one linear system: input
 // checks, then solve_pinned_system().
 template <typename TM, typename UvMap, typename NP, typename Fill>
-Result free_border_solve(const TM& tm, UvMap uv, const NP& np, std::string method, bool symmetric, Fill fill)
+Result free_border_solve(const TM& tm, UvMap uv, const NP& np, std::string method, bool conformal, Fill fill)
 {
   Result r;
   r.method = std::move(method);
@@ -429,7 +484,7 @@ Result free_border_solve(const TM& tm, UvMap uv, const NP& np, std::string metho
       return r.fail(c.status(), c.message());
     timer.lap("input checks");
   }
-  solve_pinned_system(tm, uv, np, symmetric, fill, r);
+  solve_pinned_system(tm, uv, np, conformal, fill, r);
   return r;
 }
 
