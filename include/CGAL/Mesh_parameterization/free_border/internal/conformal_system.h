@@ -33,6 +33,7 @@
 #include <cmath>
 #include <complex>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -52,7 +53,6 @@ struct Edge_offsets
   int uu = -1, vv = -1, vu = -1, uv = -1;
 };
 
-//
 // The 2n x 2n matrix M of a conformal energy has 2x2 blocks [[a, -b], [b, a]], the real form of
 // the complex number a + ib acting on u + iv: the u-u and v-v entries of an edge are equal, its
 // u-v and v-u entries opposite (the area term). Then M x = y is H z = w over z_i = u_i + i v_i,
@@ -63,8 +63,9 @@ struct Edge_offsets
 // the imaginary part (border edges only, as above); the entries the form makes redundant (vv,
 // uv, the upper triangle) get no offset and are dropped. Half the unknowns and a quarter of
 // the matrix entries of the real system: lscm() 1.1 to 1.7 times faster, its factorization 1.9
-// times at a million faces (results.md), and its assembly writes 2.6 times less memory than
-// building the real matrix and converting it.
+// times at a million faces (results.md). Assembled in place, not converted from the real
+// matrix: on that disk the assembly takes 0.40 s instead of 0.74 s, the call's peak memory 1266
+// instead of 1338 MB.
 template <typename TM>
 struct Block_system
 {
@@ -98,7 +99,6 @@ void number_vertices(const TM& tm, VertexIndex& index, Block_system<TM>& S)
     S.vertices.push_back(v);
   }
 }
-
 
 // Builds the pattern: each vertex with a face gets an index (in `index`), each halfedge its
 // Edge_offsets (in `offsets`).
