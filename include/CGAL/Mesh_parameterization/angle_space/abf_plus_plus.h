@@ -145,11 +145,12 @@ public:
     }
   }
 
-  // The gradient of the Lagrangian at S, then the reduced system of the step from S: Newton's
+  // The gradient of the Lagrangian at S, and which system the step from S will solve: Newton's
   // when the gradient is below newton_below_gradient (not at the start, where the multipliers
   // are 0 and both systems are the same) and no Newton step has made it larger, else
-  // Gauss-Newton's. The gradient does not depend on that choice, so it comes first and the
-  // system is assembled once.
+  // Gauss-Newton's. The gradient does not depend on that choice, so it comes first; the system
+  // is assembled by step(), once, and not at all after the last gradient (the one that meets the
+  // tolerance: 1 assembly in 7 on stanford-bunny.obj, 15-20 ms).
   double gradient(const Angle_problem<TM>& P, const Angle_state& S)
   {
     const double before = gradient_norm_; // 0 at the start
@@ -158,12 +159,13 @@ public:
     // multipliers overshoot): Gauss-Newton from here on, which does not diverge
     if(last_step_newton_ && norm > before) newton_allowed_ = false;
     newton_ = can_count_pivots && newton_allowed_ && before > 0 && norm < newton_below_gradient;
-    assemble_system(P, S);
     return norm;
   }
 
+  // the step from the S of the last gradient()
   bool step(const Angle_problem<TM>& P, const Angle_state& S, Angle_state& D)
   {
+    assemble_system(P, S);
     Dense_matrix& x = x_;
     x.setZero(rows_, 1);
     if(rows_ > 0 && (!factored_ || !close_to_last_factor(S) || !solve_with_last_factor(A_, x))) {
@@ -237,8 +239,8 @@ private:
 
   // The gradient of the Lagrangian at S; its norm is returned (and kept as gradient_norm_), the
   // angle part is kept in b1_ and the constraint values in constraint_. The sines of the angles
-  // are computed here only: the cotangents and 1 / sin^2 of every corner are kept for
-  // assemble_system() and step() (they were evaluated up to four times per step; sin, cos and
+  // are computed here only: the cotangents and 1 / sin^2 of every corner are kept for step()
+  // and assemble_system() (they were evaluated up to four times per step; sin, cos and
   // log were 5% of a profile of stanford-bunny.obj's calls).
   double gradient_at(const Angle_problem<TM>& P, const Angle_state& S)
   {
