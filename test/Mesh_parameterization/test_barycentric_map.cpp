@@ -451,10 +451,10 @@ BOOST_AUTO_TEST_CASE(hermitian_factorizations_solve)
   BOOST_TEST(!fresh.solve_hermitian(B, X));
 }
 
-// The default solver factors a system whose factor is sparse simplicially, and one whose factor
-// is dense supernodally (when CHOLMOD is there), or simplicially when the caller needs the
-// inertia; moving between the two on one pattern gives the right answers.
-BOOST_AUTO_TEST_CASE(default_solver_chooses_by_fill_and_inertia)
+// The default solver factors a system whose factorization is little work simplicially, and one
+// whose factorization is much work supernodally (when CHOLMOD is there), or simplicially when the
+// caller needs the inertia; moving between the two on one pattern gives the right answers.
+BOOST_AUTO_TEST_CASE(default_solver_chooses_by_work_and_inertia)
 {
   // a path (its factor has one entry per column) and a dense matrix (119 per column in the
   // first): diagonally dominant, so the signs of the diagonal are those of the eigenvalues
@@ -476,7 +476,10 @@ BOOST_AUTO_TEST_CASE(default_solver_chooses_by_fill_and_inertia)
   auto solves = [&](MP::Default_solver& s, const MP::Sparse_matrix& A) {
     return s.solve(B, X) && (A * X - B).norm() < 1e-12 * B.norm();
   };
+  // the path's factorization takes 119 multiply-adds, the dense matrix's 5.7e5: the thresholds
+  // between them
   MP::Default_solver s;
+  s.supernodal_operations = s.hermitian_supernodal_operations = 1e5;
   s.set_symmetric(true);
   BOOST_REQUIRE(s.factor(path));
   BOOST_TEST(std::string(s.name()) == "Eigen SimplicialLDLT");
@@ -497,10 +500,9 @@ BOOST_AUTO_TEST_CASE(default_solver_chooses_by_fill_and_inertia)
   BOOST_REQUIRE(s.refactor(dense));
   BOOST_TEST(std::string(s.name()) == "CHOLMOD supernodal LLT");
   BOOST_TEST(solves(s, dense));
-  // a higher fill threshold keeps the simplicial factorization
+  // the default threshold keeps the simplicial factorization of this small system
   MP::Default_solver t;
   t.set_symmetric(true);
-  t.supernodal_fill = n;
   BOOST_REQUIRE(t.factor(dense));
   BOOST_TEST(std::string(t.name()) == "Eigen SimplicialLDLT");
   // the Hermitian factorization chooses likewise
@@ -516,6 +518,65 @@ BOOST_AUTO_TEST_CASE(default_solver_chooses_by_fill_and_inertia)
   BOOST_TEST((dense.cast<std::complex<double>>() * Xc - Bc).norm() < 1e-12 * Bc.norm());
 #else
   BOOST_TEST(std::string(s.name()) == "Eigen SimplicialLDLT");
+#endif
+}
+
+// The fill count the default solver chooses by is the simplicial factor's, exactly, without the
+// factor; the factorizations given an ordering solve right with it.
+BOOST_AUTO_TEST_CASE(fill_count_and_given_orderings)
+{
+  // a 30 x 30 grid with one diagonal per cell: the pattern of a triangle mesh's Laplacian,
+  // shifted to be definite
+  const int side = 30, n = side * side;
+  std::vector<Eigen::Triplet<double>> t;
+  for(int y = 0; y < side; ++y)
+    for(int x = 0; x < side; ++x) {
+      const int i = y * side + x;
+      t.emplace_back(i, i, 7. + 0.01 * (i % 7));
+      if(x + 1 < side) t.emplace_back(i + 1, i, -1.);
+      if(y + 1 < side) t.emplace_back(i + side, i, -1.);
+      if(x + 1 < side && y + 1 < side) t.emplace_back(i + side + 1, i, -0.5);
+    }
+  MP::Sparse_matrix lower(n, n);
+  lower.setFromTriplets(t.begin(), t.end());
+  using Simplicial = MP::internal::Simplicial_ldlt<MP::Sparse_matrix>;
+  // Eigen's own analysis and the count agree in its ordering
+  Simplicial own;
+  own.analyzePattern(lower);
+  BOOST_TEST(Simplicial::factor_size(lower, own.permutationPinv()).entries == double(own.factor_entries()));
+  BOOST_TEST(own.factor_entries() > 2 * n); // some fill: the count is not just the pattern's
+  const MP::Sparse_matrix full = lower.selfadjointView<Eigen::Lower>();
+  const MP::Dense_matrix B = MP::Dense_matrix::Random(n, 2);
+  MP::Dense_matrix X;
+  // a given ordering: the reversed one
+  Simplicial::Permutation reversed(n);
+  for(int k = 0; k < n; ++k) reversed.indices()[k] = n - 1 - k;
+  MP::Eigen_simplicial_ldlt given;
+  BOOST_REQUIRE(given.analyze(lower, reversed));
+  BOOST_TEST(double(given.solver->factor_entries()) == Simplicial::factor_size(lower, reversed).entries);
+  BOOST_REQUIRE(given.refactor(lower));
+  BOOST_REQUIRE(given.solve(B, X));
+  BOOST_TEST((full * X - B).norm() < 1e-12 * B.norm());
+  // the Hermitian count, on the same pattern
+  const MP::Complex_sparse_matrix lower_c = lower.cast<std::complex<double>>();
+  BOOST_TEST(MP::internal::Simplicial_ldlt<MP::Complex_sparse_matrix>::factor_size(lower_c, reversed).entries ==
+             double(given.solver->factor_entries()));
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+  const auto amd = MP::internal::suitesparse_amd_ordering(lower);
+  BOOST_REQUIRE(amd.size() == n);
+  std::vector<int> seen(std::size_t(n), 0);
+  for(int k = 0; k < n; ++k) ++seen[std::size_t(amd.indices()[k])];
+  BOOST_TEST(std::count(seen.begin(), seen.end(), 1) == n); // a permutation
+  // AMD on a grid fills far less than the reversed (banded) order
+  BOOST_TEST(Simplicial::factor_size(lower, amd).entries < Simplicial::factor_size(lower, reversed).entries / 2);
+  MP::Cholmod_supernodal_llt supernodal;
+  BOOST_REQUIRE(supernodal.factor(lower, amd.indices().data()));
+  BOOST_REQUIRE(supernodal.solve(B, X));
+  BOOST_TEST((full * X - B).norm() < 1e-12 * B.norm());
+  MP::Complex_dense_matrix Bc = B.cast<std::complex<double>>(), Xc;
+  BOOST_REQUIRE(supernodal.factor_hermitian(lower_c, amd.indices().data()));
+  BOOST_REQUIRE(supernodal.solve_hermitian(Bc, Xc));
+  BOOST_TEST((full.cast<std::complex<double>>() * Xc - Bc).norm() < 1e-12 * Bc.norm());
 #endif
 }
 

@@ -22,6 +22,55 @@
 
 namespace CGAL {
 namespace Mesh_parameterization {
+namespace internal {
+
+// Eigen's CHOLMOD supernodal factorization, which can also be given the fill-reducing ordering
+// of its analysis.
+template <typename M>
+struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
+{
+  // analyzePattern() with the ordering `order`: row order[k] of `a` comes k-th in the factor
+  // (CHOLMOD's `Perm`); CHOLMOD's postordering is still applied on top of it
+  void analyze_pattern_ordered(const M& a, const int* order)
+  {
+    if(this->m_cholmodFactor) {
+      cholmod_free_factor(&this->m_cholmodFactor, &this->cholmod());
+      this->m_cholmodFactor = nullptr;
+    }
+    cholmod_common& c = this->cholmod();
+    const int methods = c.nmethods, ordering = c.method[0].ordering;
+    c.nmethods = 1;
+    c.method[0].ordering = CHOLMOD_GIVEN;
+    cholmod_sparse A = Eigen::viewAsCholmod(a.template selfadjointView<Eigen::Lower>());
+    this->m_cholmodFactor = cholmod_analyze_p(&A, const_cast<int*>(order), nullptr, 0, &c);
+    c.nmethods = methods;
+    c.method[0].ordering = ordering;
+    this->m_isInitialized = true;
+    this->m_info = this->m_cholmodFactor ? Eigen::Success : Eigen::NumericalIssue;
+    this->m_analysisIsOk = this->m_cholmodFactor != nullptr;
+    this->m_factorizationIsOk = false;
+  }
+};
+
+// SuiteSparse's AMD ordering of the symmetric matrix of lower triangle `a`, in the convention of
+// Simplicial_ldlt: row ordering.indices()[k] of `a` comes k-th. On the package's systems its
+// factors take less time than those of Eigen's AMD, supernodal (LSCM on camelhead.off: 23 ms
+// instead of 36) and simplicial alike (beetle.off), for about the same fill (results.md).
+// An empty permutation if it failed (out of memory).
+template <typename M>
+Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> suitesparse_amd_ordering(const M& a)
+{
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> ordering(a.rows());
+  cholmod_common c;
+  cholmod_start(&c);
+  c.print = 0;
+  cholmod_sparse A = Eigen::viewAsCholmod(a.template selfadjointView<Eigen::Lower>());
+  if(!cholmod_amd(&A, nullptr, 0, ordering.indices().data(), &c)) ordering.resize(0);
+  cholmod_finish(&c);
+  return ordering;
+}
+
+} // namespace internal
 
 /// \ingroup PkgMeshParameterizationSolvers
 /// The fill-reducing ordering CHOLMOD uses.
@@ -109,27 +158,40 @@ struct Cholmod_supernodal_llt
 
   bool solve(const Dense_matrix& B, Dense_matrix& X) { return solve_with(solver, B, X); }
 
+  /// factors `A` with the fill-reducing ordering `order` instead of `ordering` (row `order[k]`
+  /// of `A` comes k-th; CHOLMOD's postordering is applied on top)
+  bool factor(const Matrix& A, const int* order) { return compute(solver, A, order); }
+  /// the same for a Hermitian matrix
+  bool factor_hermitian(const Complex_matrix& A, const int* order) { return compute(hermitian, A, order); }
+
   /// whether the matrix last factored is positive definite (an \f$ LL^T \f$ factorization
   /// fails on any other)
   bool is_positive_definite() const { return solver && solver->info() == Eigen::Success; }
   /// 0 if the matrix last factored is positive definite, else unknown: the largest `std::size_t`
   std::size_t negative_pivots() const { return is_positive_definite() ? 0 : std::numeric_limits<std::size_t>::max(); }
 
-  using Solver = Eigen::CholmodSupernodalLLT<Sparse_matrix, Eigen::Lower>;
+  using Solver = internal::Cholmod_supernodal<Sparse_matrix>;
   std::shared_ptr<Solver> solver; // created by factor(): Eigen's solvers are not copyable
-  using Hermitian_solver = Eigen::CholmodSupernodalLLT<Complex_matrix, Eigen::Lower>;
+  using Hermitian_solver = internal::Cholmod_supernodal<Complex_matrix>;
   std::shared_ptr<Hermitian_solver> hermitian; // created by factor_hermitian()
 
 private:
-  // a new factorization (real or complex) with this object's options
+  // a new factorization (real or complex) with this object's options, and the ordering `order`
+  // if given
   template <typename S, typename M>
-  bool compute(std::shared_ptr<S>& s, const M& A)
+  bool compute(std::shared_ptr<S>& s, const M& A, const int* order = nullptr)
   {
     if(huge_pages) internal::use_huge_pages_in_suitesparse();
     internal::Scoped_solver_threads limit(threads);
     s = std::make_shared<S>();
     configure(s->cholmod());
-    s->compute(A);
+    if(order) {
+      s->analyze_pattern_ordered(A, order);
+      if(s->info() != Eigen::Success) return false;
+      s->factorize(A);
+    } else {
+      s->compute(A);
+    }
     return s->info() == Eigen::Success;
   }
   template <typename S, typename D>

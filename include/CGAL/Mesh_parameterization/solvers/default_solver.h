@@ -28,12 +28,12 @@ namespace Mesh_parameterization {
 /// `supernodal_study.cpp` and results.md):
 /// - a symmetric system: `Eigen_simplicial_ldlt`, unless the package was configured with CHOLMOD
 ///   (`CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD`) and the system has `supernodal_threshold`
-///   unknowns or more, or its factor would be dense enough: at least `supernodal_fill` entries
-///   per column, as the symbolic analysis of the simplicial factorization tells. Then
-///   `Cholmod_supernodal_llt`. The size alone does not tell: a long strip (maze.obj, 12K
-///   unknowns, 9 entries per column) factors 3 times faster simplicial, a disk of a third of its
-///   size (mushroom.off's Newton matrix, 4.7K unknowns, 51 per column) 1.6 times faster
-///   supernodal. When the caller needs the count of negative pivots (`set_inertia_needed()`),
+///   unknowns or more, or its factorization would take `supernodal_operations` multiply-adds or
+///   more in SuiteSparse's AMD ordering (counted on the elimination tree, without allocating a
+///   factor). Then `Cholmod_supernodal_llt`; either factorization is given that ordering, so the
+///   pattern is ordered once. The size alone does not tell: a long strip (maze.obj's Newton
+///   matrix, 12K unknowns, 9 entries per column) factors faster simplicial, a disk of a third of
+///   its size (mushroom.off's, 4.7K unknowns, 51 per column) faster supernodal. When the caller needs the count of negative pivots (`set_inertia_needed()`),
 ///   `Eigen_simplicial_ldlt` below `inertia_threshold`;
 /// - a non-symmetric system of fewer than `multifrontal_threshold` unknowns: `Unpivoted_ldu`
 ///   (0.36 to 0.40 times the time of UMFPACK on meshes of 22K to 34K faces), and if it
@@ -43,7 +43,7 @@ namespace Mesh_parameterization {
 ///   \f$ LDU \f$ does not scale to a million faces as the multifrontal LU does);
 /// - a complex Hermitian system (`factor_hermitian()`: the conformal systems, see
 ///   `Hermitian_solver_traits`): likewise, with `hermitian_supernodal_threshold` and
-///   `hermitian_supernodal_fill`.
+///   `hermitian_supernodal_operations` (the work of the factorization decides there, not the fill).
 ///
 /// The algorithm says which through `set_symmetric()`; `name()` names the solver that ran.
 /// Model of `Sparse_solver_traits` and `Hermitian_solver_traits`.
@@ -69,14 +69,11 @@ struct Default_solver
   /// non-symmetric systems with at least this many unknowns use the multifrontal LU
   Eigen::Index multifrontal_threshold = 100000;
 
-  /// below `supernodal_threshold`, a symmetric system whose simplicial factor has at least this
-  /// many entries per column uses the supernodal Cholesky factorization. Measured on the systems
-  /// of the package (fixed-border Laplacians, ABF++'s reduced matrices, Newton matrices), the
-  /// supernodal one is faster from 38 entries per column on (face.obj subdivided once, 68K
-  /// unknowns: 1.27 times; ABF++ on mushroom.off, 4.5K unknowns, 53 per column: 1.18 times), the
-  /// simplicial one up to 33 (camelhead.off's Laplacian: 1.1 times; three_peaks.off's Newton
-  /// matrix, 31 per column: 1.2 times)
-  double supernodal_fill = 36;
+  /// below `supernodal_threshold`, a symmetric system whose factorization takes at least this
+  /// many multiply-adds (the sum of the squared column counts of its factor, in SuiteSparse's
+  /// AMD ordering) uses the supernodal Cholesky factorization; see
+  /// `hermitian_supernodal_operations` for why the work decides, not the fill
+  double supernodal_operations = 5e6;
 
   /// tells whether the next matrix to factor is symmetric
   void set_symmetric(bool s) { symmetric = s; }
@@ -112,12 +109,15 @@ struct Default_solver
 #else
     supernodal_has_pattern = false;
     simplicial_has_pattern = false;
+    ordering.resize(0);
     if(A.rows() >= supernodal_threshold) {
       prefers_supernodal = true;
     } else {
-      // the analysis is kept when the simplicial factorization wins
-      if(!analyze_fill(simplicial, A, supernodal_fill, prefers_supernodal)) return false;
-      simplicial_has_pattern = true;
+      // one fill-reducing ordering, and the work of its factorization counted without
+      // allocating the factor; the factorization that wins takes that ordering
+      ordering = internal::suitesparse_amd_ordering(A);
+      if(ordering.size() == 0) return false;
+      prefers_supernodal = Simplicial::factor_size(A, ordering).operations >= supernodal_operations;
     }
     return factor_same_pattern(A);
 #endif
@@ -137,13 +137,18 @@ struct Default_solver
   /// factorization, without a symbolic analysis to choose
   Eigen::Index hermitian_supernodal_threshold = 25000;
 
-  /// below `hermitian_supernodal_threshold`, a Hermitian system whose simplicial factor has at
-  /// least this many entries per column uses the supernodal Cholesky factorization. Measured on
-  /// the LSCM systems: the supernodal one is faster from 29 entries per column on (face.obj,
-  /// 17K unknowns: 1.26 times; camelhead.off, 11K unknowns, 33 per column: 1.37 times), the
-  /// simplicial one up to 26 (mannequin-devil.off, 13K unknowns, 25 per column: 1.1 times;
-  /// beetle.off, 20K unknowns, 22 per column: 1.05 times; maze.obj, 5 per column: 5 times)
-  double hermitian_supernodal_fill = 27;
+  /// below `hermitian_supernodal_threshold`, a Hermitian system whose factorization takes at
+  /// least this many multiply-adds (the sum of the squared column counts of its factor, in
+  /// SuiteSparse's AMD ordering) uses the supernodal Cholesky factorization. Its fixed costs
+  /// (the dense kernels' calls, the supernodes' bookkeeping) are what the simplicial one saves
+  /// on small systems, not the fill, so the work decides. Measured on the LSCM systems of the
+  /// shared meshes, first calls and repeated ones in one process: the simplicial
+  /// factorization is faster up to 3.6e6 (mushroom.off, 2.3K unknowns, 27 entries per column:
+  /// 6 ms against 9 when repeated; hemisphere.obj, head.off, three_peaks.off, maze.obj below),
+  /// the supernodal one from 6.0e6 (nefertiti_9k.off, 4.6K unknowns, 25 per column: 17 ms
+  /// against 20; mech-holes-shark.off, lion.off with 21 per column, mannequin-devil.off 46 ms
+  /// against 64, beetle.off, camelhead.off, face.obj above)
+  double hermitian_supernodal_operations = 5e6;
 
   /// factors a complex Hermitian matrix (its lower triangle), see `Hermitian_solver_traits`
   bool factor_hermitian(const Complex_matrix& A)
@@ -151,9 +156,14 @@ struct Default_solver
     symmetric = true;
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
     use_supernodal = A.rows() >= hermitian_supernodal_threshold;
-    if(!use_supernodal && !analyze_fill(simplicial.hermitian, A, hermitian_supernodal_fill, use_supernodal)) return false;
     if(use_supernodal) return supernodal.factor_hermitian(A);
-    return simplicial.hermitian.refactor(A);
+    // as factor(): one ordering, for the factorization its work chooses
+    using Complex_simplicial = internal::Simplicial_ldlt<Complex_matrix>;
+    const auto order = internal::suitesparse_amd_ordering(A);
+    if(order.size() == 0) return false;
+    use_supernodal = Complex_simplicial::factor_size(A, order).operations >= hermitian_supernodal_operations;
+    if(use_supernodal) return supernodal.factor_hermitian(A, order.indices().data());
+    return simplicial.hermitian.analyze(A, order) && simplicial.hermitian.refactor(A);
 #else
     return simplicial.factor_hermitian(A);
 #endif
@@ -199,18 +209,6 @@ struct Default_solver
   }
 
 private:
-#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
-  // The symbolic analysis of A by the simplicial factorization `part`, and whether its factor has
-  // at least `fill` entries per column (then `dense`: the supernodal factorization is faster).
-  template <typename Part, typename M>
-  static bool analyze_fill(Part& part, const M& A, double fill, bool& dense)
-  {
-    if(!part.analyze(A)) return false;
-    dense = double(part.solver->factor_entries()) >= fill * double(A.rows());
-    return true;
-  }
-#endif
-
   // A symmetric matrix with the pattern of the last factor(): by the factorization that pattern
   // prefers, or the simplicial one when the inertia is needed; each analyzes the pattern the
   // first time it factors it.
@@ -219,11 +217,17 @@ private:
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
     use_supernodal = prefers_supernodal && !(inertia_needed && A.rows() < inertia_threshold);
     if(use_supernodal) {
-      const bool ok = supernodal_has_pattern ? supernodal.refactor(A) : supernodal.factor(A);
+      bool ok;
+      if(supernodal_has_pattern) ok = supernodal.refactor(A);
+      else if(ordering.size() == 0) ok = supernodal.factor(A);
+      else ok = supernodal.factor(A, ordering.indices().data());
       supernodal_has_pattern = true;
       return ok;
     }
-    const bool ok = simplicial_has_pattern ? simplicial.refactor(A) : simplicial.factor(A);
+    bool ok;
+    if(simplicial_has_pattern) ok = simplicial.refactor(A);
+    else if(ordering.size() == 0) ok = simplicial.factor(A);
+    else ok = simplicial.analyze(A, ordering) && simplicial.refactor(A);
     simplicial_has_pattern = true;
     return ok;
 #else
@@ -239,6 +243,8 @@ private:
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
   bool prefers_supernodal = false;                                 // by the fill of the pattern
   bool simplicial_has_pattern = false, supernodal_has_pattern = false; // of the last factor()
+  using Simplicial = internal::Simplicial_ldlt<Sparse_matrix>;
+  Simplicial::Permutation ordering; // of the last factor()'s pattern, if it counted its fill
 #endif
   Unpivoted_ldu ldu;
   Eigen_simplicial_ldlt simplicial;
