@@ -28,8 +28,8 @@ namespace Mesh_parameterization {
 /// `supernodal_study.cpp` and results.md):
 /// - a symmetric system: `Eigen_simplicial_ldlt`, unless the package was configured with CHOLMOD
 ///   (`CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD`) and the system has `supernodal_threshold`
-///   unknowns or more, or its factorization would take `supernodal_operations` multiply-adds or
-///   more in SuiteSparse's AMD ordering (counted on the elimination tree, without allocating a
+///   unknowns or more, or its factorization would take `supernodal_operations` (1e7)
+///   multiply-adds or more in SuiteSparse's AMD ordering (counted on the elimination tree, without allocating a
 ///   factor). Then `Cholmod_supernodal_llt`; either factorization is given that ordering, so the
 ///   pattern is ordered once. The size alone does not tell: a long strip (maze.obj's Newton
 ///   matrix, 12K unknowns, 9 entries per column) factors faster simplicial, a disk of a third of
@@ -72,8 +72,12 @@ struct Default_solver
   /// below `supernodal_threshold`, a symmetric system whose factorization takes at least this
   /// many multiply-adds (the sum of the squared column counts of its factor, in SuiteSparse's
   /// AMD ordering) uses the supernodal Cholesky factorization; see
-  /// `hermitian_supernodal_operations` for why the work decides, not the fill
-  double supernodal_operations = 5e6;
+  /// `hermitian_supernodal_operations` for why the work decides, not the fill. Measured on
+  /// `minimize_distortion()`'s Newton matrices: simplicial up to 6.8e6 (three_peaks.off, 3.8K
+  /// unknowns, 31 entries per column: the same time either way; maze.obj, 12K unknowns, 1e6:
+  /// 1.4 times faster), supernodal from 1.6e7 (hemisphere.obj, 4.1K unknowns: 1.3 times;
+  /// mushroom.off, 2.9e7: 1.6 times)
+  double supernodal_operations = 1e7;
 
   /// tells whether the next matrix to factor is symmetric
   void set_symmetric(bool s) { symmetric = s; }
@@ -142,13 +146,14 @@ struct Default_solver
   /// SuiteSparse's AMD ordering) uses the supernodal Cholesky factorization. Its fixed costs
   /// (the dense kernels' calls, the supernodes' bookkeeping) are what the simplicial one saves
   /// on small systems, not the fill, so the work decides. Measured on the LSCM systems of the
-  /// shared meshes, first calls and repeated ones in one process: the simplicial
-  /// factorization is faster up to 3.6e6 (mushroom.off, 2.3K unknowns, 27 entries per column:
-  /// 6 ms against 9 when repeated; hemisphere.obj, head.off, three_peaks.off, maze.obj below),
-  /// the supernodal one from 6.0e6 (nefertiti_9k.off, 4.6K unknowns, 25 per column: 17 ms
-  /// against 20; mech-holes-shark.off, lion.off with 21 per column, mannequin-devil.off 46 ms
-  /// against 64, beetle.off, camelhead.off, face.obj above)
-  double hermitian_supernodal_operations = 5e6;
+  /// shared meshes (results.md): the simplicial factorization is faster up to 3.6e6
+  /// (mushroom.off, 2.3K unknowns, 27 entries per column; hemisphere.obj, head.off,
+  /// three_peaks.off, maze.obj below), the supernodal one from 1.9e7 (mannequin-devil.off, 13K
+  /// unknowns, 26 per column: 40 ms against 53 in free_border_benchmark; beetle.off,
+  /// camelhead.off, face.obj above); in between (nefertiti_9k.off, mech-holes-shark.off,
+  /// lion.off, 6e6 to 8e6) either is 10 to 25% faster, depending on whether the memory of the
+  /// factor is new to the process
+  double hermitian_supernodal_operations = 1e7;
 
   /// factors a complex Hermitian matrix (its lower triangle), see `Hermitian_solver_traits`
   bool factor_hermitian(const Complex_matrix& A)
