@@ -29,11 +29,12 @@ namespace Mesh_parameterization {
 /// - a symmetric system: `Eigen_simplicial_ldlt`, unless the package was configured with CHOLMOD
 ///   (`CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD`) and the system has `supernodal_threshold`
 ///   unknowns or more, or its factorization would take `supernodal_operations` (1e7)
-///   multiply-adds or more in SuiteSparse's AMD ordering (counted on the elimination tree, without allocating a
-///   factor). Then `Cholmod_supernodal_llt`; either factorization is given that ordering, so the
-///   pattern is ordered once. The size alone does not tell: a long strip (maze.obj's Newton
-///   matrix, 12K unknowns, 9 entries per column) factors faster simplicial, a disk of a third of
-///   its size (mushroom.off's, 4.7K unknowns, 51 per column) faster supernodal. When the caller needs the count of negative pivots (`set_inertia_needed()`),
+///   multiply-adds or more in SuiteSparse's AMD ordering (counted on the elimination tree,
+///   without allocating a factor). Then `Cholmod_supernodal_llt`; either factorization is given
+///   that ordering, so the pattern is ordered once. The size alone does not tell: a long strip
+///   (maze.obj's Newton matrix, 12K unknowns, 9 entries per column) factors faster simplicial,
+///   a disk of a third of its size (mushroom.off's, 4.7K unknowns, 51 per column) faster
+///   supernodal. When the caller needs the count of negative pivots (`set_inertia_needed()`),
 ///   `Eigen_simplicial_ldlt` below `inertia_threshold`;
 /// - a non-symmetric system of fewer than `multifrontal_threshold` unknowns: `Unpivoted_ldu`
 ///   (0.36 to 0.40 times the time of UMFPACK on meshes of 22K to 34K faces), and if it
