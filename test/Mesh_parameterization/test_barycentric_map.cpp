@@ -521,9 +521,9 @@ BOOST_AUTO_TEST_CASE(default_solver_chooses_by_work_and_inertia)
 #endif
 }
 
-// The fill count the default solver chooses by is the simplicial factor's, exactly, without the
-// factor; the factorizations given an ordering solve right with it.
-BOOST_AUTO_TEST_CASE(fill_count_and_given_orderings)
+// The size of the factor the default solver chooses by is the simplicial factor's, exactly; the
+// factorizations given an ordering solve right with it.
+BOOST_AUTO_TEST_CASE(factor_size_and_given_orderings)
 {
   // a 30 x 30 grid with one diagonal per cell: the pattern of a triangle mesh's Laplacian,
   // shifted to be definite
@@ -539,42 +539,46 @@ BOOST_AUTO_TEST_CASE(fill_count_and_given_orderings)
     }
   MP::Sparse_matrix lower(n, n);
   lower.setFromTriplets(t.begin(), t.end());
-  using Simplicial = MP::internal::Simplicial_ldlt<MP::Sparse_matrix>;
-  // Eigen's own analysis and the count agree in its ordering
-  Simplicial own;
-  own.analyzePattern(lower);
-  BOOST_TEST(Simplicial::factor_size(lower, own.permutationPinv()).entries == double(own.factor_entries()));
-  BOOST_TEST(own.factor_entries() > 2 * n); // some fill: the count is not just the pattern's
   const MP::Sparse_matrix full = lower.selfadjointView<Eigen::Lower>();
   const MP::Dense_matrix B = MP::Dense_matrix::Random(n, 2);
   MP::Dense_matrix X;
-  // a given ordering: the reversed one
-  Simplicial::Permutation reversed(n);
+  // a given ordering: the reversed one (banded: much fill)
+  MP::internal::Simplicial_ldlt<MP::Sparse_matrix>::Permutation reversed(n);
   for(int k = 0; k < n; ++k) reversed.indices()[k] = n - 1 - k;
+  MP::Eigen_simplicial_ldlt banded;
+  BOOST_REQUIRE(banded.analyze(lower, reversed));
+  BOOST_REQUIRE(banded.refactor(lower));
+  BOOST_REQUIRE(banded.solve(B, X));
+  BOOST_TEST((full * X - B).norm() < 1e-12 * B.norm());
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+  const MP::internal::Simplicial_analysis analysis = MP::internal::suitesparse_analysis(lower);
+  BOOST_REQUIRE(analysis.ordering.size() == n);
+  std::vector<int> seen(std::size_t(n), 0);
+  for(int k = 0; k < n; ++k) ++seen[std::size_t(analysis.ordering.indices()[k])];
+  BOOST_TEST(std::count(seen.begin(), seen.end(), 1) == n); // a permutation
+  // the size told is that of the simplicial factor in that ordering, entries and work
   MP::Eigen_simplicial_ldlt given;
-  BOOST_REQUIRE(given.analyze(lower, reversed));
-  BOOST_TEST(double(given.solver->factor_entries()) == Simplicial::factor_size(lower, reversed).entries);
+  BOOST_REQUIRE(given.analyze(lower, analysis.ordering));
   BOOST_REQUIRE(given.refactor(lower));
+  BOOST_TEST(analysis.entries == double(given.solver->factor_entries()));
+  const auto& L = given.solver->matrixL().nestedExpression();
+  double squares = 0;
+  for(int j = 0; j < n; ++j) squares += std::pow(double(L.outerIndexPtr()[j + 1] - L.outerIndexPtr()[j] + 1), 2);
+  BOOST_TEST(analysis.operations == squares);
+  BOOST_TEST(analysis.entries > 2. * n); // some fill: the count is not just the pattern's
+  // AMD on a grid fills far less than the banded order
+  BOOST_TEST(analysis.entries < double(banded.solver->factor_entries()) / 2);
   BOOST_REQUIRE(given.solve(B, X));
   BOOST_TEST((full * X - B).norm() < 1e-12 * B.norm());
-  // the Hermitian count, on the same pattern
+  // the Hermitian analysis, on the same pattern
   const MP::Complex_sparse_matrix lower_c = lower.cast<std::complex<double>>();
-  BOOST_TEST(MP::internal::Simplicial_ldlt<MP::Complex_sparse_matrix>::factor_size(lower_c, reversed).entries ==
-             double(given.solver->factor_entries()));
-#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
-  const auto amd = MP::internal::suitesparse_amd_ordering(lower);
-  BOOST_REQUIRE(amd.size() == n);
-  std::vector<int> seen(std::size_t(n), 0);
-  for(int k = 0; k < n; ++k) ++seen[std::size_t(amd.indices()[k])];
-  BOOST_TEST(std::count(seen.begin(), seen.end(), 1) == n); // a permutation
-  // AMD on a grid fills far less than the reversed (banded) order
-  BOOST_TEST(Simplicial::factor_size(lower, amd).entries < Simplicial::factor_size(lower, reversed).entries / 2);
+  BOOST_TEST(MP::internal::suitesparse_analysis(lower_c).entries == analysis.entries);
   MP::Cholmod_supernodal_llt supernodal;
-  BOOST_REQUIRE(supernodal.factor(lower, amd.indices().data()));
+  BOOST_REQUIRE(supernodal.factor(lower, analysis.ordering.indices().data()));
   BOOST_REQUIRE(supernodal.solve(B, X));
   BOOST_TEST((full * X - B).norm() < 1e-12 * B.norm());
   MP::Complex_dense_matrix Bc = B.cast<std::complex<double>>(), Xc;
-  BOOST_REQUIRE(supernodal.factor_hermitian(lower_c, amd.indices().data()));
+  BOOST_REQUIRE(supernodal.factor_hermitian(lower_c, analysis.ordering.indices().data()));
   BOOST_REQUIRE(supernodal.solve_hermitian(Bc, Xc));
   BOOST_TEST((full.cast<std::complex<double>>() * Xc - Bc).norm() < 1e-12 * Bc.norm());
 #endif

@@ -14,6 +14,7 @@
 
 #include <Eigen/CholmodSupport>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <limits>
@@ -53,21 +54,39 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
 };
 
 // SuiteSparse's AMD ordering of the symmetric matrix of lower triangle `a`, in the convention of
-// Simplicial_ldlt: row ordering.indices()[k] of `a` comes k-th. On the package's systems its
-// factors take less time than those of Eigen's AMD, supernodal (LSCM on camelhead.off: 23 ms
-// instead of 36) and simplicial alike (beetle.off), for about the same fill (results.md).
-// An empty permutation if it failed (out of memory).
-template <typename M>
-Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> suitesparse_amd_ordering(const M& a)
+// Simplicial_ldlt (row ordering.indices()[k] of `a` comes k-th), and the size of the simplicial
+// factor in that ordering: its entries below the diagonal and the multiply-adds of its
+// factorization (CHOLMOD's flop count, the sum of the squared column counts, diagonal
+// included). CHOLMOD's symbolic analysis gives both without allocating the factor's values.
+// Given this ordering, CHOLMOD's supernodal factorization is much faster than given Eigen's AMD
+// for about the same fill (LSCM on camelhead.off: 42-45 ms against 62-65, results.md). An empty
+// ordering if it failed.
+struct Simplicial_analysis
 {
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> ordering(a.rows());
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> ordering;
+  double entries = 0, operations = 0;
+};
+template <typename M>
+Simplicial_analysis suitesparse_analysis(const M& a)
+{
+  Simplicial_analysis result;
   cholmod_common c;
   cholmod_start(&c);
   c.print = 0;
+  c.nmethods = 1;
+  c.method[0].ordering = CHOLMOD_AMD;
+  c.supernodal = CHOLMOD_SIMPLICIAL;
   cholmod_sparse A = Eigen::viewAsCholmod(a.template selfadjointView<Eigen::Lower>());
-  if(!cholmod_amd(&A, nullptr, 0, ordering.indices().data(), &c)) ordering.resize(0);
+  if(cholmod_factor* L = cholmod_analyze(&A, &c)) {
+    const int* perm = static_cast<const int*>(L->Perm);
+    result.ordering.resize(a.rows());
+    std::copy(perm, perm + a.rows(), result.ordering.indices().data());
+    result.entries = c.lnz - double(a.rows());
+    result.operations = c.fl;
+    cholmod_free_factor(&L, &c);
+  }
   cholmod_finish(&c);
-  return ordering;
+  return result;
 }
 
 } // namespace internal

@@ -29,7 +29,7 @@ namespace Mesh_parameterization {
 /// - a symmetric system: `Eigen_simplicial_ldlt`, unless the package was configured with CHOLMOD
 ///   (`CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD`) and the system has `supernodal_threshold`
 ///   unknowns or more, or its factorization would take `supernodal_operations` (1e7)
-///   multiply-adds or more in SuiteSparse's AMD ordering (counted on the elimination tree,
+///   multiply-adds or more in SuiteSparse's AMD ordering (as CHOLMOD's symbolic analysis tells,
 ///   without allocating a factor). Then `Cholmod_supernodal_llt`; either factorization is given
 ///   that ordering, so the pattern is ordered once. The size alone does not tell: a long strip
 ///   (maze.obj's Newton matrix, 12K unknowns, 9 entries per column) factors faster simplicial,
@@ -71,8 +71,8 @@ struct Default_solver
   Eigen::Index multifrontal_threshold = 100000;
 
   /// below `supernodal_threshold`, a symmetric system whose factorization takes at least this
-  /// many multiply-adds (the sum of the squared column counts of its factor, in SuiteSparse's
-  /// AMD ordering) uses the supernodal Cholesky factorization; see
+  /// many multiply-adds (CHOLMOD's flop count: the sum of the squared column counts of its
+  /// factor, diagonal included, in SuiteSparse's AMD ordering) uses the supernodal Cholesky factorization; see
   /// `hermitian_supernodal_operations` for why the work decides, not the fill. Measured on
   /// `minimize_distortion()`'s Newton matrices: simplicial up to 6.8e6 (three_peaks.off, 3.8K
   /// unknowns, 31 entries per column: the same time either way; maze.obj, 12K unknowns, 1e6:
@@ -118,11 +118,12 @@ struct Default_solver
     if(A.rows() >= supernodal_threshold) {
       prefers_supernodal = true;
     } else {
-      // one fill-reducing ordering, and the work of its factorization counted without
-      // allocating the factor; the factorization that wins takes that ordering
-      ordering = internal::suitesparse_amd_ordering(A);
-      if(ordering.size() == 0) return false;
-      prefers_supernodal = Simplicial::factor_size(A, ordering).operations >= supernodal_operations;
+      // one fill-reducing ordering, and the work of its factorization, without allocating a
+      // factor; the factorization that wins takes that ordering
+      const internal::Simplicial_analysis analysis = internal::suitesparse_analysis(A);
+      if(analysis.ordering.size() == 0) return false;
+      ordering = analysis.ordering;
+      prefers_supernodal = analysis.operations >= supernodal_operations;
     }
     return factor_same_pattern(A);
 #endif
@@ -143,17 +144,17 @@ struct Default_solver
   Eigen::Index hermitian_supernodal_threshold = 25000;
 
   /// below `hermitian_supernodal_threshold`, a Hermitian system whose factorization takes at
-  /// least this many multiply-adds (the sum of the squared column counts of its factor, in
-  /// SuiteSparse's AMD ordering) uses the supernodal Cholesky factorization. Its fixed costs
+  /// least this many multiply-adds (CHOLMOD's flop count: the sum of the squared column counts
+  /// of its factor, diagonal included, in SuiteSparse's AMD ordering) uses the supernodal Cholesky factorization. Its fixed costs
   /// (the dense kernels' calls, the supernodes' bookkeeping) are what the simplicial one saves
   /// on small systems, not the fill, so the work decides. Measured on the LSCM systems of the
   /// shared meshes (results.md): the simplicial factorization is faster up to 3.6e6
   /// (mushroom.off, 2.3K unknowns, 27 entries per column; hemisphere.obj, head.off,
-  /// three_peaks.off, maze.obj below), the supernodal one from 1.9e7 (mannequin-devil.off, 13K
-  /// unknowns, 26 per column: 40 ms against 53 in free_border_benchmark; beetle.off,
-  /// camelhead.off, face.obj above); in between (nefertiti_9k.off, mech-holes-shark.off,
-  /// lion.off, 6e6 to 8e6) either is 10 to 25% faster, depending on whether the memory of the
-  /// factor is new to the process
+  /// three_peaks.off, maze.obj below), the supernodal one from 2.6e7 (beetle.off, 20K unknowns,
+  /// 21 per column; camelhead.off, face.obj above); in between (nefertiti_9k.off,
+  /// mech-holes-shark.off, lion.off at 6e6 to 8e6, mannequin-devil.off at 1.9e7) either is 10
+  /// to 25% faster, depending on the machine's phase and on whether the memory of the factor
+  /// is new to the process
   double hermitian_supernodal_operations = 1e7;
 
   /// factors a complex Hermitian matrix (its lower triangle), see `Hermitian_solver_traits`
@@ -164,12 +165,11 @@ struct Default_solver
     use_supernodal = A.rows() >= hermitian_supernodal_threshold;
     if(use_supernodal) return supernodal.factor_hermitian(A);
     // as factor(): one ordering, for the factorization its work chooses
-    using Complex_simplicial = internal::Simplicial_ldlt<Complex_matrix>;
-    const auto order = internal::suitesparse_amd_ordering(A);
-    if(order.size() == 0) return false;
-    use_supernodal = Complex_simplicial::factor_size(A, order).operations >= hermitian_supernodal_operations;
-    if(use_supernodal) return supernodal.factor_hermitian(A, order.indices().data());
-    return simplicial.hermitian.analyze(A, order) && simplicial.hermitian.refactor(A);
+    const internal::Simplicial_analysis analysis = internal::suitesparse_analysis(A);
+    if(analysis.ordering.size() == 0) return false;
+    use_supernodal = analysis.operations >= hermitian_supernodal_operations;
+    if(use_supernodal) return supernodal.factor_hermitian(A, analysis.ordering.indices().data());
+    return simplicial.hermitian.analyze(A, analysis.ordering) && simplicial.hermitian.refactor(A);
 #else
     return simplicial.factor_hermitian(A);
 #endif
@@ -247,10 +247,10 @@ private:
   bool use_supernodal = false;
   bool use_ldu = false;
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
-  bool prefers_supernodal = false;                                 // by the fill of the pattern
+  bool prefers_supernodal = false;                                 // by the work of the pattern
   bool simplicial_has_pattern = false, supernodal_has_pattern = false; // of the last factor()
-  using Simplicial = internal::Simplicial_ldlt<Sparse_matrix>;
-  Simplicial::Permutation ordering; // of the last factor()'s pattern, if it counted its fill
+  // SuiteSparse's AMD of the last factor()'s pattern, if it was analyzed (below the threshold)
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> ordering;
 #endif
   Unpivoted_ldu ldu;
   Eigen_simplicial_ldlt simplicial;

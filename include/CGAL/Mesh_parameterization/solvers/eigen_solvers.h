@@ -18,7 +18,6 @@
 #include <limits>
 #include <memory>
 #include <string_view>
-#include <vector>
 
 namespace CGAL {
 namespace Mesh_parameterization {
@@ -91,9 +90,9 @@ struct Eigen_direct_solver
 };
 
 // Eigen's SimplicialLDLT, which also tells the size of its factor, and can be given the ordering
-// of its analysis: counting the fill of an ordering first (`factor_size()`) lets a
-// caller choose another factorization without allocating this one's factor (whose complex values
-// Eigen's analysis writes, zeros, page by page: 6 MB for LSCM on camelhead.off).
+// of its analysis: a caller that learns the size of the factor elsewhere (CHOLMOD's symbolic
+// analysis) chooses the factorization without allocating this one's factor, whose complex values
+// Eigen's analysis writes, zeros, page by page (6 MB for LSCM on camelhead.off).
 template <typename M>
 struct Simplicial_ldlt : Eigen::SimplicialLDLT<M>
 {
@@ -103,52 +102,15 @@ struct Simplicial_ldlt : Eigen::SimplicialLDLT<M>
   // the entries of L below the diagonal, known from analyzePattern() on
   Eigen::Index factor_entries() const { return this->m_matrix.nonZeros(); }
 
-  // The size of the factor of `a` in the ordering `inverse`, by the elimination tree walk of
-  // Eigen's analysis, without allocating the factor: its entries below the diagonal, and the
-  // multiply-adds of its factorization (the sum of the squared column counts, to first order).
-  struct Factor_size
-  {
-    double entries = 0, operations = 0;
-  };
-  static Factor_size factor_size(const M& a, const Permutation& inverse)
-  {
-    const typename Base::CholMatrixType ap = permuted_upper(a, inverse);
-    const Eigen::Index n = a.rows();
-    std::vector<typename M::StorageIndex> parent(std::size_t(n), -1), tag(std::size_t(n), 0), count(std::size_t(n), 0);
-    for(Eigen::Index k = 0; k < n; ++k) {
-      tag[std::size_t(k)] = typename M::StorageIndex(k);
-      for(typename Base::CholMatrixType::InnerIterator it(ap, k); it; ++it) {
-        // the row pattern of L(k, :): the etree paths from the entries above the diagonal
-        for(auto i = it.index(); i < k && tag[std::size_t(i)] != k; i = parent[std::size_t(i)]) {
-          if(parent[std::size_t(i)] == -1) parent[std::size_t(i)] = typename M::StorageIndex(k);
-          ++count[std::size_t(i)];
-          tag[std::size_t(i)] = typename M::StorageIndex(k);
-        }
-      }
-    }
-    Factor_size size;
-    for(const auto c : count) {
-      size.entries += double(c);
-      size.operations += double(c) * double(c);
-    }
-    return size;
-  }
-
   // analyzePattern() with the ordering `inverse`: its k-th index is the row of `a` that comes
   // k-th in the factor (Eigen's inverse permutation, CHOLMOD's `Perm`)
   void analyze_pattern_ordered(const M& a, const Permutation& inverse)
   {
     this->m_Pinv = inverse;
     this->m_P = inverse.inverse();
-    this->analyzePattern_preordered(permuted_upper(a, inverse), true);
-  }
-
-private:
-  static typename Base::CholMatrixType permuted_upper(const M& a, const Permutation& inverse)
-  {
     typename Base::CholMatrixType ap(a.rows(), a.cols());
-    ap.template selfadjointView<Eigen::Upper>() = a.template selfadjointView<Eigen::Lower>().twistedBy(inverse.inverse());
-    return ap;
+    ap.template selfadjointView<Eigen::Upper>() = a.template selfadjointView<Eigen::Lower>().twistedBy(this->m_P);
+    this->analyzePattern_preordered(ap, true);
   }
 };
 
