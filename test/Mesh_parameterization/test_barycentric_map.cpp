@@ -584,6 +584,72 @@ BOOST_AUTO_TEST_CASE(factor_size_and_given_orderings)
 #endif
 }
 
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+// Cholmod_supernodal lays out P A P^T itself and refactors in it: entries that the ordering
+// moves above the diagonal come back conjugated, the upper triangle of a full matrix is not
+// read, a new matrix of the same pattern is factored in the same layout, and a matrix that is
+// not positive definite fails without spoiling the next factorization
+BOOST_AUTO_TEST_CASE(cholmod_refactors_in_its_own_permuted_layout)
+{
+  const int side = 24, n = side * side;
+  using C = std::complex<double>;
+  std::vector<Eigen::Triplet<C>> t;
+  for(int y = 0; y < side; ++y)
+    for(int x = 0; x < side; ++x) {
+      const int i = y * side + x;
+      t.emplace_back(i, i, C(9. + 0.01 * (i % 5), 0.));
+      if(x + 1 < side) t.emplace_back(i + 1, i, C(-1., 0.4 + 0.001 * i));
+      if(y + 1 < side) t.emplace_back(i + side, i, C(-0.8, -0.7));
+      if(x + 1 < side && y + 1 < side) t.emplace_back(i + side + 1, i, C(0.2, 1.1));
+    }
+  MP::Complex_sparse_matrix lower(n, n);
+  lower.setFromTriplets(t.begin(), t.end());
+  lower.makeCompressed();
+  const MP::Complex_sparse_matrix full = lower.selfadjointView<Eigen::Lower>();
+  const MP::Complex_dense_matrix Bc = MP::Complex_dense_matrix::Random(n, 2);
+  MP::Complex_dense_matrix Xc;
+  MP::Cholmod_supernodal_llt supernodal;
+  BOOST_REQUIRE(supernodal.factor_hermitian(lower));
+  BOOST_REQUIRE(supernodal.solve_hermitian(Bc, Xc));
+  BOOST_TEST((full * Xc - Bc).norm() < 1e-12 * Bc.norm());
+  // the AMD ordering moves some entries of the lower triangle above the diagonal
+  const int* perm = supernodal.hermitian->permutation();
+  BOOST_REQUIRE(perm);
+  std::vector<int> position(std::size_t(n), 0);
+  for(int k = 0; k < n; ++k) position[std::size_t(perm[k])] = k;
+  int moved_up = 0;
+  for(int j = 0; j < n; ++j)
+    for(MP::Complex_sparse_matrix::InnerIterator it(lower, j); it; ++it)
+      moved_up += position[std::size_t(it.row())] < position[std::size_t(j)];
+  BOOST_TEST(moved_up > 0);
+  BOOST_REQUIRE(supernodal.factor_hermitian(full)); // both triangles given: the upper one is not read
+  BOOST_REQUIRE(supernodal.solve_hermitian(Bc, Xc));
+  BOOST_TEST((full * Xc - Bc).norm() < 1e-12 * Bc.norm());
+
+  // real: refactor a new matrix of the same pattern, then one that is not definite, then a good one
+  MP::Sparse_matrix real_lower = lower.real();
+  real_lower.makeCompressed();
+  const MP::Dense_matrix B = MP::Dense_matrix::Random(n, 1);
+  MP::Dense_matrix X;
+  BOOST_REQUIRE(supernodal.factor(real_lower));
+  MP::Sparse_matrix other = real_lower;
+  for(int j = 0; j < n; ++j)
+    for(MP::Sparse_matrix::InnerIterator it(other, j); it; ++it) it.valueRef() *= it.row() == j ? 1.5 : 0.5 + 0.001 * j;
+  BOOST_REQUIRE(supernodal.refactor(other));
+  BOOST_REQUIRE(supernodal.solve(B, X));
+  const MP::Sparse_matrix other_full = other.selfadjointView<Eigen::Lower>();
+  BOOST_TEST((other_full * X - B).norm() < 1e-12 * B.norm());
+  MP::Sparse_matrix indefinite = other;
+  indefinite.coeffRef(n / 2, n / 2) = -1.;
+  BOOST_TEST(!supernodal.refactor(indefinite));
+  BOOST_TEST(!supernodal.is_positive_definite());
+  BOOST_REQUIRE(supernodal.refactor(real_lower));
+  BOOST_REQUIRE(supernodal.solve(B, X));
+  const MP::Sparse_matrix real_full = real_lower.selfadjointView<Eigen::Lower>();
+  BOOST_TEST((real_full * X - B).norm() < 1e-12 * B.norm());
+}
+#endif
+
 BOOST_AUTO_TEST_CASE(unpivoted_ldu_refuses_a_zero_pivot_and_the_default_solver_falls_back)
 {
   // [[0, 1], [1, 1]] has an LU factorization only with a row exchange

@@ -20,20 +20,35 @@
 #include <limits>
 #include <memory>
 #include <string_view>
+#include <vector>
 
 namespace CGAL {
 namespace Mesh_parameterization {
 namespace internal {
 
 // Eigen's CHOLMOD supernodal factorization, which can also be given the fill-reducing ordering
-// of its analysis.
+// of its analysis, and which permutes the matrix itself. CHOLMOD factors P A P^T: given the
+// lower triangle of A, cholmod_factorize() makes two permuted and transposed copies of it for
+// each factorization (triu(P A P^T), then its transpose), in new memory each time. Here the
+// lower triangle of P A P^T is laid out once per analysis, in memory kept for the next
+// factorizations of the same pattern; a factorization writes the values of A into it and calls
+// cholmod_super_numeric(), which is what cholmod_factorize() calls on its copies.
 template <typename M>
 struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
 {
+  using Base = Eigen::CholmodSupernodalLLT<M, Eigen::Lower>;
+  using Scalar = typename M::Scalar;
+
+  Cholmod_supernodal() = default;
+  Cholmod_supernodal(const Cholmod_supernodal&) = delete;
+  Cholmod_supernodal& operator=(const Cholmod_supernodal&) = delete;
+  ~Cholmod_supernodal() { forget_permuted_matrix(); }
+
   // analyzePattern() with the ordering `order`: row order[k] of `a` comes k-th in the factor
   // (CHOLMOD's `Perm`); CHOLMOD's postordering is still applied on top of it
   void analyze_pattern_ordered(const M& a, const int* order)
   {
+    forget_permuted_matrix();
     if(this->m_cholmodFactor) {
       cholmod_free_factor(&this->m_cholmodFactor, &this->cholmod());
       this->m_cholmodFactor = nullptr;
@@ -51,6 +66,121 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
     this->m_analysisIsOk = this->m_cholmodFactor != nullptr;
     this->m_factorizationIsOk = false;
   }
+  void analyzePattern(const M& a)
+  {
+    forget_permuted_matrix();
+    Base::analyzePattern(a);
+  }
+  void compute(const M& a)
+  {
+    analyzePattern(a);
+    if(this->m_info == Eigen::Success) factorize(a);
+  }
+
+  // the fill-reducing ordering of the analysis (CHOLMOD's `Perm`: row perm[k] of A comes k-th),
+  // null before one
+  const int* permutation() const
+  {
+    return this->m_cholmodFactor ? static_cast<const int*>(this->m_cholmodFactor->Perm) : nullptr;
+  }
+
+  // The numeric factorization of `a`, which must have the pattern of the analysis (as for
+  // Eigen's factorize(); its size and column starts are checked). Eigen's, which lets CHOLMOD
+  // permute, when `a` is not compressed or the permuted copy cannot be allocated.
+  void factorize(const M& a)
+  {
+    eigen_assert(this->m_analysisIsOk && "analyze the pattern first");
+    cholmod_factor* L = this->m_cholmodFactor;
+    if(!a.isCompressed() || !L->is_super || L->itype != CHOLMOD_INT ||
+       !(has_permuted_matrix_of(a) || lay_out_permuted_matrix(a))) {
+      Base::factorize(a);
+      return;
+    }
+    write_permuted_values(a);
+    double beta[2] = {0, 0};
+    cholmod_common& c = this->cholmod();
+    const bool ok = cholmod_super_numeric(permuted_, nullptr, beta, L, &c);
+    // on failure, minor is the column at which it failed; on success, n (as in Eigen's)
+    this->m_info = ok && L->minor == L->n ? Eigen::Success : Eigen::NumericalIssue;
+    this->m_factorizationIsOk = true;
+  }
+
+private:
+  void forget_permuted_matrix()
+  {
+    if(permuted_) cholmod_free_sparse(&permuted_, &this->cholmod());
+    permuted_ = nullptr;
+    outer_of_.clear();
+  }
+
+  bool has_permuted_matrix_of(const M& a) const
+  {
+    return permuted_ && outer_of_.size() == std::size_t(a.rows()) + 1 &&
+           std::equal(outer_of_.begin(), outer_of_.end(), a.outerIndexPtr());
+  }
+
+  // The pattern of the lower triangle of P a P^T, P of the analysis: entry (i, j) of `a`'s lower
+  // triangle goes to (new[i], new[j]), or conjugated to (new[j], new[i]) if that is the lower
+  // one. Its rows are not sorted (cholmod_super_numeric() adds each entry into the factor
+  // wherever it is). Its memory comes from SuiteSparse, on huge pages when `huge_pages` is set.
+  bool lay_out_permuted_matrix(const M& a)
+  {
+    forget_permuted_matrix();
+    const int n = int(a.rows());
+    const int* perm = static_cast<const int*>(this->m_cholmodFactor->Perm);
+    const int* outer = a.outerIndexPtr();
+    const int* inner = a.innerIndexPtr();
+    new_index_.resize(std::size_t(n));
+    for(int k = 0; k < n; ++k) new_index_[std::size_t(perm[k])] = k;
+    next_.assign(std::size_t(n) + 1, 0);
+    std::size_t lower = 0;
+    for(int j = 0; j < n; ++j)
+      for(int p = outer[j]; p < outer[j + 1]; ++p)
+        if(inner[p] >= j) {
+          ++next_[std::size_t(std::min(new_index_[std::size_t(inner[p])], new_index_[std::size_t(j)])) + 1];
+          ++lower;
+        }
+    cholmod_common& c = this->cholmod();
+    constexpr int xtype = Eigen::NumTraits<Scalar>::IsComplex ? CHOLMOD_COMPLEX : CHOLMOD_REAL;
+    permuted_ = cholmod_allocate_sparse(std::size_t(n), std::size_t(n), lower, 0, 1, -1, xtype, &c);
+    if(!permuted_) return false;
+    int* permuted_outer = static_cast<int*>(permuted_->p);
+    int* permuted_inner = static_cast<int*>(permuted_->i);
+    permuted_outer[0] = 0;
+    for(int k = 0; k < n; ++k) permuted_outer[k + 1] = permuted_outer[k] + next_[std::size_t(k) + 1];
+    std::copy(permuted_outer, permuted_outer + n, next_.begin());
+    for(int j = 0; j < n; ++j)
+      for(int p = outer[j]; p < outer[j + 1]; ++p) {
+        if(inner[p] < j) continue;
+        const int ni = new_index_[std::size_t(inner[p])], nj = new_index_[std::size_t(j)];
+        permuted_inner[next_[std::size_t(std::min(ni, nj))]++] = std::max(ni, nj);
+      }
+    outer_of_.assign(outer, outer + n + 1);
+    return true;
+  }
+
+  // the values of `a` into the permuted copy, in the order of lay_out_permuted_matrix()
+  void write_permuted_values(const M& a)
+  {
+    const int n = int(a.rows());
+    const int* outer = a.outerIndexPtr();
+    const int* inner = a.innerIndexPtr();
+    const Scalar* values = a.valuePtr();
+    Scalar* permuted_values = static_cast<Scalar*>(permuted_->x);
+    std::copy(static_cast<const int*>(permuted_->p), static_cast<const int*>(permuted_->p) + n, next_.begin());
+    for(int j = 0; j < n; ++j)
+      for(int p = outer[j]; p < outer[j + 1]; ++p) {
+        if(inner[p] < j) continue;
+        const int ni = new_index_[std::size_t(inner[p])], nj = new_index_[std::size_t(j)];
+        if(ni >= nj) permuted_values[next_[std::size_t(nj)]++] = values[p];
+        else if constexpr(Eigen::NumTraits<Scalar>::IsComplex) permuted_values[next_[std::size_t(ni)]++] = std::conj(values[p]);
+        else permuted_values[next_[std::size_t(ni)]++] = values[p];
+      }
+  }
+
+  cholmod_sparse* permuted_ = nullptr; // the lower triangle of P A P^T
+  std::vector<int> outer_of_;          // the column starts of the A it was laid out for
+  std::vector<int> new_index_, next_;  // P as new_index_[old], and a cursor per column
 };
 
 // SuiteSparse's AMD ordering of the symmetric matrix of lower triangle `a`, in the convention of
