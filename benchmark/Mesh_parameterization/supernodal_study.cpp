@@ -1,6 +1,8 @@
 // Supernodal study: the package's symmetric systems, factored by Eigen's simplicial LDL^T and by
-// CHOLMOD's supernodal LL^T with CHOLMOD's own amalgamation ({4, 16, 48} columns) and with the
-// package's ({16, 48, 128}, `Cholmod_supernodal_llt::amalgamation_columns`).
+// CHOLMOD's supernodal LL^T (CHOLMOD's own numeric factorization, through Eigen's wrapper) with
+// CHOLMOD's amalgamation ({4, 16, 48} columns) and with larger supernodes ({16, 48, 128}, the
+// package's default while it used CHOLMOD's numeric factorization; `Cholmod_supernodal_llt` now
+// factors with its own, internal/supernodal_cholesky.h, and CHOLMOD's amalgamation).
 //
 // The matrices are the ones the algorithms factor, captured on their way to the solver (a solver
 // traits class that copies the first matrix it is given, then factors it with Eigen):
@@ -114,7 +116,7 @@ void study(const std::string& what, const M& A, int reps)
       c.postorder = 1;
       c.print = 0;
       c.quick_return_if_not_posdef = 1;
-      const std::array<std::size_t, 3> columns = k == 1 ? std::array<std::size_t, 3>{4, 16, 48} : MP::Cholmod_supernodal_llt{}.amalgamation_columns;
+      const std::array<std::size_t, 3> columns = k == 1 ? std::array<std::size_t, 3>{4, 16, 48} : std::array<std::size_t, 3>{16, 48, 128};
       for(int i = 0; i < 3; ++i) c.nrelax[i] = columns[std::size_t(i)];
       const double t0 = now_ms();
       s.compute(A);

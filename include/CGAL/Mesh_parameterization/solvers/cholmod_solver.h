@@ -11,6 +11,7 @@
 
 #include <CGAL/Mesh_parameterization/solvers/eigen_solvers.h>
 #include <CGAL/Mesh_parameterization/solvers/internal/suitesparse_tuning.h>
+#include <CGAL/Mesh_parameterization/solvers/internal/supernodal_cholesky.h>
 
 #include <Eigen/CholmodSupport>
 
@@ -97,9 +98,14 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
       return;
     }
     write_permuted_values(a);
-    double beta[2] = {0, 0};
     cholmod_common& c = this->cholmod();
-    const bool ok = cholmod_super_numeric(permuted_, nullptr, beta, L, &c);
+    bool ok;
+    if(has_supernodal_cholesky<Scalar>()) {
+      ok = supernodal_cholesky<Scalar>(*permuted_, L, c);
+    } else {
+      double beta[2] = {0, 0};
+      ok = cholmod_super_numeric(permuted_, nullptr, beta, L, &c);
+    }
     // on failure, minor is the column at which it failed; on success, n (as in Eigen's)
     this->m_info = ok && L->minor == L->n ? Eigen::Success : Eigen::NumericalIssue;
     this->m_factorizationIsOk = true;
@@ -272,14 +278,12 @@ struct Cholmod_supernodal_llt
   /// merged when the result has at most `amalgamation_columns[0]` columns, or at most
   /// `amalgamation_columns[1]` and at most 80% explicit zeros, or at most
   /// `amalgamation_columns[2]` and at most 10% (CHOLMOD's `zrelax`, kept at its defaults). The
-  /// supernodes of mesh matrices are small, and larger ones make the dense kernels efficient
-  /// enough to pay for the zeros: with {16, 48, 128} instead of CHOLMOD's {4, 16, 48}, the
-  /// refactorizations of the package's systems take 0.5 to 0.8 times as long (LSCM in Hermitian
-  /// form at 17K unknowns: 31 ms instead of 47; ABF++'s reduced system at 69K: 133 ms instead of
-  /// 204), for a factor with 1.3 to 1.7 times the entries from 10K unknowns on (up to 2.2 below)
-  /// and solves 1.1 to 1.4 times as long (benchmark/Mesh_parameterization/supernodal_study.cpp,
-  /// results.md)
-  std::array<std::size_t, 3> amalgamation_columns = {16, 48, 128};
+  /// default is CHOLMOD's own. (Larger supernodes, {16, 48, 128}, were faster while the numeric
+  /// factorization was CHOLMOD's, whose OpenMP regions cost a system call per supernode and per
+  /// update, see internal/supernodal_cholesky.h; with the package's own, CHOLMOD's default is the
+  /// fastest measured: LSCM on face.obj 31 ms against 36, ABF++ on stanford-bunny.obj 0.72 s
+  /// against 0.83, results.md.)
+  std::array<std::size_t, 3> amalgamation_columns = {4, 16, 48};
 
   std::string_view name() const { return "CHOLMOD supernodal LLT"; }
 

@@ -28,7 +28,7 @@ namespace Mesh_parameterization {
 /// `supernodal_study.cpp` and results.md):
 /// - a symmetric system: `Eigen_simplicial_ldlt`, unless the package was configured with CHOLMOD
 ///   (`CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD`) and the system has `supernodal_threshold`
-///   unknowns or more, or its factorization would take `supernodal_operations` (1e7)
+///   unknowns or more, or its factorization would take `supernodal_operations` (3e6)
 ///   multiply-adds or more in SuiteSparse's AMD ordering (as CHOLMOD's symbolic analysis tells,
 ///   without allocating a factor). Then `Cholmod_supernodal_llt`; either factorization is given
 ///   that ordering, so the pattern is ordered once. The size alone does not tell: a long strip
@@ -72,13 +72,13 @@ struct Default_solver
 
   /// below `supernodal_threshold`, a symmetric system whose factorization takes at least this
   /// many multiply-adds (CHOLMOD's flop count: the sum of the squared column counts of its
-  /// factor, diagonal included, in SuiteSparse's AMD ordering) uses the supernodal Cholesky factorization; see
-  /// `hermitian_supernodal_operations` for why the work decides, not the fill. Measured on
-  /// `minimize_distortion()`'s Newton matrices: simplicial up to 6.8e6 (three_peaks.off, 3.8K
-  /// unknowns, 31 entries per column: the same time either way; maze.obj, 12K unknowns, 1e6:
-  /// 1.4 times faster), supernodal from 1.6e7 (hemisphere.obj, 4.1K unknowns: 1.3 times;
-  /// mushroom.off, 2.9e7: 1.6 times)
-  double supernodal_operations = 1e7;
+  /// factor, diagonal included, in SuiteSparse's AMD ordering) uses the supernodal Cholesky
+  /// factorization; see `hermitian_supernodal_operations` for why the work decides, not the fill.
+  /// Measured on `minimize_distortion()`'s Newton matrices (MIPS, whole calls, results.md): the
+  /// simplicial factorization is faster at 1e6 (maze.obj, 12K unknowns, 9 entries per column:
+  /// 106 ms against 120), the supernodal one from 6.8e6 (three_peaks.off, 3.8K unknowns: 82 ms
+  /// against 99; hemisphere.obj, 1.6e7: 13 against 20; mushroom.off, 2.9e7: 42 against 75)
+  double supernodal_operations = 3e6;
 
   /// tells whether the next matrix to factor is symmetric
   void set_symmetric(bool s) { symmetric = s; }
@@ -145,17 +145,15 @@ struct Default_solver
 
   /// below `hermitian_supernodal_threshold`, a Hermitian system whose factorization takes at
   /// least this many multiply-adds (CHOLMOD's flop count: the sum of the squared column counts
-  /// of its factor, diagonal included, in SuiteSparse's AMD ordering) uses the supernodal Cholesky factorization. Its fixed costs
-  /// (the dense kernels' calls, the supernodes' bookkeeping) are what the simplicial one saves
-  /// on small systems, not the fill, so the work decides. Measured on the LSCM systems of the
-  /// shared meshes (results.md): the simplicial factorization is faster up to 3.6e6
-  /// (mushroom.off, 2.3K unknowns, 27 entries per column; hemisphere.obj, head.off,
-  /// three_peaks.off, maze.obj below), the supernodal one from 2.6e7 (beetle.off, 20K unknowns,
-  /// 21 per column; camelhead.off, face.obj above); in between (nefertiti_9k.off,
-  /// mech-holes-shark.off, lion.off at 6e6 to 8e6, mannequin-devil.off at 1.9e7) either is 10
-  /// to 25% faster, depending on the machine's phase and on whether the memory of the factor
-  /// is new to the process
-  double hermitian_supernodal_operations = 1e7;
+  /// of its factor, diagonal included, in SuiteSparse's AMD ordering) uses the supernodal
+  /// Cholesky factorization. Its fixed costs (the dense kernels' calls, the supernodes'
+  /// bookkeeping) are what the simplicial one saves on small systems, not the fill, so the work
+  /// decides. Measured on the LSCM systems of the shared meshes (whole calls, results.md): the
+  /// simplicial factorization is faster only on tiny ones (nefertiti.off, 562 faces), even at
+  /// 8.4e5 (three_peaks.off, 1.9K unknowns), the supernodal one from 1e6 (head.off, 1.5K
+  /// unknowns: 3.2 ms against 3.6; mushroom.off, 3.6e6: 5.1 against 7.6; mannequin-devil.off,
+  /// 1.9e7: 32 against 40)
+  double hermitian_supernodal_operations = 1e6;
 
   /// factors a complex Hermitian matrix (its lower triangle), see `Hermitian_solver_traits`
   bool factor_hermitian(const Complex_matrix& A)

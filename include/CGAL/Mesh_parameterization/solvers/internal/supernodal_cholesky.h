@@ -1,0 +1,196 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_MESH_PARAMETERIZATION_SOLVERS_INTERNAL_SUPERNODAL_CHOLESKY_H
+#define CGAL_MESH_PARAMETERIZATION_SOLVERS_INTERNAL_SUPERNODAL_CHOLESKY_H
+
+// The numeric supernodal Cholesky factorization of a matrix already permuted, into the symbolic
+// supernodal factor of CHOLMOD's analysis, without OpenMP. CHOLMOD's own (cholmod_super_numeric()
+// in Debian's SuiteSparse 5.12, built with OpenMP) opens several OpenMP parallel regions per
+// supernode and per update between supernodes, each a libgomp team even when it runs on one
+// thread (an `if` clause or max-active-levels 0 only makes the team one thread), and libgomp
+// ends each team with a futex wake system call: 4K regions for the LSCM system of camelhead.off
+// (11K unknowns), 27K for ABF++'s reduced system of stanford-bunny.obj (69K), and the calls
+// themselves, with all regions run directly on the calling thread (a shim measured once, not
+// used), took 25 ms instead of 44 and 1.24 s instead of 1.62 (results.md). The algorithm is the
+// same left-looking one: for each supernode in order, assemble its columns of A, subtract the
+// update of each earlier supernode that has rows in its columns (one SYRK/HERK and one GEMM into
+// a dense buffer, then a scatter), factor its diagonal block (POTRF) and solve its rows below
+// (TRSM). The factor is left in CHOLMOD's layout, so that CHOLMOD's solves use it.
+//
+// The BLAS and LAPACK routines are looked up at run time in what the process has loaded
+// (CHOLMOD links both), so nothing more needs to be linked; where one is missing, the caller
+// uses cholmod_super_numeric().
+
+#include <cholmod.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <complex>
+#include <cstddef>
+#include <vector>
+
+#if __has_include(<dlfcn.h>)
+#include <dlfcn.h>
+#define CGAL_MESH_PARAMETERIZATION_HAS_DLSYM 1
+#endif
+
+namespace CGAL {
+namespace Mesh_parameterization {
+namespace internal {
+
+// the dense kernels, Fortran calling convention (a hidden length after the other arguments for
+// each character argument, as gfortran passes them)
+template <typename Scalar>
+struct Dense_cholesky_kernels
+{
+  using Real = typename Eigen::NumTraits<Scalar>::Real;
+  using L = std::size_t;
+  // SYRK (real) or HERK (complex): C = alpha A A^H + beta C, lower triangle; alpha, beta real
+  using Rank_update = void (*)(const char*, const char*, const int*, const int*, const Real*, const Scalar*,
+                               const int*, const Real*, Scalar*, const int*, L, L);
+  using Gemm = void (*)(const char*, const char*, const int*, const int*, const int*, const Scalar*, const Scalar*,
+                        const int*, const Scalar*, const int*, const Scalar*, Scalar*, const int*, L, L);
+  using Trsm = void (*)(const char*, const char*, const char*, const char*, const int*, const int*, const Scalar*,
+                        const Scalar*, const int*, Scalar*, const int*, L, L, L, L);
+  using Potrf = void (*)(const char*, const int*, Scalar*, const int*, int*, L);
+  Rank_update rank_update = nullptr;
+  Gemm gemm = nullptr;
+  Trsm trsm = nullptr;
+  Potrf potrf = nullptr;
+
+  bool found() const { return rank_update && gemm && trsm && potrf; }
+
+  static const Dense_cholesky_kernels& instance()
+  {
+    static const Dense_cholesky_kernels k = [] {
+      Dense_cholesky_kernels r;
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_DLSYM
+      constexpr bool complex = Eigen::NumTraits<Scalar>::IsComplex;
+      r.rank_update = reinterpret_cast<Rank_update>(dlsym(RTLD_DEFAULT, complex ? "zherk_" : "dsyrk_"));
+      r.gemm = reinterpret_cast<Gemm>(dlsym(RTLD_DEFAULT, complex ? "zgemm_" : "dgemm_"));
+      r.trsm = reinterpret_cast<Trsm>(dlsym(RTLD_DEFAULT, complex ? "ztrsm_" : "dtrsm_"));
+      r.potrf = reinterpret_cast<Potrf>(dlsym(RTLD_DEFAULT, complex ? "zpotrf_" : "dpotrf_"));
+#endif
+      return r;
+    }();
+    return k;
+  }
+};
+
+// Whether supernodal_cholesky() can run for this scalar type (its kernels were found).
+template <typename Scalar>
+bool has_supernodal_cholesky()
+{
+  return Dense_cholesky_kernels<Scalar>::instance().found();
+}
+
+// Factors the symmetric (Hermitian) matrix of lower triangle S (CHOLMOD_INT indices, packed,
+// stype < 0, already permuted by L->Perm: the matrix cholmod_super_numeric() takes) into the
+// supernodal factor L of CHOLMOD's analysis, L L^H. False if S is not positive definite, with
+// L->minor the first column that failed (as CHOLMOD); true and L->minor = n on success.
+// Precondition: has_supernodal_cholesky<Scalar>(), L supernodal with CHOLMOD_INT indices, and S
+// of the pattern L was analyzed for.
+template <typename Scalar>
+bool supernodal_cholesky(const cholmod_sparse& S, cholmod_factor* L, cholmod_common& common)
+{
+  constexpr bool complex = Eigen::NumTraits<Scalar>::IsComplex;
+  using Real = typename Eigen::NumTraits<Scalar>::Real;
+  const Dense_cholesky_kernels<Scalar>& blas = Dense_cholesky_kernels<Scalar>::instance();
+  const int n = int(L->n);
+  if(L->xtype == CHOLMOD_PATTERN &&
+     !cholmod_change_factor(complex ? CHOLMOD_COMPLEX : CHOLMOD_REAL, 1, 1, 1, 1, L, &common))
+    return false;
+  L->is_ll = 1;
+  const int nsuper = int(L->nsuper);
+  const int* super = static_cast<const int*>(L->super);
+  const int* row_start = static_cast<const int*>(L->pi);   // of each supernode, in L->s
+  const int* value_start = static_cast<const int*>(L->px); // of each supernode, in L->x
+  const int* rows = static_cast<const int*>(L->s);
+  Scalar* x = static_cast<Scalar*>(L->x);
+  const int* a_outer = static_cast<const int*>(S.p);
+  const int* a_inner = static_cast<const int*>(S.i);
+  const Scalar* a_values = static_cast<const Scalar*>(S.x);
+
+  // the supernode of each column; the place of each row in the supernode being factored; for
+  // each supernode, the list of the earlier ones to subtract from it (head, next), and how far
+  // down its rows each earlier one has been used (used_rows)
+  std::vector<int> supernode_of(L->n), place(L->n, -1);
+  for(int s = 0; s < nsuper; ++s) std::fill(supernode_of.begin() + super[s], supernode_of.begin() + super[s + 1], s);
+  std::vector<int> head(std::size_t(nsuper), -1), next(std::size_t(nsuper), -1), used_rows(std::size_t(nsuper), 0);
+  std::vector<Scalar> update(std::max<std::size_t>(L->maxcsize, 1));
+  std::vector<int> update_place;
+  const Scalar one(1), zero(0);
+  const Real real_one(1), real_zero(0);
+
+  for(int s = 0; s < nsuper; ++s) {
+    const int k1 = super[s], k2 = super[s + 1], columns = k2 - k1;
+    const int first_row = row_start[s], row_count = row_start[s + 1] - first_row;
+    Scalar* block = x + value_start[s]; // row_count x columns, column-major
+    for(int k = 0; k < row_count; ++k) place[std::size_t(rows[first_row + k])] = k;
+    std::fill(block, block + std::ptrdiff_t(row_count) * columns, zero);
+    for(int j = k1; j < k2; ++j)
+      for(int p = a_outer[j]; p < a_outer[j + 1]; ++p) {
+        const int i = a_inner[p];
+        if(i >= j) block[place[std::size_t(i)] + std::ptrdiff_t(j - k1) * row_count] += a_values[p];
+      }
+
+    for(int d = head[std::size_t(s)]; d != -1;) {
+      const int next_d = next[std::size_t(d)];
+      const int d_columns = super[d + 1] - super[d];
+      const int d_first = row_start[d], d_row_count = row_start[d + 1] - d_first;
+      const int top = d_first + used_rows[std::size_t(d)]; // d's first row in s's columns
+      int below = top;                                        // its first row after them
+      while(below < d_first + d_row_count && rows[below] < k2) ++below;
+      const int m1 = below - top, m2 = d_first + d_row_count - top; // rows in s's columns; all from top
+      const Scalar* d_top = x + value_start[d] + (top - d_first);
+      if(std::size_t(m1) * std::size_t(m2) > update.size()) update.resize(std::size_t(m1) * std::size_t(m2));
+      // update = (d's rows from top) (d's rows in s's columns)^H, m2 x m1
+      blas.rank_update("L", "N", &m1, &d_columns, &real_one, d_top, &d_row_count, &real_zero, update.data(), &m2, 1, 1);
+      const int m3 = m2 - m1;
+      if(m3 > 0)
+        blas.gemm("N", "C", &m3, &m1, &d_columns, &one, d_top + m1, &d_row_count, d_top, &d_row_count, &zero,
+                  update.data() + m1, &m2, 1, 1);
+      update_place.resize(std::size_t(m2));
+      for(int i = 0; i < m2; ++i) update_place[std::size_t(i)] = place[std::size_t(rows[top + i])];
+      for(int j = 0; j < m1; ++j) {
+        Scalar* column = block + std::ptrdiff_t(rows[top + j] - k1) * row_count;
+        const Scalar* u = update.data() + std::ptrdiff_t(j) * m2;
+        for(int i = j; i < m2; ++i) column[update_place[std::size_t(i)]] -= u[i];
+      }
+      used_rows[std::size_t(d)] = below - d_first;
+      if(below < d_first + d_row_count) { // d updates a later supernode next
+        const int later = supernode_of[std::size_t(rows[below])];
+        next[std::size_t(d)] = head[std::size_t(later)];
+        head[std::size_t(later)] = d;
+      }
+      d = next_d;
+    }
+
+    int info = 0;
+    blas.potrf("L", &columns, block, &row_count, &info, 1);
+    if(info != 0) {
+      L->minor = std::size_t(k1 + info - 1);
+      common.status = CHOLMOD_NOT_POSDEF;
+      return false;
+    }
+    const int below_count = row_count - columns;
+    if(below_count > 0) {
+      blas.trsm("R", "L", "C", "N", &below_count, &columns, &one, block, &row_count, block + columns, &row_count, 1, 1,
+                1, 1);
+      used_rows[std::size_t(s)] = columns;
+      const int later = supernode_of[std::size_t(rows[first_row + columns])];
+      next[std::size_t(s)] = head[std::size_t(later)];
+      head[std::size_t(later)] = s;
+    }
+  }
+  L->minor = std::size_t(n);
+  return true;
+}
+
+} // namespace internal
+} // namespace Mesh_parameterization
+} // namespace CGAL
+
+#endif
