@@ -140,8 +140,11 @@ struct Default_solver
   using Complex_dense_matrix = Mesh_parameterization::Complex_dense_matrix;
 
   /// Hermitian systems with at least this many (complex) unknowns use the supernodal Cholesky
-  /// factorization, without a symbolic analysis to choose
-  Eigen::Index hermitian_supernodal_threshold = 25000;
+  /// factorization, without a symbolic analysis to choose (which the supernodal factorization
+  /// does again): LSCM 6 to 13% faster from 11K unknowns on (camelhead.off 26.5 ms against 28.9,
+  /// beetle.off 31.2 against 34.3, results.md). Below, the analysis still chooses: a long strip
+  /// (maze.obj, 6.1K unknowns, 4.3 entries per column) factors faster simplicial
+  Eigen::Index hermitian_supernodal_threshold = 10000;
 
   /// below `hermitian_supernodal_threshold`, a Hermitian system whose factorization takes at
   /// least this many multiply-adds (CHOLMOD's flop count: the sum of the squared column counts

@@ -6,16 +6,18 @@
 
 // The numeric supernodal Cholesky factorization of a matrix already permuted, into the symbolic
 // supernodal factor of CHOLMOD's analysis, without OpenMP. CHOLMOD's own (cholmod_super_numeric()
-// in Debian's SuiteSparse 5.12, built with OpenMP) opens several OpenMP parallel regions per
-// supernode and per update between supernodes, each a libgomp team even when it runs on one
-// thread (an `if` clause or max-active-levels 0 only makes the team one thread), and libgomp
-// ends each team with a futex wake system call: 4K regions for the LSCM system of camelhead.off
-// (11K unknowns), 27K for ABF++'s reduced system of stanford-bunny.obj (69K), and the calls
-// themselves, with all regions run directly on the calling thread (a shim measured once, not
-// used), took 25 ms instead of 44 and 1.24 s instead of 1.62 (results.md). The algorithm is the
-// same left-looking one: for each supernode in order, assemble its columns of A, subtract the
-// update of each earlier supernode that has rows in its columns (one SYRK/HERK and one GEMM into
-// a dense buffer, then a scatter), factor its diagonal block (POTRF) and solve its rows below
+// in Debian's SuiteSparse 5.12, built with OpenMP) opens OpenMP parallel regions for each
+// supernode and for each update between two supernodes. Each is a libgomp team even when it runs
+// on one thread (an `if` clause or max-active-levels 0 only makes the team one thread), and
+// libgomp ends each team with a futex wake system call: about 27K of them per factorization of a
+// 69K-row matrix with 2x2 blocks (`strace -c`), 1 to 1.3 us each on the test machine. Measured
+// against it (the same symbolic factor, runs alternated in one process, results.md): LSCM on
+// camelhead.off 25.0 ms against 31.4, on beetle.off 41.4 against 53.2; ABF++ on
+// stanford-bunny.obj 0.70-0.96 s against 0.82-1.10; MIPS on face.obj, mostly refactorizations,
+// 575 ms against 687; the same factors to the last digits printed. The algorithm is the same
+// left-looking one: for each supernode in order, assemble its columns of A, subtract the update
+// of each earlier supernode that has rows in its columns (one SYRK/HERK and one GEMM into a
+// dense buffer, then a scatter), factor its diagonal block (POTRF) and solve its rows below
 // (TRSM). The factor is left in CHOLMOD's layout, so that CHOLMOD's solves use it.
 //
 // The BLAS and LAPACK routines are looked up at run time in what the process has loaded
