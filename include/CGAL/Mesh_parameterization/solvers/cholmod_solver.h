@@ -239,9 +239,13 @@ enum class Cholmod_ordering {
 /// \ingroup PkgMeshParameterizationSolvers
 /// CHOLMOD's supernodal \f$ LL^T \f$ factorization for symmetric positive definite matrices; with
 /// an optimized BLAS (OpenBLAS) it is the fastest solver of the package on large meshes, and the
-/// default for symmetric systems when CHOLMOD is found. It prints nothing (CHOLMOD's messages are
-/// off: a matrix that is not positive definite is told by `factor()` returning false). Model of
-/// `Sparse_solver_traits` and `Hermitian_solver_traits`.
+/// default for symmetric systems when CHOLMOD is found. CHOLMOD orders the matrix, analyzes it
+/// and solves with the factor; the numeric factorization itself is the package's, the same
+/// left-looking supernodal algorithm without the OpenMP regions that cost Debian's CHOLMOD a
+/// system call each (1.2 to 1.3 times faster, see internal/supernodal_cholesky.h), with
+/// CHOLMOD's own where the BLAS and LAPACK routines it needs are not found in the process. It
+/// prints nothing (CHOLMOD's messages are off: a matrix that is not positive definite is told by
+/// `factor()` returning false). Model of `Sparse_solver_traits` and `Hermitian_solver_traits`.
 struct Cholmod_supernodal_llt
 {
   using Matrix = Sparse_matrix;
