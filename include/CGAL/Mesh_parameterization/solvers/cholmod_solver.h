@@ -242,7 +242,7 @@ enum class Cholmod_ordering {
 /// default for symmetric systems when CHOLMOD is found. CHOLMOD orders the matrix, analyzes it
 /// and solves with the factor; the numeric factorization itself is the package's, the same
 /// left-looking supernodal algorithm without the OpenMP regions that cost Debian's CHOLMOD a
-/// system call each (1.2 to 1.3 times faster, see internal/supernodal_cholesky.h), with
+/// system call each (whole calls 1.15 to 1.3 times faster, internal/supernodal_cholesky.h), with
 /// CHOLMOD's own where the BLAS and LAPACK routines it needs are not found in the process. It
 /// prints nothing (CHOLMOD's messages are off: a matrix that is not positive definite is told by
 /// `factor()` returning false). Model of `Sparse_solver_traits` and `Hermitian_solver_traits`.
