@@ -141,7 +141,7 @@ struct Default_solver
 
   /// Hermitian systems with at least this many (complex) unknowns use the supernodal Cholesky
   /// factorization, without a symbolic analysis to choose (which the supernodal factorization
-  /// does again): LSCM 6 to 13% faster from 11K unknowns on (camelhead.off 26.5 ms against 28.9,
+  /// does again): LSCM 6 to 9% faster from 11K unknowns on (camelhead.off 26.5 ms against 28.9,
   /// beetle.off 31.2 against 34.3, results.md). Below, the analysis still chooses: a long strip
   /// (maze.obj, 6.1K unknowns, 4.3 entries per column) factors faster simplicial
   Eigen::Index hermitian_supernodal_threshold = 10000;
@@ -152,8 +152,8 @@ struct Default_solver
   /// Cholesky factorization. Its fixed costs (the dense kernels' calls, the supernodes'
   /// bookkeeping) are what the simplicial one saves on small systems, not the fill, so the work
   /// decides. Measured on the LSCM systems of the shared meshes (whole calls, results.md): the
-  /// simplicial factorization is faster only on tiny ones (nefertiti.off, 562 faces), even at
-  /// 8.4e5 (three_peaks.off, 1.9K unknowns), the supernodal one from 1e6 (head.off, 1.5K
+  /// simplicial factorization is faster only on tiny ones (nefertiti.off, 562 faces), the two tie at
+  /// 8.4e5 (three_peaks.off, 1.9K unknowns), the supernodal one wins from 1e6 (head.off, 1.5K
   /// unknowns: 3.2 ms against 3.6; mushroom.off, 3.6e6: 5.1 against 7.6; mannequin-devil.off,
   /// 1.9e7: 32 against 40)
   double hermitian_supernodal_operations = 1e6;
