@@ -125,63 +125,61 @@ private:
            std::equal(outer_of_.begin(), outer_of_.end(), a.outerIndexPtr());
   }
 
-  // The pattern of the lower triangle of P a P^T, P of the analysis: entry (i, j) of `a`'s lower
-  // triangle goes to (new[i], new[j]), or conjugated to (new[j], new[i]) if that is the lower
-  // one. Its rows are not sorted (cholmod_super_numeric() adds each entry into the factor
-  // wherever it is). Its memory comes from SuiteSparse, on huge pages when `huge_pages` is set.
+  // Calls f(p, column, row, conjugated) for each entry p of `a`'s lower triangle, in the order
+  // of `a`: its place (row, column) in the lower triangle of P a P^T, P of the analysis, i.e.
+  // entry (i, j) goes to (new[i], new[j]), or conjugated to (new[j], new[i]) if that is the
+  // lower one. Both the layout and each factorization's values follow this order.
+  template <typename F>
+  void for_each_permuted_entry(const M& a, F f) const
+  {
+    const int* outer = a.outerIndexPtr();
+    const int* inner = a.innerIndexPtr();
+    for(int j = 0; j < int(a.cols()); ++j)
+      for(int p = outer[j]; p < outer[j + 1]; ++p) {
+        if(inner[p] < j) continue; // the upper triangle is not read, as by CHOLMOD
+        const int ni = new_index_[std::size_t(inner[p])], nj = new_index_[std::size_t(j)];
+        if(ni >= nj) f(p, nj, ni, false);
+        else f(p, ni, nj, true);
+      }
+  }
+
+  // The pattern of the lower triangle of P a P^T, its rows not sorted (cholmod_super_numeric()
+  // and supernodal_cholesky() add each entry into the factor wherever it is). Its memory comes
+  // from SuiteSparse, on huge pages when `huge_pages` is set.
   bool lay_out_permuted_matrix(const M& a)
   {
     forget_permuted_matrix();
     const int n = int(a.rows());
     const int* perm = static_cast<const int*>(this->m_cholmodFactor->Perm);
-    const int* outer = a.outerIndexPtr();
-    const int* inner = a.innerIndexPtr();
     new_index_.resize(std::size_t(n));
     for(int k = 0; k < n; ++k) new_index_[std::size_t(perm[k])] = k;
     next_.assign(std::size_t(n) + 1, 0);
-    std::size_t lower = 0;
-    for(int j = 0; j < n; ++j)
-      for(int p = outer[j]; p < outer[j + 1]; ++p)
-        if(inner[p] >= j) {
-          ++next_[std::size_t(std::min(new_index_[std::size_t(inner[p])], new_index_[std::size_t(j)])) + 1];
-          ++lower;
-        }
+    for_each_permuted_entry(a, [&](int, int column, int, bool) { ++next_[std::size_t(column) + 1]; });
+    for(int k = 0; k < n; ++k) next_[std::size_t(k) + 1] += next_[std::size_t(k)];
     cholmod_common& c = this->cholmod();
     constexpr int xtype = Eigen::NumTraits<Scalar>::IsComplex ? CHOLMOD_COMPLEX : CHOLMOD_REAL;
-    permuted_ = cholmod_allocate_sparse(std::size_t(n), std::size_t(n), lower, 0, 1, -1, xtype, &c);
+    permuted_ = cholmod_allocate_sparse(std::size_t(n), std::size_t(n), std::size_t(next_[std::size_t(n)]), 0, 1, -1,
+                                        xtype, &c);
     if(!permuted_) return false;
-    int* permuted_outer = static_cast<int*>(permuted_->p);
+    std::copy(next_.begin(), next_.end(), static_cast<int*>(permuted_->p));
     int* permuted_inner = static_cast<int*>(permuted_->i);
-    permuted_outer[0] = 0;
-    for(int k = 0; k < n; ++k) permuted_outer[k + 1] = permuted_outer[k] + next_[std::size_t(k) + 1];
-    std::copy(permuted_outer, permuted_outer + n, next_.begin());
-    for(int j = 0; j < n; ++j)
-      for(int p = outer[j]; p < outer[j + 1]; ++p) {
-        if(inner[p] < j) continue;
-        const int ni = new_index_[std::size_t(inner[p])], nj = new_index_[std::size_t(j)];
-        permuted_inner[next_[std::size_t(std::min(ni, nj))]++] = std::max(ni, nj);
-      }
-    outer_of_.assign(outer, outer + n + 1);
+    for_each_permuted_entry(a, [&](int, int column, int row, bool) { permuted_inner[next_[std::size_t(column)]++] = row; });
+    outer_of_.assign(a.outerIndexPtr(), a.outerIndexPtr() + n + 1);
     return true;
   }
 
   // the values of `a` into the permuted copy, in the order of lay_out_permuted_matrix()
   void write_permuted_values(const M& a)
   {
-    const int n = int(a.rows());
-    const int* outer = a.outerIndexPtr();
-    const int* inner = a.innerIndexPtr();
     const Scalar* values = a.valuePtr();
     Scalar* permuted_values = static_cast<Scalar*>(permuted_->x);
-    std::copy(static_cast<const int*>(permuted_->p), static_cast<const int*>(permuted_->p) + n, next_.begin());
-    for(int j = 0; j < n; ++j)
-      for(int p = outer[j]; p < outer[j + 1]; ++p) {
-        if(inner[p] < j) continue;
-        const int ni = new_index_[std::size_t(inner[p])], nj = new_index_[std::size_t(j)];
-        if(ni >= nj) permuted_values[next_[std::size_t(nj)]++] = values[p];
-        else if constexpr(Eigen::NumTraits<Scalar>::IsComplex) permuted_values[next_[std::size_t(ni)]++] = std::conj(values[p]);
-        else permuted_values[next_[std::size_t(ni)]++] = values[p];
-      }
+    const int* permuted_outer = static_cast<const int*>(permuted_->p);
+    std::copy(permuted_outer, permuted_outer + a.rows(), next_.begin());
+    for_each_permuted_entry(a, [&](int p, int column, int, bool conjugated) {
+      Scalar& x = permuted_values[next_[std::size_t(column)]++];
+      if constexpr(Eigen::NumTraits<Scalar>::IsComplex) x = conjugated ? std::conj(values[p]) : values[p];
+      else x = values[p], (void)conjugated;
+    });
   }
 
   cholmod_sparse* permuted_ = nullptr; // the lower triangle of P A P^T

@@ -60,8 +60,21 @@ namespace CGAL {
 namespace Mesh_parameterization {
 namespace internal {
 
-// The thread controls of OpenBLAS and of the OpenMP runtime, looked up at run time in whatever
-// the process has loaded (CHOLMOD brings both in), so that nothing more needs to be linked.
+// A function of that name among those the process has loaded (what CHOLMOD links: OpenBLAS or
+// another BLAS, LAPACK, the OpenMP runtime), so that nothing more needs to be linked; null if
+// there is none, or no dlsym().
+template <typename Function>
+Function loaded_function(const char* name)
+{
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_DLSYM
+  return reinterpret_cast<Function>(dlsym(RTLD_DEFAULT, name));
+#else
+  (void)name;
+  return nullptr;
+#endif
+}
+
+// The thread controls of OpenBLAS and of the OpenMP runtime (loaded_function()).
 struct Thread_control_functions
 {
   using Get = int (*)();
@@ -75,12 +88,10 @@ struct Thread_control_functions
   {
     static const Thread_control_functions f = [] {
       Thread_control_functions r;
-#ifdef CGAL_MESH_PARAMETERIZATION_HAS_DLSYM
-      r.blas_get = reinterpret_cast<Get>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
-      r.blas_set = reinterpret_cast<Set>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
-      r.omp_get_levels = reinterpret_cast<Get>(dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"));
-      r.omp_set_levels = reinterpret_cast<Set>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
-#endif
+      r.blas_get = loaded_function<Get>("openblas_get_num_threads");
+      r.blas_set = loaded_function<Set>("openblas_set_num_threads");
+      r.omp_get_levels = loaded_function<Get>("omp_get_max_active_levels");
+      r.omp_set_levels = loaded_function<Set>("omp_set_max_active_levels");
       if(!r.blas_get || !r.blas_set) r.blas_get = nullptr, r.blas_set = nullptr;
       if(!r.omp_get_levels || !r.omp_set_levels) r.omp_get_levels = nullptr, r.omp_set_levels = nullptr;
       return r;

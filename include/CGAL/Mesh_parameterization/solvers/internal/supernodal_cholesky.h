@@ -21,8 +21,10 @@
 // (TRSM). The factor is left in CHOLMOD's layout, so that CHOLMOD's solves use it.
 //
 // The BLAS and LAPACK routines are looked up at run time in what the process has loaded
-// (CHOLMOD links both), so nothing more needs to be linked; where one is missing, the caller
-// uses cholmod_super_numeric().
+// (CHOLMOD links both, see loaded_function()), so nothing more needs to be linked; where one is
+// missing, the caller uses cholmod_super_numeric().
+
+#include <CGAL/Mesh_parameterization/solvers/internal/suitesparse_tuning.h>
 
 #include <cholmod.h>
 
@@ -32,11 +34,6 @@
 #include <complex>
 #include <cstddef>
 #include <vector>
-
-#if __has_include(<dlfcn.h>)
-#include <dlfcn.h>
-#define CGAL_MESH_PARAMETERIZATION_HAS_DLSYM 1
-#endif
 
 namespace CGAL {
 namespace Mesh_parameterization {
@@ -48,15 +45,15 @@ template <typename Scalar>
 struct Dense_cholesky_kernels
 {
   using Real = typename Eigen::NumTraits<Scalar>::Real;
-  using L = std::size_t;
+  using Length = std::size_t;
   // SYRK (real) or HERK (complex): C = alpha A A^H + beta C, lower triangle; alpha, beta real
   using Rank_update = void (*)(const char*, const char*, const int*, const int*, const Real*, const Scalar*,
-                               const int*, const Real*, Scalar*, const int*, L, L);
+                               const int*, const Real*, Scalar*, const int*, Length, Length);
   using Gemm = void (*)(const char*, const char*, const int*, const int*, const int*, const Scalar*, const Scalar*,
-                        const int*, const Scalar*, const int*, const Scalar*, Scalar*, const int*, L, L);
+                        const int*, const Scalar*, const int*, const Scalar*, Scalar*, const int*, Length, Length);
   using Trsm = void (*)(const char*, const char*, const char*, const char*, const int*, const int*, const Scalar*,
-                        const Scalar*, const int*, Scalar*, const int*, L, L, L, L);
-  using Potrf = void (*)(const char*, const int*, Scalar*, const int*, int*, L);
+                        const Scalar*, const int*, Scalar*, const int*, Length, Length, Length, Length);
+  using Potrf = void (*)(const char*, const int*, Scalar*, const int*, int*, Length);
   Rank_update rank_update = nullptr;
   Gemm gemm = nullptr;
   Trsm trsm = nullptr;
@@ -68,13 +65,11 @@ struct Dense_cholesky_kernels
   {
     static const Dense_cholesky_kernels k = [] {
       Dense_cholesky_kernels r;
-#ifdef CGAL_MESH_PARAMETERIZATION_HAS_DLSYM
       constexpr bool complex = Eigen::NumTraits<Scalar>::IsComplex;
-      r.rank_update = reinterpret_cast<Rank_update>(dlsym(RTLD_DEFAULT, complex ? "zherk_" : "dsyrk_"));
-      r.gemm = reinterpret_cast<Gemm>(dlsym(RTLD_DEFAULT, complex ? "zgemm_" : "dgemm_"));
-      r.trsm = reinterpret_cast<Trsm>(dlsym(RTLD_DEFAULT, complex ? "ztrsm_" : "dtrsm_"));
-      r.potrf = reinterpret_cast<Potrf>(dlsym(RTLD_DEFAULT, complex ? "zpotrf_" : "dpotrf_"));
-#endif
+      r.rank_update = loaded_function<Rank_update>(complex ? "zherk_" : "dsyrk_");
+      r.gemm = loaded_function<Gemm>(complex ? "zgemm_" : "dgemm_");
+      r.trsm = loaded_function<Trsm>(complex ? "ztrsm_" : "dtrsm_");
+      r.potrf = loaded_function<Potrf>(complex ? "zpotrf_" : "dpotrf_");
       return r;
     }();
     return k;
