@@ -589,6 +589,90 @@ BOOST_AUTO_TEST_CASE(factor_size_and_given_orderings)
 // moves above the diagonal come back conjugated, the upper triangle of a full matrix is not
 // read, a new matrix of the same pattern is factored in the same layout, and a matrix that is
 // not positive definite fails without spoiling the next factorization
+BOOST_AUTO_TEST_CASE(block_orderings_keep_blocks_together_and_solve)
+{
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+  // a 100 x 100 grid of vertices with one diagonal per cell, two unknowns per vertex (the
+  // pattern of minimize_distortion()'s Newton matrices): full 2 x 2 blocks, definite. (On
+  // smaller grids AMD does as well as METIS: 40 x 40, 7.2e6 multiply-adds both; here 1.52e8
+  // against 1.45e8.)
+  const int side = 100, vertices = side * side, n = 2 * vertices;
+  std::vector<Eigen::Triplet<double>> t;
+  auto block = [&](int i, int j, double a, double b, double c) { // lower triangle only
+    t.emplace_back(2 * i, 2 * j, a);
+    t.emplace_back(2 * i + 1, 2 * j + 1, c);
+    t.emplace_back(2 * i + 1, 2 * j, b);
+    if(i != j) t.emplace_back(2 * i, 2 * j + 1, b);
+  };
+  for(int y = 0; y < side; ++y)
+    for(int x = 0; x < side; ++x) {
+      const int i = y * side + x;
+      block(i, i, 9. + 0.01 * (i % 5), 0.5, 8.);
+      if(x + 1 < side) block(i + 1, i, -1., 0.2, -1.);
+      if(y + 1 < side) block(i + side, i, -1., -0.1, -1.);
+      if(x + 1 < side && y + 1 < side) block(i + side + 1, i, -0.5, 0.1, -0.5);
+    }
+  MP::Sparse_matrix lower(n, n);
+  lower.setFromTriplets(t.begin(), t.end());
+  const MP::Sparse_matrix full = lower.selfadjointView<Eigen::Lower>();
+  // the work of a given ordering, counted on the simplicial factor
+  auto operations = [&](const std::vector<int>& order) {
+    MP::internal::Simplicial_ldlt<MP::Sparse_matrix>::Permutation p(n);
+    std::copy(order.begin(), order.end(), p.indices().data());
+    MP::Eigen_simplicial_ldlt given;
+    BOOST_REQUIRE(given.analyze(lower, p));
+    BOOST_REQUIRE(given.refactor(lower));
+    const auto& L = given.solver->matrixL().nestedExpression();
+    double squares = 0;
+    for(int j = 0; j < n; ++j) squares += std::pow(double(L.outerIndexPtr()[j + 1] - L.outerIndexPtr()[j] + 1), 2);
+    return squares;
+  };
+  const double infinity = std::numeric_limits<double>::infinity();
+  const MP::internal::Block_ordering amd = MP::internal::block_fill_reducing_ordering(lower, 2, infinity);
+  const MP::internal::Block_ordering nested = MP::internal::block_fill_reducing_ordering(lower, 2, 0.);
+  for(const auto* o : {&amd, &nested}) {
+    BOOST_REQUIRE(o->order.size() == std::size_t(n));
+    std::vector<int> seen(std::size_t(n), 0);
+    for(int k : o->order) ++seen[std::size_t(k)];
+    BOOST_TEST(std::count(seen.begin(), seen.end(), 1) == n); // a permutation
+    bool together = true; // u then v of each vertex, next to each other
+    for(int k = 0; k < vertices; ++k)
+      together = together && o->order[std::size_t(2 * k)] % 2 == 0 && o->order[std::size_t(2 * k + 1)] == o->order[std::size_t(2 * k)] + 1;
+    BOOST_TEST(together);
+    // the estimate is the work of the ordering it gives, to within a factor 1.5
+    const double counted = operations(o->order);
+    BOOST_TEST(o->operations > counted / 1.5);
+    BOOST_TEST(o->operations < counted * 1.5);
+  }
+  BOOST_TEST(!amd.nested_dissection);
+  // METIS, where CHOLMOD has it, is kept only when it does less work
+  if(nested.nested_dissection) BOOST_TEST(nested.operations < amd.operations);
+  else BOOST_TEST(nested.operations == amd.operations);
+  // a size that is not a multiple of the block: no ordering
+  BOOST_TEST(MP::internal::block_fill_reducing_ordering(lower, 3, 0.).order.empty());
+
+  // Default_solver told of the blocks: ordered by them above its threshold, and solving; with
+  // blocks that do not divide the size, CHOLMOD's own ordering
+  const MP::Dense_matrix B = MP::Dense_matrix::Random(n, 1);
+  MP::Dense_matrix X;
+  for(int b : {2, 3}) {
+    MP::Default_solver solver;
+    solver.set_symmetric(true);
+    solver.set_block_size(b);
+    solver.supernodal_threshold = 100;
+    solver.nested_dissection_operations = 0;
+    BOOST_REQUIRE(solver.factor(lower));
+    BOOST_TEST(solver.name() == "CHOLMOD supernodal LLT");
+    BOOST_REQUIRE(solver.solve(B, X));
+    BOOST_TEST((full * X - B).norm() < 1e-12 * B.norm());
+    const MP::Sparse_matrix twice = 2. * lower; // the same pattern, new values
+    BOOST_REQUIRE(solver.refactor(twice));
+    BOOST_REQUIRE(solver.solve(B, X));
+    BOOST_TEST((2. * full * X - B).norm() < 1e-12 * B.norm());
+  }
+#endif
+}
+
 BOOST_AUTO_TEST_CASE(cholmod_refactors_in_its_own_permuted_layout)
 {
   const int side = 24, n = side * side;

@@ -16,8 +16,10 @@
 #include <CGAL/Mesh_parameterization/solvers/umfpack_solver.h>
 #endif
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <vector>
 #include <string_view>
 
 namespace CGAL {
@@ -89,6 +91,21 @@ struct Default_solver
   /// Newton steps of `abf_plus_plus()` on an indefinite matrix), which only the simplicial
   /// \f$ LDL^T \f$ counts: it is used below `inertia_threshold` unknowns
   void set_inertia_needed(bool n) { inertia_needed = n; }
+  /// tells that the unknowns of the next symmetric matrices come in blocks of `b` consecutive
+  /// ones sharing their pattern (the u and v of each vertex in the Newton matrices of
+  /// `minimize_distortion()`; 1, the default, for none): from `supernodal_threshold` unknowns on,
+  /// the fill-reducing ordering is then computed on the graph of the blocks (AMD, or METIS
+  /// nested dissection from `nested_dissection_operations`), which is `b` times smaller
+  void set_block_size(int b) { block_size = b; }
+  /// with `set_block_size()` above 1, a matrix of `supernodal_threshold` unknowns or more whose
+  /// factorization would take at least this many multiply-adds in the AMD ordering of its blocks
+  /// (CHOLMOD's count) is ordered by METIS nested dissection instead, when METIS's ordering
+  /// takes fewer (and CHOLMOD was built with METIS). Measured on the Newton matrices of
+  /// `minimize_distortion()` (results.md): on the 74K-face disk of the benchmark (74K unknowns,
+  /// 3.6e9 multiply-adds with AMD, 1.5e9 with METIS) the ordering costs 140 ms and each
+  /// factorization is about 1.6 times faster; on face.obj (34K unknowns, 2.9e8 against 2.3e8)
+  /// the ordering would cost more than it saves
+  double nested_dissection_operations = 1e9;
   /// with `set_inertia_needed(true)`, systems of fewer unknowns are factored by the simplicial
   /// \f$ LDL^T \f$, larger ones by the supernodal \f$ LL^T \f$ as usual (which tells whether there
   /// is no negative eigenvalue, not how many there are)
@@ -117,6 +134,14 @@ struct Default_solver
     ordering.resize(0);
     if(A.rows() >= supernodal_threshold) {
       prefers_supernodal = true;
+      if(block_size > 1) { // else CHOLMOD's AMD on the whole matrix
+        const internal::Block_ordering blocks =
+          internal::block_fill_reducing_ordering(A, block_size, nested_dissection_operations);
+        if(!blocks.order.empty()) {
+          ordering.resize(A.rows());
+          std::copy(blocks.order.begin(), blocks.order.end(), ordering.indices().data());
+        }
+      }
     } else {
       // one fill-reducing ordering, and the work of its factorization, without allocating a
       // factor; the factorization that wins takes that ordering
@@ -245,12 +270,14 @@ private:
   bool symmetric = false;
   bool pivoting_needed = false;
   bool inertia_needed = false;
+  int block_size = 1;
   bool use_supernodal = false;
   bool use_ldu = false;
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
   bool prefers_supernodal = false;                                 // by the work of the pattern
   bool simplicial_has_pattern = false, supernodal_has_pattern = false; // of the last factor()
-  // SuiteSparse's AMD of the last factor()'s pattern, if it was analyzed (below the threshold)
+  // the fill-reducing ordering of the last factor()'s pattern, if it was analyzed (SuiteSparse's
+  // AMD below the threshold, the ordering of its blocks above it with set_block_size())
   Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> ordering;
 #endif
   Unpivoted_ldu ldu;

@@ -155,6 +155,8 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
 {
   Minimization_outcome out;
   if constexpr(requires { solver.set_symmetric(true); }) solver.set_symmetric(true);
+  // the u and v of a vertex share their pattern: the ordering is computed on the vertices
+  if constexpr(requires { solver.set_block_size(2); }) solver.set_block_size(2);
   Newton_pattern pattern;
   pattern.build(P);
   const std::size_t n = P.vertices;
