@@ -665,11 +665,32 @@ BOOST_AUTO_TEST_CASE(block_orderings_keep_blocks_together_and_solve)
     BOOST_TEST(solver.name() == "CHOLMOD supernodal LLT");
     BOOST_REQUIRE(solver.solve(B, X));
     BOOST_TEST((full * X - B).norm() < 1e-12 * B.norm());
+    // the solve in single precision: to float's accuracy, not double's (so it did run in
+    // single precision)
+    MP::Dense_matrix Xs;
+    BOOST_REQUIRE(solver.solve_in_single_precision(B, Xs));
+    BOOST_TEST((full * Xs - B).norm() < 1e-5 * B.norm());
+    BOOST_TEST((Xs - X).norm() > 1e-10 * X.norm());
     const MP::Sparse_matrix twice = 2. * lower; // the same pattern, new values
     BOOST_REQUIRE(solver.refactor(twice));
     BOOST_REQUIRE(solver.solve(B, X));
     BOOST_TEST((2. * full * X - B).norm() < 1e-12 * B.norm());
+    // rounded again after the new factorization
+    BOOST_REQUIRE(solver.solve_in_single_precision(B, Xs));
+    BOOST_TEST((2. * full * Xs - B).norm() < 1e-5 * B.norm());
   }
+  // a simplicial factor: the solve is the double-precision one
+  MP::Default_solver simplicial;
+  simplicial.set_symmetric(true);
+  simplicial.set_block_size(2);
+  simplicial.supernodal_threshold = n + 1;
+  simplicial.supernodal_operations = infinity;
+  BOOST_REQUIRE(simplicial.factor(lower));
+  BOOST_TEST(simplicial.name() == "Eigen SimplicialLDLT");
+  MP::Dense_matrix Xs;
+  BOOST_REQUIRE(simplicial.solve(B, X));
+  BOOST_REQUIRE(simplicial.solve_in_single_precision(B, Xs));
+  BOOST_TEST((Xs - X).norm() == 0.);
 #endif
 }
 

@@ -91,6 +91,7 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
   void factorize(const M& a)
   {
     eigen_assert(this->m_analysisIsOk && "analyze the pattern first");
+    single_precision_valid_ = false;
     cholmod_factor* L = this->m_cholmodFactor;
     if(!a.isCompressed() || !L->is_super || L->itype != CHOLMOD_INT ||
        !(has_permuted_matrix_of(a) || lay_out_permuted_matrix(a))) {
@@ -111,9 +112,44 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
     this->m_factorizationIsOk = true;
   }
 
+  // Solves with the factor rounded to single precision (single_precision_supernodal_solve()),
+  // rounded once per factorization, at the first such solve. False where it cannot run (a
+  // complex or simplicial factor, the single-precision BLAS not found, no factorization): the
+  // caller then solves in double precision.
+  template <typename D>
+  bool solve_in_single_precision(const D& B, D& X)
+  {
+    if constexpr(Eigen::NumTraits<Scalar>::IsComplex) {
+      (void)B, (void)X;
+      return false;
+    } else {
+      const cholmod_factor* L = this->m_cholmodFactor;
+      if(!L || !this->m_factorizationIsOk || this->m_info != Eigen::Success || !L->is_super ||
+         L->xtype != CHOLMOD_REAL || L->itype != CHOLMOD_INT || !Single_precision_solve_kernels::instance().found())
+        return false;
+      if(!single_precision_valid_) {
+        const double* x = static_cast<const double*>(L->x);
+        single_precision_values_.assign(x, x + L->xsize);
+        single_precision_valid_ = true;
+      }
+      const int n = int(L->n);
+      const int* perm = static_cast<const int*>(L->Perm);
+      X.resize(B.rows(), B.cols());
+      single_precision_rhs_.resize(std::size_t(n));
+      for(Eigen::Index c = 0; c < B.cols(); ++c) {
+        for(int k = 0; k < n; ++k) single_precision_rhs_[std::size_t(k)] = float(B(perm[k], c));
+        single_precision_supernodal_solve(*L, single_precision_values_.data(), single_precision_rhs_.data(),
+                                          single_precision_work_);
+        for(int k = 0; k < n; ++k) X(perm[k], c) = double(single_precision_rhs_[std::size_t(k)]);
+      }
+      return X.allFinite();
+    }
+  }
+
 private:
   void forget_permuted_matrix()
   {
+    single_precision_valid_ = false;
     if(permuted_) cholmod_free_sparse(&permuted_, &this->cholmod());
     permuted_ = nullptr;
     outer_of_.clear();
@@ -185,6 +221,9 @@ private:
   cholmod_sparse* permuted_ = nullptr; // the lower triangle of P A P^T
   std::vector<int> outer_of_;          // the column starts of the A it was laid out for
   std::vector<int> new_index_, next_;  // P as new_index_[old], and a cursor per column
+  // the factor's values rounded to float, valid until the next factorization, and work arrays
+  std::vector<float> single_precision_values_, single_precision_rhs_, single_precision_work_;
+  bool single_precision_valid_ = false;
 };
 
 // SuiteSparse's AMD ordering of the symmetric matrix of lower triangle `a`, in the convention of
@@ -394,6 +433,22 @@ struct Cholmod_supernodal_llt
   }
 
   bool solve(const Dense_matrix& B, Dense_matrix& X) { return solve_with(solver, B, X); }
+
+  /// solves with the matrix last factored, its factor rounded to single precision (once per
+  /// factorization, at the first such solve): the triangular solves read half the memory, which
+  /// bounds their time, for about 7 correct digits instead of 16. For preconditioners (the
+  /// conjugate gradient of `minimize_distortion()` on later Newton matrices: 481 solves in
+  /// the L2 stretch minimization of the benchmark's 74K-face disk, results.md). Solves in
+  /// double precision where the single-precision BLAS routines are not found.
+  bool solve_in_single_precision(const Dense_matrix& B, Dense_matrix& X)
+  {
+    if(!solver) return false;
+    {
+      internal::Scoped_solver_threads limit(threads);
+      if(solver->solve_in_single_precision(B, X)) return true;
+    }
+    return solve(B, X);
+  }
 
   /// factors `A` with the fill-reducing ordering `order` instead of `ordering` (row `order[k]`
   /// of `A` comes k-th; CHOLMOD's postordering is applied on top)

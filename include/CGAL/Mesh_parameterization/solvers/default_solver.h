@@ -217,6 +217,16 @@ struct Default_solver
 #endif
     return simplicial.solve(B, X);
   }
+  /// solves with the symmetric matrix last factored, in single precision where the factor is
+  /// supernodal (`Cholmod_supernodal_llt::solve_in_single_precision()`), else as `solve()`: for
+  /// preconditioners
+  bool solve_in_single_precision(const Dense_matrix& B, Dense_matrix& X)
+  {
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+    if(symmetric && use_supernodal) return supernodal.solve_in_single_precision(B, X);
+#endif
+    return solve(B, X);
+  }
   /// whether the symmetric matrix last factored is positive definite (false after a
   /// non-symmetric one)
   bool is_positive_definite() const

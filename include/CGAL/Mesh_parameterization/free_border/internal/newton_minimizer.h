@@ -117,6 +117,15 @@ double assemble_newton_system(const Energy& energy, const Distortion_problem& P,
   return e;
 }
 
+// the solve of the conjugate gradient's preconditioner: in single precision where the solver
+// can (Default_solver with a supernodal factor), since it only needs to be close
+template <typename Solver>
+bool precondition(Solver& solver, const Dense_matrix& r, Dense_matrix& z)
+{
+  if constexpr(requires { solver.solve_in_single_precision(r, z); }) return solver.solve_in_single_precision(r, z);
+  else return solver.solve(r, z);
+}
+
 // Solves H x = -g by the conjugate gradient preconditioned by the factorization the solver
 // holds (of an earlier H); false when the relative residual is still above `tolerance` after
 // `maximum_iterations`.
@@ -127,7 +136,7 @@ bool preconditioned_cg(const Sparse_matrix& H, const Eigen::VectorXd& g, Solver&
   Dense_matrix r = -g, z, Hp;
   x.setZero(g.size());
   const double target = tolerance * g.norm();
-  if(!solver.solve(r, z)) return false;
+  if(!precondition(solver, r, z)) return false;
   Dense_matrix p = z;
   double rz = r.col(0).dot(z.col(0));
   for(int k = 0; k < maximum_iterations; ++k) {
@@ -141,7 +150,7 @@ bool preconditioned_cg(const Sparse_matrix& H, const Eigen::VectorXd& g, Solver&
     if(residual <= target) return x.allFinite();
     // converging too slowly to make it in time: give up early, a factorization is cheaper
     if(k >= 2 && residual > std::pow(tolerance, double(k + 1) / maximum_iterations) * g.norm()) return false;
-    if(!solver.solve(r, z)) return false;
+    if(!precondition(solver, r, z)) return false;
     const double rz_next = r.col(0).dot(z.col(0));
     p = z + (rz_next / rz) * p;
     rz = rz_next;

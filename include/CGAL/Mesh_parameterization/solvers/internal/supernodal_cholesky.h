@@ -186,6 +186,71 @@ bool supernodal_cholesky(const cholmod_sparse& S, cholmod_factor* L, cholmod_com
   return true;
 }
 
+// Solves with a real supernodal factor rounded to single precision: half the memory that each
+// triangular solve reads, which bounds its time (the factor of a 74K-unknown Newton matrix is 46
+// MB in double precision). For preconditioning (the conjugate gradient of minimize_distortion()
+// on a later matrix), where a solve to 7 digits is as good as one to 16.
+struct Single_precision_solve_kernels
+{
+  using Length = std::size_t;
+  using Trsv = void (*)(const char*, const char*, const char*, const int*, const float*, const int*, float*,
+                        const int*, Length, Length, Length);
+  using Gemv = void (*)(const char*, const int*, const int*, const float*, const float*, const int*, const float*,
+                        const int*, const float*, float*, const int*, Length);
+  Trsv trsv = nullptr;
+  Gemv gemv = nullptr;
+
+  bool found() const { return trsv && gemv; }
+
+  static const Single_precision_solve_kernels& instance()
+  {
+    static const Single_precision_solve_kernels k = [] {
+      Single_precision_solve_kernels r;
+      r.trsv = loaded_function<Trsv>("strsv_");
+      r.gemv = loaded_function<Gemv>("sgemv_");
+      return r;
+    }();
+    return k;
+  }
+};
+
+// L L^T y = b in single precision, in place in y (b in the order of the factor, i.e. already
+// permuted by L.Perm), with `values` the factor's values rounded to float (L.x in its layout).
+// Precondition: Single_precision_solve_kernels::instance().found(), L real and supernodal.
+inline void single_precision_supernodal_solve(const cholmod_factor& L, const float* values, float* y,
+                                              std::vector<float>& work)
+{
+  const Single_precision_solve_kernels& blas = Single_precision_solve_kernels::instance();
+  const int nsuper = int(L.nsuper);
+  const int* super = static_cast<const int*>(L.super);
+  const int* row_start = static_cast<const int*>(L.pi);
+  const int* value_start = static_cast<const int*>(L.px);
+  const int* rows = static_cast<const int*>(L.s);
+  work.resize(std::max<std::size_t>(L.maxesize, 1));
+  const float one = 1, zero = 0, minus_one = -1;
+  const int stride = 1;
+  for(int s = 0; s < nsuper; ++s) { // L z = y
+    const int k1 = super[s], columns = super[s + 1] - k1;
+    const int first_row = row_start[s], row_count = row_start[s + 1] - first_row, below = row_count - columns;
+    const float* block = values + value_start[s];
+    blas.trsv("L", "N", "N", &columns, block, &row_count, y + k1, &stride, 1, 1, 1);
+    if(below == 0) continue;
+    blas.gemv("N", &below, &columns, &one, block + columns, &row_count, y + k1, &stride, &zero, work.data(), &stride, 1);
+    for(int i = 0; i < below; ++i) y[rows[first_row + columns + i]] -= work[std::size_t(i)];
+  }
+  for(int s = nsuper - 1; s >= 0; --s) { // L^T w = z
+    const int k1 = super[s], columns = super[s + 1] - k1;
+    const int first_row = row_start[s], row_count = row_start[s + 1] - first_row, below = row_count - columns;
+    const float* block = values + value_start[s];
+    if(below > 0) {
+      for(int i = 0; i < below; ++i) work[std::size_t(i)] = y[rows[first_row + columns + i]];
+      blas.gemv("T", &below, &columns, &minus_one, block + columns, &row_count, work.data(), &stride, &one, y + k1,
+                &stride, 1);
+    }
+    blas.trsv("L", "T", "N", &columns, block, &row_count, y + k1, &stride, 1, 1, 1);
+  }
+}
+
 } // namespace internal
 } // namespace Mesh_parameterization
 } // namespace CGAL
