@@ -436,7 +436,8 @@ struct Cholmod_supernodal_llt
 
   /// solves with the matrix last factored, its factor rounded to single precision (once per
   /// factorization, at the first such solve): the triangular solves read half the memory, which
-  /// bounds their time, for about 7 correct digits instead of 16. For preconditioners (the
+  /// bounds their time, and round to about 7 digits instead of 16 (the error of the solution
+  /// grows with the condition number of the matrix from there). For preconditioners (the
   /// conjugate gradient of `minimize_distortion()` on later Newton matrices: 481 solves in
   /// the L2 stretch minimization of the benchmark's 74K-face disk, results.md). Solves in
   /// double precision where the single-precision BLAS routines are not found.

@@ -19,8 +19,8 @@
 #include <algorithm>
 #include <cstddef>
 #include <limits>
-#include <vector>
 #include <string_view>
+#include <vector>
 
 namespace CGAL {
 namespace Mesh_parameterization {
@@ -44,6 +44,10 @@ namespace Mesh_parameterization {
 /// - a larger non-symmetric system, or that fallback: `Umfpack_lu` when configured with UMFPACK
 ///   (`CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK`), else `Eigen_sparse_lu` (the simplicial
 ///   \f$ LDU \f$ does not scale to a million faces as the multifrontal LU does);
+/// - a symmetric system of blocks (`set_block_size()`: the Newton matrices of
+///   `minimize_distortion()`) from `supernodal_threshold` unknowns on: ordered on the graph of
+///   its blocks, by METIS nested dissection where that saves enough work
+///   (`nested_dissection_operations`);
 /// - a complex Hermitian system (`factor_hermitian()`: the conformal systems, see
 ///   `Hermitian_solver_traits`): likewise, with `hermitian_supernodal_threshold` and
 ///   `hermitian_supernodal_operations` (the work of the factorization decides there, not the fill).
