@@ -6,6 +6,7 @@
 #include <CGAL/Mesh_parameterization/validity/uv_orientation.h>
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
 #include <CGAL/Mesh_parameterization/solvers/cholmod_solver.h>
+#include <CGAL/Mesh_parameterization/solvers/supernodal_unpivoted_ldu.h>
 #endif
 
 #include <boost/test/unit_test.hpp>
@@ -269,6 +270,10 @@ BOOST_AUTO_TEST_CASE(every_solver_gives_the_same_map)
   const MP::Result by_default = MP::barycentric_map(m, other, mean_value);
   BOOST_TEST(by_default.solver == "unpivoted sparse LDU");
   BOOST_TEST(max_difference(m, reference, other) < 1e-12);
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+  BOOST_REQUIRE(MP::barycentric_map(m, other, mean_value.solver(MP::Supernodal_unpivoted_ldu{})));
+  BOOST_TEST(max_difference(m, reference, other) < 1e-12);
+#endif
   BOOST_REQUIRE(MP::barycentric_map(m, other, mean_value.solver(MP::Eigen_bicgstab<>{})));
   BOOST_TEST(max_difference(m, reference, other) < 1e-7);
   BOOST_REQUIRE(MP::barycentric_map(m, other, mean_value.solver(MP::SOR_solver{})));
@@ -785,6 +790,76 @@ BOOST_AUTO_TEST_CASE(unpivoted_ldu_refuses_a_zero_pivot_and_the_default_solver_f
   BOOST_REQUIRE(ldu.solve(b, x));
   BOOST_TEST((D * x - b).norm() < 1e-14);
 }
+
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+BOOST_AUTO_TEST_CASE(supernodal_unpivoted_ldu_matches_the_simplicial_one)
+{
+  // a non-symmetric M-matrix on a 70 x 70 grid with diagonals (the pattern of a mean-value
+  // system): row i has -w_ij off the diagonal and the sum of its w_ij plus a little on it
+  const int side = 70, n = side * side;
+  std::vector<Eigen::Triplet<double>> t;
+  std::uint32_t seed = 12345;
+  auto weight = [&] { seed = seed * 1664525u + 1013904223u; return 0.2 + double(seed >> 8) / double(1u << 24); };
+  for(int y = 0; y < side; ++y)
+    for(int x = 0; x < side; ++x) {
+      const int i = y * side + x;
+      double sum = 0.01;
+      for(auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, -1}}) {
+        if(x + dx < 0 || x + dx >= side || y + dy < 0 || y + dy >= side) continue;
+        const double w = weight();
+        sum += w;
+        t.emplace_back(i, (y + dy) * side + x + dx, -w);
+      }
+      t.emplace_back(i, i, sum);
+    }
+  MP::Sparse_matrix A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  A.makeCompressed();
+  BOOST_REQUIRE(!A.isApprox(MP::Sparse_matrix(A.transpose()))); // not symmetric
+  const MP::Dense_matrix B = MP::Dense_matrix::Random(n, 2);
+  MP::Dense_matrix X, Y;
+  MP::Unpivoted_ldu simplicial;
+  BOOST_REQUIRE(simplicial.factor(A));
+  BOOST_REQUIRE(simplicial.solve(B, X));
+  BOOST_REQUIRE(MP::Supernodal_unpivoted_ldu::is_available());
+  MP::Supernodal_unpivoted_ldu supernodal;
+  BOOST_TEST(!supernodal.solve(B, Y)); // nothing factored yet
+  BOOST_REQUIRE(supernodal.factor(A));
+  BOOST_REQUIRE(supernodal.solve(B, Y));
+  BOOST_TEST((A * Y - B).norm() < 1e-12 * B.norm());
+  BOOST_TEST((X - Y).norm() < 1e-11 * X.norm());
+  // a copy shares the factor
+  MP::Supernodal_unpivoted_ldu copy = supernodal;
+  MP::Dense_matrix Z;
+  BOOST_REQUIRE(copy.solve(B, Z));
+  BOOST_TEST((Z - Y).norm() == 0.);
+  // zero pivots in any symmetric ordering ([[0, 1], [1, 0]]): refused, as by Unpivoted_ldu,
+  // and Default_solver falls back on the pivoting LU
+  MP::Sparse_matrix Z2(2, 2);
+  Z2.insert(0, 1) = 1;
+  Z2.insert(1, 0) = 1;
+  Z2.makeCompressed();
+  BOOST_TEST(!supernodal.factor(Z2));
+  BOOST_TEST(!supernodal.solve(B, Y));
+  MP::Default_solver solver;
+  solver.set_symmetric(false);
+  solver.supernodal_ldu_threshold = 1;
+  BOOST_REQUIRE(solver.factor(Z2));
+  BOOST_TEST(solver.name() != supernodal.name());
+  MP::Dense_matrix b(2, 1), x;
+  b << 1, 2;
+  BOOST_REQUIRE(solver.solve(b, x));
+  BOOST_TEST((Z2 * x - b).norm() < 1e-14);
+  // Default_solver: supernodal from its threshold on, simplicial below
+  BOOST_REQUIRE(solver.factor(A));
+  BOOST_TEST(solver.name() == supernodal.name());
+  BOOST_REQUIRE(solver.solve(B, Y));
+  BOOST_TEST((X - Y).norm() < 1e-11 * X.norm());
+  solver.supernodal_ldu_threshold = n + 1;
+  BOOST_REQUIRE(solver.factor(A));
+  BOOST_TEST(solver.name() == simplicial.name());
+}
+#endif
 
 BOOST_AUTO_TEST_CASE(symmetric_solver_refuses_non_symmetric_weights)
 {

@@ -11,6 +11,7 @@
 #include <CGAL/Mesh_parameterization/solvers/unpivoted_ldu.h>
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
 #include <CGAL/Mesh_parameterization/solvers/cholmod_solver.h>
+#include <CGAL/Mesh_parameterization/solvers/supernodal_unpivoted_ldu.h>
 #endif
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK
 #include <CGAL/Mesh_parameterization/solvers/umfpack_solver.h>
@@ -39,8 +40,9 @@ namespace Mesh_parameterization {
 ///   supernodal. When the caller needs the count of negative pivots (`set_inertia_needed()`),
 ///   `Eigen_simplicial_ldlt` below `inertia_threshold`;
 /// - a non-symmetric system of fewer than `multifrontal_threshold` unknowns: `Unpivoted_ldu`
-///   (0.36 to 0.40 times the time of UMFPACK on meshes of 22K to 34K faces), and if it
-///   meets a pivot that is not clearly non-zero, a pivoting LU;
+///   (0.36 to 0.40 times the time of UMFPACK on meshes of 22K to 34K faces), from
+///   `supernodal_ldu_threshold` unknowns on `Supernodal_unpivoted_ldu` when configured with
+///   CHOLMOD, and if it meets a pivot that is not clearly non-zero, a pivoting LU;
 /// - a larger non-symmetric system, or that fallback: `Umfpack_lu` when configured with UMFPACK
 ///   (`CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK`), else `Eigen_sparse_lu` (the simplicial
 ///   \f$ LDU \f$ does not scale to a million faces as the multifrontal LU does);
@@ -75,6 +77,14 @@ struct Default_solver
 
   /// non-symmetric systems with at least this many unknowns use the multifrontal LU
   Eigen::Index multifrontal_threshold = 100000;
+
+  /// non-symmetric systems with at least this many unknowns (and fewer than
+  /// `multifrontal_threshold`) use `Supernodal_unpivoted_ldu` instead of `Unpivoted_ldu` when
+  /// the package is configured with CHOLMOD. Measured on mean-value-like systems (results.md):
+  /// the simplicial one is faster at 4.4K unknowns (nefertiti_9k.off: 7 ms against 12), the
+  /// supernodal one from 7.9K (hemisphere.obj subdivided once: 10 ms against 32; camelhead.off,
+  /// 11K: 14 against 44)
+  Eigen::Index supernodal_ldu_threshold = 6000;
 
   /// below `supernodal_threshold`, a symmetric system whose factorization takes at least this
   /// many multiply-adds (CHOLMOD's flop count: the sum of the squared column counts of its
@@ -117,7 +127,12 @@ struct Default_solver
 
   std::string_view name() const
   {
-    if(!symmetric) return use_ldu ? ldu.name() : general.name();
+    if(!symmetric) {
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+      if(use_supernodal_ldu) return supernodal_ldu.name();
+#endif
+      return use_ldu ? ldu.name() : general.name();
+    }
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
     if(use_supernodal) return supernodal.name();
 #endif
@@ -127,7 +142,16 @@ struct Default_solver
   bool factor(const Matrix& A)
   {
     if(!symmetric) {
-      use_ldu = !pivoting_needed && A.rows() < multifrontal_threshold && ldu.factor(A);
+      use_ldu = false;
+      const bool unpivoted = !pivoting_needed && A.rows() < multifrontal_threshold;
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+      use_supernodal_ldu = false;
+      if(unpivoted && A.rows() >= supernodal_ldu_threshold && Supernodal_unpivoted_ldu::is_available()) {
+        use_supernodal_ldu = supernodal_ldu.factor(A);
+        return use_supernodal_ldu || general.factor(A); // a doubtful pivot: the pivoting LU
+      }
+#endif
+      use_ldu = unpivoted && ldu.factor(A);
       return use_ldu || general.factor(A);
     }
 #ifndef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
@@ -215,7 +239,12 @@ struct Default_solver
 
   bool solve(const Dense_matrix& B, Dense_matrix& X)
   {
-    if(!symmetric) return use_ldu ? ldu.solve(B, X) : general.solve(B, X);
+    if(!symmetric) {
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+      if(use_supernodal_ldu) return supernodal_ldu.solve(B, X);
+#endif
+      return use_ldu ? ldu.solve(B, X) : general.solve(B, X);
+    }
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
     if(use_supernodal) return supernodal.solve(B, X);
 #endif
@@ -288,6 +317,8 @@ private:
   bool use_supernodal = false;
   bool use_ldu = false;
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+  bool use_supernodal_ldu = false;
+  Supernodal_unpivoted_ldu supernodal_ldu;
   bool prefers_supernodal = false;                                 // by the work of the pattern
   bool simplicial_has_pattern = false, supernodal_has_pattern = false; // of the last factor()
   // the fill-reducing ordering of the last factor()'s pattern, if it was analyzed (SuiteSparse's
