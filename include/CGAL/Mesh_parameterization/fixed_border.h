@@ -23,6 +23,7 @@
 #include <CGAL/Mesh_parameterization/solvers/unpivoted_ldu.h>
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
 #include <CGAL/Mesh_parameterization/solvers/cholmod_solver.h>
+#include <CGAL/Mesh_parameterization/solvers/supernodal_unpivoted_ldu.h>
 #endif
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK
 #include <CGAL/Mesh_parameterization/solvers/umfpack_solver.h>

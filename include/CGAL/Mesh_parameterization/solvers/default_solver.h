@@ -39,13 +39,12 @@ namespace Mesh_parameterization {
 ///   a disk of a third of its size (mushroom.off's, 4.7K unknowns, 51 per column) faster
 ///   supernodal. When the caller needs the count of negative pivots (`set_inertia_needed()`),
 ///   `Eigen_simplicial_ldlt` below `inertia_threshold`;
-/// - a non-symmetric system of fewer than `multifrontal_threshold` unknowns: `Unpivoted_ldu`
-///   (0.36 to 0.40 times the time of UMFPACK on meshes of 22K to 34K faces), from
-///   `supernodal_ldu_threshold` unknowns on `Supernodal_unpivoted_ldu` when configured with
-///   CHOLMOD, and if it meets a pivot that is not clearly non-zero, a pivoting LU;
-/// - a larger non-symmetric system, or that fallback: `Umfpack_lu` when configured with UMFPACK
-///   (`CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK`), else `Eigen_sparse_lu` (the simplicial
-///   \f$ LDU \f$ does not scale to a million faces as the multifrontal LU does);
+/// - a non-symmetric system: `Unpivoted_ldu` (0.36 to 0.40 times the time of UMFPACK on meshes
+///   of 22K to 34K faces) below `supernodal_ldu_threshold` unknowns, `Supernodal_unpivoted_ldu`
+///   from there on when configured with CHOLMOD (without CHOLMOD, the multifrontal LU from
+///   `multifrontal_threshold` on), and if it meets a pivot that is not clearly non-zero, a
+///   pivoting LU: `Umfpack_lu` when configured with UMFPACK
+///   (`CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK`), else `Eigen_sparse_lu`;
 /// - a symmetric system of blocks (`set_block_size()`: the Newton matrices of
 ///   `minimize_distortion()`) from `supernodal_threshold` unknowns on: ordered on the graph of
 ///   its blocks, by METIS nested dissection where that saves enough work
@@ -75,15 +74,16 @@ struct Default_solver
   /// reduced matrix of stanford-bunny.obj (69K unknowns), a fifth of the whole call
   Eigen::Index supernodal_threshold = 20000;
 
-  /// non-symmetric systems with at least this many unknowns use the multifrontal LU
+  /// without CHOLMOD, non-symmetric systems with at least this many unknowns use the
+  /// multifrontal LU (the simplicial \f$ LDU \f$ does not scale to a million faces as it does)
   Eigen::Index multifrontal_threshold = 100000;
 
-  /// non-symmetric systems with at least this many unknowns (and fewer than
-  /// `multifrontal_threshold`) use `Supernodal_unpivoted_ldu` instead of `Unpivoted_ldu` when
-  /// the package is configured with CHOLMOD. Measured on mean-value-like systems (results.md):
-  /// the simplicial one is faster at 4.4K unknowns (nefertiti_9k.off: 7 ms against 12), the
-  /// supernodal one from 7.9K (hemisphere.obj subdivided once: 10 ms against 32; camelhead.off,
-  /// 11K: 14 against 44)
+  /// with CHOLMOD, non-symmetric systems with at least this many unknowns use
+  /// `Supernodal_unpivoted_ldu` (at any size: it is also faster than UMFPACK's multifrontal LU,
+  /// 0.83 to 0.99 s against 1.9 to 2.2 s on a mean-value-like system of 287K unknowns). Measured
+  /// on such systems (results.md): `Unpivoted_ldu` is faster at 4.4K unknowns (nefertiti_9k.off:
+  /// 7 ms against 12), the supernodal one from 7.9K (hemisphere.obj subdivided once: 10 ms
+  /// against 32; camelhead.off, 11K: 14 against 44)
   Eigen::Index supernodal_ldu_threshold = 6000;
 
   /// below `supernodal_threshold`, a symmetric system whose factorization takes at least this
@@ -143,15 +143,14 @@ struct Default_solver
   {
     if(!symmetric) {
       use_ldu = false;
-      const bool unpivoted = !pivoting_needed && A.rows() < multifrontal_threshold;
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
       use_supernodal_ldu = false;
-      if(unpivoted && A.rows() >= supernodal_ldu_threshold && Supernodal_unpivoted_ldu::is_available()) {
+      if(!pivoting_needed && A.rows() >= supernodal_ldu_threshold && Supernodal_unpivoted_ldu::is_available()) {
         use_supernodal_ldu = supernodal_ldu.factor(A);
         return use_supernodal_ldu || general.factor(A); // a doubtful pivot: the pivoting LU
       }
 #endif
-      use_ldu = unpivoted && ldu.factor(A);
+      use_ldu = !pivoting_needed && A.rows() < multifrontal_threshold && ldu.factor(A);
       return use_ldu || general.factor(A);
     }
 #ifndef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
