@@ -33,7 +33,10 @@ namespace Mesh_parameterization {
 /// benchmarks, 37K unknowns: 60 ms against 355 to 405 ms; camelhead.off, 11K: 14 against 44;
 /// results.md), slower on small systems (4.4K unknowns: 12 ms against 7). A pivot
 /// \f$ |u_{kk}| \le \f$ `pivot_tolerance` \f$ \cdot \max_j |a_{kj}| \f$ makes `factor()` return
-/// `false`, as `Unpivoted_ldu`'s does. Model of `Sparse_solver_traits`.
+/// `false`, as `Unpivoted_ldu`'s does. The dense kernels run with the process's BLAS thread
+/// settings (unlike `Cholmod_supernodal_llt`, no limit is set: on the 74K-face disk's system
+/// the factorization took 64 to 66 ms so, 69 ms limited to one thread). Model of
+/// `Sparse_solver_traits`.
 struct Supernodal_unpivoted_ldu
 {
   using Matrix = Sparse_matrix;
