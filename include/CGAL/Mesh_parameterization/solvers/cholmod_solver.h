@@ -262,6 +262,23 @@ Simplicial_analysis suitesparse_analysis(const M& a)
   return result;
 }
 
+// A CHOLMOD view (no values) of the lower triangle of a symmetric pattern given by its column
+// starts and rows, for cholmod_analyze(); the arrays must outlive the view
+inline cholmod_sparse lower_pattern_view(std::vector<int>& outer, std::vector<int>& inner)
+{
+  cholmod_sparse G{};
+  G.nrow = G.ncol = outer.size() - 1;
+  G.nzmax = inner.size();
+  G.p = outer.data();
+  G.i = inner.data();
+  G.stype = -1;
+  G.itype = CHOLMOD_INT;
+  G.xtype = CHOLMOD_PATTERN;
+  G.dtype = CHOLMOD_DOUBLE;
+  G.packed = 1;
+  return G;
+}
+
 // The fill-reducing ordering of a symmetric matrix (lower triangle `a`) whose unknowns come in
 // blocks of `block` consecutive ones sharing their pattern (the u and v of a vertex in the
 // Newton matrices of minimize_distortion()): computed on the graph of the blocks, `block` times
@@ -308,16 +325,7 @@ Block_ordering block_fill_reducing_ordering(const M& a, int block, double nested
   c.print = 0;
   c.nmethods = 1;
   c.supernodal = CHOLMOD_SIMPLICIAL; // the analysis counts the work; no factor is allocated
-  cholmod_sparse G{};
-  G.nrow = G.ncol = std::size_t(nodes);
-  G.nzmax = inner.size();
-  G.p = outer.data();
-  G.i = inner.data();
-  G.stype = -1;
-  G.itype = CHOLMOD_INT;
-  G.xtype = CHOLMOD_PATTERN;
-  G.dtype = CHOLMOD_DOUBLE;
-  G.packed = 1;
+  cholmod_sparse G = lower_pattern_view(outer, inner);
   std::vector<int> best;
   auto analyze = [&](int method) {
     c.method[0].ordering = method;

@@ -113,16 +113,7 @@ private:
         for(int p = t_outer[j]; p < t_outer[j + 1]; ++p) add(t_inner[p], j);
         outer[std::size_t(j) + 1] = int(inner.size());
       }
-      cholmod_sparse G{};
-      G.nrow = G.ncol = std::size_t(n);
-      G.nzmax = inner.size();
-      G.p = outer.data();
-      G.i = inner.data();
-      G.stype = -1;
-      G.itype = CHOLMOD_INT;
-      G.xtype = CHOLMOD_PATTERN;
-      G.dtype = CHOLMOD_DOUBLE;
-      G.packed = 1;
+      cholmod_sparse G = internal::lower_pattern_view(outer, inner);
       c.nmethods = 1;
       c.method[0].ordering = CHOLMOD_AMD;
       c.supernodal = CHOLMOD_SUPERNODAL;
