@@ -139,11 +139,10 @@ private:
       const int* row_start = static_cast<const int*>(L->pi);
       const int* value_start = static_cast<const int*>(L->px);
       const int* rows = static_cast<const int*>(L->s);
-      // as in internal::supernodal_cholesky(): the supernode of each column, the place of each
-      // row in the current supernode, and the lists of the earlier supernodes to subtract
-      std::vector<int> supernode_of(static_cast<std::size_t>(n)), place(static_cast<std::size_t>(n), -1);
-      for(int s = 0; s < nsuper; ++s) std::fill(supernode_of.begin() + super[s], supernode_of.begin() + super[s + 1], s);
-      std::vector<int> head(std::size_t(nsuper), -1), next(std::size_t(nsuper), -1), used_rows(std::size_t(nsuper), 0);
+      // as in internal::supernodal_cholesky(): the place of each row in the current supernode,
+      // and the earlier supernodes to subtract
+      std::vector<int> place(static_cast<std::size_t>(n), -1);
+      internal::Supernodal_updates updates(*L);
       std::vector<double> lower_update(std::max<std::size_t>(L->maxcsize, 1)), upper_update(lower_update.size());
       std::vector<int> update_place;
       const double one = 1, zero = 0, minus_one = -1;
@@ -169,14 +168,9 @@ private:
             if(i >= k2) Ub[place[std::size_t(i)] + column] += t_values[p];
           }
         }
-        for(int d = head[std::size_t(s)]; d != -1;) {
-          const int next_d = next[std::size_t(d)];
+        updates.for_each(s, [&](int d, int top, int m1, int m2) {
           const int d_columns = super[d + 1] - super[d];
-          const int d_first = row_start[d], d_row_count = row_start[d + 1] - d_first;
-          const int top = d_first + used_rows[std::size_t(d)];
-          int below = top;
-          while(below < d_first + d_row_count && rows[below] < k2) ++below;
-          const int m1 = below - top, m2 = d_first + d_row_count - top, m3 = m2 - m1;
+          const int d_first = row_start[d], d_row_count = row_start[d + 1] - d_first, m3 = m2 - m1;
           const double* Ld = lower + value_start[d] + (top - d_first);
           const double* Ud = upper + value_start[d] + (top - d_first);
           if(std::size_t(m1) * std::size_t(m2) > lower_update.size()) {
@@ -199,14 +193,7 @@ private:
             const double* w = upper_update.data() + std::ptrdiff_t(j) * m3;
             for(int i = 0; i < m3; ++i) Ub[column + update_place[std::size_t(m1 + i)]] -= w[i];
           }
-          used_rows[std::size_t(d)] = below - d_first;
-          if(below < d_first + d_row_count) {
-            const int later = supernode_of[std::size_t(rows[below])];
-            next[std::size_t(d)] = head[std::size_t(later)];
-            head[std::size_t(later)] = d;
-          }
-          d = next_d;
-        }
+        });
         // the diagonal block: LU without pivoting, by panels of 32 columns (unblocked inside a
         // panel, then a triangular solve and a GEMM for the rest of the block)
         constexpr int panel = 32;
@@ -239,11 +226,8 @@ private:
           // L21 = A21 U11^-1 and U12^T = A12^T L11^-T
           blas.trsm("R", "U", "N", "N", &below_count, &columns, &one, Lb, &row_count, Lb + columns, &row_count, 1, 1, 1, 1);
           blas.trsm("R", "L", "T", "U", &below_count, &columns, &one, Lb, &row_count, Ub + columns, &row_count, 1, 1, 1, 1);
-          used_rows[std::size_t(s)] = columns;
-          const int later = supernode_of[std::size_t(rows[first_row + columns])];
-          next[std::size_t(s)] = head[std::size_t(later)];
-          head[std::size_t(later)] = s;
         }
+        updates.factored(s);
       }
       return true;
     }

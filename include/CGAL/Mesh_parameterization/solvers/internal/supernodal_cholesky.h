@@ -83,6 +83,60 @@ bool has_supernodal_cholesky()
   return Dense_cholesky_kernels<Scalar>::instance().found();
 }
 
+// The bookkeeping of a left-looking supernodal factorization in the layout of CHOLMOD's symbolic
+// factor L: supernode by supernode in order, the earlier supernodes whose rows reach its columns
+// (a list per supernode) and how far down its rows each has been used.
+struct Supernodal_updates
+{
+  explicit Supernodal_updates(const cholmod_factor& L)
+    : super(static_cast<const int*>(L.super)), row_start(static_cast<const int*>(L.pi)),
+      rows(static_cast<const int*>(L.s)), supernode_of(L.n), head(L.nsuper, -1), next(L.nsuper, -1),
+      used_rows(L.nsuper, 0)
+  {
+    for(int s = 0; s < int(L.nsuper); ++s)
+      std::fill(supernode_of.begin() + super[s], supernode_of.begin() + super[s + 1], s);
+  }
+
+  // f(d, top, m1, m2) for each earlier supernode d with rows in the columns of s: its rows from
+  // rows[top] on, m1 of them in the columns of s and m2 to its last; then d waits for the next
+  // supernode its rows reach
+  template <typename F>
+  void for_each(int s, F f)
+  {
+    const int k2 = super[s + 1];
+    for(int d = head[std::size_t(s)]; d != -1;) {
+      const int next_d = next[std::size_t(d)];
+      const int d_first = row_start[d], d_end = row_start[d + 1];
+      const int top = d_first + used_rows[std::size_t(d)]; // d's first row in s's columns
+      int below = top;                                        // its first row after them
+      while(below < d_end && rows[below] < k2) ++below;
+      f(d, top, below - top, d_end - top);
+      used_rows[std::size_t(d)] = below - d_first;
+      if(below < d_end) wait(d, below);
+      d = next_d;
+    }
+  }
+
+  // s, factored, waits for the first supernode its rows below its own columns reach
+  void factored(int s)
+  {
+    const int columns = super[s + 1] - super[s];
+    if(row_start[s + 1] - row_start[s] == columns) return;
+    used_rows[std::size_t(s)] = columns;
+    wait(s, row_start[s] + columns);
+  }
+
+private:
+  void wait(int d, int row)
+  {
+    const int later = supernode_of[std::size_t(rows[row])];
+    next[std::size_t(d)] = head[std::size_t(later)];
+    head[std::size_t(later)] = d;
+  }
+  const int *super, *row_start, *rows;
+  std::vector<int> supernode_of, head, next, used_rows;
+};
+
 // Factors the symmetric (Hermitian) matrix of lower triangle S (CHOLMOD_INT indices, packed,
 // stype < 0, already permuted by L->Perm: the matrix cholmod_super_numeric() takes) into the
 // supernodal factor L of CHOLMOD's analysis, L L^H. False if S is not positive definite, with
@@ -110,12 +164,9 @@ bool supernodal_cholesky(const cholmod_sparse& S, cholmod_factor* L, cholmod_com
   const int* a_inner = static_cast<const int*>(S.i);
   const Scalar* a_values = static_cast<const Scalar*>(S.x);
 
-  // the supernode of each column; the place of each row in the supernode being factored; for
-  // each supernode, the list of the earlier ones to subtract from it (head, next), and how far
-  // down its rows each earlier one has been used (used_rows)
-  std::vector<int> supernode_of(L->n), place(L->n, -1);
-  for(int s = 0; s < nsuper; ++s) std::fill(supernode_of.begin() + super[s], supernode_of.begin() + super[s + 1], s);
-  std::vector<int> head(std::size_t(nsuper), -1), next(std::size_t(nsuper), -1), used_rows(std::size_t(nsuper), 0);
+  // the place of each row in the supernode being factored, and the updates to subtract
+  std::vector<int> place(L->n, -1);
+  Supernodal_updates updates(*L);
   std::vector<Scalar> update(std::max<std::size_t>(L->maxcsize, 1));
   std::vector<int> update_place;
   const Scalar one(1), zero(0);
@@ -133,14 +184,9 @@ bool supernodal_cholesky(const cholmod_sparse& S, cholmod_factor* L, cholmod_com
         if(i >= j) block[place[std::size_t(i)] + std::ptrdiff_t(j - k1) * row_count] += a_values[p];
       }
 
-    for(int d = head[std::size_t(s)]; d != -1;) {
-      const int next_d = next[std::size_t(d)];
+    updates.for_each(s, [&](int d, int top, int m1, int m2) {
       const int d_columns = super[d + 1] - super[d];
       const int d_first = row_start[d], d_row_count = row_start[d + 1] - d_first;
-      const int top = d_first + used_rows[std::size_t(d)]; // d's first row in s's columns
-      int below = top;                                        // its first row after them
-      while(below < d_first + d_row_count && rows[below] < k2) ++below;
-      const int m1 = below - top, m2 = d_first + d_row_count - top; // rows in s's columns; all from top
       const Scalar* d_top = x + value_start[d] + (top - d_first);
       if(std::size_t(m1) * std::size_t(m2) > update.size()) update.resize(std::size_t(m1) * std::size_t(m2));
       // update = (d's rows from top) (d's rows in s's columns)^H, m2 x m1
@@ -156,14 +202,7 @@ bool supernodal_cholesky(const cholmod_sparse& S, cholmod_factor* L, cholmod_com
         const Scalar* u = update.data() + std::ptrdiff_t(j) * m2;
         for(int i = j; i < m2; ++i) column[update_place[std::size_t(i)]] -= u[i];
       }
-      used_rows[std::size_t(d)] = below - d_first;
-      if(below < d_first + d_row_count) { // d updates a later supernode next
-        const int later = supernode_of[std::size_t(rows[below])];
-        next[std::size_t(d)] = head[std::size_t(later)];
-        head[std::size_t(later)] = d;
-      }
-      d = next_d;
-    }
+    });
 
     int info = 0;
     blas.potrf("L", &columns, block, &row_count, &info, 1);
@@ -173,14 +212,10 @@ bool supernodal_cholesky(const cholmod_sparse& S, cholmod_factor* L, cholmod_com
       return false;
     }
     const int below_count = row_count - columns;
-    if(below_count > 0) {
+    if(below_count > 0)
       blas.trsm("R", "L", "C", "N", &below_count, &columns, &one, block, &row_count, block + columns, &row_count, 1, 1,
                 1, 1);
-      used_rows[std::size_t(s)] = columns;
-      const int later = supernode_of[std::size_t(rows[first_row + columns])];
-      next[std::size_t(s)] = head[std::size_t(later)];
-      head[std::size_t(later)] = s;
-    }
+    updates.factored(s);
   }
   L->minor = std::size_t(n);
   return true;
