@@ -19,6 +19,7 @@ option(MESH_PARAMETERIZATION_BUILD_TESTS "Build the tests" ON)
 option(MESH_PARAMETERIZATION_BUILD_BENCHMARKS "Build the benchmarks" OFF)
 option(MESH_PARAMETERIZATION_BUILD_TOOLS "Build the unwrap command-line tool" ON)
 option(MESH_PARAMETERIZATION_WITH_SUITESPARSE "Use SuiteSparse (CHOLMOD, UMFPACK) when found" ON)
+option(MESH_PARAMETERIZATION_WITH_TBB "Use TBB (CGAL_LINKED_WITH_TBB: CGAL::Parallel_tag) when found" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
@@ -41,7 +42,13 @@ if(MESH_PARAMETERIZATION_WITH_SUITESPARSE)
 endif()
 find_package(ZLIB QUIET) # compressed PNG files; without it they are stored uncompressed
 find_package(OpenMesh QUIET)
-find_package(TBB QUIET)
+set(MP_HAS_TBB OFF)
+if(MESH_PARAMETERIZATION_WITH_TBB)
+  find_package(TBB QUIET)
+  if(TARGET TBB::tbb)
+    set(MP_HAS_TBB ON)
+  endif()
+endif()
 
 add_library(CGAL_Mesh_parameterization INTERFACE)
 add_library(CGAL::Mesh_parameterization ALIAS CGAL_Mesh_parameterization)
@@ -62,6 +69,12 @@ if(MP_HAS_UMFPACK)
     CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK)
 endif()
 
+# CGAL's convention: CGAL_LINKED_WITH_TBB makes CGAL::Parallel_if_available_tag CGAL::Parallel_tag
+if(MP_HAS_TBB)
+  target_link_libraries(CGAL_Mesh_parameterization INTERFACE TBB::tbb)
+  target_compile_definitions(CGAL_Mesh_parameterization INTERFACE CGAL_LINKED_WITH_TBB)
+endif()
+
 set(MP_HAS_ZLIB OFF)
 if(TARGET ZLIB::ZLIB)
   set(MP_HAS_ZLIB ON)
@@ -77,7 +90,7 @@ else()
   set(MP_HAS_OPENMESH OFF)
 endif()
 message(STATUS "Mesh_parameterization: OpenMesh ${MP_HAS_OPENMESH}")
-message(STATUS "Mesh_parameterization: TBB      ${TBB_FOUND}")
+message(STATUS "Mesh_parameterization: TBB      ${MP_HAS_TBB}")
 
 # Installation: headers and a CMake package, find_package(CGAL_Mesh_parameterization).
 include(GNUInstallDirs)

@@ -93,6 +93,11 @@ inline void print_library_config()
 #else
   std::printf("# library: CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK NOT defined\n");
 #endif
+#ifdef CGAL_LINKED_WITH_TBB
+  std::printf("# library: CGAL_LINKED_WITH_TBB defined\n");
+#else
+  std::printf("# library: CGAL_LINKED_WITH_TBB NOT defined\n");
+#endif
 }
 
 // ------------------------------------------------------------ mesh creation

@@ -2,9 +2,12 @@
 // energy and Sander's L2 stretch on the shared open disks, by projected Newton (the default) and
 // by the course's classical scheme (vertex relaxation, alone and on a multiresolution hierarchy).
 //
-//   non_linear_benchmark [filter [energies [optimizers]]]
+//   non_linear_benchmark [filter [energies [optimizers [sequential]]]]
 //       only the meshes whose name contains `filter`, only the energies among "mips,sd,l2" and
-//       only the optimizers among "newton,relaxation" (default all of each)
+//       only the optimizers among "newton,relaxation" (default all of each); with a fourth
+//       argument "sequential", minimize_distortion<CGAL::Sequential_tag> instead of the default
+//       CGAL::Parallel_if_available_tag (the Newton optimizer's loops over the faces on every
+//       TBB thread, when CGAL is linked with TBB)
 //
 // Each row: one energy on one mesh, default options (relative energy decrease below 1e-6 or
 // 200 iterations, border barrier on), from the mean-value map on a circle; wall time with
@@ -36,6 +39,7 @@ namespace {
 
 const std::string folder = MP_SHARED_MESH_DIR;
 std::string filter, energies = "mips,sd,l2", optimizers = "newton,relaxation";
+bool sequential = false;
 
 template <typename Energy>
 void row(const std::string& name, const Mesh& m, const Energy& energy, MP::Distortion_optimizer optimizer,
@@ -43,9 +47,10 @@ void row(const std::string& name, const Mesh& m, const Energy& energy, MP::Disto
 {
   auto uv = get(CGAL::dynamic_vertex_property_t<Point_2>(), m);
   const double t0 = now_ms();
-  const MP::Distortion_result r = MP::minimize_distortion(
-    m, uv, energy,
-    MP::parameters::optimizer(optimizer).multiresolution(multiresolution).check_validity(MP::Validity_check::none));
+  const auto np =
+    MP::parameters::optimizer(optimizer).multiresolution(multiresolution).check_validity(MP::Validity_check::none);
+  const MP::Distortion_result r = sequential ? MP::minimize_distortion<CGAL::Sequential_tag>(m, uv, energy, np)
+                                             : MP::minimize_distortion(m, uv, energy, np);
   const double ms = now_ms() - t0;
   const bool bijective = MP::is_bijective(m, uv);
   std::printf("| %s | %zu | %s | %s | %.0f | %zu | %.6f | %s | %s | %s |\n", name.c_str(), std::size_t(m.number_of_faces()),
@@ -80,6 +85,8 @@ int main(int argc, char** argv)
   if(argc > 1) filter = argv[1];
   if(argc > 2) energies = argv[2];
   if(argc > 3) optimizers = argv[3];
+  if(argc > 4) sequential = std::string(argv[4]) == "sequential";
+  std::printf("minimize_distortion<%s>\n", sequential ? "CGAL::Sequential_tag" : "CGAL::Parallel_if_available_tag");
   print_library_config();
   std::printf("| mesh | faces | energy | optimizer | ms | iterations | energy | stopped by | status | bijective |\n"
               "|---|---:|---|---|---:|---:|---:|---|---|---|\n");

@@ -398,6 +398,66 @@ BOOST_AUTO_TEST_CASE(start_from_uv)
   BOOST_TEST(r.energy < lscm_mips);
 }
 
+// The projected Newton optimizer's loops over the faces are cut into chunks, one per TBB thread
+// with CGAL::Parallel_tag (internal/parallel_chunks.h). Three chunks, given explicitly (so that
+// the test does not depend on the cores of the machine), assemble the gradient and the Hessian
+// and sum the energy as one chunk does, to round-off, and find the same first degenerate step
+// exactly; minimize_distortion() with either tag finds the same minimum.
+BOOST_AUTO_TEST_CASE(newton_loops_in_chunks_agree_with_one_loop)
+{
+  Mesh_with_uv patch = make_cylinder_patch(64, 40, 1.0, 4.0); // 5120 faces: 2 chunks on 2 threads
+  Mesh& m = patch.mesh;
+  Uv uv = fresh_uv(m);
+  BOOST_REQUIRE(MP::barycentric_map(m, uv));
+  std::vector<std::array<double, 3>> points;
+  Eigen::VectorXd x(Eigen::Index(2 * num_vertices(m))), d(x.size());
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for(auto v : vertices(m)) {
+    const Point_3& p = m.point(v);
+    points.push_back({p.x(), p.y(), p.z()});
+    x[Eigen::Index(2 * v.idx())] = get(uv, v).x();
+    x[Eigen::Index(2 * v.idx() + 1)] = get(uv, v).y();
+  }
+  for(Eigen::Index i = 0; i < d.size(); ++i) d[i] = 0.05 * unit(random);
+  std::vector<std::array<int, 3>> triangles;
+  for(auto f : faces(m)) {
+    std::array<int, 3> t;
+    int k = 0;
+    for(auto w : vertices_around_face(halfedge(f, m), m)) t[std::size_t(k++)] = int(w.idx());
+    triangles.push_back(t);
+  }
+  MP::internal::Distortion_problem P;
+  BOOST_REQUIRE(MP::internal::make_distortion_problem(points, triangles, P));
+  MP::internal::Newton_pattern one, three;
+  one.build(P);
+  three.build(P);
+  MP::internal::Newton_chunk_buffers buffers;
+  Eigen::VectorXd g1, g3;
+  const MP::L2_stretch_energy energy;
+  const double e1 = MP::internal::assemble_newton_system(energy, P, x, g1, one);
+  const double e3 = MP::internal::assemble_newton_system(energy, P, x, g3, three, 3, &buffers);
+  BOOST_TEST(buffers.values.size() == 2u);
+  BOOST_TEST(std::isfinite(e1));
+  BOOST_TEST(e3 == e1, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST((g3 - g1).norm() <= 1e-12 * g1.norm());
+  const Eigen::Map<const Eigen::VectorXd> h1(one.H.valuePtr(), one.H.nonZeros()), h3(three.H.valuePtr(), three.H.nonZeros());
+  BOOST_TEST(h1.norm() > 0);
+  BOOST_TEST((h3 - h1).norm() <= 1e-12 * h1.norm());
+  BOOST_TEST(MP::internal::total_face_energy(energy, P, x, 3) == e1, boost::test_tools::tolerance(1e-12));
+  const double t1 = MP::internal::first_degenerate_step(P, x, d, 1e6);
+  BOOST_TEST(t1 < 1e6); // the random direction degenerates some face
+  BOOST_TEST(MP::internal::first_degenerate_step(P, x, d, 1e6, 3) == t1);
+
+  Uv sequential = fresh_uv(m, "v:uv_sequential"), parallel = fresh_uv(m, "v:uv_parallel");
+  const MP::Distortion_result rs = MP::minimize_distortion<CGAL::Sequential_tag>(m, sequential, MP::Mips_energy{});
+  const MP::Distortion_result rp = MP::minimize_distortion<CGAL::Parallel_tag>(m, parallel, MP::Mips_energy{});
+  BOOST_TEST(bool(rs), rs.message());
+  BOOST_TEST(bool(rp), rp.message());
+  BOOST_TEST(rp.is_bijective());
+  BOOST_TEST(rp.energy == rs.energy, boost::test_tools::tolerance(1e-9));
+}
+
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
 // From 20K unknowns the default Newton solver is CHOLMOD's LL^T (the bundled meshes are smaller).
 // Given explicitly on a small disk, it finds the same minimum as the default simplicial LDL^T,

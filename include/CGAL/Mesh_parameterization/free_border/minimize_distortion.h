@@ -129,6 +129,14 @@ inline Distortion_stop to_public(Minimization_stop s)
 /// between border vertices and non-adjacent border edges, and a line search that stops before
 /// any contact; Smith & Schaefer 2015): a bijective start then gives a bijective result.
 ///
+/// \tparam ConcurrencyTag `CGAL::Parallel_tag` or `CGAL::Sequential_tag` (the default
+///   `CGAL::Parallel_if_available_tag` is the first when CGAL is linked with TBB): with the first,
+///   the projected Newton optimizer evaluates the energy, its derivatives and the steps that
+///   degenerate a face over its faces in one contiguous chunk per TBB thread, concurrently
+///   (at least 2048 faces per chunk). The chunks, not the scheduling, fix the order of the sums, so a
+///   run is repeatable on a given machine; a different number of threads can change the last digits
+///   and, through them, the path of a long minimization. The sparse factorizations stay on one thread
+///   (see `Default_solver`), and the vertex relaxation is sequential.
 /// \tparam TriangleMesh a model of `Triangle_face_graph`
 /// \tparam UvMap a model of `Uv_map`
 /// \tparam Energy a model of `Distortion_energy`
@@ -174,8 +182,8 @@ inline Distortion_stop to_public(Minimization_stop s)
 ///   with the last iterate written. On failure (the statuses of `check_input_mesh()`, those of
 ///   `barycentric_map()` for the default start, `Status::Invalid_option` for a bad option or a
 ///   start that is not locally injective) `uv` is not written.
-template <Triangle_face_graph TriangleMesh, typename UvMap, Distortion_energy Energy,
-          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, Triangle_face_graph TriangleMesh, typename UvMap,
+          Distortion_energy Energy, typename NamedParameters = CGAL::parameters::Default_named_parameters>
   requires Uv_map<UvMap, TriangleMesh>
 Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const Energy& energy,
                                       const NamedParameters& np = CGAL::parameters::default_values())
@@ -196,6 +204,7 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   options.energy_tolerance = double(choose_parameter(get_parameter(np, internal_np::tolerance), 1e-6));
   options.gradient_tolerance = double(choose_parameter(get_parameter(np, internal_np::gradient_tolerance), 0.));
   options.border_barrier = choose_parameter(get_parameter(np, internal_np::prevent_border_overlaps), true);
+  options.parallel = internal::runs_in_parallel<ConcurrencyTag>();
   const auto callback = choose_parameter(get_parameter(np, internal_np::iteration_callback), [](std::size_t, double) {});
   auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_solver{});
   using Solver = std::remove_cv_t<decltype(solver)>;

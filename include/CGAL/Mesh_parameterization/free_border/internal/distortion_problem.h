@@ -10,6 +10,7 @@
 // the vertex relaxation and the levels of the multiresolution hierarchy share it.
 
 #include <CGAL/Mesh_parameterization/free_border/internal/face_energy.h>
+#include <CGAL/Mesh_parameterization/internal/parallel_chunks.h>
 
 #include <Eigen/Core>
 
@@ -106,13 +107,17 @@ double mean_energy(const Energy& energy, const Distortion_problem& P, const Eige
   return std::isfinite(e) ? e / P.area : std::numeric_limits<double>::infinity();
 }
 
-// The largest t in (0, upper] for which no face of x + s d degenerates for s in [0, t)
+// The largest t in (0, upper] for which no face of x + s d degenerates for s in [0, t); the faces
+// looped over in `chunks` chunks (parallel_chunks.h)
 inline double first_degenerate_step(const Distortion_problem& P, const Eigen::VectorXd& x,
-                                    const Eigen::VectorXd& d, double upper)
+                                    const Eigen::VectorXd& d, double upper, std::size_t chunks = 1)
 {
-  double t = upper;
-  for(const auto& tri : P.triangles) t = first_degenerate_step(face_uv(x, tri), face_uv(d, tri), t);
-  return t;
+  std::vector<double> t(std::max<std::size_t>(chunks, 1), upper);
+  for_each_chunk(P.triangles.size(), t.size(), [&](std::size_t c, std::size_t f0, std::size_t f1) {
+    for(std::size_t f = f0; f < f1; ++f)
+      t[c] = first_degenerate_step(face_uv(x, P.triangles[f]), face_uv(d, P.triangles[f]), t[c]);
+  });
+  return *std::min_element(t.begin(), t.end());
 }
 
 // The options and the outcome of an optimizer; the energies are mean energies (above).
@@ -122,6 +127,7 @@ struct Minimization_options
   double energy_tolerance = 1e-6;   // stop when (E_prev - E) / E_prev falls below it
   double gradient_tolerance = 0;    // stop when |grad E| sqrt(area) falls below it (0: never)
   bool border_barrier = true;       // keep the uv border from overlapping itself
+  bool parallel = false;            // Newton: loop over the faces in concurrent chunks (parallel_chunks.h)
   std::function<void(std::size_t, double)> callback; // after each iteration: (iteration, energy)
 };
 

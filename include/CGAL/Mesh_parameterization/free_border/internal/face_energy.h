@@ -136,8 +136,19 @@ double face_energy_derivatives(const Energy& energy, const Face_frame& F, const 
   {
     const double mean = 0.5 * (h[0] + h[2]), dev = 0.5 * (h[0] - h[2]);
     const double rad = std::sqrt(dev * dev + h[1] * h[1]);
-    const double angle = 0.5 * std::atan2(h[1], dev); // eigenvector (cos, sin) of mean + rad
-    const double c = std::cos(angle), s = std::sin(angle);
+    // the eigenvector (cos a, sin a) of mean + rad, a = atan2(h1, dev) / 2, by the half-angle
+    // formulas on their stable side (no trigonometric function: atan2, cos and sin took 13% of
+    // the assembly)
+    double c = 1, s = 0;
+    if(rad > 0) {
+      if(dev >= 0) {
+        c = std::sqrt(0.5 * (1 + dev / rad));
+        s = h[1] / (2 * rad * c);
+      } else {
+        s = std::copysign(std::sqrt(0.5 * (1 - dev / rad)), h[1]);
+        c = h[1] / (2 * rad * s);
+      }
+    }
     const Eigen::Matrix2d D1 = u1 * v1.transpose(), D2 = u2 * v2.transpose();
     add_mode(mean + rad, c * D1 + s * D2);
     add_mode(mean - rad, -s * D1 + c * D2);

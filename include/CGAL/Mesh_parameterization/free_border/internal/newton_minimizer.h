@@ -82,39 +82,101 @@ struct Newton_pattern
     H = Sparse_matrix(M);
   }
 
-  // adds the 2x2 block B at (row vertex of corner p, column vertex of corner q) of face f
-  void add_block(std::size_t f, int p, int q, int column_vertex, const Eigen::Matrix2d& B)
+  // adds the 2x2 block B at (row vertex of corner p, column vertex of corner q) of face f to
+  // `values`, laid out as those of H
+  void add_block(double* values, std::size_t f, int p, int q, int column_vertex, const Eigen::Matrix2d& B) const
   {
-    double* v = H.valuePtr();
     const int o = blocks[f][std::size_t(3 * p + q)], L = column_length[std::size_t(column_vertex)];
-    v[o] += B(0, 0);
-    v[o + 1] += B(1, 0);
-    v[o + L] += B(0, 1);
-    v[o + L + 1] += B(1, 1);
+    values[o] += B(0, 0);
+    values[o + 1] += B(1, 0);
+    values[o + L] += B(0, 1);
+    values[o + L + 1] += B(1, 1);
   }
 };
 
-// Fills g and H with the gradient and projected Hessian of the total energy sum |T| f (not
-// divided by the area); returns the energy (+infinity if a face is flipped).
+// Adds the gradient and projected Hessian of the faces [f0, f1) to g and to `values` (laid out
+// as those of H); returns their energy (+infinity, and stops, at a flipped face).
 template <typename Energy>
-double assemble_newton_system(const Energy& energy, const Distortion_problem& P, const Eigen::VectorXd& x,
-                              Eigen::VectorXd& g, Newton_pattern& pattern)
+double add_face_terms(const Energy& energy, const Distortion_problem& P, const Eigen::VectorXd& x, std::size_t f0,
+                      std::size_t f1, const Newton_pattern& pattern, Eigen::VectorXd& g, double* values)
 {
-  g.setZero(x.size());
-  std::fill(pattern.H.valuePtr(), pattern.H.valuePtr() + pattern.H.nonZeros(), 0.);
   double e = 0;
   Eigen::Matrix<double, 6, 1> fg;
   Eigen::Matrix<double, 6, 6> fh;
-  for(std::size_t f = 0; f < P.triangles.size(); ++f) {
+  for(std::size_t f = f0; f < f1; ++f) {
     const auto& t = P.triangles[f];
     e += face_energy_derivatives(energy, P.frames[f], face_uv(x, t), fg, &fh);
     if(!std::isfinite(e)) return e;
     for(int p = 0; p < 3; ++p) {
       g.segment<2>(2 * t[std::size_t(p)]) += fg.segment<2>(2 * p);
-      for(int q = 0; q < 3; ++q) pattern.add_block(f, p, q, t[std::size_t(q)], fh.block<2, 2>(2 * p, 2 * q));
+      for(int q = 0; q < 3; ++q) pattern.add_block(values, f, p, q, t[std::size_t(q)], fh.block<2, 2>(2 * p, 2 * q));
     }
   }
   return e;
+}
+
+// What the chunks after the first add into while the faces are assembled in `chunks` chunks
+// (parallel_chunks.h): a gradient and the values of H each, added to g and H afterwards.
+struct Newton_chunk_buffers
+{
+  std::vector<Eigen::VectorXd> gradients;
+  std::vector<std::vector<double>> values;
+};
+
+// Fills g and H with the gradient and projected Hessian of the total energy sum |T| f (not
+// divided by the area), the faces cut into `chunks` chunks; returns the energy (+infinity if a
+// face is flipped).
+template <typename Energy>
+double assemble_newton_system(const Energy& energy, const Distortion_problem& P, const Eigen::VectorXd& x,
+                              Eigen::VectorXd& g, Newton_pattern& pattern, std::size_t chunks = 1,
+                              Newton_chunk_buffers* buffers = nullptr)
+{
+  const std::size_t nnz = std::size_t(pattern.H.nonZeros());
+  double* H_values = pattern.H.valuePtr();
+  g.setZero(x.size());
+  std::fill(H_values, H_values + nnz, 0.);
+  if(chunks <= 1 || buffers == nullptr)
+    return add_face_terms(energy, P, x, 0, P.triangles.size(), pattern, g, H_values);
+  buffers->gradients.resize(chunks - 1);
+  buffers->values.resize(chunks - 1);
+  std::vector<double> e(chunks, 0.);
+  for_each_chunk(P.triangles.size(), chunks, [&](std::size_t c, std::size_t f0, std::size_t f1) {
+    if(c == 0) {
+      e[c] = add_face_terms(energy, P, x, f0, f1, pattern, g, H_values);
+      return;
+    }
+    Eigen::VectorXd& gc = buffers->gradients[c - 1];
+    std::vector<double>& vc = buffers->values[c - 1];
+    gc.setZero(x.size());
+    vc.assign(nnz, 0.);
+    e[c] = add_face_terms(energy, P, x, f0, f1, pattern, gc, vc.data());
+  });
+  double total = 0;
+  for(double ec : e) total += ec;
+  if(!std::isfinite(total)) return std::numeric_limits<double>::infinity();
+  for_each_chunk(nnz, chunks, [&](std::size_t, std::size_t i0, std::size_t i1) {
+    for(const std::vector<double>& vc : buffers->values)
+      for(std::size_t i = i0; i < i1; ++i) H_values[i] += vc[i];
+  });
+  for(const Eigen::VectorXd& gc : buffers->gradients) g += gc;
+  return total;
+}
+
+// sum |T| f over the faces, in `chunks` chunks (+infinity if a face is flipped)
+template <typename Energy>
+double total_face_energy(const Energy& energy, const Distortion_problem& P, const Eigen::VectorXd& x,
+                         std::size_t chunks)
+{
+  std::vector<double> e(chunks, 0.);
+  for_each_chunk(P.triangles.size(), chunks, [&](std::size_t c, std::size_t f0, std::size_t f1) {
+    double ec = 0;
+    for(std::size_t f = f0; f < f1 && std::isfinite(ec); ++f)
+      ec += face_energy(energy, P.frames[f], face_uv(x, P.triangles[f]));
+    e[c] = ec;
+  });
+  double total = 0;
+  for(double ec : e) total += ec;
+  return std::isfinite(total) ? total : std::numeric_limits<double>::infinity();
 }
 
 // the solve of the conjugate gradient's preconditioner: in single precision where the solver
@@ -126,12 +188,31 @@ bool precondition(Solver& solver, const Dense_matrix& r, Dense_matrix& z)
   else return solver.solve(r, z);
 }
 
+// y = H x for the symmetric H, computed as H^T x: each entry of y the dot product of a column of
+// H with x, the columns in `chunks` chunks
+inline void symmetric_product(const Sparse_matrix& H, const Dense_matrix& x, Dense_matrix& y, std::size_t chunks)
+{
+  y.resize(H.rows(), 1);
+  const int* outer = H.outerIndexPtr();
+  const int* inner = H.innerIndexPtr();
+  const double* values = H.valuePtr();
+  const double* xs = x.data();
+  for_each_chunk(std::size_t(H.cols()), chunks, [&](std::size_t, std::size_t j0, std::size_t j1) {
+    for(std::size_t j = j0; j < j1; ++j) {
+      double sum = 0;
+      for(int p = outer[j]; p < outer[j + 1]; ++p) sum += values[p] * xs[inner[p]];
+      y(Eigen::Index(j), 0) = sum;
+    }
+  });
+}
+
 // Solves H x = -g by the conjugate gradient preconditioned by the factorization the solver
 // holds (of an earlier H); false when the relative residual is still above `tolerance` after
 // `maximum_iterations`.
+// The products by H in `chunks` chunks.
 template <typename Solver>
 bool preconditioned_cg(const Sparse_matrix& H, const Eigen::VectorXd& g, Solver& solver, Eigen::VectorXd& x,
-                       double tolerance, int maximum_iterations)
+                       double tolerance, int maximum_iterations, std::size_t chunks = 1)
 {
   Dense_matrix r = -g, z, Hp;
   x.setZero(g.size());
@@ -140,7 +221,7 @@ bool preconditioned_cg(const Sparse_matrix& H, const Eigen::VectorXd& g, Solver&
   Dense_matrix p = z;
   double rz = r.col(0).dot(z.col(0));
   for(int k = 0; k < maximum_iterations; ++k) {
-    Hp = H * p;
+    symmetric_product(H, p, Hp, chunks);
     const double pHp = p.col(0).dot(Hp.col(0));
     if(!(pHp > 0)) return false;
     const double alpha = rz / pHp;
@@ -166,6 +247,9 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
   if constexpr(requires { solver.set_symmetric(true); }) solver.set_symmetric(true);
   // the u and v of a vertex share their pattern: the ordering is computed on the vertices
   if constexpr(requires { solver.set_block_size(2); }) solver.set_block_size(2);
+  // sequential means sequential: the factorizations too
+  if constexpr(requires { solver.set_concurrent_subtrees(false); })
+    if(!options.parallel) solver.set_concurrent_subtrees(false);
   Newton_pattern pattern;
   pattern.build(P);
   const std::size_t n = P.vertices;
@@ -173,12 +257,12 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
   Border_barrier barrier;
   const bool use_barrier = options.border_barrier && !P.border_loops.empty();
   if(use_barrier) init_border_barrier(barrier, P.border_loops, x, P.area / double(P.triangles.size()));
+  // the loops over the faces in chunks, concurrent with options.parallel (one chunk otherwise)
+  const std::size_t chunks = chunk_count(options.parallel, P.triangles.size(), 2048);
+  Newton_chunk_buffers chunk_buffers;
   auto total_energy = [&](const Eigen::VectorXd& y) {
-    double e = 0;
-    for(std::size_t f = 0; f < P.triangles.size(); ++f) {
-      e += face_energy(energy, P.frames[f], face_uv(y, P.triangles[f]));
-      if(!std::isfinite(e)) return e;
-    }
+    const double e = total_face_energy(energy, P, y, chunks);
+    if(!std::isfinite(e)) return e;
     return use_barrier ? e + barrier.value(y) : e;
   };
 
@@ -195,7 +279,7 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
   double damping = 0; // the Levenberg-Marquardt shift (see below)
   const double sqrt_area = std::sqrt(P.area);
   for(std::size_t it = 0; it < options.maximum_iterations; ++it) {
-    assemble_newton_system(energy, P, x, g, pattern);
+    assemble_newton_system(energy, P, x, g, pattern, chunks, &chunk_buffers);
     if(use_barrier) {
       barrier_blocks.assign(n, Eigen::Matrix2d::Zero());
       barrier.add_gradient_and_hessian(x, g, barrier_blocks);
@@ -242,7 +326,7 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
     // factorizations, 5 instead of 7 for MIPS on camelhead.off; the L2 stretch takes another
     // path along its slow valley, 49 iterations and 14 factorizations instead of 57 and 31 on
     // mushroom.off; results.md.)
-    if(factored && preconditioned_cg(pattern.H, g, solver, step, 3e-2, 16)) {
+    if(factored && preconditioned_cg(pattern.H, g, solver, step, 3e-2, 16, chunks)) {
       solved = true;
       ++out.reused_factorizations;
     }
@@ -277,7 +361,7 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
       slope = -g.squaredNorm();
     }
     // the line search: below the first degenerate face and the first border contact
-    double t = std::min(1., 0.9 * first_degenerate_step(P, x, step, 2.));
+    double t = std::min(1., 0.9 * first_degenerate_step(P, x, step, 2., chunks));
     const double t_first = t;
     if(use_barrier) {
       const double contact = barrier.max_step(x, step, t);
