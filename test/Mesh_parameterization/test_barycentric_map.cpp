@@ -594,14 +594,13 @@ BOOST_AUTO_TEST_CASE(factor_size_and_given_orderings)
 // moves above the diagonal come back conjugated, the upper triangle of a full matrix is not
 // read, a new matrix of the same pattern is factored in the same layout, and a matrix that is
 // not positive definite fails without spoiling the next factorization
-BOOST_AUTO_TEST_CASE(block_orderings_keep_blocks_together_and_solve)
-{
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
-  // a 100 x 100 grid of vertices with one diagonal per cell, two unknowns per vertex (the
-  // pattern of minimize_distortion()'s Newton matrices): full 2 x 2 blocks, definite. (On
-  // smaller grids AMD does as well as METIS: 40 x 40, 7.2e6 multiply-adds both; here 1.52e8
-  // against 1.45e8.)
-  const int side = 100, vertices = side * side, n = 2 * vertices;
+// The lower triangle of a side x side grid of vertices with one diagonal per cell, two unknowns
+// per vertex (the pattern of minimize_distortion()'s Newton matrices): full 2 x 2 blocks, and
+// diagonally dominant (definite), also with any phases given to its entries below the diagonal.
+MP::Sparse_matrix grid_block_matrix(int side)
+{
+  const int n = 2 * side * side;
   std::vector<Eigen::Triplet<double>> t;
   auto block = [&](int i, int j, double a, double b, double c) { // lower triangle only
     t.emplace_back(2 * i, 2 * j, a);
@@ -619,6 +618,19 @@ BOOST_AUTO_TEST_CASE(block_orderings_keep_blocks_together_and_solve)
     }
   MP::Sparse_matrix lower(n, n);
   lower.setFromTriplets(t.begin(), t.end());
+  return lower;
+}
+#endif
+
+BOOST_AUTO_TEST_CASE(block_orderings_keep_blocks_together_and_solve)
+{
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+  // a 100 x 100 grid of vertices with one diagonal per cell, two unknowns per vertex (the
+  // pattern of minimize_distortion()'s Newton matrices): full 2 x 2 blocks, definite. (On
+  // smaller grids AMD does as well as METIS: 40 x 40, 7.2e6 multiply-adds both; here 1.52e8
+  // against 1.45e8.)
+  const int side = 100, vertices = side * side, n = 2 * vertices;
+  const MP::Sparse_matrix lower = grid_block_matrix(side);
   const MP::Sparse_matrix full = lower.selfadjointView<Eigen::Lower>();
   // the work of a given ordering, counted on the simplicial factor
   auto operations = [&](const std::vector<int>& order) {
@@ -696,6 +708,119 @@ BOOST_AUTO_TEST_CASE(block_orderings_keep_blocks_together_and_solve)
   BOOST_REQUIRE(simplicial.solve(B, X));
   BOOST_REQUIRE(simplicial.solve_in_single_precision(B, Xs));
   BOOST_TEST((Xs - X).norm() == 0.);
+#endif
+}
+
+// The supernodal factorization and solves shared among workers (supernodal_schedule.h), three
+// of them whatever the machine's cores (run_concurrently() runs them on TBB's threads, or in
+// turn without TBB): the schedule gives each worker whole subtrees of the elimination tree and
+// keeps the rest, the top, for after them; the factor is the one-worker factor to round-off, in
+// real and in complex (Hermitian) arithmetic; the solves in double and single precision agree
+// with the one-worker ones; an indefinite matrix fails whether its bad pivot is in a worker's
+// subtree or in the top, and the factorization recovers after it.
+BOOST_AUTO_TEST_CASE(concurrent_subtrees_factor_and_solve_as_one_worker)
+{
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+  const int side = 80, n = 2 * side * side;
+  const MP::Sparse_matrix lower = grid_block_matrix(side);
+  const MP::Sparse_matrix full = lower.selfadjointView<Eigen::Lower>();
+  using Real_factor = MP::internal::Cholmod_supernodal<MP::Sparse_matrix>;
+  auto factor_values = [](const cholmod_factor* L) {
+    return Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(L->x), Eigen::Index(L->xsize));
+  };
+  Real_factor one, three;
+  three.set_workers(3);
+  for(Real_factor* f : {&one, &three}) {
+    f->analyzePattern(lower);
+    f->factorize(lower);
+    BOOST_REQUIRE(f->info() == Eigen::Success);
+    BOOST_REQUIRE(f->factor()->is_super);
+  }
+  BOOST_TEST(!one.schedule().concurrent());
+  const MP::internal::Supernodal_schedule& schedule = three.schedule();
+  BOOST_REQUIRE(schedule.concurrent());
+  BOOST_TEST(schedule.workers.size() == 3u);
+  // a partition of the supernodes into whole subtrees and the top
+  const cholmod_factor& L = *three.factor();
+  const int* super = static_cast<const int*>(L.super);
+  const int* row_start = static_cast<const int*>(L.pi);
+  const int* rows = static_cast<const int*>(L.s);
+  std::vector<int> owner(L.nsuper, -2), supernode_of(L.n);
+  for(std::size_t s = 0; s < L.nsuper; ++s) std::fill(supernode_of.begin() + super[s], supernode_of.begin() + super[s + 1], int(s));
+  std::size_t assigned = 0;
+  for(std::size_t k = 0; k < 3; ++k) {
+    BOOST_TEST(!schedule.workers[k].empty());
+    BOOST_TEST(std::is_sorted(schedule.workers[k].begin(), schedule.workers[k].end()));
+    for(int s : schedule.workers[k]) owner[std::size_t(s)] = int(k), ++assigned;
+  }
+  for(int s : schedule.top) owner[std::size_t(s)] = -1, ++assigned;
+  BOOST_TEST(assigned == L.nsuper);
+  BOOST_TEST(std::count(owner.begin(), owner.end(), -2) == 0);
+  bool subtrees = true; // the parent of a worker's supernode is the same worker's or the top's
+  for(std::size_t s = 0; s < L.nsuper; ++s) {
+    const int columns = super[s + 1] - super[s];
+    if(row_start[s + 1] - row_start[s] == columns) continue; // a root
+    const int parent = supernode_of[std::size_t(rows[row_start[s] + columns])];
+    const int o = owner[s], po = owner[std::size_t(parent)];
+    subtrees = subtrees && (o == -1 ? po == -1 : (po == o || po == -1));
+  }
+  BOOST_TEST(subtrees);
+  BOOST_TEST(schedule.top_rows.size() == std::size_t(std::count(schedule.is_top_row.begin(), schedule.is_top_row.end(), 1)));
+  // the same factor and solves
+  BOOST_TEST((factor_values(three.factor()) - factor_values(one.factor())).norm() <=
+             1e-12 * factor_values(one.factor()).norm());
+  const MP::Dense_matrix B = MP::Dense_matrix::Random(n, 2);
+  MP::Dense_matrix X1, X3, S1, S3;
+  BOOST_TEST(!one.solve_concurrently(B, X1)); // not shared: CHOLMOD's solve
+  X1 = one.solve(B);
+  BOOST_REQUIRE(three.solve_concurrently(B, X3));
+  BOOST_TEST((full * X3 - B).norm() < 1e-12 * B.norm());
+  BOOST_TEST((X3 - X1).norm() < 1e-12 * X1.norm());
+  BOOST_REQUIRE(one.solve_in_single_precision(B, S1));
+  BOOST_REQUIRE(three.solve_in_single_precision(B, S3));
+  BOOST_TEST((full * S3 - B).norm() < 1e-5 * B.norm());
+  BOOST_TEST((S3 - S1).norm() < 1e-5 * S1.norm());
+  BOOST_TEST((S3 - X3).norm() > 1e-10 * X3.norm()); // single precision indeed
+  // an indefinite matrix, its bad pivot in a worker's subtree or in the top: refused
+  const int* perm = static_cast<const int*>(L.Perm);
+  for(const bool in_top : {false, true}) {
+    int column = -1; // of L, then its row of the matrix
+    for(int j = 0; j < n && column < 0; ++j)
+      if(bool(schedule.is_top_row[std::size_t(j)]) == in_top) column = j;
+    BOOST_REQUIRE(column >= 0);
+    MP::Sparse_matrix indefinite = lower;
+    indefinite.coeffRef(perm[column], perm[column]) = -1.;
+    three.factorize(indefinite);
+    BOOST_TEST(three.info() != Eigen::Success);
+    BOOST_TEST(!three.solve_concurrently(B, X3));
+    three.factorize(lower);
+    BOOST_REQUIRE(three.info() == Eigen::Success);
+    BOOST_TEST((factor_values(three.factor()) - factor_values(one.factor())).norm() <=
+               1e-12 * factor_values(one.factor()).norm());
+  }
+
+  // complex Hermitian: the entries below the diagonal turned by phases
+  MP::Complex_sparse_matrix hermitian = lower.cast<std::complex<double>>();
+  for(int j = 0; j < n; ++j)
+    for(MP::Complex_sparse_matrix::InnerIterator it(hermitian, j); it; ++it)
+      if(it.row() > j) it.valueRef() *= std::polar(1., 0.3 * double(it.row() % 7) - 0.7 * double(j % 3));
+  using Complex_factor = MP::internal::Cholmod_supernodal<MP::Complex_sparse_matrix>;
+  Complex_factor c1, c3;
+  c3.set_workers(3);
+  for(Complex_factor* f : {&c1, &c3}) {
+    f->analyzePattern(hermitian);
+    f->factorize(hermitian);
+    BOOST_REQUIRE(f->info() == Eigen::Success);
+  }
+  BOOST_REQUIRE(c3.schedule().concurrent());
+  auto complex_values = [](const cholmod_factor* F) {
+    return Eigen::Map<const Eigen::VectorXcd>(static_cast<const std::complex<double>*>(F->x), Eigen::Index(F->xsize));
+  };
+  BOOST_TEST((complex_values(c3.factor()) - complex_values(c1.factor())).norm() <= 1e-12 * complex_values(c1.factor()).norm());
+  const MP::Complex_dense_matrix Bc = MP::Complex_dense_matrix::Random(n, 1);
+  const MP::Complex_dense_matrix Xc = c3.solve(Bc);
+  const MP::Complex_sparse_matrix hermitian_full = hermitian.selfadjointView<Eigen::Lower>();
+  BOOST_TEST((hermitian_full * Xc - Bc).norm() < 1e-12 * Bc.norm());
 #endif
 }
 

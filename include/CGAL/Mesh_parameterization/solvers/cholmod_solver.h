@@ -102,7 +102,11 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
     cholmod_common& c = this->cholmod();
     bool ok;
     if(has_supernodal_cholesky<Scalar>()) {
-      ok = supernodal_cholesky<Scalar>(*permuted_, L, c);
+      if(!schedule_made_) {
+        schedule_ = make_supernodal_schedule(*L, workers_, minimum_concurrent_work);
+        schedule_made_ = true;
+      }
+      ok = supernodal_cholesky<Scalar>(*permuted_, L, c, &schedule_);
     } else {
       double beta[2] = {0, 0};
       ok = cholmod_super_numeric(permuted_, nullptr, beta, L, &c);
@@ -112,10 +116,10 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
     this->m_factorizationIsOk = true;
   }
 
-  // Solves with the factor rounded to single precision (single_precision_supernodal_solve()),
-  // rounded once per factorization, at the first such solve. False where it cannot run (a
-  // complex or simplicial factor, the single-precision BLAS not found, no factorization): the
-  // caller then solves in double precision.
+  // Solves with the factor rounded to single precision (supernodal_solve<float>()), rounded once
+  // per factorization, at the first such solve. False where it cannot run (a complex or
+  // simplicial factor, the single-precision BLAS not found, no factorization): the caller then
+  // solves in double precision.
   template <typename D>
   bool solve_in_single_precision(const D& B, D& X)
   {
@@ -123,33 +127,79 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
       (void)B, (void)X;
       return false;
     } else {
+      if(!can_solve_supernodal<float>()) return false;
       const cholmod_factor* L = this->m_cholmodFactor;
-      if(!L || !this->m_factorizationIsOk || this->m_info != Eigen::Success || !L->is_super ||
-         L->xtype != CHOLMOD_REAL || L->itype != CHOLMOD_INT || !Single_precision_solve_kernels::instance().found())
-        return false;
       if(!single_precision_valid_) {
         const double* x = static_cast<const double*>(L->x);
         single_precision_values_.assign(x, x + L->xsize);
         single_precision_valid_ = true;
       }
-      const int n = int(L->n);
-      const int* perm = static_cast<const int*>(L->Perm);
-      X.resize(B.rows(), B.cols());
-      single_precision_rhs_.resize(std::size_t(n));
-      for(Eigen::Index c = 0; c < B.cols(); ++c) {
-        for(int k = 0; k < n; ++k) single_precision_rhs_[std::size_t(k)] = float(B(perm[k], c));
-        single_precision_supernodal_solve(*L, single_precision_values_.data(), single_precision_rhs_.data(),
-                                          single_precision_work_);
-        for(int k = 0; k < n; ++k) X(perm[k], c) = double(single_precision_rhs_[std::size_t(k)]);
-      }
-      return X.allFinite();
+      return solve_supernodal(B, X, single_precision_values_.data(), single_precision_rhs_, single_precision_workspace_);
     }
   }
 
+  // Solves with the factor by supernodal_solve<double>() when it is shared among workers (its
+  // solves are then concurrent); false where it is not or cannot run: the caller then solves by
+  // CHOLMOD's cholmod_solve().
+  template <typename D>
+  bool solve_concurrently(const D& B, D& X)
+  {
+    if constexpr(Eigen::NumTraits<Scalar>::IsComplex) {
+      (void)B, (void)X;
+      return false;
+    } else {
+      if(!schedule_made_ || !schedule_.concurrent() || !can_solve_supernodal<double>()) return false;
+      return solve_supernodal(B, X, static_cast<const double*>(this->m_cholmodFactor->x), double_rhs_, double_workspace_);
+    }
+  }
+
+  // The workers of the factorizations and of the single-precision solves: the independent
+  // subtrees of the elimination tree are shared among them, run on TBB's threads
+  // (supernodal_schedule.h); 1, the default, for one thread.
+  void set_workers(std::size_t workers)
+  {
+    if(workers != workers_) schedule_made_ = false;
+    workers_ = std::max<std::size_t>(workers, 1);
+  }
+  // the schedule of the last factorization (not concurrent before one, or if it was not shared)
+  const Supernodal_schedule& schedule() const { return schedule_; }
+  // CHOLMOD's factor, null before an analysis
+  const cholmod_factor* factor() const { return this->m_cholmodFactor; }
+  // below this estimated work (supernodal_schedule.h) a factor is not shared among workers:
+  // about 1 ms of factorization, against some 20 us to start a worker
+  static constexpr double minimum_concurrent_work = 2e7;
+
 private:
+  // whether supernodal_solve<Real>() can solve with the factor
+  template <typename Real>
+  bool can_solve_supernodal() const
+  {
+    const cholmod_factor* L = this->m_cholmodFactor;
+    return L && this->m_factorizationIsOk && this->m_info == Eigen::Success && L->is_super &&
+           L->xtype == CHOLMOD_REAL && L->itype == CHOLMOD_INT && Supernodal_solve_kernels<Real>::instance().found();
+  }
+  // X = A^-1 B by supernodal_solve() with the factor's values `values` (in Real), column by column
+  template <typename D, typename Real>
+  bool solve_supernodal(const D& B, D& X, const Real* values, std::vector<Real>& rhs,
+                        Supernodal_solve_workspace<Real>& workspace)
+  {
+    const cholmod_factor* L = this->m_cholmodFactor;
+    const int n = int(L->n);
+    const int* perm = static_cast<const int*>(L->Perm);
+    X.resize(B.rows(), B.cols());
+    rhs.resize(std::size_t(n));
+    for(Eigen::Index c = 0; c < B.cols(); ++c) {
+      for(int k = 0; k < n; ++k) rhs[std::size_t(k)] = Real(B(perm[k], c));
+      supernodal_solve(*L, values, rhs.data(), workspace, schedule_made_ ? &schedule_ : nullptr);
+      for(int k = 0; k < n; ++k) X(perm[k], c) = double(rhs[std::size_t(k)]);
+    }
+    return X.allFinite();
+  }
+
   void forget_permuted_matrix()
   {
     single_precision_valid_ = false;
+    schedule_made_ = false;
     if(permuted_) cholmod_free_sparse(&permuted_, &this->cholmod());
     permuted_ = nullptr;
     outer_of_.clear();
@@ -222,8 +272,15 @@ private:
   std::vector<int> outer_of_;          // the column starts of the A it was laid out for
   std::vector<int> new_index_, next_;  // P as new_index_[old], and a cursor per column
   // the factor's values rounded to float, valid until the next factorization, and work arrays
-  std::vector<float> single_precision_values_, single_precision_rhs_, single_precision_work_;
+  std::vector<float> single_precision_values_, single_precision_rhs_;
+  Supernodal_solve_workspace<float> single_precision_workspace_;
+  std::vector<double> double_rhs_;
+  Supernodal_solve_workspace<double> double_workspace_;
   bool single_precision_valid_ = false;
+  // the schedule of the workers, made at the first factorization of an analysis
+  std::size_t workers_ = 1;
+  Supernodal_schedule schedule_;
+  bool schedule_made_ = false;
 };
 
 // SuiteSparse's AMD ordering of the symmetric matrix of lower triangle `a`, in the convention of
@@ -395,6 +452,16 @@ struct Cholmod_supernodal_llt
   /// large, try 0 or more.
   int threads = 1;
 
+  /// whether the factorizations and the single-precision solves share the independent subtrees
+  /// of the elimination tree among TBB's threads (when CGAL is linked with TBB: the package's
+  /// CMake target links it when found), each subtree factored on one thread and the top of the
+  /// tree, the last separators, after them. The result is the same factor up to round-off (the
+  /// updates of the top come in another order). Factors of less than about 1 ms stay on one
+  /// thread. On the 2-core test machine: 62 ms against 45-50 for the Newton matrix of the
+  /// benchmark's 74K-face disk (the one split found gives the two workers 65% of the work; the
+  /// top, one supernode, is the rest); results.md.
+  bool concurrent_subtrees = true;
+
   /// whether SuiteSparse allocates its large blocks on transparent huge pages (Linux): the first
   /// factorization of a pattern touches every page of the factor, and with 4 KB pages that costs
   /// about as much as the factorization itself on the test machine (547K unknowns: ordering and
@@ -436,6 +503,7 @@ struct Cholmod_supernodal_llt
   {
     if(!solver) return factor(A);
     internal::Scoped_solver_threads limit(threads);
+    solver->set_workers(workers());
     solver->factorize(A);
     return solver->info() == Eigen::Success;
   }
@@ -477,6 +545,8 @@ struct Cholmod_supernodal_llt
   std::shared_ptr<Hermitian_solver> hermitian; // created by factor_hermitian()
 
 private:
+  std::size_t workers() const { return concurrent_subtrees ? internal::concurrent_threads() : 1; }
+
   // a new factorization (real or complex) with this object's options, and the ordering `order`
   // if given
   template <typename S, typename M>
@@ -485,6 +555,7 @@ private:
     if(huge_pages) internal::use_huge_pages_in_suitesparse();
     internal::Scoped_solver_threads limit(threads);
     s = std::make_shared<S>();
+    s->set_workers(workers());
     configure(s->cholmod());
     if(order) {
       s->analyze_pattern_ordered(A, order);
@@ -500,6 +571,7 @@ private:
   {
     if(!s) return false;
     internal::Scoped_solver_threads limit(threads);
+    if(s->solve_concurrently(B, X)) return true;
     X = s->solve(B);
     return s->info() == Eigen::Success && X.allFinite();
   }

@@ -111,6 +111,17 @@ struct Default_solver
   /// the fill-reducing ordering is then computed on the graph of the blocks (AMD, or METIS
   /// nested dissection from `nested_dissection_operations`), which is `b` times smaller
   void set_block_size(int b) { block_size = b; }
+  /// whether the supernodal factorizations and single-precision solves may share their work among
+  /// TBB's threads (`Cholmod_supernodal_llt::concurrent_subtrees`, on by default);
+  /// `minimize_distortion<CGAL::Sequential_tag>()` turns it off
+  void set_concurrent_subtrees(bool c)
+  {
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+    supernodal.concurrent_subtrees = c;
+#else
+    (void)c;
+#endif
+  }
   /// with `set_block_size()` above 1, a matrix of `supernodal_threshold` unknowns or more whose
   /// factorization would take at least this many multiply-adds in the AMD ordering of its blocks
   /// (CHOLMOD's count) is ordered by METIS nested dissection instead, when METIS's ordering

@@ -24,7 +24,9 @@
 // (CHOLMOD links both, see loaded_function()), so nothing more needs to be linked; where one is
 // missing, the caller uses cholmod_super_numeric().
 
+#include <CGAL/Mesh_parameterization/internal/parallel_chunks.h>
 #include <CGAL/Mesh_parameterization/solvers/internal/suitesparse_tuning.h>
+#include <CGAL/Mesh_parameterization/solvers/internal/supernodal_schedule.h>
 
 #include <cholmod.h>
 
@@ -32,6 +34,7 @@
 
 #include <algorithm>
 #include <complex>
+#include <type_traits>
 #include <cstddef>
 #include <vector>
 
@@ -140,14 +143,21 @@ private:
 // Factors the symmetric (Hermitian) matrix of lower triangle S (CHOLMOD_INT indices, packed,
 // stype < 0, already permuted by L->Perm: the matrix cholmod_super_numeric() takes) into the
 // supernodal factor L of CHOLMOD's analysis, L L^H. False if S is not positive definite, with
-// L->minor the first column that failed (as CHOLMOD); true and L->minor = n on success.
+// L->minor the first column that failed (as CHOLMOD; with a concurrent schedule, the first
+// among those its workers reached); true and L->minor = n on success. With a concurrent
+// `schedule` (supernodal_schedule.h, made for L), its workers factor their subtrees concurrently
+// (run_concurrently(): TBB's threads), each with its own update lists, then one thread the top,
+// with the updates of every worker's lists: BLAS and LAPACK are then called from several threads
+// at once, which they allow.
 // Precondition: has_supernodal_cholesky<Scalar>(), L supernodal with CHOLMOD_INT indices, and S
 // of the pattern L was analyzed for.
 template <typename Scalar>
-bool supernodal_cholesky(const cholmod_sparse& S, cholmod_factor* L, cholmod_common& common)
+bool supernodal_cholesky(const cholmod_sparse& S, cholmod_factor* L, cholmod_common& common,
+                         const Supernodal_schedule* schedule = nullptr)
 {
   constexpr bool complex = Eigen::NumTraits<Scalar>::IsComplex;
   using Real = typename Eigen::NumTraits<Scalar>::Real;
+  using Dense = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   const Dense_cholesky_kernels<Scalar>& blas = Dense_cholesky_kernels<Scalar>::instance();
   const int n = int(L->n);
   if(L->xtype == CHOLMOD_PATTERN &&
@@ -163,127 +173,293 @@ bool supernodal_cholesky(const cholmod_sparse& S, cholmod_factor* L, cholmod_com
   const int* a_outer = static_cast<const int*>(S.p);
   const int* a_inner = static_cast<const int*>(S.i);
   const Scalar* a_values = static_cast<const Scalar*>(S.x);
-
-  // the place of each row in the supernode being factored, and the updates to subtract
-  std::vector<int> place(L->n, -1);
-  Supernodal_updates updates(*L);
-  std::vector<Scalar> update(std::max<std::size_t>(L->maxcsize, 1));
-  std::vector<int> update_place;
   const Scalar one(1), zero(0);
   const Real real_one(1), real_zero(0);
 
-  for(int s = 0; s < nsuper; ++s) {
+  // what a worker writes: the place of each row in the supernode being factored, the update to
+  // subtract and the places of its rows
+  struct Workspace
+  {
+    std::vector<int> place;
+    std::vector<Scalar> update;
+    std::vector<int> update_place;
+  };
+  auto workspace = [&] {
+    Workspace w;
+    w.place.assign(L->n, -1);
+    w.update.resize(std::max<std::size_t>(L->maxcsize, 1));
+    return w;
+  };
+  // the columns of A in supernode s's block (row_count x columns, column-major), and the place of
+  // each of its rows in w
+  auto assemble = [&](int s, Workspace& w) {
     const int k1 = super[s], k2 = super[s + 1], columns = k2 - k1;
     const int first_row = row_start[s], row_count = row_start[s + 1] - first_row;
-    Scalar* block = x + value_start[s]; // row_count x columns, column-major
-    for(int k = 0; k < row_count; ++k) place[std::size_t(rows[first_row + k])] = k;
+    Scalar* block = x + value_start[s];
+    for(int k = 0; k < row_count; ++k) w.place[std::size_t(rows[first_row + k])] = k;
     std::fill(block, block + std::ptrdiff_t(row_count) * columns, zero);
     for(int j = k1; j < k2; ++j)
       for(int p = a_outer[j]; p < a_outer[j + 1]; ++p) {
         const int i = a_inner[p];
-        if(i >= j) block[place[std::size_t(i)] + std::ptrdiff_t(j - k1) * row_count] += a_values[p];
+        if(i >= j) block[w.place[std::size_t(i)] + std::ptrdiff_t(j - k1) * row_count] += a_values[p];
       }
-
-    updates.for_each(s, [&](int d, int top, int m1, int m2) {
+  };
+  // subtracts from `target` (laid out as s's block, w.place set for s's rows) the updates to s
+  // of the supernodes listed in `list`
+  auto subtract_updates = [&](int s, Supernodal_updates& list, Scalar* target, Workspace& w) {
+    const int k1 = super[s], row_count = row_start[s + 1] - row_start[s];
+    list.for_each(s, [&](int d, int top, int m1, int m2) {
       const int d_columns = super[d + 1] - super[d];
       const int d_first = row_start[d], d_row_count = row_start[d + 1] - d_first;
       const Scalar* d_top = x + value_start[d] + (top - d_first);
-      if(std::size_t(m1) * std::size_t(m2) > update.size()) update.resize(std::size_t(m1) * std::size_t(m2));
-      // update = (d's rows from top) (d's rows in s's columns)^H, m2 x m1
-      blas.rank_update("L", "N", &m1, &d_columns, &real_one, d_top, &d_row_count, &real_zero, update.data(), &m2, 1, 1);
-      const int m3 = m2 - m1;
-      if(m3 > 0)
-        blas.gemm("N", "C", &m3, &m1, &d_columns, &one, d_top + m1, &d_row_count, d_top, &d_row_count, &zero,
-                  update.data() + m1, &m2, 1, 1);
-      update_place.resize(std::size_t(m2));
-      for(int i = 0; i < m2; ++i) update_place[std::size_t(i)] = place[std::size_t(rows[top + i])];
+      if(std::size_t(m1) * std::size_t(m2) > w.update.size()) w.update.resize(std::size_t(m1) * std::size_t(m2));
+      // update = (d's rows from top) (d's rows in s's columns)^H, m2 x m1. The small ones by
+      // Eigen: OpenBLAS's calls take a lock, which two workers calling it for small products
+      // contend for (16 x 16 x 16 products: 283 ms on two threads against 156 on one)
+      if(std::size_t(m1) * std::size_t(m2) * std::size_t(d_columns) <= 4096) {
+        const Eigen::Map<const Dense, 0, Eigen::OuterStride<>> D(d_top, m2, d_columns, Eigen::OuterStride<>(d_row_count));
+        Eigen::Map<Dense>(w.update.data(), m2, m1).noalias() = D.lazyProduct(D.topRows(m1).adjoint());
+      } else {
+        blas.rank_update("L", "N", &m1, &d_columns, &real_one, d_top, &d_row_count, &real_zero, w.update.data(), &m2, 1,
+                         1);
+        const int m3 = m2 - m1;
+        if(m3 > 0)
+          blas.gemm("N", "C", &m3, &m1, &d_columns, &one, d_top + m1, &d_row_count, d_top, &d_row_count, &zero,
+                    w.update.data() + m1, &m2, 1, 1);
+      }
+      w.update_place.resize(std::size_t(m2));
+      for(int i = 0; i < m2; ++i) w.update_place[std::size_t(i)] = w.place[std::size_t(rows[top + i])];
       for(int j = 0; j < m1; ++j) {
-        Scalar* column = block + std::ptrdiff_t(rows[top + j] - k1) * row_count;
-        const Scalar* u = update.data() + std::ptrdiff_t(j) * m2;
-        for(int i = j; i < m2; ++i) column[update_place[std::size_t(i)]] -= u[i];
+        Scalar* column = target + std::ptrdiff_t(rows[top + j] - k1) * row_count;
+        const Scalar* u = w.update.data() + std::ptrdiff_t(j) * m2;
+        for(int i = j; i < m2; ++i) column[w.update_place[std::size_t(i)]] -= u[i];
       }
     });
-
-    int info = 0;
-    blas.potrf("L", &columns, block, &row_count, &info, 1);
-    if(info != 0) {
-      L->minor = std::size_t(k1 + info - 1);
-      common.status = CHOLMOD_NOT_POSDEF;
-      return false;
+  };
+  // factors s's updated block and lists s in `mine` for its own updates; returns the column that
+  // failed, or -1
+  auto finish = [&](int s, Supernodal_updates& mine) -> int {
+    const int k1 = super[s], columns = super[s + 1] - k1;
+    const int row_count = row_start[s + 1] - row_start[s], below_count = row_count - columns;
+    Scalar* block = x + value_start[s];
+    if(columns <= 16) { // by Eigen too, for the same reason
+      Eigen::Map<Dense, 0, Eigen::OuterStride<>> B(block, row_count, columns, Eigen::OuterStride<>(row_count));
+      for(int j = 0; j < columns; ++j) { // the unblocked Cholesky, column by column
+        const Real d = Eigen::numext::real(B(j, j)) - B.row(j).head(j).squaredNorm();
+        if(!(d > 0)) return k1 + j;
+        const Real l = std::sqrt(d);
+        B(j, j) = Scalar(l);
+        const int tail = row_count - j - 1;
+        if(tail > 0) {
+          if(j > 0) B.col(j).tail(tail).noalias() -= B.bottomLeftCorner(tail, j) * B.row(j).head(j).adjoint();
+          B.col(j).tail(tail) /= l;
+        }
+      }
+    } else {
+      int info = 0;
+      blas.potrf("L", &columns, block, &row_count, &info, 1);
+      if(info != 0) return k1 + info - 1;
+      if(below_count > 0)
+        blas.trsm("R", "L", "C", "N", &below_count, &columns, &one, block, &row_count, block + columns, &row_count, 1,
+                  1, 1, 1);
     }
-    const int below_count = row_count - columns;
-    if(below_count > 0)
-      blas.trsm("R", "L", "C", "N", &below_count, &columns, &one, block, &row_count, block + columns, &row_count, 1, 1,
-                1, 1);
-    updates.factored(s);
+    mine.factored(s);
+    return -1;
+  };
+  auto factor_supernode = [&](int s, Supernodal_updates& updates, Workspace& w) {
+    assemble(s, w);
+    subtract_updates(s, updates, x + value_start[s], w);
+    return finish(s, updates);
+  };
+
+  int failed = -1;
+  if(schedule == nullptr || !schedule->concurrent()) {
+    Supernodal_updates updates(*L);
+    Workspace w = workspace();
+    for(int s = 0; s < nsuper && failed < 0; ++s) failed = factor_supernode(s, updates, w);
+  } else {
+    // Each worker factors its subtrees, then sums the updates of its supernodes to the top ones
+    // into buffers laid out as their blocks; the top supernodes subtract those, then the updates
+    // between them (in `top_updates`), one thread.
+    const std::size_t count = schedule->workers.size();
+    std::vector<std::size_t> top_offset(schedule->top.size() + 1, 0);
+    for(std::size_t t = 0; t < schedule->top.size(); ++t) {
+      const int s = schedule->top[t];
+      top_offset[t + 1] = top_offset[t] + std::size_t(row_start[s + 1] - row_start[s]) * std::size_t(super[s + 1] - super[s]);
+    }
+    std::vector<std::vector<Scalar>> top_sums(count);
+    std::vector<int> worker_failed(count, -1);
+    run_concurrently(count, [&](std::size_t k) {
+      Supernodal_updates updates(*L);
+      Workspace w = workspace();
+      for(int s : schedule->workers[k])
+        if((worker_failed[k] = factor_supernode(s, updates, w)) >= 0) return;
+      top_sums[k].assign(top_offset.back(), zero);
+      for(std::size_t t = 0; t < schedule->top.size(); ++t) {
+        const int s = schedule->top[t];
+        for(int r = row_start[s]; r < row_start[s + 1]; ++r) w.place[std::size_t(rows[r])] = r - row_start[s];
+        subtract_updates(s, updates, top_sums[k].data() + top_offset[t], w);
+      }
+    });
+    for(int f : worker_failed)
+      if(f >= 0 && (failed < 0 || f < failed)) failed = f;
+    Supernodal_updates top_updates(*L);
+    Workspace w = workspace();
+    for(std::size_t t = 0; t < schedule->top.size() && failed < 0; ++t) {
+      const int s = schedule->top[t];
+      assemble(s, w);
+      Scalar* block = x + value_start[s];
+      const std::size_t size = top_offset[t + 1] - top_offset[t];
+      for(const std::vector<Scalar>& sums : top_sums) // the workers' sums are subtracted already
+        for(std::size_t i = 0; i < size; ++i) block[i] += sums[top_offset[t] + i];
+      subtract_updates(s, top_updates, block, w);
+      failed = finish(s, top_updates);
+    }
+  }
+  if(failed >= 0) {
+    L->minor = std::size_t(failed);
+    common.status = CHOLMOD_NOT_POSDEF;
+    return false;
   }
   L->minor = std::size_t(n);
   return true;
 }
 
-// Solves with a real supernodal factor rounded to single precision: half the memory that each
-// triangular solve reads, which bounds its time (the factor of a 74K-unknown Newton matrix is 46
-// MB in double precision). For preconditioning (the conjugate gradient of minimize_distortion()
-// on a later matrix), where a solve to 7 digits is as good as one to 16.
-struct Single_precision_solve_kernels
+// The triangular solves with a real supernodal factor, in double precision or with the factor
+// rounded to single precision (float): half the memory that each solve reads, which bounds its
+// time (the factor of a 74K-unknown Newton matrix is 46 MB in double precision). Single precision
+// is for preconditioning (the conjugate gradient of minimize_distortion() on a later matrix),
+// where a solve to 7 digits is as good as one to 16. The BLAS level-2 kernels of the large
+// supernodes:
+template <typename Real>
+struct Supernodal_solve_kernels
 {
   using Length = std::size_t;
-  using Trsv = void (*)(const char*, const char*, const char*, const int*, const float*, const int*, float*,
+  using Trsv = void (*)(const char*, const char*, const char*, const int*, const Real*, const int*, Real*,
                         const int*, Length, Length, Length);
-  using Gemv = void (*)(const char*, const int*, const int*, const float*, const float*, const int*, const float*,
-                        const int*, const float*, float*, const int*, Length);
+  using Gemv = void (*)(const char*, const int*, const int*, const Real*, const Real*, const int*, const Real*,
+                        const int*, const Real*, Real*, const int*, Length);
   Trsv trsv = nullptr;
   Gemv gemv = nullptr;
 
   bool found() const { return trsv && gemv; }
 
-  static const Single_precision_solve_kernels& instance()
+  static const Supernodal_solve_kernels& instance()
   {
-    static const Single_precision_solve_kernels k = [] {
-      Single_precision_solve_kernels r;
-      r.trsv = loaded_function<Trsv>("strsv_");
-      r.gemv = loaded_function<Gemv>("sgemv_");
+    static const Supernodal_solve_kernels k = [] {
+      Supernodal_solve_kernels r;
+      constexpr bool single = std::is_same_v<Real, float>;
+      r.trsv = loaded_function<Trsv>(single ? "strsv_" : "dtrsv_");
+      r.gemv = loaded_function<Gemv>(single ? "sgemv_" : "dgemv_");
       return r;
     }();
     return k;
   }
 };
+using Single_precision_solve_kernels = Supernodal_solve_kernels<float>;
 
-// L L^T y = b in single precision, in place in y (b in the order of the factor, i.e. already
-// permuted by L.Perm), with `values` the factor's values rounded to float (L.x in its layout).
-// Precondition: Single_precision_solve_kernels::instance().found(), L real and supernodal.
-inline void single_precision_supernodal_solve(const cholmod_factor& L, const float* values, float* y,
-                                              std::vector<float>& work)
+// The work arrays of supernodal_solve(): per worker, a column of updates and the updates of its
+// subtrees to the rows of the top (zero between solves).
+template <typename Real>
+struct Supernodal_solve_workspace
 {
-  const Single_precision_solve_kernels& blas = Single_precision_solve_kernels::instance();
-  const int nsuper = int(L.nsuper);
+  std::vector<std::vector<Real>> work, top_updates;
+};
+
+// L L^T y = b, in place in y (b in the order of the factor, i.e. already permuted by L.Perm),
+// with `values` the factor's values (L.x in its layout, or rounded to float). With a concurrent
+// `schedule` (made for L), the forward solve of the workers' subtrees and the backward one run
+// concurrently (run_concurrently()), the top's on one thread in between: a worker's rows below
+// its supernodes are its own or the top's, whose updates it keeps apart.
+// Precondition: Supernodal_solve_kernels<Real>::instance().found(), L real and supernodal.
+template <typename Real>
+void supernodal_solve(const cholmod_factor& L, const Real* values, Real* y, Supernodal_solve_workspace<Real>& workspace,
+                      const Supernodal_schedule* schedule = nullptr)
+{
+  using Vector = Eigen::Matrix<Real, Eigen::Dynamic, 1>;
+  using Block = Eigen::Map<const Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic>, 0, Eigen::OuterStride<>>;
+  const Supernodal_solve_kernels<Real>& blas = Supernodal_solve_kernels<Real>::instance();
   const int* super = static_cast<const int*>(L.super);
   const int* row_start = static_cast<const int*>(L.pi);
   const int* value_start = static_cast<const int*>(L.px);
   const int* rows = static_cast<const int*>(L.s);
-  work.resize(std::max<std::size_t>(L.maxesize, 1));
-  const float one = 1, zero = 0, minus_one = -1;
+  const bool concurrent = schedule != nullptr && schedule->concurrent();
+  const std::size_t count = concurrent ? schedule->workers.size() : 1;
+  workspace.work.resize(count);
+  for(std::vector<Real>& w : workspace.work) w.resize(std::max<std::size_t>(L.maxesize, 1));
+  if(concurrent) {
+    workspace.top_updates.resize(count);
+    for(std::vector<Real>& t : workspace.top_updates) t.resize(L.n, Real(0));
+  }
+  const Real one = 1, zero = 0, minus_one = -1;
   const int stride = 1;
-  for(int s = 0; s < nsuper; ++s) { // L z = y
+  // Eigen's kernels on the small supernodes (most of them), which take no lock, the BLAS on the
+  // others: OpenBLAS locks its buffers at each call, which concurrent workers contend for
+  constexpr int small = 64;
+  // L z = y on supernode s; `top_updates` null or where its updates to the top rows go
+  auto forward = [&](int s, std::vector<Real>& work, Real* top_updates) {
     const int k1 = super[s], columns = super[s + 1] - k1;
     const int first_row = row_start[s], row_count = row_start[s + 1] - first_row, below = row_count - columns;
-    const float* block = values + value_start[s];
-    blas.trsv("L", "N", "N", &columns, block, &row_count, y + k1, &stride, 1, 1, 1);
-    if(below == 0) continue;
-    blas.gemv("N", &below, &columns, &one, block + columns, &row_count, y + k1, &stride, &zero, work.data(), &stride, 1);
-    for(int i = 0; i < below; ++i) y[rows[first_row + columns + i]] -= work[std::size_t(i)];
-  }
-  for(int s = nsuper - 1; s >= 0; --s) { // L^T w = z
-    const int k1 = super[s], columns = super[s + 1] - k1;
-    const int first_row = row_start[s], row_count = row_start[s + 1] - first_row, below = row_count - columns;
-    const float* block = values + value_start[s];
-    if(below > 0) {
-      for(int i = 0; i < below; ++i) work[std::size_t(i)] = y[rows[first_row + columns + i]];
-      blas.gemv("T", &below, &columns, &minus_one, block + columns, &row_count, work.data(), &stride, &one, y + k1,
-                &stride, 1);
+    const Real* block = values + value_start[s];
+    if(columns <= small) {
+      const Block D(block, row_count, columns, Eigen::OuterStride<>(row_count));
+      Eigen::Map<Vector> z(y + k1, columns);
+      D.topRows(columns).template triangularView<Eigen::Lower>().solveInPlace(z);
+      Eigen::Map<Vector>(work.data(), below).noalias() = D.bottomRows(below) * z;
+    } else {
+      blas.trsv("L", "N", "N", &columns, block, &row_count, y + k1, &stride, 1, 1, 1);
+      if(below > 0)
+        blas.gemv("N", &below, &columns, &one, block + columns, &row_count, y + k1, &stride, &zero, work.data(),
+                  &stride, 1);
     }
-    blas.trsv("L", "T", "N", &columns, block, &row_count, y + k1, &stride, 1, 1, 1);
+    const int* below_rows = rows + first_row + columns;
+    if(top_updates == nullptr)
+      for(int i = 0; i < below; ++i) y[below_rows[i]] -= work[std::size_t(i)];
+    else
+      for(int i = 0; i < below; ++i) {
+        const int r = below_rows[i];
+        if(schedule->is_top_row[std::size_t(r)]) top_updates[r] += work[std::size_t(i)];
+        else y[r] -= work[std::size_t(i)];
+      }
+  };
+  // L^T w = z on supernode s
+  auto backward = [&](int s, std::vector<Real>& work) {
+    const int k1 = super[s], columns = super[s + 1] - k1;
+    const int first_row = row_start[s], row_count = row_start[s + 1] - first_row, below = row_count - columns;
+    const Real* block = values + value_start[s];
+    for(int i = 0; i < below; ++i) work[std::size_t(i)] = y[rows[first_row + columns + i]];
+    if(columns <= small) {
+      const Block D(block, row_count, columns, Eigen::OuterStride<>(row_count));
+      Eigen::Map<Vector> z(y + k1, columns);
+      z.noalias() -= D.bottomRows(below).transpose() * Eigen::Map<const Vector>(work.data(), below);
+      D.topRows(columns).template triangularView<Eigen::Lower>().transpose().solveInPlace(z);
+    } else {
+      if(below > 0)
+        blas.gemv("T", &below, &columns, &minus_one, block + columns, &row_count, work.data(), &stride, &one, y + k1,
+                  &stride, 1);
+      blas.trsv("L", "T", "N", &columns, block, &row_count, y + k1, &stride, 1, 1, 1);
+    }
+  };
+  if(!concurrent) {
+    const int nsuper = int(L.nsuper);
+    for(int s = 0; s < nsuper; ++s) forward(s, workspace.work[0], nullptr);
+    for(int s = nsuper - 1; s >= 0; --s) backward(s, workspace.work[0]);
+    return;
   }
+  run_concurrently(count, [&](std::size_t k) {
+    for(int s : schedule->workers[k]) forward(s, workspace.work[k], workspace.top_updates[k].data());
+  });
+  for(std::vector<Real>& t : workspace.top_updates)
+    for(int r : schedule->top_rows) {
+      y[r] -= t[std::size_t(r)];
+      t[std::size_t(r)] = 0;
+    }
+  for(int s : schedule->top) forward(s, workspace.work[0], nullptr);
+  for(auto s = schedule->top.rbegin(); s != schedule->top.rend(); ++s) backward(*s, workspace.work[0]);
+  run_concurrently(count, [&](std::size_t k) {
+    const std::vector<int>& mine = schedule->workers[k];
+    for(auto s = mine.rbegin(); s != mine.rend(); ++s) backward(*s, workspace.work[k]);
+  });
 }
 
 } // namespace internal
