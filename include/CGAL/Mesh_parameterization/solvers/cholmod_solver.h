@@ -188,10 +188,16 @@ private:
     const int* perm = static_cast<const int*>(L->Perm);
     X.resize(B.rows(), B.cols());
     rhs.resize(std::size_t(n));
+    // the permutations too in one chunk per worker
+    const std::size_t chunks = schedule_made_ && schedule_.concurrent() ? schedule_.workers.size() : 1;
     for(Eigen::Index c = 0; c < B.cols(); ++c) {
-      for(int k = 0; k < n; ++k) rhs[std::size_t(k)] = Real(B(perm[k], c));
+      for_each_chunk(std::size_t(n), chunks, [&](std::size_t, std::size_t k0, std::size_t k1) {
+        for(std::size_t k = k0; k < k1; ++k) rhs[k] = Real(B(perm[k], c));
+      });
       supernodal_solve(*L, values, rhs.data(), workspace, schedule_made_ ? &schedule_ : nullptr);
-      for(int k = 0; k < n; ++k) X(perm[k], c) = double(rhs[std::size_t(k)]);
+      for_each_chunk(std::size_t(n), chunks, [&](std::size_t, std::size_t k0, std::size_t k1) {
+        for(std::size_t k = k0; k < k1; ++k) X(perm[k], c) = double(rhs[k]);
+      });
     }
     return X.allFinite();
   }

@@ -41,45 +41,50 @@ struct Newton_pattern
   void build(const Distortion_problem& P)
   {
     const std::size_t n = P.vertices;
-    std::vector<std::vector<int>> rows(n);
+    // the vertices of each vertex's column, itself and its neighbours, sorted (CSR)
+    std::vector<int> row_start(n + 1, 0), rows, ring;
+    rows.reserve(8 * n);
     for(std::size_t i = 0; i < n; ++i) {
-      auto& r = rows[i];
-      r.push_back(int(i));
+      ring.assign(1, int(i));
       for(int k = P.vertex_face_offsets[i]; k < P.vertex_face_offsets[i + 1]; ++k)
-        for(int c : P.triangles[std::size_t(P.vertex_faces[std::size_t(k)])]) r.push_back(c);
-      std::sort(r.begin(), r.end());
-      r.erase(std::unique(r.begin(), r.end()), r.end());
+        for(int c : P.triangles[std::size_t(P.vertex_faces[std::size_t(k)])]) ring.push_back(c);
+      std::sort(ring.begin(), ring.end());
+      rows.insert(rows.end(), ring.begin(), std::unique(ring.begin(), ring.end()));
+      row_start[i + 1] = int(rows.size());
     }
-    std::vector<int> outer(2 * n + 1, 0), inner;
-    std::vector<int> first(n, 0); // offset of column 2i
+    // column 2i + a: the rows 2j, 2j + 1 of each j of vertex i's list; both columns of i alike
+    const std::size_t nnz = 4 * rows.size();
+    H.resize(Eigen::Index(2 * n), Eigen::Index(2 * n));
+    H.resizeNonZeros(Eigen::Index(nnz));
+    int* outer = H.outerIndexPtr();
+    int* inner = H.innerIndexPtr();
     column_length.assign(n, 0);
     diagonal.assign(n, 0);
+    std::vector<int> first(n, 0); // offset of column 2i
+    int o = 0;
+    outer[0] = 0;
     for(std::size_t i = 0; i < n; ++i) {
-      column_length[i] = int(2 * rows[i].size());
+      column_length[i] = 2 * (row_start[i + 1] - row_start[i]);
+      first[i] = o;
       for(int a = 0; a < 2; ++a) {
-        if(a == 0) first[i] = int(inner.size());
-        for(int j : rows[i]) {
-          if(a == 0 && j == int(i)) diagonal[i] = int(inner.size());
-          inner.push_back(2 * j);
-          inner.push_back(2 * j + 1);
+        for(int k = row_start[i]; k < row_start[i + 1]; ++k) {
+          if(a == 0 && rows[std::size_t(k)] == int(i)) diagonal[i] = o;
+          inner[o++] = 2 * rows[std::size_t(k)];
+          inner[o++] = 2 * rows[std::size_t(k)] + 1;
         }
-        outer[2 * i + std::size_t(a) + 1] = int(inner.size());
+        outer[2 * i + std::size_t(a) + 1] = o;
       }
     }
+    std::fill(H.valuePtr(), H.valuePtr() + nnz, 0.);
     auto offset_of = [&](int row_vertex, int col_vertex) {
-      const auto& r = rows[std::size_t(col_vertex)];
-      const auto it = std::lower_bound(r.begin(), r.end(), row_vertex);
-      return first[std::size_t(col_vertex)] + 2 * int(it - r.begin());
+      const auto begin = rows.begin() + row_start[std::size_t(col_vertex)], end = rows.begin() + row_start[std::size_t(col_vertex) + 1];
+      return first[std::size_t(col_vertex)] + 2 * int(std::lower_bound(begin, end, row_vertex) - begin);
     };
     blocks.resize(P.triangles.size());
     for(std::size_t f = 0; f < P.triangles.size(); ++f)
       for(int p = 0; p < 3; ++p)
         for(int q = 0; q < 3; ++q)
           blocks[f][std::size_t(3 * p + q)] = offset_of(P.triangles[f][std::size_t(p)], P.triangles[f][std::size_t(q)]);
-    std::vector<double> values(inner.size(), 0.);
-    const Eigen::Map<const Sparse_matrix> M(Eigen::Index(2 * n), Eigen::Index(2 * n), Eigen::Index(inner.size()),
-                                            outer.data(), inner.data(), values.data());
-    H = Sparse_matrix(M);
   }
 
   // adds the 2x2 block B at (row vertex of corner p, column vertex of corner q) of face f to
