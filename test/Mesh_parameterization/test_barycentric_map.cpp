@@ -714,10 +714,10 @@ BOOST_AUTO_TEST_CASE(block_orderings_keep_blocks_together_and_solve)
 // The supernodal factorization and solves shared among workers (supernodal_schedule.h), three
 // of them whatever the machine's cores (run_concurrently() runs them on TBB's threads, or in
 // turn without TBB): the schedule gives each worker whole subtrees of the elimination tree and
-// keeps the rest, the top, for after them; the factor is the one-worker factor to round-off, in
-// real and in complex (Hermitian) arithmetic; the solves in double and single precision agree
-// with the one-worker ones; an indefinite matrix fails whether its bad pivot is in a worker's
-// subtree or in the top, and the factorization recovers after it.
+// keeps the rest, the top, for after them; the factor is the one-worker factor to round-off; the
+// solves in double and single precision agree with the one-worker ones; an indefinite matrix
+// fails whether its bad pivot is in a worker's subtree or in the top, and the factorization
+// recovers after it. Complex (Hermitian) factors are not shared, and still right.
 BOOST_AUTO_TEST_CASE(concurrent_subtrees_factor_and_solve_as_one_worker)
 {
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
@@ -799,7 +799,7 @@ BOOST_AUTO_TEST_CASE(concurrent_subtrees_factor_and_solve_as_one_worker)
                1e-12 * factor_values(one.factor()).norm());
   }
 
-  // complex Hermitian: the entries below the diagonal turned by phases
+  // complex Hermitian (the entries below the diagonal turned by phases): one worker whatever asked
   MP::Complex_sparse_matrix hermitian = lower.cast<std::complex<double>>();
   for(int j = 0; j < n; ++j)
     for(MP::Complex_sparse_matrix::InnerIterator it(hermitian, j); it; ++it)
@@ -812,7 +812,7 @@ BOOST_AUTO_TEST_CASE(concurrent_subtrees_factor_and_solve_as_one_worker)
     f->factorize(hermitian);
     BOOST_REQUIRE(f->info() == Eigen::Success);
   }
-  BOOST_REQUIRE(c3.schedule().concurrent());
+  BOOST_TEST(!c3.schedule().concurrent()); // complex factors stay on one thread
   auto complex_values = [](const cholmod_factor* F) {
     return Eigen::Map<const Eigen::VectorXcd>(static_cast<const std::complex<double>*>(F->x), Eigen::Index(F->xsize));
   };

@@ -156,10 +156,15 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
   // The workers of the factorizations and of the single-precision solves: the independent
   // subtrees of the elimination tree are shared among them, run on TBB's threads
   // (supernodal_schedule.h); 1, the default, for one thread.
+  // The complex (Hermitian) factors stay on one thread: their small products, which only the
+  // BLAS has for them, contend for OpenBLAS's lock (LSCM on face.obj: 20.8 ms on two threads
+  // against 19.3 on one).
   void set_workers(std::size_t workers)
   {
+    if(Eigen::NumTraits<Scalar>::IsComplex) workers = 1;
+    workers = std::max<std::size_t>(workers, 1);
     if(workers != workers_) schedule_made_ = false;
-    workers_ = std::max<std::size_t>(workers, 1);
+    workers_ = workers;
   }
   // the schedule of the last factorization (not concurrent before one, or if it was not shared)
   const Supernodal_schedule& schedule() const { return schedule_; }
@@ -430,7 +435,8 @@ enum class Cholmod_ordering {
 /// CHOLMOD's supernodal \f$ LL^T \f$ factorization for symmetric positive definite matrices; with
 /// an optimized BLAS (OpenBLAS) it is the fastest solver of the package on large meshes, and the
 /// default for symmetric systems when CHOLMOD is found. CHOLMOD orders the matrix, analyzes it
-/// and solves with the factor; the numeric factorization itself is the package's, the same
+/// and solves with the factor (unless it is shared among threads, `concurrent_subtrees`); the
+/// numeric factorization itself is the package's, the same
 /// left-looking supernodal algorithm without the OpenMP regions that cost Debian's CHOLMOD a
 /// system call each (whole calls 1.15 to 1.3 times faster, internal/supernodal_cholesky.h), with
 /// CHOLMOD's own where the BLAS and LAPACK routines it needs are not found in the process. It
@@ -458,14 +464,17 @@ struct Cholmod_supernodal_llt
   /// large, try 0 or more.
   int threads = 1;
 
-  /// whether the factorizations and the single-precision solves share the independent subtrees
-  /// of the elimination tree among TBB's threads (when CGAL is linked with TBB: the package's
-  /// CMake target links it when found), each subtree factored on one thread and the top of the
-  /// tree, the last separators, after them. The result is the same factor up to round-off (the
-  /// updates of the top come in another order). Factors of less than about 1 ms stay on one
-  /// thread. On the 2-core test machine: 62 ms against 45-50 for the Newton matrix of the
-  /// benchmark's 74K-face disk (the one split found gives the two workers 65% of the work; the
-  /// top, one supernode, is the rest); results.md.
+  /// whether the real factorizations share the independent subtrees of the elimination tree among
+  /// TBB's threads (when CGAL is linked with TBB: the package's CMake target links it when found),
+  /// each subtree factored on one thread, which then sums its updates to the top of the tree (the
+  /// last separators), factored after them; the solves with such a factor, in double and in
+  /// single precision, are shared the same way (they are then the package's, not CHOLMOD's).
+  /// The complex (Hermitian) factorizations stay on one thread (their small products go through
+  /// OpenBLAS's locked calls, and two threads were slower). The result is the factor of one thread up to
+  /// round-off (the updates of the top come in another order). Factors of less than about 1 ms
+  /// stay on one thread. On the 2-core test machine: 40 to 42 ms against 62 to 64 for the Newton
+  /// matrix of the benchmark's 74K-face disk (whose top is one supernode of 888 columns);
+  /// results.md.
   bool concurrent_subtrees = true;
 
   /// whether SuiteSparse allocates its large blocks on transparent huge pages (Linux): the first

@@ -213,10 +213,12 @@ bool supernodal_cholesky(const cholmod_sparse& S, cholmod_factor* L, cholmod_com
       const int d_first = row_start[d], d_row_count = row_start[d + 1] - d_first;
       const Scalar* d_top = x + value_start[d] + (top - d_first);
       if(std::size_t(m1) * std::size_t(m2) > w.update.size()) w.update.resize(std::size_t(m1) * std::size_t(m2));
-      // update = (d's rows from top) (d's rows in s's columns)^H, m2 x m1. The small ones by
-      // Eigen: OpenBLAS's calls take a lock, which two workers calling it for small products
-      // contend for (16 x 16 x 16 products: 283 ms on two threads against 156 on one)
-      if(std::size_t(m1) * std::size_t(m2) * std::size_t(d_columns) <= 4096) {
+      // update = (d's rows from top) (d's rows in s's columns)^H, m2 x m1. The small real ones
+      // by Eigen: OpenBLAS's calls take a lock, which two workers calling it for small products
+      // contend for (16 x 16 x 16 products: 283 ms on two threads against 156 on one); the
+      // complex ones by the BLAS (Eigen's took LSCM's factorization on camelhead.off from 14 to
+      // 32 ms; complex factors are not shared among workers, see Cholmod_supernodal)
+      if(!complex && std::size_t(m1) * std::size_t(m2) * std::size_t(d_columns) <= 4096) {
         const Eigen::Map<const Dense, 0, Eigen::OuterStride<>> D(d_top, m2, d_columns, Eigen::OuterStride<>(d_row_count));
         Eigen::Map<Dense>(w.update.data(), m2, m1).noalias() = D.lazyProduct(D.topRows(m1).adjoint());
       } else {
@@ -242,7 +244,7 @@ bool supernodal_cholesky(const cholmod_sparse& S, cholmod_factor* L, cholmod_com
     const int k1 = super[s], columns = super[s + 1] - k1;
     const int row_count = row_start[s + 1] - row_start[s], below_count = row_count - columns;
     Scalar* block = x + value_start[s];
-    if(columns <= 16) { // by Eigen too, for the same reason
+    if(!complex && columns <= 16) { // by Eigen too, for the same reason
       Eigen::Map<Dense, 0, Eigen::OuterStride<>> B(block, row_count, columns, Eigen::OuterStride<>(row_count));
       for(int j = 0; j < columns; ++j) { // the unblocked Cholesky, column by column
         const Real d = Eigen::numext::real(B(j, j)) - B.row(j).head(j).squaredNorm();
