@@ -133,10 +133,14 @@ inline Distortion_stop to_public(Minimization_stop s)
 ///   `CGAL::Parallel_if_available_tag` is the first when CGAL is linked with TBB): with the first,
 ///   the projected Newton optimizer evaluates the energy, its derivatives and the steps that
 ///   degenerate a face over its faces in one contiguous chunk per TBB thread, concurrently
-///   (at least 2048 faces per chunk). The chunks, not the scheduling, fix the order of the sums, so a
-///   run is repeatable on a given machine; a different number of threads can change the last digits
-///   and, through them, the path of a long minimization. The sparse factorizations stay on one thread
-///   (see `Default_solver`), and the vertex relaxation is sequential.
+///   (at least 2048 faces per chunk), and its conjugate gradient multiplies by the Hessian by
+///   columns in chunks too; the default solver's supernodal factorizations and solves are then
+///   shared among the threads (`Cholmod_supernodal_llt::concurrent_subtrees`). The chunks, not the
+///   scheduling, fix the order of the sums, so a run is repeatable on a given machine; a
+///   different number of threads can change the last digits and, through them, the path of a
+///   long minimization. With `CGAL::Sequential_tag` everything runs on the calling thread, the
+///   default solver's factorizations included (`Default_solver::set_concurrent_subtrees()`). The
+///   vertex relaxation is sequential.
 /// \tparam TriangleMesh a model of `Triangle_face_graph`
 /// \tparam UvMap a model of `Uv_map`
 /// \tparam Energy a model of `Distortion_energy`

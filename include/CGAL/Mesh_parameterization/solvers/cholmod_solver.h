@@ -153,9 +153,9 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
     }
   }
 
-  // The workers of the factorizations and of the single-precision solves: the independent
+  // The workers of the factorizations and of the solves with their factors: the independent
   // subtrees of the elimination tree are shared among them, run on TBB's threads
-  // (supernodal_schedule.h); 1, the default, for one thread.
+  // (supernodal_schedule.h; fewer threads than workers run them in turn); 1, the default, for one.
   // The complex (Hermitian) factors stay on one thread: their small products, which only the
   // BLAS has for them, contend for OpenBLAS's lock (LSCM on face.obj: 20.8 ms on two threads
   // against 19.3 on one).

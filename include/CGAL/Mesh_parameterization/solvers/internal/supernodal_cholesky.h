@@ -146,9 +146,9 @@ private:
 // L->minor the first column that failed (as CHOLMOD; with a concurrent schedule, the first
 // among those its workers reached); true and L->minor = n on success. With a concurrent
 // `schedule` (supernodal_schedule.h, made for L), its workers factor their subtrees concurrently
-// (run_concurrently(): TBB's threads), each with its own update lists, then one thread the top,
-// with the updates of every worker's lists: BLAS and LAPACK are then called from several threads
-// at once, which they allow.
+// (run_concurrently(): TBB's threads), each with its own update lists, and sum their updates to
+// the top supernodes; then one thread factors the top: BLAS and LAPACK are called from several
+// threads at once, which they allow.
 // Precondition: has_supernodal_cholesky<Scalar>(), L supernodal with CHOLMOD_INT indices, and S
 // of the pattern L was analyzed for.
 template <typename Scalar>
