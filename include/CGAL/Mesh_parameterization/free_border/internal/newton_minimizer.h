@@ -138,23 +138,21 @@ double assemble_newton_system(const Energy& energy, const Distortion_problem& P,
 {
   const std::size_t nnz = std::size_t(pattern.H.nonZeros());
   double* H_values = pattern.H.valuePtr();
-  g.setZero(x.size());
-  std::fill(H_values, H_values + nnz, 0.);
-  if(chunks <= 1 || buffers == nullptr)
+  if(chunks <= 1 || buffers == nullptr) {
+    g.setZero(x.size());
+    std::fill(H_values, H_values + nnz, 0.);
     return add_face_terms(energy, P, x, 0, P.triangles.size(), pattern, g, H_values);
+  }
   buffers->gradients.resize(chunks - 1);
   buffers->values.resize(chunks - 1);
   std::vector<double> e(chunks, 0.);
   for_each_chunk(P.triangles.size(), chunks, [&](std::size_t c, std::size_t f0, std::size_t f1) {
-    if(c == 0) {
-      e[c] = add_face_terms(energy, P, x, f0, f1, pattern, g, H_values);
-      return;
-    }
-    Eigen::VectorXd& gc = buffers->gradients[c - 1];
-    std::vector<double>& vc = buffers->values[c - 1];
+    // each chunk clears what it adds into, concurrently
+    Eigen::VectorXd& gc = c == 0 ? g : buffers->gradients[c - 1];
+    double* vc = c == 0 ? H_values : (buffers->values[c - 1].resize(nnz), buffers->values[c - 1].data());
     gc.setZero(x.size());
-    vc.assign(nnz, 0.);
-    e[c] = add_face_terms(energy, P, x, f0, f1, pattern, gc, vc.data());
+    std::fill(vc, vc + nnz, 0.);
+    e[c] = add_face_terms(energy, P, x, f0, f1, pattern, gc, vc);
   });
   double total = 0;
   for(double ec : e) total += ec;
