@@ -745,8 +745,8 @@ BOOST_AUTO_TEST_CASE(concurrent_subtrees_factor_and_solve_as_one_worker)
   const int* super = static_cast<const int*>(L.super);
   const int* row_start = static_cast<const int*>(L.pi);
   const int* rows = static_cast<const int*>(L.s);
-  std::vector<int> owner(L.nsuper, -2), supernode_of(L.n);
-  for(std::size_t s = 0; s < L.nsuper; ++s) std::fill(supernode_of.begin() + super[s], supernode_of.begin() + super[s + 1], int(s));
+  std::vector<int> owner(L.nsuper, -2);
+  const std::vector<int> supernode_of = MP::internal::supernode_of_columns(L);
   std::size_t assigned = 0;
   for(std::size_t k = 0; k < 3; ++k) {
     BOOST_TEST(!schedule.workers[k].empty());

@@ -93,11 +93,9 @@ struct Supernodal_updates
 {
   explicit Supernodal_updates(const cholmod_factor& L)
     : super(static_cast<const int*>(L.super)), row_start(static_cast<const int*>(L.pi)),
-      rows(static_cast<const int*>(L.s)), supernode_of(L.n), head(L.nsuper, -1), next(L.nsuper, -1),
-      used_rows(L.nsuper, 0)
+      rows(static_cast<const int*>(L.s)), supernode_of(supernode_of_columns(L)), head(L.nsuper, -1),
+      next(L.nsuper, -1), used_rows(L.nsuper, 0)
   {
-    for(int s = 0; s < int(L.nsuper); ++s)
-      std::fill(supernode_of.begin() + super[s], supernode_of.begin() + super[s + 1], s);
   }
 
   // f(d, top, m1, m2) for each earlier supernode d with rows in the columns of s: its rows from
@@ -358,7 +356,6 @@ struct Supernodal_solve_kernels
     return k;
   }
 };
-using Single_precision_solve_kernels = Supernodal_solve_kernels<float>;
 
 // The work arrays of supernodal_solve(): per worker, a column of updates and the updates of its
 // subtrees to the rows of the top (zero between solves).

@@ -11,8 +11,9 @@
 // whole subtrees given to different workers never wait for each other. The schedule gives each
 // worker whole subtrees of about the same estimated work and keeps the supernodes above them,
 // the top of the tree, for one thread afterwards. On the 2D meshes' matrices, ordered by nested
-// dissection or AMD, the root separators are that top: on the 74K-face disk of the benchmark, the
-// two workers' subtrees carry 65% of the work and the top, one supernode, the rest.
+// dissection or AMD, the root separators are that top: on the 74K-face disk of the benchmark it is
+// one supernode of 888 columns, 30% of the estimated work (below); once the workers have summed
+// its updates it takes 6.6 ms of a 41 ms factorization (results.md).
 
 #include <cholmod.h>
 
@@ -34,6 +35,16 @@ struct Supernodal_schedule
 
   bool concurrent() const { return workers.size() > 1; }
 };
+
+// the supernode of each column of the supernodal factor L
+inline std::vector<int> supernode_of_columns(const cholmod_factor& L)
+{
+  const int* super = static_cast<const int*>(L.super);
+  std::vector<int> supernode_of(L.n);
+  for(std::size_t s = 0; s < L.nsuper; ++s)
+    std::fill(supernode_of.begin() + super[s], supernode_of.begin() + super[s + 1], int(s));
+  return supernode_of;
+}
 
 // The estimated work of supernode s: columns x rows^2, the order of its own factorization and of
 // the updates it sends to its ancestors.
@@ -57,14 +68,12 @@ inline Supernodal_schedule make_supernodal_schedule(const cholmod_factor& L, std
   const int* super = static_cast<const int*>(L.super);
   const int* row_start = static_cast<const int*>(L.pi);
   const int* rows = static_cast<const int*>(L.s);
-  std::vector<int> supernode_of(L.n), first(nsuper);
+  const std::vector<int> supernode_of = supernode_of_columns(L);
+  std::vector<int> first(nsuper);
   std::vector<double> work(nsuper), subtree(nsuper, 0.);
   std::vector<std::vector<int>> children(nsuper);
   std::vector<int> candidates; // roots of the subtrees still to give out
-  for(std::size_t s = 0; s < nsuper; ++s) {
-    std::fill(supernode_of.begin() + super[s], supernode_of.begin() + super[s + 1], int(s));
-    first[s] = int(s);
-  }
+  for(std::size_t s = 0; s < nsuper; ++s) first[s] = int(s);
   double total = 0;
   for(std::size_t s = 0; s < nsuper; ++s) {
     work[s] = supernode_work(L, int(s));
