@@ -130,6 +130,10 @@ concept Readable_uv_map = Vertex_uv_read_map<Map, G> || Corner_uv_map<Map, G>;
 /// A model may also have `bool refactor(const Matrix& A)`, which factors a matrix with the
 /// pattern of the last one factored and keeps its symbolic analysis; the iterative methods call
 /// it when it exists (`Default_solver`, `Eigen_simplicial_ldlt`, `Cholmod_supernodal_llt` have it).
+/// With `refactor()`, it may have `bool analyze(const Matrix& A)`: the symbolic analysis of `A`'s
+/// pattern alone (its values are not read), after which `refactor()` factors a matrix of that
+/// pattern; `minimize_distortion()` calls it, when it exists, while the mean-value start is
+/// computed (the same three have it).
 /// It may also have `bool is_positive_definite() const` and `std::size_t negative_pivots() const`:
 /// whether the symmetric matrix last factored was positive definite, and how many negative
 /// eigenvalues it has (the largest `std::size_t` when the factorization cannot tell);

@@ -236,13 +236,6 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   if(Result c = check_input_mesh(tm, needs, np); !c) return fail(c.status(), c.message());
   timer.lap("input checks");
 
-  // the start
-  if(!start_from_uv) {
-    const Result b = barycentric_map(tm, uv, parameters::vertex_point_map(vpm).check_validity(false));
-    if(!b) return fail(b.status(), "the mean-value start failed: " + b.message());
-    timer.lap("start (mean-value map)");
-  }
-
   // the arrays of the optimizers
   auto index = internal::vertex_map<int>(tm, -1);
   std::vector<vertex_descriptor> vertex_of;
@@ -259,9 +252,35 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
     const auto h = halfedge(f, tm);
     triangles.push_back({get(index, source(h, tm)), get(index, source(next(h, tm), tm)), get(index, target(next(h, tm), tm))});
   }
+  // The start, and meanwhile (with threads) the problem and the Newton matrices' pattern and
+  // analysis, which do not depend on it: the two take about as long on large meshes (the 74K-face
+  // disk of the benchmark: the start 90 to 180 ms, the analysis 300; results.md).
+  Result start;
   internal::Distortion_problem P;
-  if(!internal::make_distortion_problem(points, triangles, P))
-    return fail(Status::Degenerate_face, "a face has zero area");
+  bool has_problem = false;
+  const bool prepares_newton = optimizer == Distortion_optimizer::newton && !multiresolution;
+  internal::Newton_system<Solver> newton_system{{}, solver};
+  auto compute_start = [&] {
+    if(!start_from_uv) start = barycentric_map(tm, uv, parameters::vertex_point_map(vpm).check_validity(false));
+  };
+  auto set_up_problem = [&] {
+    has_problem = internal::make_distortion_problem(points, triangles, P);
+    if(has_problem && prepares_newton) newton_system.prepare(P, options.parallel);
+  };
+  if(options.parallel && !start_from_uv) {
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+    // the start's BLAS calls on its own thread: OpenBLAS's threads would compete with the other
+    // task for the cores, and the start's round-off would vary with their number
+    internal::Scoped_solver_threads one_blas_thread(1);
+#endif
+    internal::run_concurrently(2, [&](std::size_t k) { k == 0 ? compute_start() : set_up_problem(); });
+  } else {
+    compute_start();
+    set_up_problem();
+  }
+  if(!start) return fail(start.status(), "the mean-value start failed: " + start.message());
+  if(!has_problem) return fail(Status::Degenerate_face, "a face has zero area");
+  timer.lap(start_from_uv ? "set-up" : "start (mean-value map) and set-up");
   Eigen::VectorXd x(Eigen::Index(2 * P.vertices));
   for(std::size_t i = 0; i < P.vertices; ++i) {
     const auto q = get(uv, vertex_of[i]);
@@ -300,7 +319,9 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   // the minimization
   auto minimize = [&](const auto& e) {
     auto optimize_e = [&](const internal::Distortion_problem& Q, Eigen::VectorXd& y, const internal::Minimization_options& o) {
-      if(optimizer == Distortion_optimizer::newton) return internal::newton_minimize(e, Q, y, o, solver);
+      if(optimizer == Distortion_optimizer::newton)
+        return multiresolution ? internal::newton_minimize(e, Q, y, o, solver)
+                               : internal::newton_minimize(e, Q, y, o, newton_system);
       return internal::relax_vertices(e, Q, y, o);
     };
     return multiresolution ? internal::multiresolution_minimize(e, points, triangles, x, options, optimize_e)

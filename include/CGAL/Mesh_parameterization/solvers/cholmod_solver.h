@@ -102,10 +102,7 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
     cholmod_common& c = this->cholmod();
     bool ok;
     if(has_supernodal_cholesky<Scalar>()) {
-      if(!schedule_made_) {
-        schedule_ = make_supernodal_schedule(*L, workers_, minimum_concurrent_work);
-        schedule_made_ = true;
-      }
+      make_schedule();
       ok = supernodal_cholesky<Scalar>(*permuted_, L, c, &schedule_);
     } else {
       double beta[2] = {0, 0};
@@ -114,6 +111,27 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
     // on failure, minor is the column at which it failed; on success, n (as in Eigen's)
     this->m_info = ok && L->minor == L->n ? Eigen::Success : Eigen::NumericalIssue;
     this->m_factorizationIsOk = true;
+  }
+
+  // What the first factorize() of a matrix of `a`'s pattern does before its numeric work, done
+  // ahead (Cholmod_supernodal_llt::analyze()): the permuted copy laid out, the workers' schedule
+  // made, and the factor's values and their single-precision copy allocated and written once.
+  // The first touch of their pages costs about as much as the numeric factorization itself (56
+  // ms of the first 126 on the 74K-face disk's Newton matrix, 5.6K page faults for its 23 MB
+  // single-precision copy alone). Nothing is done where factorize() would not do it.
+  void prepare_factorization(const M& a)
+  {
+    cholmod_factor* L = this->m_cholmodFactor;
+    if(!this->m_analysisIsOk || !a.isCompressed() || !L->is_super || L->itype != CHOLMOD_INT ||
+       !has_supernodal_cholesky<Scalar>() || !(has_permuted_matrix_of(a) || lay_out_permuted_matrix(a)))
+      return;
+    make_schedule();
+    constexpr int xtype = Eigen::NumTraits<Scalar>::IsComplex ? CHOLMOD_COMPLEX : CHOLMOD_REAL;
+    if(L->xtype == CHOLMOD_PATTERN && cholmod_change_factor(xtype, 1, 1, 1, 1, L, &this->cholmod()))
+      std::fill_n(static_cast<Scalar*>(L->x), L->xsize, Scalar(0));
+    if constexpr(!Eigen::NumTraits<Scalar>::IsComplex)
+      if(L->xtype == CHOLMOD_REAL && Supernodal_solve_kernels<float>::instance().found())
+        single_precision_values_.assign(L->xsize, 0.f);
   }
 
   // Solves with the factor rounded to single precision (supernodal_solve<float>()), rounded once
@@ -175,6 +193,12 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
   static constexpr double minimum_concurrent_work = 2e7;
 
 private:
+  void make_schedule()
+  {
+    if(schedule_made_) return;
+    schedule_ = make_supernodal_schedule(*this->m_cholmodFactor, workers_, minimum_concurrent_work);
+    schedule_made_ = true;
+  }
   // whether supernodal_solve<Real>() can solve with the factor
   template <typename Real>
   bool can_solve_supernodal() const
@@ -523,6 +547,20 @@ struct Cholmod_supernodal_llt
     return solver->info() == Eigen::Success;
   }
 
+  /// analyzes the pattern of `A` (its values are not read) for the factorizations to come, with
+  /// the fill-reducing ordering `order` if it is not null (as `factor(A, order)`), and prepares
+  /// them: CHOLMOD's symbolic factor, the layout of the permuted matrix, the schedule of the
+  /// workers, and the factor's memory, touched once. `refactor()` then factors a matrix of this
+  /// pattern numerically only. (`minimize_distortion()` has its Newton matrix analyzed while the
+  /// mean-value start is computed.)
+  bool analyze(const Matrix& A, const int* order = nullptr)
+  {
+    if(!analyze_into(solver, A, order)) return false;
+    internal::Scoped_solver_threads limit(threads);
+    solver->prepare_factorization(A);
+    return true;
+  }
+
   bool solve(const Dense_matrix& B, Dense_matrix& X) { return solve_with(solver, B, X); }
 
   /// solves with the matrix last factored, its factor rounded to single precision (once per
@@ -562,23 +600,26 @@ struct Cholmod_supernodal_llt
 private:
   std::size_t workers() const { return concurrent_subtrees ? internal::concurrent_threads() : 1; }
 
-  // a new factorization (real or complex) with this object's options, and the ordering `order`
-  // if given
+  // a new analysis (real or complex) with this object's options, and the ordering `order` if given
   template <typename S, typename M>
-  bool compute(std::shared_ptr<S>& s, const M& A, const int* order = nullptr)
+  bool analyze_into(std::shared_ptr<S>& s, const M& A, const int* order)
   {
     if(huge_pages) internal::use_huge_pages_in_suitesparse();
     internal::Scoped_solver_threads limit(threads);
     s = std::make_shared<S>();
     s->set_workers(workers());
     configure(s->cholmod());
-    if(order) {
-      s->analyze_pattern_ordered(A, order);
-      if(s->info() != Eigen::Success) return false;
-      s->factorize(A);
-    } else {
-      s->compute(A);
-    }
+    if(order) s->analyze_pattern_ordered(A, order);
+    else s->analyzePattern(A);
+    return s->info() == Eigen::Success;
+  }
+  // a new factorization: analysis, then numeric factorization
+  template <typename S, typename M>
+  bool compute(std::shared_ptr<S>& s, const M& A, const int* order = nullptr)
+  {
+    if(!analyze_into(s, A, order)) return false;
+    internal::Scoped_solver_threads limit(threads);
+    s->factorize(A);
     return s->info() == Eigen::Success;
   }
   template <typename S, typename D>

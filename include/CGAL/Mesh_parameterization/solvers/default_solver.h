@@ -167,28 +167,29 @@ struct Default_solver
 #ifndef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
     return simplicial.factor(A);
 #else
-    supernodal_has_pattern = false;
-    simplicial_has_pattern = false;
-    ordering.resize(0);
-    if(A.rows() >= supernodal_threshold) {
-      prefers_supernodal = true;
-      if(block_size > 1) { // else CHOLMOD's AMD on the whole matrix
-        const internal::Block_ordering blocks =
-          internal::block_fill_reducing_ordering(A, block_size, nested_dissection_operations);
-        if(!blocks.order.empty()) {
-          ordering.resize(A.rows());
-          std::copy(blocks.order.begin(), blocks.order.end(), ordering.indices().data());
-        }
-      }
-    } else {
-      // one fill-reducing ordering, and the work of its factorization, without allocating a
-      // factor; the factorization that wins takes that ordering
-      const internal::Simplicial_analysis analysis = internal::suitesparse_analysis(A);
-      if(analysis.ordering.size() == 0) return false;
-      ordering = analysis.ordering;
-      prefers_supernodal = analysis.operations >= supernodal_operations;
-    }
-    return factor_same_pattern(A);
+    return choose_ordering(A) && factor_same_pattern(A);
+#endif
+  }
+
+  /// analyzes the pattern of the symmetric matrix `A` (its values are not read) as `factor()`
+  /// would and prepares its factorization, without factoring it: the fill-reducing ordering, the
+  /// symbolic factor, and with `Cholmod_supernodal_llt` the rest of what its first factorization
+  /// does before the numeric work (`Cholmod_supernodal_llt::analyze()`). `refactor()` then factors
+  /// a matrix of this pattern numerically only. False when nothing was analyzed (a non-symmetric
+  /// matrix, or the analysis failed): the next factorization is then `factor()`.
+  bool analyze(const Matrix& A)
+  {
+    if(!symmetric) return false;
+#ifndef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+    return simplicial.analyze(A);
+#else
+    if(!choose_ordering(A)) return false;
+    use_supernodal = prefers_supernodal && !(inertia_needed && A.rows() < inertia_threshold);
+    if(use_supernodal)
+      supernodal_has_pattern = supernodal.analyze(A, ordering.size() == 0 ? nullptr : ordering.indices().data());
+    else
+      simplicial_has_pattern = ordering.size() == 0 ? simplicial.analyze(A) : simplicial.analyze(A, ordering);
+    return supernodal_has_pattern || simplicial_has_pattern;
 #endif
   }
 
@@ -294,6 +295,36 @@ struct Default_solver
   }
 
 private:
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+  // The fill-reducing ordering of a new symmetric pattern, and the factorization it prefers;
+  // forgets the analyses of the last one. False if the ordering failed.
+  bool choose_ordering(const Matrix& A)
+  {
+    supernodal_has_pattern = false;
+    simplicial_has_pattern = false;
+    ordering.resize(0);
+    if(A.rows() >= supernodal_threshold) {
+      prefers_supernodal = true;
+      if(block_size > 1) { // else CHOLMOD's AMD on the whole matrix
+        const internal::Block_ordering blocks =
+          internal::block_fill_reducing_ordering(A, block_size, nested_dissection_operations);
+        if(!blocks.order.empty()) {
+          ordering.resize(A.rows());
+          std::copy(blocks.order.begin(), blocks.order.end(), ordering.indices().data());
+        }
+      }
+    } else {
+      // one fill-reducing ordering, and the work of its factorization, without allocating a
+      // factor; the factorization that wins takes that ordering
+      const internal::Simplicial_analysis analysis = internal::suitesparse_analysis(A);
+      if(analysis.ordering.size() == 0) return false;
+      ordering = analysis.ordering;
+      prefers_supernodal = analysis.operations >= supernodal_operations;
+    }
+    return true;
+  }
+#endif
+
   // A symmetric matrix with the pattern of the last factor(): by the factorization that pattern
   // prefers, or the simplicial one when the inertia is needed; each analyzes the pattern the
   // first time it factors it.

@@ -12,6 +12,7 @@
 // barrier, at which the border would touch itself), so that every iterate is locally injective
 // and, with the barrier, has a simple border.
 
+#include <CGAL/Mesh_parameterization/concepts.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/border_barrier.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/distortion_problem.h>
 #include <CGAL/Mesh_parameterization/solvers/default_solver.h>
@@ -242,19 +243,42 @@ bool preconditioned_cg(const Sparse_matrix& H, const Eigen::VectorXd& g, Solver&
   return false;
 }
 
-template <typename Energy, typename Solver = Default_solver>
+// The Newton matrices' pattern and the solver that factors them. prepare() builds the pattern
+// and, when the solver can (`analyze()`, as Default_solver), has it analyzed: the ordering and
+// the symbolic factorization, which take longer than the numeric one on large meshes (the 74K-
+// face disk of the benchmark: 43 ms for the pattern, 173 for the ordering, 27 for the analysis
+// and 56 for the first touch of the factor, against 70 for a numeric factorization).
+// minimize_distortion() prepares it while the mean-value start is computed.
+template <typename Solver>
+struct Newton_system
+{
+  Newton_pattern pattern;
+  Solver solver;
+  bool analyzed = false; // whether the solver holds an analysis of pattern.H
+
+  void prepare(const Distortion_problem& P, bool parallel)
+  {
+    if constexpr(requires { solver.set_symmetric(true); }) solver.set_symmetric(true);
+    // the u and v of a vertex share their pattern: the ordering is computed on the vertices
+    if constexpr(requires { solver.set_block_size(2); }) solver.set_block_size(2);
+    // sequential means sequential: the factorizations too
+    if constexpr(requires { solver.set_concurrent_subtrees(false); })
+      if(!parallel) solver.set_concurrent_subtrees(false);
+    pattern.build(P);
+    if constexpr(requires { solver.analyze(pattern.H); solver.refactor(pattern.H); })
+      analyzed = solver.analyze(pattern.H);
+  }
+};
+
+// The minimization with a system prepared for P (and options.parallel); it may be used again
+// for another minimization on P.
+template <typename Energy, typename Solver>
 Minimization_outcome newton_minimize(const Energy& energy, const Distortion_problem& P, Eigen::VectorXd& x,
-                                     const Minimization_options& options, Solver solver = Solver())
+                                     const Minimization_options& options, Newton_system<Solver>& system)
 {
   Minimization_outcome out;
-  if constexpr(requires { solver.set_symmetric(true); }) solver.set_symmetric(true);
-  // the u and v of a vertex share their pattern: the ordering is computed on the vertices
-  if constexpr(requires { solver.set_block_size(2); }) solver.set_block_size(2);
-  // sequential means sequential: the factorizations too
-  if constexpr(requires { solver.set_concurrent_subtrees(false); })
-    if(!options.parallel) solver.set_concurrent_subtrees(false);
-  Newton_pattern pattern;
-  pattern.build(P);
+  Newton_pattern& pattern = system.pattern;
+  Solver& solver = system.solver;
   const std::size_t n = P.vertices;
 
   Border_barrier barrier;
@@ -336,11 +360,12 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
     for(int attempt = 0; attempt < 8 && !solved; ++attempt) {
       bool ok;
       if constexpr(requires { solver.refactor(pattern.H); })
-        ok = factored ? solver.refactor(pattern.H) : solver.factor(pattern.H);
+        ok = factored || system.analyzed ? solver.refactor(pattern.H) : solver.factor(pattern.H);
       else
         ok = solver.factor(pattern.H);
       out.solver = std::string(solver.name());
       factored = factored || ok;
+      system.analyzed = system.analyzed || ok;
       rhs.col(0) = -g;
       if(ok && solver.solve(rhs, sol) && sol.allFinite()) {
         solved = true;
@@ -399,6 +424,16 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
   }
   out.stop = Minimization_stop::iterations;
   return out;
+}
+
+template <typename Energy, typename Solver = Default_solver>
+  requires Sparse_solver_traits<Solver>
+Minimization_outcome newton_minimize(const Energy& energy, const Distortion_problem& P, Eigen::VectorXd& x,
+                                     const Minimization_options& options, Solver solver = Solver())
+{
+  Newton_system<Solver> system{{}, std::move(solver)};
+  system.prepare(P, options.parallel);
+  return newton_minimize(energy, P, x, options, system);
 }
 
 } // namespace internal
