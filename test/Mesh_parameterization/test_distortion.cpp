@@ -187,34 +187,37 @@ BOOST_AUTO_TEST_CASE(derivatives_match_finite_differences)
   }
 }
 
-// The singular values and vectors of rotation_svd(), computed without trigonometric functions
-// (half-angle formulas), rebuild J = U diag(s1, s2) V^T with rotations U and V, for Jacobians
-// turned by any angle (both branches of the half-angle formulas), conformal ones included.
+// rotation_svd() splits J into q R + r S, R a rotation and S a reflection, with s1 = q + r >= s2
+// = q - r > 0, for Jacobians turned by any angle, conformal ones included; R = U V^T and S = U
+// diag(1, -1) V^T for the SVD J = U diag(s1, s2) V^T (the modes of face_energy_derivatives() are
+// built from them).
 BOOST_AUTO_TEST_CASE(rotation_svd_rebuilds_the_jacobian)
 {
   namespace I = MP::internal;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> angle(-3.14159, 3.14159), scale(0.05, 4);
-  double error = 0;
-  int both_branches[2] = {0, 0};
+  double error = 0, factor_error = 0;
   for(int it = 0; it < 2000; ++it) {
     const double a = angle(rng), b = angle(rng), s1 = scale(rng), s2 = it % 10 == 0 ? s1 : scale(rng);
-    const Eigen::Matrix2d R_a = Eigen::Rotation2Dd(a).toRotationMatrix(), R_b = Eigen::Rotation2Dd(b).toRotationMatrix();
-    const Eigen::Matrix2d J = R_a * Eigen::Vector2d(std::max(s1, s2), std::min(s1, s2)).asDiagonal() * R_b.transpose();
+    const Eigen::Matrix2d U = Eigen::Rotation2Dd(a).toRotationMatrix(), V = Eigen::Rotation2Dd(b).toRotationMatrix();
+    const double big = std::max(s1, s2), small = std::min(s1, s2);
+    const Eigen::Matrix2d J = U * Eigen::Vector2d(big, small).asDiagonal() * V.transpose();
     const I::Rotation_svd svd = I::rotation_svd(J);
-    Eigen::Matrix2d U, V;
-    U << svd.u1.x(), -svd.u1.y(), svd.u1.y(), svd.u1.x();
-    V << svd.v1.x(), -svd.v1.y(), svd.v1.y(), svd.v1.x();
-    BOOST_TEST(svd.s1 >= svd.s2);
-    BOOST_TEST(svd.s2 > 0);
-    BOOST_TEST(std::abs(svd.u1.norm() - 1) < 1e-12);
-    BOOST_TEST(std::abs(svd.v1.norm() - 1) < 1e-12);
-    error = std::max(error, (U * Eigen::Vector2d(svd.s1, svd.s2).asDiagonal() * V.transpose() - J).norm() / J.norm());
-    ++both_branches[std::cos(2 * a) < 0 ? 1 : 0]; // 2 alpha = 2a: the branch taken, for s1 != s2
+    BOOST_TEST(std::abs(svd.s1 - big) < 1e-12 * big);
+    BOOST_TEST(std::abs(svd.s2 - small) < 1e-12 * big);
+    BOOST_TEST(std::abs(svd.ct * svd.ct + svd.st * svd.st - 1) < 1e-12);
+    BOOST_TEST(std::abs(svd.cg * svd.cg + svd.sg * svd.sg - 1) < 1e-12);
+    Eigen::Matrix2d R, S;
+    R << svd.ct, -svd.st, svd.st, svd.ct;
+    S << svd.cg, svd.sg, svd.sg, -svd.cg;
+    const double q = 0.5 * (svd.s1 + svd.s2), r = 0.5 * (svd.s1 - svd.s2);
+    error = std::max(error, (q * R + r * S - J).norm() / J.norm());
+    factor_error = std::max(factor_error, (R - U * V.transpose()).norm());
+    if(big - small > 1e-3) // S is U diag(1, -1) V^T where the singular values differ (any reflection otherwise)
+      factor_error = std::max(factor_error, (S - U * Eigen::Vector2d(1, -1).asDiagonal() * V.transpose()).norm());
   }
   BOOST_TEST(error < 1e-12);
-  BOOST_TEST(both_branches[0] > 500);
-  BOOST_TEST(both_branches[1] > 500);
+  BOOST_TEST(factor_error < 1e-10);
 }
 
 // On every shared open disk: every iterate flip-free, the energy monotone, and the final map

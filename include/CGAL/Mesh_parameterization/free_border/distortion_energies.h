@@ -113,13 +113,23 @@ struct Stretch_energy
   }
   /// `p > 0`
   bool has_valid_parameters() const { return p > 0 && std::isfinite(p); }
-  double value(double s1, double s2) const { return (internal::power(s1, -p) + internal::power(s2, -p)) / p + s1 * s2; }
+  // p = 2 (the L2 stretch) written out: power() took a third of its Newton assembly
+  double value(double s1, double s2) const
+  {
+    if(p == 2) return 0.5 * (1 / (s1 * s1) + 1 / (s2 * s2)) + s1 * s2;
+    return (internal::power(s1, -p) + internal::power(s2, -p)) / p + s1 * s2;
+  }
   std::array<double, 2> gradient(double s1, double s2) const
   {
+    if(p == 2) return {s2 - 1 / (s1 * s1 * s1), s1 - 1 / (s2 * s2 * s2)};
     return {-internal::power(s1, -p - 1) + s2, -internal::power(s2, -p - 1) + s1};
   }
   std::array<double, 3> hessian(double s1, double s2) const
   {
+    if(p == 2) {
+      const double i1 = 1 / (s1 * s1), i2 = 1 / (s2 * s2);
+      return {3 * i1 * i1, 1., 3 * i2 * i2};
+    }
     return {(p + 1) * internal::power(s1, -p - 2), 1., (p + 1) * internal::power(s2, -p - 2)};
   }
 };

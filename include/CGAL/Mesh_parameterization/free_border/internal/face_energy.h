@@ -54,18 +54,23 @@ using Face_uv = std::array<Eigen::Vector2d, 3>;
 
 inline Eigen::Matrix2d face_jacobian_matrix(const Face_frame& F, const Face_uv& q)
 {
-  return q[0] * F.g[0].transpose() + q[1] * F.g[1].transpose() + q[2] * F.g[2].transpose();
+  // written out: Eigen's sum of three outer products was a call of its own, 3% of the assembly
+  Eigen::Matrix2d J;
+  for(int a = 0; a < 2; ++a)
+    for(int c = 0; c < 2; ++c) J(a, c) = q[0][a] * F.g[0][c] + q[1][a] * F.g[1][c] + q[2][a] * F.g[2][c];
+  return J;
 }
 
-// Singular values of J with det J > 0 (s1 >= s2 > 0) and its singular vectors, from its
-// conformal and anticonformal parts: J = q R(theta) + r R(gamma) diag(1, -1), s1 = q + r,
-// s2 = q - r, J = U diag(s1, s2) V^T with U = R(alpha), V = R(alpha - theta), alpha =
-// (theta + gamma) / 2. No trigonometric function: the rotations come from (e, f) / q and
-// (g, h) / r, and alpha from the half-angle formulas.
+// Singular values of J with det J > 0 (s1 >= s2 > 0), from its conformal and anticonformal
+// parts: J = q R + r S with R = [[ct, -st], [st, ct]] a rotation and S = [[cg, sg], [sg, -cg]] a
+// reflection, s1 = q + r, s2 = q - r. With J = U diag(s1, s2) V^T and u_i, v_i the columns of
+// U and V: R = U V^T = u1 v1^T + u2 v2^T and S = U diag(1, -1) V^T = u1 v1^T - u2 v2^T, which is
+// all the derivatives below need of U and V (no angle, no trigonometric function).
 struct Rotation_svd
 {
   double s1, s2;
-  Eigen::Vector2d u1, v1; // the first columns of U and V; the second ones are u1, v1 turned by 90 degrees
+  double ct, st; // R
+  double cg, sg; // S (1, 0 for a conformal J, where any reflection will do)
 };
 
 inline Rotation_svd rotation_svd(const Eigen::Matrix2d& J)
@@ -73,18 +78,8 @@ inline Rotation_svd rotation_svd(const Eigen::Matrix2d& J)
   const double e = 0.5 * (J(0, 0) + J(1, 1)), f = 0.5 * (J(1, 0) - J(0, 1));
   const double g = 0.5 * (J(0, 0) - J(1, 1)), h = 0.5 * (J(1, 0) + J(0, 1));
   const double q = std::sqrt(e * e + f * f), r = std::sqrt(g * g + h * h); // q > r: det J = q^2 - r^2 > 0
-  const double ct = e / q, st = f / q;
-  const double cg = r > 0 ? g / r : 1., sg = r > 0 ? h / r : 0.;
-  const double cp = ct * cg - st * sg, sp = st * cg + ct * sg; // theta + gamma
-  double c, s; // alpha = (theta + gamma) / 2, on the stable side of the half-angle formulas
-  if(cp >= 0) {
-    c = std::sqrt(0.5 * (1 + cp));
-    s = sp / (2 * c);
-  } else {
-    s = std::copysign(std::sqrt(0.5 * (1 - cp)), sp);
-    c = sp / (2 * s);
-  }
-  return {q + r, q - r, Eigen::Vector2d(c, s), Eigen::Vector2d(ct * c + st * s, ct * s - st * c)};
+  const double inverse_q = 1 / q, inverse_r = r > 0 ? 1 / r : 0.;
+  return {q + r, q - r, e * inverse_q, f * inverse_q, r > 0 ? g * inverse_r : 1., h * inverse_r};
 }
 
 // |T| f of a face; +infinity when its uv triangle is degenerate or flipped, so that no line
@@ -115,51 +110,74 @@ double face_energy_derivatives(const Energy& energy, const Face_frame& F, const 
   const double s1 = svd.s1, s2 = svd.s2;
   const double value = F.area * energy.value(s1, s2);
   if(!std::isfinite(value)) return std::numeric_limits<double>::infinity();
-  const Eigen::Vector2d u1 = svd.u1, u2(-u1.y(), u1.x());
-  const Eigen::Vector2d v1 = svd.v1, v2(-v1.y(), v1.x());
   const std::array<double, 2> df = energy.gradient(s1, s2);
-  // dE/dq_k = |T| (df/dJ) g_k, df/dJ = U diag(f1, f2) V^T
-  const Eigen::Matrix2d P = df[0] * u1 * v1.transpose() + df[1] * u2 * v2.transpose();
-  for(int k = 0; k < 3; ++k) grad.segment<2>(2 * k) = F.area * (P * F.g[std::size_t(k)]);
+  // The unit modes of the text above, from R and S: D1 = u1 v1^T = (R + S) / 2 and D2 = u2 v2^T
+  // = (R - S) / 2 (the scaling directions), flip U [[0, 1], [1, 0]] V^T / sqrt 2 = [[-sg, cg], [cg, sg]] / sqrt 2,
+  // twist U [[0, 1], [-1, 0]] V^T / sqrt 2 = [[st, ct], [-ct, st]] / sqrt 2. Each mode M acts on the
+  // uv unknowns through W_M = (M g_0, M g_1, M g_2): the derivative of J along W_M's coordinates is M.
+  const double ct = svd.ct, st = svd.st, cg = svd.cg, sg = svd.sg;
+  using Mode = std::array<double, 4>; // M(0, 0), M(1, 0), M(0, 1), M(1, 1)
+  const Mode D1{0.5 * (ct + cg), 0.5 * (st + sg), 0.5 * (sg - st), 0.5 * (ct - cg)};
+  const Mode D2{0.5 * (ct - cg), 0.5 * (st - sg), -0.5 * (st + sg), 0.5 * (ct + cg)};
+  auto apply = [&F](const Mode& M, double w[6]) {
+    for(int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d& gk = F.g[std::size_t(k)];
+      w[2 * k] = M[0] * gk.x() + M[2] * gk.y();
+      w[2 * k + 1] = M[1] * gk.x() + M[3] * gk.y();
+    }
+  };
+  double w1[6], w2[6];
+  apply(D1, w1);
+  apply(D2, w2);
+  // dE/dq = |T| (df/dJ) : W, df/dJ = f1 D1 + f2 D2
+  for(int i = 0; i < 6; ++i) grad[i] = F.area * (df[0] * w1[i] + df[1] * w2[i]);
   if(hessian == nullptr) return value;
 
-  // H = |T| sum_i lambda_i W_i W_i^T, W_i = (M_i g_0, M_i g_1, M_i g_2) for the unit mode M_i
-  hessian->setZero();
-  auto add_mode = [&](double lambda, const Eigen::Matrix2d& M) {
-    if(project && !(lambda > 0)) return; // the projection: negative curvature is dropped
-    Eigen::Matrix<double, 6, 1> W;
-    for(int k = 0; k < 3; ++k) W.segment<2>(2 * k) = M * F.g[std::size_t(k)];
-    hessian->noalias() += (F.area * lambda) * W * W.transpose();
-  };
+  // H = |T| (sum over the scaling plane of K_ab W_a W_b^T + flip W_f W_f^T + twist W_t W_t^T), K
+  // the 2x2 Hessian of f in (s1, s2); projected: K and the two eigenvalues clamped to positive
+  // semidefinite (negative curvature dropped)
   const std::array<double, 3> h = energy.hessian(s1, s2);
-  // scaling modes: eigen-decomposition of [[h0, h1], [h1, h2]]
-  {
-    const double mean = 0.5 * (h[0] + h[2]), dev = 0.5 * (h[0] - h[2]);
-    const double rad = std::sqrt(dev * dev + h[1] * h[1]);
-    // the eigenvector (cos a, sin a) of mean + rad, a = atan2(h1, dev) / 2, by the half-angle
-    // formulas on their stable side (no trigonometric function: atan2, cos and sin took 13% of
-    // the assembly)
-    double c = 1, s = 0;
-    if(rad > 0) {
-      if(dev >= 0) {
-        c = std::sqrt(0.5 * (1 + dev / rad));
-        s = h[1] / (2 * rad * c);
-      } else {
-        s = std::copysign(std::sqrt(0.5 * (1 - dev / rad)), h[1]);
-        c = h[1] / (2 * rad * s);
-      }
+  double k11 = h[0], k12 = h[1], k22 = h[2];
+  if(project) {
+    const double mean = 0.5 * (k11 + k22), dev = 0.5 * (k11 - k22);
+    const double rad = std::sqrt(dev * dev + k12 * k12), upper = mean + rad, lower = mean - rad;
+    if(!(upper > 0)) {
+      k11 = k12 = k22 = 0;
+    } else if(!(lower >= 0)) { // upper v v^T, v v^T = (K - lower Id) / (upper - lower)
+      const double c = upper / (2 * rad);
+      k11 = c * (k11 - lower);
+      k12 = c * k12;
+      k22 = c * (k22 - lower);
     }
-    const Eigen::Matrix2d D1 = u1 * v1.transpose(), D2 = u2 * v2.transpose();
-    add_mode(mean + rad, c * D1 + s * D2);
-    add_mode(mean - rad, -s * D1 + c * D2);
   }
   // flip and twist; (f1 - f2) / (s1 - s2) tends to f11 - f12 as s1 - s2 -> 0 (f is symmetric)
   const double gap = s1 - s2;
-  const double flip = gap > 1e-8 * s1 ? (df[0] - df[1]) / gap : h[0] - h[1];
-  const double twist = (df[0] + df[1]) / (s1 + s2);
-  const Eigen::Matrix2d A = u1 * v2.transpose(), B = u2 * v1.transpose();
-  add_mode(flip, (A + B) * M_SQRT1_2);
-  add_mode(twist, (A - B) * M_SQRT1_2);
+  double flip = gap > 1e-8 * s1 ? (df[0] - df[1]) / gap : h[0] - h[1];
+  double twist = (df[0] + df[1]) / (s1 + s2);
+  if(project) {
+    if(!(flip > 0)) flip = 0;
+    if(!(twist > 0)) twist = 0;
+  }
+  const Mode Flip{-M_SQRT1_2 * sg, M_SQRT1_2 * cg, M_SQRT1_2 * cg, M_SQRT1_2 * sg};
+  const Mode Twist{M_SQRT1_2 * st, -M_SQRT1_2 * ct, M_SQRT1_2 * ct, M_SQRT1_2 * st};
+  double wf[6], wt[6];
+  apply(Flip, wf);
+  apply(Twist, wt);
+  // a_i = |T| (K W)_1, b_i = |T| (K W)_2, and so on: each entry is then four products
+  double a[6], b[6], cf[6], ctw[6];
+  for(int i = 0; i < 6; ++i) {
+    a[i] = F.area * (k11 * w1[i] + k12 * w2[i]);
+    b[i] = F.area * (k12 * w1[i] + k22 * w2[i]);
+    cf[i] = F.area * flip * wf[i];
+    ctw[i] = F.area * twist * wt[i];
+  }
+  Eigen::Matrix<double, 6, 6>& H = *hessian;
+  for(int j = 0; j < 6; ++j)
+    for(int i = j; i < 6; ++i) {
+      const double v = a[i] * w1[j] + b[i] * w2[j] + cf[i] * wf[j] + ctw[i] * wt[j];
+      H(i, j) = v;
+      H(j, i) = v;
+    }
   return value;
 }
 
