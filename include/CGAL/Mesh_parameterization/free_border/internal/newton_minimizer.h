@@ -192,52 +192,93 @@ bool precondition(Solver& solver, const Dense_matrix& r, Dense_matrix& z)
   else return solver.solve(r, z);
 }
 
+// The sum of f(c, i0, i1) over `chunks` chunks [i0, i1) of 0..n-1, computed concurrently (see
+// for_each_chunk()) and added in chunk order, so that the result does not depend on the threads.
+template <typename F>
+double sum_over_chunks(std::size_t n, std::size_t chunks, std::vector<double>& partial, const F& f)
+{
+  partial.assign(std::max<std::size_t>(chunks, 1), 0.);
+  for_each_chunk(n, chunks, [&](std::size_t c, std::size_t i0, std::size_t i1) { partial[c] = f(i0, i1); });
+  double sum = 0;
+  for(double v : partial) sum += v;
+  return sum;
+}
+
 // y = H x for the symmetric H, computed as H^T x: each entry of y the dot product of a column of
-// H with x, the columns in `chunks` chunks
-inline void symmetric_product(const Sparse_matrix& H, const Dense_matrix& x, Dense_matrix& y, std::size_t chunks)
+// H with x, the columns in `chunks` chunks; returns x . y
+inline double symmetric_product(const Sparse_matrix& H, const Dense_matrix& x, Dense_matrix& y, std::size_t chunks,
+                                std::vector<double>& partial)
 {
   y.resize(H.rows(), 1);
   const int* outer = H.outerIndexPtr();
   const int* inner = H.innerIndexPtr();
   const double* values = H.valuePtr();
   const double* xs = x.data();
-  for_each_chunk(std::size_t(H.cols()), chunks, [&](std::size_t, std::size_t j0, std::size_t j1) {
+  double* ys = y.data();
+  return sum_over_chunks(std::size_t(H.cols()), chunks, partial, [&](std::size_t j0, std::size_t j1) {
+    double xy = 0;
     for(std::size_t j = j0; j < j1; ++j) {
       double sum = 0;
       for(int p = outer[j]; p < outer[j + 1]; ++p) sum += values[p] * xs[inner[p]];
-      y(Eigen::Index(j), 0) = sum;
+      ys[j] = sum;
+      xy += xs[j] * sum;
     }
+    return xy;
   });
 }
 
 // Solves H x = -g by the conjugate gradient preconditioned by the factorization the solver
 // holds (of an earlier H); false when the relative residual is still above `tolerance` after
 // `maximum_iterations`.
-// The products by H in `chunks` chunks.
+// The products by H and the vector operations in `chunks` chunks, each loop over the vectors
+// fused with the dot product that follows it (the vectors' passes on one thread were a tenth of
+// the conjugate gradient's time at 74K faces).
 template <typename Solver>
 bool preconditioned_cg(const Sparse_matrix& H, const Eigen::VectorXd& g, Solver& solver, Eigen::VectorXd& x,
                        double tolerance, int maximum_iterations, std::size_t chunks = 1)
 {
+  const std::size_t n = std::size_t(g.size());
   Dense_matrix r = -g, z, Hp;
   x.setZero(g.size());
-  const double target = tolerance * g.norm();
+  const double g_norm = g.norm(), target = tolerance * g_norm;
   if(!precondition(solver, r, z)) return false;
   Dense_matrix p = z;
-  double rz = r.col(0).dot(z.col(0));
+  std::vector<double> partial;
+  double* xs = x.data();
+  double* rs = r.data();
+  double* ps = p.data();
+  auto dot_r_z = [&] {
+    const double* zs = z.data();
+    return sum_over_chunks(n, chunks, partial, [&](std::size_t i0, std::size_t i1) {
+      double sum = 0;
+      for(std::size_t i = i0; i < i1; ++i) sum += rs[i] * zs[i];
+      return sum;
+    });
+  };
+  double rz = dot_r_z();
   for(int k = 0; k < maximum_iterations; ++k) {
-    symmetric_product(H, p, Hp, chunks);
-    const double pHp = p.col(0).dot(Hp.col(0));
+    const double pHp = symmetric_product(H, p, Hp, chunks, partial);
     if(!(pHp > 0)) return false;
     const double alpha = rz / pHp;
-    x += alpha * p.col(0);
-    r -= alpha * Hp;
-    const double residual = r.norm();
+    const double* hps = Hp.data();
+    const double residual = std::sqrt(sum_over_chunks(n, chunks, partial, [&](std::size_t i0, std::size_t i1) {
+      double sum = 0;
+      for(std::size_t i = i0; i < i1; ++i) {
+        xs[i] += alpha * ps[i];
+        rs[i] -= alpha * hps[i];
+        sum += rs[i] * rs[i];
+      }
+      return sum;
+    }));
     if(residual <= target) return x.allFinite();
     // converging too slowly to make it in time: give up early, a factorization is cheaper
-    if(k >= 2 && residual > std::pow(tolerance, double(k + 1) / maximum_iterations) * g.norm()) return false;
+    if(k >= 2 && residual > std::pow(tolerance, double(k + 1) / maximum_iterations) * g_norm) return false;
     if(!precondition(solver, r, z)) return false;
-    const double rz_next = r.col(0).dot(z.col(0));
-    p = z + (rz_next / rz) * p;
+    const double rz_next = dot_r_z(), beta = rz_next / rz;
+    const double* zs = z.data();
+    for_each_chunk(n, chunks, [&](std::size_t, std::size_t i0, std::size_t i1) {
+      for(std::size_t i = i0; i < i1; ++i) ps[i] = zs[i] + beta * ps[i];
+    });
     rz = rz_next;
   }
   return false;
