@@ -98,12 +98,12 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
       Base::factorize(a);
       return;
     }
-    if(has_supernodal_cholesky<Scalar>()) make_schedule();
     write_permuted_values(a);
     cholmod_common& c = this->cholmod();
     bool ok;
     if(has_supernodal_cholesky<Scalar>()) {
-      ok = supernodal_cholesky<Scalar>(*permuted_, L, c, &schedule_, &factor_workspace_);
+      make_schedule();
+      ok = supernodal_cholesky<Scalar>(*permuted_, L, c, &schedule_);
     } else {
       double beta[2] = {0, 0};
       ok = cholmod_super_numeric(permuted_, nullptr, beta, L, &c);
@@ -249,7 +249,7 @@ private:
   // Calls f(p, column, row, conjugated) for each entry p of `a`'s lower triangle, in the order
   // of `a`: its place (row, column) in the lower triangle of P a P^T, P of the analysis, i.e.
   // entry (i, j) goes to (new[i], new[j]), or conjugated to (new[j], new[i]) if that is the
-  // lower one. The layout follows this order, and records where each entry goes.
+  // lower one. Both the layout and each factorization's values follow this order.
   template <typename F>
   void for_each_permuted_entry(const M& a, F f) const
   {
@@ -284,41 +284,28 @@ private:
     if(!permuted_) return false;
     std::copy(next_.begin(), next_.end(), static_cast<int*>(permuted_->p));
     int* permuted_inner = static_cast<int*>(permuted_->i);
-    // where each entry of `a` goes, -1 if it is not read: entry k (2 k, or 2 k + 1 conjugated, for
-    // a complex matrix)
-    destination_.assign(std::size_t(a.nonZeros()), -1);
-    for_each_permuted_entry(a, [&](int p, int column, int row, bool conjugated) {
-      const int k = next_[std::size_t(column)]++;
-      permuted_inner[k] = row;
-      destination_[std::size_t(p)] = Eigen::NumTraits<Scalar>::IsComplex ? 2 * k + int(conjugated) : k;
-    });
+    for_each_permuted_entry(a, [&](int, int column, int row, bool) { permuted_inner[next_[std::size_t(column)]++] = row; });
     outer_of_.assign(a.outerIndexPtr(), a.outerIndexPtr() + n + 1);
     return true;
   }
 
-  // the values of `a` into the permuted copy, laid out by lay_out_permuted_matrix(); in a chunk
-  // per worker (2.4 ms of each refactorization of the 74K-face disk's Newton matrix on one thread)
+  // the values of `a` into the permuted copy, in the order of lay_out_permuted_matrix()
   void write_permuted_values(const M& a)
   {
     const Scalar* values = a.valuePtr();
     Scalar* permuted_values = static_cast<Scalar*>(permuted_->x);
-    const int* destination = destination_.data();
-    const std::size_t chunks = schedule_made_ && schedule_.concurrent() ? schedule_.workers.size() : 1;
-    for_each_chunk(destination_.size(), chunks, [&](std::size_t, std::size_t p0, std::size_t p1) {
-      for(std::size_t p = p0; p < p1; ++p) {
-        const int d = destination[p];
-        if(d < 0) continue;
-        if constexpr(Eigen::NumTraits<Scalar>::IsComplex) permuted_values[d >> 1] = (d & 1) ? std::conj(values[p]) : values[p];
-        else permuted_values[d] = values[p];
-      }
+    const int* permuted_outer = static_cast<const int*>(permuted_->p);
+    std::copy(permuted_outer, permuted_outer + a.rows(), next_.begin());
+    for_each_permuted_entry(a, [&](int p, int column, int, bool conjugated) {
+      Scalar& x = permuted_values[next_[std::size_t(column)]++];
+      if constexpr(Eigen::NumTraits<Scalar>::IsComplex) x = conjugated ? std::conj(values[p]) : values[p];
+      else x = values[p], (void)conjugated;
     });
   }
 
   cholmod_sparse* permuted_ = nullptr; // the lower triangle of P A P^T
   std::vector<int> outer_of_;          // the column starts of the A it was laid out for
   std::vector<int> new_index_, next_;  // P as new_index_[old], and a cursor per column
-  std::vector<int> destination_;       // per entry of A (see lay_out_permuted_matrix())
-  Supernodal_cholesky_workspace<Scalar> factor_workspace_;
   // the factor's values rounded to float, valid until the next factorization, and work arrays
   std::vector<float> single_precision_values_, single_precision_rhs_;
   Supernodal_solve_workspace<float> single_precision_workspace_;

@@ -138,22 +138,6 @@ private:
   std::vector<int> supernode_of, head, next, used_rows;
 };
 
-// The work arrays of supernodal_cholesky(), per worker (the first one also for the top), kept
-// between the factorizations of a pattern so that their pages are touched once (the buffers of
-// the workers' sums to the 888-column top of the 74K-face disk's Newton matrix are 6.3 MB each)
-template <typename Scalar>
-struct Supernodal_cholesky_workspace
-{
-  struct Worker
-  {
-    std::vector<int> place;        // the place of each row in the supernode being factored
-    std::vector<Scalar> update;    // the update to subtract
-    std::vector<int> update_place; // the places of its rows
-    std::vector<Scalar> top_sums;  // the worker's updates to the top, laid out as its blocks
-  };
-  std::vector<Worker> workers;
-};
-
 // Factors the symmetric (Hermitian) matrix of lower triangle S (CHOLMOD_INT indices, packed,
 // stype < 0, already permuted by L->Perm: the matrix cholmod_super_numeric() takes) into the
 // supernodal factor L of CHOLMOD's analysis, L L^H. False if S is not positive definite, with
@@ -167,8 +151,7 @@ struct Supernodal_cholesky_workspace
 // of the pattern L was analyzed for.
 template <typename Scalar>
 bool supernodal_cholesky(const cholmod_sparse& S, cholmod_factor* L, cholmod_common& common,
-                         const Supernodal_schedule* schedule = nullptr,
-                         Supernodal_cholesky_workspace<Scalar>* kept_workspace = nullptr)
+                         const Supernodal_schedule* schedule = nullptr)
 {
   constexpr bool complex = Eigen::NumTraits<Scalar>::IsComplex;
   using Real = typename Eigen::NumTraits<Scalar>::Real;
@@ -191,16 +174,18 @@ bool supernodal_cholesky(const cholmod_sparse& S, cholmod_factor* L, cholmod_com
   const Scalar one(1), zero(0);
   const Real real_one(1), real_zero(0);
 
-  // what each worker writes
-  using Workspace = typename Supernodal_cholesky_workspace<Scalar>::Worker;
-  Supernodal_cholesky_workspace<Scalar> local_workspace;
-  Supernodal_cholesky_workspace<Scalar>& workspaces = kept_workspace ? *kept_workspace : local_workspace;
-  const std::size_t worker_count = schedule != nullptr && schedule->concurrent() ? schedule->workers.size() : 1;
-  if(workspaces.workers.size() < worker_count) workspaces.workers.resize(worker_count);
-  auto workspace = [&](std::size_t k) -> Workspace& {
-    Workspace& w = workspaces.workers[k];
-    w.place.resize(L->n, -1);
-    if(w.update.size() < std::max<std::size_t>(L->maxcsize, 1)) w.update.resize(std::max<std::size_t>(L->maxcsize, 1));
+  // what a worker writes: the place of each row in the supernode being factored, the update to
+  // subtract and the places of its rows
+  struct Workspace
+  {
+    std::vector<int> place;
+    std::vector<Scalar> update;
+    std::vector<int> update_place;
+  };
+  auto workspace = [&] {
+    Workspace w;
+    w.place.assign(L->n, -1);
+    w.update.resize(std::max<std::size_t>(L->maxcsize, 1));
     return w;
   };
   // the columns of A in supernode s's block (row_count x columns, column-major), and the place of
@@ -290,7 +275,7 @@ bool supernodal_cholesky(const cholmod_sparse& S, cholmod_factor* L, cholmod_com
   int failed = -1;
   if(schedule == nullptr || !schedule->concurrent()) {
     Supernodal_updates updates(*L);
-    Workspace& w = workspace(0);
+    Workspace w = workspace();
     for(int s = 0; s < nsuper && failed < 0; ++s) failed = factor_supernode(s, updates, w);
   } else {
     // Each worker factors its subtrees, then sums the updates of its supernodes to the top ones
@@ -302,32 +287,31 @@ bool supernodal_cholesky(const cholmod_sparse& S, cholmod_factor* L, cholmod_com
       const int s = schedule->top[t];
       top_offset[t + 1] = top_offset[t] + std::size_t(row_start[s + 1] - row_start[s]) * std::size_t(super[s + 1] - super[s]);
     }
+    std::vector<std::vector<Scalar>> top_sums(count);
     std::vector<int> worker_failed(count, -1);
     run_concurrently(count, [&](std::size_t k) {
       Supernodal_updates updates(*L);
-      Workspace& w = workspace(k);
+      Workspace w = workspace();
       for(int s : schedule->workers[k])
         if((worker_failed[k] = factor_supernode(s, updates, w)) >= 0) return;
-      w.top_sums.assign(top_offset.back(), zero);
+      top_sums[k].assign(top_offset.back(), zero);
       for(std::size_t t = 0; t < schedule->top.size(); ++t) {
         const int s = schedule->top[t];
         for(int r = row_start[s]; r < row_start[s + 1]; ++r) w.place[std::size_t(rows[r])] = r - row_start[s];
-        subtract_updates(s, updates, w.top_sums.data() + top_offset[t], w);
+        subtract_updates(s, updates, top_sums[k].data() + top_offset[t], w);
       }
     });
     for(int f : worker_failed)
       if(f >= 0 && (failed < 0 || f < failed)) failed = f;
     Supernodal_updates top_updates(*L);
-    Workspace& w = workspace(0);
+    Workspace w = workspace();
     for(std::size_t t = 0; t < schedule->top.size() && failed < 0; ++t) {
       const int s = schedule->top[t];
       assemble(s, w);
       Scalar* block = x + value_start[s];
       const std::size_t size = top_offset[t + 1] - top_offset[t];
-      for(std::size_t k = 0; k < count; ++k) { // the workers' sums are subtracted already
-        const Scalar* sums = workspaces.workers[k].top_sums.data() + top_offset[t];
-        for(std::size_t i = 0; i < size; ++i) block[i] += sums[i];
-      }
+      for(const std::vector<Scalar>& sums : top_sums) // the workers' sums are subtracted already
+        for(std::size_t i = 0; i < size; ++i) block[i] += sums[top_offset[t] + i];
       subtract_updates(s, top_updates, block, w);
       failed = finish(s, top_updates);
     }
