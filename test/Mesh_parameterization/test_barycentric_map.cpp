@@ -711,6 +711,62 @@ BOOST_AUTO_TEST_CASE(block_orderings_keep_blocks_together_and_solve)
 #endif
 }
 
+// analyze() then refactor() is factor(), whichever factorization the pattern takes (the
+// supernodal Cholesky or the simplicial LDLT of Default_solver, and Cholmod_supernodal_llt
+// alone): the analysis reads no value (it is given the pattern with zero values), it prepares
+// the single-precision solve, and Default_solver refuses it for a non-symmetric matrix.
+// (minimize_distortion() has its Newton matrix analyzed so, while the start is computed.)
+BOOST_AUTO_TEST_CASE(analyze_then_refactor_is_factor)
+{
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+  const int side = 60, n = 2 * side * side;
+  const MP::Sparse_matrix lower = grid_block_matrix(side);
+  const MP::Sparse_matrix full = lower.selfadjointView<Eigen::Lower>();
+  MP::Sparse_matrix zero = lower;
+  zero.coeffs().setZero();
+  const MP::Dense_matrix B = MP::Dense_matrix::Random(n, 1);
+  for(const bool supernodal : {true, false}) {
+    auto configured = [&] {
+      MP::Default_solver s;
+      s.set_symmetric(true);
+      s.set_block_size(2);
+      s.supernodal_threshold = supernodal ? 100 : n + 1;
+      if(!supernodal) s.supernodal_operations = std::numeric_limits<double>::infinity();
+      return s;
+    };
+    MP::Default_solver factored = configured(), analyzed = configured();
+    BOOST_REQUIRE(factored.factor(lower));
+    BOOST_REQUIRE(analyzed.analyze(zero));
+    BOOST_REQUIRE(analyzed.refactor(lower));
+    BOOST_TEST(analyzed.name() == (supernodal ? "CHOLMOD supernodal LLT" : "Eigen SimplicialLDLT"));
+    BOOST_TEST(analyzed.name() == factored.name());
+    MP::Dense_matrix X, Y, Ys;
+    BOOST_REQUIRE(factored.solve(B, X));
+    BOOST_REQUIRE(analyzed.solve(B, Y));
+    BOOST_TEST((full * Y - B).norm() < 1e-12 * B.norm());
+    BOOST_TEST((Y - X).norm() <= 1e-13 * X.norm());
+    BOOST_REQUIRE(analyzed.solve_in_single_precision(B, Ys));
+    BOOST_TEST((full * Ys - B).norm() < 1e-5 * B.norm());
+    // and again with new values
+    const MP::Sparse_matrix twice = 2. * lower;
+    BOOST_REQUIRE(analyzed.refactor(twice));
+    BOOST_REQUIRE(analyzed.solve(B, Y));
+    BOOST_TEST((2. * full * Y - B).norm() < 1e-12 * B.norm());
+  }
+  MP::Default_solver general; // not told the matrix is symmetric
+  BOOST_TEST(!general.analyze(lower));
+  MP::Cholmod_supernodal_llt llt, reference;
+  BOOST_REQUIRE(llt.analyze(zero));
+  BOOST_REQUIRE(llt.refactor(lower));
+  BOOST_REQUIRE(reference.factor(lower));
+  MP::Dense_matrix X, Y;
+  BOOST_REQUIRE(llt.solve(B, Y));
+  BOOST_REQUIRE(reference.solve(B, X));
+  BOOST_TEST((full * Y - B).norm() < 1e-12 * B.norm());
+  BOOST_TEST((Y - X).norm() <= 1e-13 * X.norm());
+#endif
+}
+
 // The supernodal factorization and solves shared among workers (supernodal_schedule.h), three
 // of them whatever the machine's cores (run_concurrently() runs them on TBB's threads, or in
 // turn without TBB): the schedule gives each worker whole subtrees of the elimination tree and

@@ -254,7 +254,7 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   }
   // The start, and meanwhile (with threads) the problem and the Newton matrices' pattern and
   // analysis, which do not depend on it: the two take about as long on large meshes (the 74K-face
-  // disk of the benchmark: the start 90 to 180 ms, the analysis 300; results.md).
+  // disk of the benchmark: the start 81 to 200 ms, the rest 213 to 406; results.md).
   Result start;
   internal::Distortion_problem P;
   bool has_problem = false;

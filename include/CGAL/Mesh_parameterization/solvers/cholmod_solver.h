@@ -117,8 +117,9 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
   // ahead (Cholmod_supernodal_llt::analyze()): the permuted copy laid out, the workers' schedule
   // made, and the factor's values and their single-precision copy allocated and written once.
   // The first touch of their pages costs about as much as the numeric factorization itself (56
-  // ms of the first 126 on the 74K-face disk's Newton matrix, 5.6K page faults for its 23 MB
-  // single-precision copy alone). Nothing is done where factorize() would not do it.
+  // ms of the first 126 on the 74K-face disk's Newton matrix; the first write of its 23 MB
+  // single-precision copy made 7.3K of the L2 stretch minimization's 37K page faults). Nothing is
+  // done where factorize() would not do it.
   void prepare_factorization(const M& a)
   {
     cholmod_factor* L = this->m_cholmodFactor;
