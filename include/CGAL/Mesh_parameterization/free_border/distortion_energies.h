@@ -113,7 +113,8 @@ struct Stretch_energy
   }
   /// `p > 0`
   bool has_valid_parameters() const { return p > 0 && std::isfinite(p); }
-  // p = 2 (the L2 stretch) written out: power() took a third of its Newton assembly
+  // p = 2 (the L2 stretch) written out: its Newton assembly 10% faster than through power() (91
+  // ns per face against 101 on the 74K disk of the benchmark, one thread; results.md)
   double value(double s1, double s2) const
   {
     if(p == 2) return 0.5 * (1 / (s1 * s1) + 1 / (s2 * s2)) + s1 * s2;

@@ -134,8 +134,10 @@ inline Distortion_stop to_public(Minimization_stop s)
 ///   the projected Newton optimizer evaluates the energy, its derivatives and the steps that
 ///   degenerate a face over its faces in one contiguous chunk per TBB thread, concurrently
 ///   (at least 2048 faces per chunk), and its conjugate gradient multiplies by the Hessian by
-///   columns in chunks too; the default solver's supernodal factorizations and solves are then
-///   shared among the threads (`Cholmod_supernodal_llt::concurrent_subtrees`). The chunks, not the
+///   columns and updates its vectors in chunks too; the default solver's supernodal
+///   factorizations and solves are then shared among the threads
+///   (`Cholmod_supernodal_llt::concurrent_subtrees`), and the Newton matrix's pattern is analyzed
+///   (the solver's `analyze()`) while the mean-value start is computed. The chunks, not the
 ///   scheduling, fix the order of the sums, so a run is repeatable on a given machine; a
 ///   different number of threads can change the last digits and, through them, the path of a
 ///   long minimization. With `CGAL::Sequential_tag` everything runs on the calling thread, the

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <type_traits>
+#include <vector>
 
 namespace CGAL {
 namespace Mesh_parameterization {
@@ -90,6 +91,18 @@ void for_each_chunk(std::size_t n, std::size_t chunks, const F& f)
 #else
   for(std::size_t c = 0; c < chunks; ++c) f(c, chunk_begin(c, chunks, n), chunk_begin(c + 1, chunks, n));
 #endif
+}
+
+// The sum of f(c, begin, end) over the chunks c of [0, n) (as for_each_chunk()), each chunk's
+// term kept apart and the terms added in chunk order: the same result whatever the scheduling
+template <typename F>
+double sum_over_chunks(std::size_t n, std::size_t chunks, const F& f)
+{
+  std::vector<double> terms(std::max<std::size_t>(chunks, 1), 0.);
+  for_each_chunk(n, chunks, [&](std::size_t c, std::size_t begin, std::size_t end) { terms[c] = f(c, begin, end); });
+  double sum = 0;
+  for(double t : terms) sum += t;
+  return sum;
 }
 
 } // namespace internal

@@ -146,17 +146,14 @@ double assemble_newton_system(const Energy& energy, const Distortion_problem& P,
   }
   buffers->gradients.resize(chunks - 1);
   buffers->values.resize(chunks - 1);
-  std::vector<double> e(chunks, 0.);
-  for_each_chunk(P.triangles.size(), chunks, [&](std::size_t c, std::size_t f0, std::size_t f1) {
+  const double total = sum_over_chunks(P.triangles.size(), chunks, [&](std::size_t c, std::size_t f0, std::size_t f1) {
     // each chunk clears what it adds into, concurrently
     Eigen::VectorXd& gc = c == 0 ? g : buffers->gradients[c - 1];
     double* vc = c == 0 ? H_values : (buffers->values[c - 1].resize(nnz), buffers->values[c - 1].data());
     gc.setZero(x.size());
     std::fill(vc, vc + nnz, 0.);
-    e[c] = add_face_terms(energy, P, x, f0, f1, pattern, gc, vc);
+    return add_face_terms(energy, P, x, f0, f1, pattern, gc, vc);
   });
-  double total = 0;
-  for(double ec : e) total += ec;
   if(!std::isfinite(total)) return std::numeric_limits<double>::infinity();
   for_each_chunk(nnz, chunks, [&](std::size_t, std::size_t i0, std::size_t i1) {
     for(const std::vector<double>& vc : buffers->values)
@@ -171,15 +168,11 @@ template <typename Energy>
 double total_face_energy(const Energy& energy, const Distortion_problem& P, const Eigen::VectorXd& x,
                          std::size_t chunks)
 {
-  std::vector<double> e(chunks, 0.);
-  for_each_chunk(P.triangles.size(), chunks, [&](std::size_t c, std::size_t f0, std::size_t f1) {
-    double ec = 0;
-    for(std::size_t f = f0; f < f1 && std::isfinite(ec); ++f)
-      ec += face_energy(energy, P.frames[f], face_uv(x, P.triangles[f]));
-    e[c] = ec;
+  const double total = sum_over_chunks(P.triangles.size(), chunks, [&](std::size_t, std::size_t f0, std::size_t f1) {
+    double e = 0;
+    for(std::size_t f = f0; f < f1 && std::isfinite(e); ++f) e += face_energy(energy, P.frames[f], face_uv(x, P.triangles[f]));
+    return e;
   });
-  double total = 0;
-  for(double ec : e) total += ec;
   return std::isfinite(total) ? total : std::numeric_limits<double>::infinity();
 }
 
@@ -192,22 +185,9 @@ bool precondition(Solver& solver, const Dense_matrix& r, Dense_matrix& z)
   else return solver.solve(r, z);
 }
 
-// The sum of f(c, i0, i1) over `chunks` chunks [i0, i1) of 0..n-1, computed concurrently (see
-// for_each_chunk()) and added in chunk order, so that the result does not depend on the threads.
-template <typename F>
-double sum_over_chunks(std::size_t n, std::size_t chunks, std::vector<double>& partial, const F& f)
-{
-  partial.assign(std::max<std::size_t>(chunks, 1), 0.);
-  for_each_chunk(n, chunks, [&](std::size_t c, std::size_t i0, std::size_t i1) { partial[c] = f(i0, i1); });
-  double sum = 0;
-  for(double v : partial) sum += v;
-  return sum;
-}
-
 // y = H x for the symmetric H, computed as H^T x: each entry of y the dot product of a column of
 // H with x, the columns in `chunks` chunks; returns x . y
-inline double symmetric_product(const Sparse_matrix& H, const Dense_matrix& x, Dense_matrix& y, std::size_t chunks,
-                                std::vector<double>& partial)
+inline double symmetric_product(const Sparse_matrix& H, const Dense_matrix& x, Dense_matrix& y, std::size_t chunks)
 {
   y.resize(H.rows(), 1);
   const int* outer = H.outerIndexPtr();
@@ -215,7 +195,7 @@ inline double symmetric_product(const Sparse_matrix& H, const Dense_matrix& x, D
   const double* values = H.valuePtr();
   const double* xs = x.data();
   double* ys = y.data();
-  return sum_over_chunks(std::size_t(H.cols()), chunks, partial, [&](std::size_t j0, std::size_t j1) {
+  return sum_over_chunks(std::size_t(H.cols()), chunks, [&](std::size_t, std::size_t j0, std::size_t j1) {
     double xy = 0;
     for(std::size_t j = j0; j < j1; ++j) {
       double sum = 0;
@@ -231,8 +211,8 @@ inline double symmetric_product(const Sparse_matrix& H, const Dense_matrix& x, D
 // holds (of an earlier H); false when the relative residual is still above `tolerance` after
 // `maximum_iterations`.
 // The products by H and the vector operations in `chunks` chunks, each loop over the vectors
-// fused with the dot product that follows it (the vectors' passes on one thread were a tenth of
-// the conjugate gradient's time at 74K faces).
+// fused with the dot product that follows it (1-2% off the 74K L2 stretch minimization,
+// results.md).
 template <typename Solver>
 bool preconditioned_cg(const Sparse_matrix& H, const Eigen::VectorXd& g, Solver& solver, Eigen::VectorXd& x,
                        double tolerance, int maximum_iterations, std::size_t chunks = 1)
@@ -243,13 +223,12 @@ bool preconditioned_cg(const Sparse_matrix& H, const Eigen::VectorXd& g, Solver&
   const double g_norm = g.norm(), target = tolerance * g_norm;
   if(!precondition(solver, r, z)) return false;
   Dense_matrix p = z;
-  std::vector<double> partial;
   double* xs = x.data();
   double* rs = r.data();
   double* ps = p.data();
   auto dot_r_z = [&] {
     const double* zs = z.data();
-    return sum_over_chunks(n, chunks, partial, [&](std::size_t i0, std::size_t i1) {
+    return sum_over_chunks(n, chunks, [&](std::size_t, std::size_t i0, std::size_t i1) {
       double sum = 0;
       for(std::size_t i = i0; i < i1; ++i) sum += rs[i] * zs[i];
       return sum;
@@ -257,11 +236,11 @@ bool preconditioned_cg(const Sparse_matrix& H, const Eigen::VectorXd& g, Solver&
   };
   double rz = dot_r_z();
   for(int k = 0; k < maximum_iterations; ++k) {
-    const double pHp = symmetric_product(H, p, Hp, chunks, partial);
+    const double pHp = symmetric_product(H, p, Hp, chunks);
     if(!(pHp > 0)) return false;
     const double alpha = rz / pHp;
     const double* hps = Hp.data();
-    const double residual = std::sqrt(sum_over_chunks(n, chunks, partial, [&](std::size_t i0, std::size_t i1) {
+    const double residual = std::sqrt(sum_over_chunks(n, chunks, [&](std::size_t, std::size_t i0, std::size_t i1) {
       double sum = 0;
       for(std::size_t i = i0; i < i1; ++i) {
         xs[i] += alpha * ps[i];
