@@ -54,7 +54,11 @@ add_library(CGAL_Mesh_parameterization INTERFACE)
 add_library(CGAL::Mesh_parameterization ALIAS CGAL_Mesh_parameterization)
 set_target_properties(CGAL_Mesh_parameterization PROPERTIES EXPORT_NAME Mesh_parameterization)
 target_compile_features(CGAL_Mesh_parameterization INTERFACE cxx_std_20)
-target_include_directories(CGAL_Mesh_parameterization INTERFACE
+# The package's named parameters join CGAL's list through a file that stands in for CGAL's
+# (parameters.h): its folder must come before CGAL's headers.
+target_include_directories(CGAL_Mesh_parameterization BEFORE INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include/CGAL/Mesh_parameterization/internal/cgal_parameters>
+  $<INSTALL_INTERFACE:include/CGAL/Mesh_parameterization/internal/cgal_parameters>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(CGAL_Mesh_parameterization INTERFACE CGAL::CGAL Eigen3::Eigen)

@@ -89,7 +89,7 @@ std::string status(const MP::Result& r) { return r ? "ok" : std::string(MP::to_s
 double ms_of_phase(const MP::Result& r, const std::string& name)
 {
   double t = 0;
-  for(const auto& p : r.timings) if(p.first == name) t += 1e3 * p.second;
+  for(const auto& p : r.outcome.timings) if(p.first == name) t += 1e3 * p.second;
   return t;
 }
 
@@ -111,7 +111,7 @@ Phase_run steps_of(const std::string& name, const Mesh& m, Uv uv, const MP::Angl
   const double t0 = now_ms();
   const MP::Angle_space_result r = MP::abf_plus_plus(m, uv, MP::parameters::check_validity(MP::Validity_check::none)
     .iteration_callback([&](std::size_t, double g) { at.push_back(now_ms()); p.gradient.push_back(g); }));
-  double last = t0 + 1e3 * (r.timings.at(0).second + r.timings.at(1).second); // after input checks and set-up
+  double last = t0 + 1e3 * (r.outcome.timings.at(0).second + r.outcome.timings.at(1).second); // after input checks and set-up
   for(double t : at) { p.step_ms.push_back(t - last); last = t; }
   return p;
 }
@@ -137,9 +137,9 @@ void disk_row(const std::string& name)
   std::printf("| %s | %zu | %.1f | %.1f | %zu (%zu) | %.1e | %.0e / %.0e / %.0e | %s / %s | %.2f | %.4f | %s | %.1f | %.2f | %s / %s | %.4f |\n",
               name.c_str(), std::size_t(m.number_of_faces()), fast_ms, full_ms, full.iterations, full.newton_steps, full.gradient_norm,
               full.triangle_residual, full.planarity_residual, full.reconstruction_residual,
-              opt(full.flipped_faces).c_str(), opt(full.overlapping_face_pairs).c_str(), d.angle_error_degrees.mean,
-              d.l2_stretch.rms, status(full).c_str(), lscm_ms, dl.angle_error_degrees.mean, opt(ld.flipped_faces).c_str(),
-              opt(ld.overlapping_face_pairs).c_str(), dl.l2_stretch.rms);
+              opt(full.validity ? std::optional<std::size_t>(full.validity->flipped_faces) : std::nullopt).c_str(), opt(full.validity ? full.validity->overlapping_face_pairs : std::nullopt).c_str(), d.angle_error_degrees.mean,
+              d.l2_stretch.rms, status(full).c_str(), lscm_ms, dl.angle_error_degrees.mean, opt(ld.validity ? std::optional<std::size_t>(ld.validity->flipped_faces) : std::nullopt).c_str(),
+              opt(ld.validity ? ld.validity->overlapping_face_pairs : std::nullopt).c_str(), dl.l2_stretch.rms);
   std::fflush(stdout);
 }
 
@@ -228,9 +228,9 @@ int main(int argc, char** argv)
     for(const auto& p : phases) std::printf(" %s |", p.name.c_str());
     std::printf("\n|---|");
     for(std::size_t k = 0; k < phases.size(); ++k) std::printf("---:|");
-    for(std::size_t i = 0; i < phases.front().r.timings.size(); ++i) {
-      std::printf("\n| %s |", phases.front().r.timings[i].first.c_str());
-      for(const auto& p : phases) std::printf(" %.1f |", i < p.r.timings.size() ? 1e3 * p.r.timings[i].second : 0.);
+    for(std::size_t i = 0; i < phases.front().r.outcome.timings.size(); ++i) {
+      std::printf("\n| %s |", phases.front().r.outcome.timings[i].first.c_str());
+      for(const auto& p : phases) std::printf(" %.1f |", i < p.r.outcome.timings.size() ? 1e3 * p.r.outcome.timings[i].second : 0.);
     }
     std::printf("\n| total |");
     for(const auto& p : phases) std::printf(" %.1f |", 1e3 * p.r.total_time());

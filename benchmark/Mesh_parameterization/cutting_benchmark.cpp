@@ -73,7 +73,7 @@ int main(int argc, char** argv)
       const auto t0 = std::chrono::steady_clock::now();
       const MP::Cut_result g = MP::distortion_driven_cut(mesh, seams, worst);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      std::printf(" %.0f | %zu | %zu | %.4g -> %.4g |\n", ms, g.iterations, g.cut_edges, worst.empty() ? 0. : worst.front(),
+      std::printf(" %.0f | %zu | %zu | %.4g -> %.4g |\n", ms, g.steps, g.cut_edges, worst.empty() ? 0. : worst.front(),
                   worst.empty() ? 0. : worst.back());
     } else {
       std::printf(" - | - | - | - |\n");

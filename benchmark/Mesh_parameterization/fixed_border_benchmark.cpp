@@ -243,7 +243,7 @@ static Report run_ours(Mesh& mesh, const std::string& key, int reps, double* uv_
     rep.ok = 1;
     std::snprintf(rep.solver, sizeof rep.solver, "%s", best.solver.c_str());
     double sum = 0;
-    for(const auto& p : best.timings) {
+    for(const auto& p : best.outcome.timings) {
       rep.add_phase(p.first.c_str(), 1e3 * p.second);
       sum += 1e3 * p.second;
     }
@@ -260,7 +260,7 @@ static Report run_ours(Mesh& mesh, const std::string& key, int reps, double* uv_
     const double t0 = now_ms();
     MP::Result r = MP::barycentric_map(mesh, uv, MP::parameters::weights(w));
     rep.default_ms = now_ms() - t0;
-    for(const auto& p : r.timings)
+    for(const auto& p : r.outcome.timings)
       if(p.first == "validity") rep.check_ms = 1e3 * p.second;
     rep.judge(mesh, uv);
   });

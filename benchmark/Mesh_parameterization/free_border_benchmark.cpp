@@ -168,15 +168,15 @@ static Report run_ours(Mesh& mesh, int reps, double* uv_out)
   rep.unknowns = long(best.unknowns);
   rep.nonzeros = long(best.nonzeros);
   double sum = 0;
-  for(const auto& p : best.timings) { rep.add_phase(p.first.c_str(), 1e3 * p.second); sum += 1e3 * p.second; }
+  for(const auto& p : best.outcome.timings) { rep.add_phase(p.first.c_str(), 1e3 * p.second); sum += 1e3 * p.second; }
   rep.add_phase("other", rep.ms - sum);
   copy_uv(mesh, uv, uv_out);
   const double t0 = now_ms();
   const MP::Result r = MP::lscm(mesh, uv);
   rep.default_ms = now_ms() - t0;
-  for(const auto& p : r.timings) if(p.first == "validity") rep.validity_ms = 1e3 * p.second;
-  rep.flipped = r.flipped_faces ? long(*r.flipped_faces) : -1;
-  rep.overlaps = r.overlapping_face_pairs ? long(*r.overlapping_face_pairs) : -1;
+  for(const auto& p : r.outcome.timings) if(p.first == "validity") rep.validity_ms = 1e3 * p.second;
+  rep.flipped = r.flipped_faces ? long(r.validity->flipped_faces) : -1;
+  rep.overlaps = r.overlapping_face_pairs ? long(*r.validity->overlapping_face_pairs) : -1;
   return rep;
 }
 

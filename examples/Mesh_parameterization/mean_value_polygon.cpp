@@ -25,7 +25,7 @@ int main(int argc, char** argv)
     std::cerr << r.message() << '\n';
     return 1;
   }
-  std::cout << r.method << " with " << r.solver << ": " << *r.flipped_faces << " flipped faces, "
+  std::cout << r.method << " with " << r.solver << ": " << r.validity->flipped_faces << " flipped faces, "
             << r.total_time() << " s\n";
-  return *r.flipped_faces == 0 ? 0 : 1;
+  return r.validity->flipped_faces == 0 ? 0 : 1;
 }

@@ -96,10 +96,10 @@ void check_converged(const MP::Angle_space_result& r)
   BOOST_TEST(r.reconstruction_residual < 1e-8);
   BOOST_TEST(r.smallest_angle > 0);
   BOOST_TEST(r.largest_angle < std::numbers::pi);
-  BOOST_REQUIRE(r.flipped_faces.has_value());
-  BOOST_TEST(*r.flipped_faces == 0u);
-  BOOST_TEST(*r.degenerate_uv_faces == 0u);
-  BOOST_TEST(*r.non_injective_vertices == 0u);
+  BOOST_REQUIRE(r.validity.has_value());
+  BOOST_TEST(r.validity->flipped_faces == 0u);
+  BOOST_TEST(r.validity->degenerate_uv_faces == 0u);
+  BOOST_TEST(r.validity->non_injective_vertices == 0u);
 }
 
 bool all_uv_finite(const Mesh& m, const Uv& uv)
@@ -278,7 +278,7 @@ BOOST_AUTO_TEST_CASE(needles_and_spikes)
         BOOST_TEST(all_uv_finite(m, uv));
         BOOST_TEST(std::isfinite(r.gradient_norm));
       }
-      if(r) BOOST_TEST(*r.flipped_faces == 0u);
+      if(r) BOOST_TEST(r.validity->flipped_faces == 0u);
     }
   }
 }
@@ -302,7 +302,7 @@ BOOST_AUTO_TEST_CASE(several_borders_and_seam_mesh)
   auto huv = g.add_property_map<Halfedge, Point_2>("h:uv").first;
   const MP::Angle_space_result r = MP::abf_plus_plus(seam, huv, MP::parameters::check_validity(MP::Validity_check::local));
   BOOST_REQUIRE_MESSAGE(bool(r), r.message());
-  BOOST_TEST(*r.flipped_faces == 0u);
+  BOOST_TEST(r.validity->flipped_faces == 0u);
   BOOST_TEST(r.iterations <= 2u); // planar: the 3D angles meet every constraint
   BOOST_TEST(MP::distortion_metrics(seam, huv).conformal_distortion.max - 1 < 1e-8);
 }
@@ -328,7 +328,9 @@ BOOST_AUTO_TEST_CASE(divergence_is_reported)
     return MP::abf_plus_plus(seam, huv, MP::parameters::check_validity(MP::Validity_check::local));
   };
   const MP::Angle_space_result short_cut = run();
-  BOOST_TEST(short_cut.status() == MP::Status::Not_converged);
+  // diverged, and (checked) not even locally injective: the map is invalid, and the message
+  // also says why the iterations stopped
+  BOOST_TEST((short_cut.status() == MP::Status::Not_converged || short_cut.status() == MP::Status::Invalid_map));
   BOOST_TEST(short_cut.message().find("diverges") != std::string::npos);
   BOOST_TEST(short_cut.iterations < 20u);
   std::vector<double> worst;
@@ -384,7 +386,7 @@ BOOST_AUTO_TEST_CASE(statuses)
   BOOST_TEST(one.iterations == 1u);
   BOOST_TEST(one.gradient_norm > 1e-6);
   BOOST_TEST(all_uv_finite(m, uv));
-  BOOST_TEST(*one.flipped_faces == 0u);
+  BOOST_TEST(one.validity->flipped_faces == 0u);
 
   // uniform weights are an option: they converge too, to other angles
   check_converged(MP::abf_plus_plus(m, uv, MP::parameters::angle_weights([](double) { return 1.; })));

@@ -74,7 +74,7 @@ BOOST_AUTO_TEST_CASE(weights_with_linear_reproduction_reproduce_a_planar_disk)
                          reproduce(disk, MP::Mean_value_weights{}), reproduce(disk, MP::Shape_preserving_weights{})}) {
     BOOST_TEST_REQUIRE(bool(r), r.message());
     BOOST_TEST(error < 1e-9, r.method << ": " << error);
-    BOOST_TEST(*r.flipped_faces == 0u);
+    BOOST_TEST(r.validity->flipped_faces == 0u);
   }
   // Tutte's and the chord weights ignore the geometry: they do not reproduce it
   for(auto [r, error] : {reproduce(disk, MP::Uniform_weights{}), reproduce(disk, MP::Chord_weights{})}) {
@@ -134,19 +134,19 @@ BOOST_AUTO_TEST_CASE(positive_weights_on_convex_borders_never_flip)
     Uv_map uv = add_uv(m);
     auto check = [&](auto weights, auto shape) {
       const MP::Result r = MP::barycentric_map(m, uv, MP::parameters::weights(weights).border_shape(shape));
-      BOOST_TEST_REQUIRE(bool(r), name << ": " << r.message());
+      BOOST_TEST_REQUIRE(uv_written(r), name);
       BOOST_TEST(r.negative_weights == 0u);
       std::vector<Mesh::Face_index> flipped;
       const auto counts = MP::count_uv_orientations(m, uv, &flipped);
-      BOOST_TEST(counts.clockwise == *r.flipped_faces);
-      BOOST_TEST(counts.degenerate == *r.degenerate_uv_faces);
+      BOOST_TEST(counts.clockwise == r.validity->flipped_faces);
+      BOOST_TEST(counts.degenerate == r.validity->degenerate_uv_faces);
       if constexpr(std::is_same_v<decltype(shape), MP::Circle_border>) {
         // Tutte-Floater: positive weights on a strictly convex border give a bijection
-        BOOST_TEST(*r.flipped_faces == 0u, name << ", " << r.method << ": " << *r.flipped_faces << " flips");
-        BOOST_TEST(*r.degenerate_uv_faces == 0u, name << ", " << r.method);
+        BOOST_TEST(r.validity->flipped_faces == 0u, name << ", " << r.method << ": " << r.validity->flipped_faces << " flips");
+        BOOST_TEST(r.validity->degenerate_uv_faces == 0u, name << ", " << r.method);
         // and the judge confirms it: no fold, no border intersection, no overlap
         BOOST_TEST(r.is_bijective(), name << ", " << r.method);
-        BOOST_TEST(*r.border_intersections == 0u, name << ", " << r.method);
+        BOOST_TEST(*r.validity->border_intersections == 0u, name << ", " << r.method);
       } else {
         // on a square, faces with all their vertices on one side are collinear (the theorem
         // needs them absent); every other face is positively oriented
@@ -163,11 +163,11 @@ BOOST_AUTO_TEST_CASE(positive_weights_on_convex_borders_never_flip)
           // the harmonic-like map decays exponentially along a corridor, below the resolution
           // of doubles, so hundreds of faces come out flat or flipped. The result says so
           // (the counts above are checked); the circle border has none of them.
-          BOOST_TEST(*r.flipped_faces + *r.degenerate_uv_faces > forced.size());
+          BOOST_TEST(r.validity->flipped_faces + r.validity->degenerate_uv_faces > forced.size());
         } else {
           BOOST_TEST(unforced_bad == 0u, name << ", " << r.method << ", square: " << unforced_bad);
-          BOOST_TEST(*r.flipped_faces == 0u, name << ", " << r.method << ", square");
-          BOOST_TEST(*r.degenerate_uv_faces <= forced.size());
+          BOOST_TEST(r.validity->flipped_faces == 0u, name << ", " << r.method << ", square");
+          BOOST_TEST(r.validity->degenerate_uv_faces <= forced.size());
         }
       }
     };
@@ -201,7 +201,7 @@ BOOST_AUTO_TEST_CASE(vanishing_wachspress_weight_sum_is_reported)
   // mean value weights are always positive and fine here
   const MP::Result mv = MP::barycentric_map(fan, uv);
   BOOST_TEST(bool(mv));
-  BOOST_TEST(*mv.flipped_faces == 0u);
+  BOOST_TEST(mv.validity->flipped_faces == 0u);
   BOOST_TEST(std::isfinite(uv[c].x()));
 }
 
@@ -1094,7 +1094,7 @@ BOOST_AUTO_TEST_CASE(a_user_weight_policy_is_used)
   const MP::Result r = MP::barycentric_map(m, uv, MP::parameters::weights(Inverse_square_weights{}));
   BOOST_TEST_REQUIRE(bool(r), r.message());
   BOOST_TEST(r.method.find("inverse square") != std::string::npos);
-  BOOST_TEST(*r.flipped_faces == 0u);
+  BOOST_TEST(r.validity->flipped_faces == 0u);
   // the same as chord weights with exponent -2
   MP::Chord_weights inverse_square;
   inverse_square.exponent = -2;
@@ -1112,12 +1112,12 @@ BOOST_AUTO_TEST_CASE(result_reports_its_figures)
   BOOST_TEST(r.unknowns == m.number_of_vertices() - MP::border_loop_vertices(MP::longest_border_halfedge(m, m.points()), m).size());
   BOOST_TEST(r.nonzeros > r.unknowns);
   BOOST_TEST(!r.solver.empty());
-  BOOST_TEST(r.timings.size() >= 5u);
+  BOOST_TEST(r.outcome.timings.size() >= 5u);
   BOOST_TEST(r.total_time() >= 0);
   BOOST_TEST(r.is_locally_injective());
   // without the validity check the figures are absent
   const MP::Result unchecked = MP::barycentric_map(m, uv, MP::parameters::check_validity(false));
-  BOOST_TEST(!unchecked.flipped_faces.has_value());
+  BOOST_TEST(!unchecked.validity.has_value());
   BOOST_TEST(!unchecked.is_locally_injective());
 }
 

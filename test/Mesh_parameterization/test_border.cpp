@@ -211,7 +211,7 @@ BOOST_AUTO_TEST_CASE(a_polygon_needs_as_many_border_vertices_as_corners)
   const MP::Result r = MP::barycentric_map(tri, tuv);
   BOOST_TEST(bool(r));
   BOOST_TEST(r.unknowns == 0u);
-  BOOST_TEST(*r.flipped_faces == 0u);
+  BOOST_TEST(r.validity->flipped_faces == 0u);
 }
 
 BOOST_AUTO_TEST_CASE(border_halfedge_must_be_on_the_border)

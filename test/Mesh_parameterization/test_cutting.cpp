@@ -57,7 +57,7 @@ Cut_check cut_and_unwrap(Mesh& mesh)
   auto uv = get(CGAL::dynamic_vertex_property_t<Point_2>(), seam);
   const MP::Result r = MP::barycentric_map(seam, uv, MP::parameters::weights(MP::Uniform_weights{}));
   BOOST_TEST(bool(r), r.message());
-  c.flipped = r ? *r.flipped_faces + *r.degenerate_uv_faces : 1;
+  c.flipped = r ? r.validity->flipped_faces + r.validity->degenerate_uv_faces : 1;
   mesh.remove_property_map(seam_edges);
   mesh.remove_property_map(seam_vertices);
   mesh.remove_property_map(cut);
@@ -158,15 +158,15 @@ BOOST_AUTO_TEST_CASE(distortion_driven_cut_lowers_the_stretch)
     std::vector<double> worst;
     const MP::Cut_result gu = MP::distortion_driven_cut(mesh, seams, worst, MP::parameters::maximum_iterations(8));
     BOOST_TEST_REQUIRE(bool(gu), gu.message());
-    BOOST_TEST(worst.size() == gu.iterations + 1);
+    BOOST_TEST(worst.size() == gu.steps + 1);
     if(sphere) {
-      BOOST_TEST(gu.iterations >= 1u); // a slit is not the best cut of a sphere
+      BOOST_TEST(gu.steps >= 1u); // a slit is not the best cut of a sphere
       BOOST_TEST(gu.cut_edges > tree.cut_edges);
       BOOST_TEST(worst.back() < worst.front() / 1.2);
     }
     for(std::size_t k = 1; k < worst.size(); ++k) BOOST_TEST(worst[k] < worst[k - 1]);
     BOOST_TEST_MESSAGE(num_faces(mesh) << " faces: Linf stretch " << worst.front() << " -> " << worst.back() << " in "
-                                       << gu.iterations << " steps, " << tree.cut_edges << " -> " << gu.cut_edges
+                                       << gu.steps << " steps, " << tree.cut_edges << " -> " << gu.cut_edges
                                        << " seam edges, " << gu.total_time() << " s");
     // still a disk, and Tutte's map of it has no flip
     Seam_edge_map se = mesh.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
@@ -177,7 +177,7 @@ BOOST_AUTO_TEST_CASE(distortion_driven_cut_lowers_the_stretch)
     auto uv = get(CGAL::dynamic_vertex_property_t<Point_2>(), seam);
     const MP::Result r = MP::barycentric_map(seam, uv, MP::parameters::weights(MP::Uniform_weights{}));
     BOOST_TEST_REQUIRE(bool(r));
-    BOOST_TEST(*r.flipped_faces == 0u);
+    BOOST_TEST(r.validity->flipped_faces == 0u);
   }
 }
 
@@ -195,9 +195,9 @@ BOOST_AUTO_TEST_CASE(cut_graph_is_shortened)
     BOOST_TEST_REQUIRE(bool(c.cut), file);
     BOOST_TEST(c.disk, file);
     BOOST_TEST(c.flipped == 0u, file);
-    BOOST_TEST(c.cut.iterations >= 1u, file); // chains replaced
+    BOOST_TEST(c.cut.steps >= 1u, file); // chains replaced
     BOOST_TEST(c.cut.cut_length < 0.95 * unshortened, file);
-    BOOST_TEST_MESSAGE(file << ": " << c.cut.iterations << " chains shortened, length " << unshortened << " -> "
+    BOOST_TEST_MESSAGE(file << ": " << c.cut.steps << " chains shortened, length " << unshortened << " -> "
                             << c.cut.cut_length);
   }
 }
@@ -230,7 +230,7 @@ BOOST_AUTO_TEST_CASE(seamster_cuts_through_the_most_curved_vertices)
     std::vector<vertex_descriptor> extremities;
     const MP::Cut_result s = MP::seamster_cut(mesh, seams, extremities);
     BOOST_TEST_REQUIRE(bool(s), s.message());
-    BOOST_TEST(s.iterations == extremities.size());
+    BOOST_TEST(s.steps == extremities.size());
     BOOST_TEST(extremities.size() >= 1u);
     BOOST_TEST(s.cut_edges > tree.cut_edges);
     auto on_seam = [&](vertex_descriptor v) {
@@ -251,7 +251,7 @@ BOOST_AUTO_TEST_CASE(seamster_cuts_through_the_most_curved_vertices)
     auto uv = get(CGAL::dynamic_vertex_property_t<Point_2>(), seam);
     const MP::Result r = MP::barycentric_map(seam, uv, MP::parameters::weights(MP::Uniform_weights{}));
     BOOST_TEST_REQUIRE(bool(r));
-    BOOST_TEST(*r.flipped_faces == 0u);
+    BOOST_TEST(r.validity->flipped_faces == 0u);
   }
   // no seams on a closed mesh: not a disk
   Mesh closed = spiky;

@@ -296,13 +296,13 @@ BOOST_AUTO_TEST_CASE(better_than_the_linear_methods)
     if(num_faces(m) > 10000 || file.find("maze") != std::string::npos) continue;
     BOOST_TEST_MESSAGE(file);
     Uv uv = fresh_uv(m), linear = fresh_uv(m, "v:linear");
-    BOOST_REQUIRE(MP::lscm(m, linear));
+    BOOST_REQUIRE(uv_written(MP::lscm(m, linear)));
     const double lscm_mips = MP::distortion_metrics(m, linear).mips.mean;
     double best_linear_stretch = MP::distortion_metrics(m, linear).l2_stretch.rms;
-    BOOST_REQUIRE(MP::discrete_conformal_map(m, linear, MP::parameters::conformal_weight(0.5)));
+    BOOST_REQUIRE(uv_written(MP::discrete_conformal_map(m, linear, MP::parameters::conformal_weight(0.5))));
     best_linear_stretch = std::min(best_linear_stretch, MP::distortion_metrics(m, linear).l2_stretch.rms);
     auto barycentric = [&](const auto& w) {
-      if(MP::barycentric_map(m, linear, MP::parameters::weights(w)))
+      if(uv_written(MP::barycentric_map(m, linear, MP::parameters::weights(w))))
         best_linear_stretch = std::min(best_linear_stretch, MP::distortion_metrics(m, linear).l2_stretch.rms);
     };
     barycentric(MP::Uniform_weights{});
@@ -331,15 +331,16 @@ BOOST_AUTO_TEST_CASE(border_barrier_prevents_overlaps)
   Uv uv = fresh_uv(m);
   const MP::Distortion_result free_border =
     MP::minimize_distortion(m, uv, MP::Symmetric_dirichlet_energy{}, MP::parameters::prevent_border_overlaps(false));
-  BOOST_TEST(bool(free_border), free_border.message());
+  // overlapping: the uv are written, and the status says the map is not valid
+  BOOST_TEST((free_border.status() == MP::Status::Invalid_map), free_border.message());
   BOOST_TEST(free_border.is_locally_injective());
-  BOOST_REQUIRE(free_border.border_intersections.has_value());
-  BOOST_TEST(*free_border.border_intersections > 0u);
+  BOOST_REQUIRE(free_border.validity->border_intersections.has_value());
+  BOOST_TEST(*free_border.validity->border_intersections > 0u);
   BOOST_TEST(!free_border.is_bijective());
   const MP::Distortion_result kept = run_checked(m, uv, MP::Symmetric_dirichlet_energy{});
   BOOST_TEST(bool(kept), kept.message());
   BOOST_TEST(kept.is_bijective());
-  BOOST_TEST(*kept.border_intersections == 0u);
+  BOOST_TEST(*kept.validity->border_intersections == 0u);
   BOOST_TEST_MESSAGE("ramp: energy " << free_border.energy << " overlapping, " << kept.energy << " bijective");
   BOOST_TEST(kept.energy >= free_border.energy * (1 - 1e-6)); // the constraint costs something
 }

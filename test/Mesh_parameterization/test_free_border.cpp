@@ -76,7 +76,7 @@ double similarity_distance(const Mesh& m, const Uv& a, const Uv& b)
 void check_isometric_up_to_scale(const Mesh& m, const Uv& uv, const MP::Result& r, double tol)
 {
   BOOST_REQUIRE_MESSAGE(bool(r), r.message());
-  BOOST_TEST(*r.flipped_faces == 0u);
+  BOOST_TEST(r.validity->flipped_faces == 0u);
   BOOST_TEST(r.is_bijective());
   const auto d = MP::distortion_metrics(m, uv);
   BOOST_TEST(d.conformal_distortion.max - 1 < tol);
@@ -146,8 +146,8 @@ BOOST_AUTO_TEST_CASE(lscm_and_dcp_agree)
     BOOST_REQUIRE(num_faces(m) > 0u);
     Uv a = fresh_uv(m);
     auto b = m.add_property_map<vertex_descriptor, Point_2>("v:uv2", Point_2(0, 0)).first;
-    BOOST_REQUIRE(MP::lscm(m, a));
-    BOOST_REQUIRE(MP::discrete_conformal_map(m, b));
+    BOOST_REQUIRE(uv_written(MP::lscm(m, a)));
+    BOOST_REQUIRE(uv_written(MP::discrete_conformal_map(m, b)));
     BOOST_TEST(similarity_distance(m, a, b) < 1e-8, file);
     // with the same pins, not even a similarity apart
     BOOST_TEST(max_uv_difference(m, a, b) < 1e-8 * uv_size(m, a), file);
@@ -171,38 +171,38 @@ BOOST_AUTO_TEST_CASE(hermitian_and_real_systems_give_the_same_uv)
       Uv real = fresh_uv(m);
       auto herm = m.add_property_map<vertex_descriptor, Point_2>("v:uv2", Point_2(0, 0)).first;
       const MP::Result a = MP::lscm(m, real, MP::parameters::solver(Plain_ldlt{}));
-      BOOST_REQUIRE_MESSAGE(bool(a), a.message());
+      BOOST_REQUIRE(uv_written(a));
       BOOST_TEST(a.solver == "plain LDLT");
       BOOST_TEST(a.unknowns == 2 * num_vertices(m));
       const double tol = 1e-9 * uv_size(m, real);
       MP::Default_solver supernodal;
       supernodal.hermitian_supernodal_threshold = 1;
       const MP::Result b = MP::lscm(m, herm, MP::parameters::solver(MP::Eigen_simplicial_ldlt{}));
-      BOOST_REQUIRE_MESSAGE(bool(b), b.message());
+      BOOST_REQUIRE(uv_written(b));
       BOOST_TEST(b.solver == "Eigen SimplicialLDLT (complex Hermitian)");
       BOOST_TEST(b.unknowns == num_vertices(m));
       BOOST_TEST(b.nonzeros == num_vertices(m) + num_edges(m)); // the lower triangle
       BOOST_TEST(max_uv_difference(m, real, herm) < tol);
-      BOOST_TEST(*b.flipped_faces == *a.flipped_faces);
+      BOOST_TEST(b.validity->flipped_faces == a.validity->flipped_faces);
       const MP::Result c = MP::lscm(m, herm, MP::parameters::solver(supernodal));
-      BOOST_REQUIRE_MESSAGE(bool(c), c.message());
+      BOOST_REQUIRE(uv_written(c));
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
       BOOST_TEST(c.solver == "CHOLMOD supernodal LLT (complex Hermitian)");
 #endif
       BOOST_TEST(max_uv_difference(m, real, herm) < tol);
       // the default solver picks one of the two by the fill of the factor
       const MP::Result by_default = MP::lscm(m, herm);
-      BOOST_REQUIRE_MESSAGE(bool(by_default), by_default.message());
+      BOOST_REQUIRE(uv_written(by_default));
       BOOST_TEST((by_default.solver == b.solver || by_default.solver == c.solver), by_default.solver);
       BOOST_TEST(max_uv_difference(m, real, herm) < tol);
       // the discrete conformal map assembles the same energy from the cotangents and the border
-      BOOST_REQUIRE(MP::discrete_conformal_map(m, herm));
+      BOOST_REQUIRE(uv_written(MP::discrete_conformal_map(m, herm)));
       BOOST_TEST(max_uv_difference(m, real, herm) < tol);
-      BOOST_REQUIRE(MP::discrete_conformal_map(m, real, MP::parameters::solver(Plain_ldlt{})));
+      BOOST_REQUIRE(uv_written(MP::discrete_conformal_map(m, real, MP::parameters::solver(Plain_ldlt{}))));
       BOOST_TEST(max_uv_difference(m, real, herm) < tol);
       // the intrinsic mix is not symmetric: the real system, by LU
       const MP::Result d = MP::discrete_conformal_map(m, herm, MP::parameters::conformal_weight(0.5));
-      BOOST_REQUIRE_MESSAGE(bool(d), d.message());
+      BOOST_REQUIRE(uv_written(d));
       BOOST_TEST(d.solver.find("Hermitian") == std::string::npos);
       BOOST_TEST(d.unknowns == 2 * num_vertices(m));
     }
@@ -327,13 +327,14 @@ BOOST_AUTO_TEST_CASE(results_report_what_the_judges_find)
     if(num_faces(m) == 0u) continue; // not a valid polygon mesh for CGAL's reader
     Uv uv = fresh_uv(m);
     const MP::Result r = MP::lscm(m, uv);
-    BOOST_TEST_REQUIRE(bool(r), name << ": " << r.message());
+    BOOST_TEST_REQUIRE(uv_written(r), name);
     const auto v = MP::check_uv_validity(m, uv);
-    BOOST_TEST(*r.flipped_faces == v.flipped_faces.size(), name);
-    BOOST_TEST(*r.overlapping_face_pairs == v.overlaps.size(), name);
-    BOOST_TEST_MESSAGE(name << ": " << num_faces(m) << " faces, " << *r.flipped_faces << " flipped, "
-                            << *r.overlapping_face_pairs << " overlapping pairs");
-    if(name == "camelhead.off") BOOST_TEST(*r.flipped_faces == 0u); // CGAL's LSCM flips > 5000 here
+    BOOST_TEST(bool(r) == v.is_bijective(), name);
+    BOOST_TEST(r.validity->flipped_faces == v.flipped_faces.size(), name);
+    BOOST_TEST(*r.validity->overlapping_face_pairs == v.overlaps.size(), name);
+    BOOST_TEST_MESSAGE(name << ": " << num_faces(m) << " faces, " << r.validity->flipped_faces << " flipped, "
+                            << *r.validity->overlapping_face_pairs << " overlapping pairs");
+    if(name == "camelhead.off") BOOST_TEST(r.validity->flipped_faces == 0u); // CGAL's LSCM flips > 5000 here
   }
 }
 
@@ -449,7 +450,7 @@ BOOST_AUTO_TEST_CASE(several_border_loops)
   const MP::Result r = MP::lscm(m, uv);
   BOOST_REQUIRE_MESSAGE(bool(r), r.message());
   BOOST_TEST(r.is_bijective());
-  BOOST_TEST(*r.border_intersections == 0u);
+  BOOST_TEST(*r.validity->border_intersections == 0u);
 }
 
 // The same function templates on a Polyhedron_3 (same uv as on the Surface_mesh) and on a
@@ -506,9 +507,9 @@ BOOST_AUTO_TEST_CASE(polyhedron_and_seam_mesh)
   }
   BOOST_TEST(doubled == 5u);
   BOOST_TEST(spread < 1e-10); // the layout is about 8 wide
-  BOOST_TEST_MESSAGE("slit grid: " << *rs.border_intersections << " border intersections, "
-                                   << *rs.overlapping_face_pairs << " overlapping pairs at rounding level");
-  BOOST_TEST(*rs.flipped_faces == 0u);
+  BOOST_TEST_MESSAGE("slit grid: " << *rs.validity->border_intersections << " border intersections, "
+                                   << *rs.validity->overlapping_face_pairs << " overlapping pairs at rounding level");
+  BOOST_TEST(rs.validity->flipped_faces == 0u);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -93,7 +93,9 @@ Erased_weights<G, W::is_symmetric> erase(const W& w)
 
 // printable forms of a status and of an optional count (-1: not computed)
 std::string status_name(const MP::Result& r) { return std::string(MP::to_string(r.status())); }
-long count(const std::optional<std::size_t>& n) { return n ? long(*n) : -1L; }
+// the flipped and degenerate uv faces of a checked result, -1 when it was not checked
+long flipped(const MP::Result& r) { return r.validity ? long(r.validity->flipped_faces) : -1L; }
+long degenerate(const MP::Result& r) { return r.validity ? long(r.validity->degenerate_uv_faces) : -1L; }
 
 struct Run
 {
@@ -200,10 +202,10 @@ void check_against_reference(const std::string& type, const W& w, const Run& r)
     BOOST_TEST(status_name(r.result) == status_name(ref.result), r.result.message());
     if(!r.result || !ref.result) return;
     if constexpr(is_positive<W>) {
-      BOOST_TEST(count(r.result.flipped_faces) == 0);
-      BOOST_TEST(count(r.result.degenerate_uv_faces) == 0);
+      BOOST_TEST(flipped(r.result) == 0);
+      BOOST_TEST(degenerate(r.result) == 0);
     }
-    BOOST_TEST(count(r.result.flipped_faces) == count(ref.result.flipped_faces));
+    BOOST_TEST(flipped(r.result) == flipped(ref.result));
     BOOST_REQUIRE_EQUAL(r.uv.size(), ref.uv.size());
     double max_diff = 0;
     for(std::size_t i = 0; i < r.uv.size(); ++i)
@@ -361,8 +363,8 @@ BOOST_AUTO_TEST_CASE(seam_mesh_with_slit)
         seam, uv,
         MP::parameters::weights(erase<Seam>(weights)).border_shape(MP::Circle_border{}).border_halfedge(shb));
       BOOST_TEST_REQUIRE(bool(r), r.message());
-      BOOST_TEST(count(r.flipped_faces) == 0);
-      BOOST_TEST(count(r.degenerate_uv_faces) == 0);
+      BOOST_TEST(flipped(r) == 0);
+      BOOST_TEST(degenerate(r) == 0);
       // each slit vertex but the tip is two Seam_mesh vertices, at different points of the
       // circle; the tip is one, on the circle too
       for(std::size_t k = 0; k < path.size(); ++k) {
@@ -386,6 +388,46 @@ BOOST_AUTO_TEST_CASE(seam_mesh_with_slit)
     }
   };
   std::apply([&](const auto&... w) { (check(w), ...); }, positive_weights);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The package's named parameters are CGAL's: they chain in either order with CGAL's own, and a
+// function reads each of them wherever it is in the chain.
+BOOST_AUTO_TEST_SUITE(named_parameters)
+
+BOOST_AUTO_TEST_CASE(chain_with_cgals_in_either_order)
+{
+  Mesh m = read_mesh(data_file("nefertiti.off"));
+  BOOST_REQUIRE(num_faces(m) > 0u);
+  // a vertex point map that moves the mesh: the map must differ from the default's
+  auto moved = m.add_property_map<vertex_descriptor, Point_3>("v:moved").first;
+  for(auto v : vertices(m)) moved[v] = Point_3(2 * m.point(v).x(), m.point(v).y(), m.point(v).z());
+  auto fim = get(CGAL::face_index, m);
+  auto a = m.add_property_map<vertex_descriptor, Point_2>("v:a").first;
+  auto b = m.add_property_map<vertex_descriptor, Point_2>("v:b").first;
+  auto c = m.add_property_map<vertex_descriptor, Point_2>("v:c").first;
+  // CGAL's first, then the package's
+  const MP::Result ra = MP::barycentric_map(m, a, CGAL::parameters::vertex_point_map(moved).check_validity(false)
+                                                    .weights(MP::Discrete_harmonic_weights{}));
+  // the package's first, then CGAL's
+  const MP::Result rb = MP::barycentric_map(m, b, MP::parameters::check_validity(false).face_index_map(fim)
+                                                    .vertex_point_map(moved).weights(MP::Discrete_harmonic_weights{}));
+  const MP::Result rc = MP::barycentric_map(m, c, MP::parameters::weights(MP::Discrete_harmonic_weights{}));
+  BOOST_TEST_REQUIRE(bool(ra), ra.message());
+  BOOST_TEST_REQUIRE(bool(rb), rb.message());
+  BOOST_TEST_REQUIRE(bool(rc), rc.message());
+  BOOST_TEST(!ra.validity.has_value()); // check_validity(false) was read
+  BOOST_TEST(!rb.validity.has_value());
+  BOOST_TEST(rc.validity.has_value());
+  double ab = 0, ac = 0;
+  for(auto v : vertices(m)) {
+    ab = std::max(ab, std::sqrt(CGAL::squared_distance(a[v], b[v])));
+    ac = std::max(ac, std::sqrt(CGAL::squared_distance(a[v], c[v])));
+  }
+  BOOST_TEST(ab < 1e-12);  // the same options, in other orders
+  BOOST_TEST(ac > 1e-3);   // the moved points were used (cotangent weights change with them)
+  BOOST_TEST(ra.method == rc.method);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -5,7 +5,10 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Mesh_parameterization/result.h>
 #include <CGAL/Mesh_parameterization/solvers/eigen_solvers.h>
+
+#include <boost/test/tools/assertion_result.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -35,6 +38,17 @@ struct Plain_ldlt
   bool solve(const Dense_matrix& B, Dense_matrix& X) { return ldlt.solve(B, X); }
   std::string_view name() const { return "plain LDLT"; }
 };
+
+// A method ran to its end and wrote its uv: a success, or a map its validity check found not
+// valid (Status::Invalid_map). Either way the status must agree with the verdict.
+inline boost::test_tools::assertion_result uv_written(const CGAL::Mesh_parameterization::Result& r)
+{
+  using CGAL::Mesh_parameterization::Status;
+  boost::test_tools::assertion_result ok(r.status() == Status::Success || r.status() == Status::Invalid_map);
+  if(ok && r.validity && (r.status() == Status::Success) != r.validity->is_valid()) ok = false;
+  if(!ok) ok.message() << r.status() << ": " << r.message();
+  return ok;
+}
 
 // a mesh of the bundled data/ folder
 inline std::string data_file(const std::string& name) { return std::string(MP_TEST_DATA_DIR) + "/" + name; }

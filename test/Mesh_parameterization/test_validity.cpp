@@ -468,15 +468,15 @@ BOOST_AUTO_TEST_CASE(results_of_methods_carry_the_verdict)
   BOOST_REQUIRE(full);
   BOOST_TEST(full.is_locally_injective());
   BOOST_TEST(full.is_bijective());
-  BOOST_TEST(*full.border_intersections == 0u);
-  BOOST_TEST(*full.overlapping_face_pairs == 0u);
-  BOOST_TEST(*full.non_injective_vertices == 0u);
+  BOOST_TEST(*full.validity->border_intersections == 0u);
+  BOOST_TEST(*full.validity->overlapping_face_pairs == 0u);
+  BOOST_TEST(full.validity->non_injective_vertices == 0u);
   const MP::Result local = MP::barycentric_map(m, uv, MP::parameters::check_validity(MP::Validity_check::local));
   BOOST_TEST(local.is_locally_injective());
-  BOOST_TEST(!local.overlapping_face_pairs.has_value());
+  BOOST_TEST(!local.validity->overlapping_face_pairs.has_value());
   BOOST_TEST(!local.is_bijective()); // not checked, so not claimed
   const MP::Result none = MP::barycentric_map(m, uv, MP::parameters::check_validity(false));
-  BOOST_TEST(!none.flipped_faces.has_value());
+  BOOST_TEST(!none.validity.has_value());
   BOOST_TEST(!none.is_locally_injective());
 }
 

@@ -16,12 +16,12 @@
 
 namespace unwrap {
 
-MP::Result cut_into_disk(const Mesh& mesh, const std::string& how, Cut_mesh& out)
+MP::Outcome cut_into_disk(const Mesh& mesh, const std::string& how, Cut_mesh& out)
 {
   using Halfedge = Mesh::Halfedge_index;
   auto seams = get(CGAL::dynamic_edge_property_t<bool>(), mesh);
   out.cut = MP::cut_graph(mesh, seams);
-  if(!out.cut) return out.cut;
+  if(!out.cut) return out.cut.outcome;
   if(how == "gu" || how == "seamster") {
     // lengthen the tree cut towards the worst stretch while it helps, or to the most curved stars
     const MP::Cut_result tree = out.cut;
@@ -31,7 +31,7 @@ MP::Result cut_into_disk(const Mesh& mesh, const std::string& how, Cut_mesh& out
       std::vector<Mesh::Vertex_index> extremities;
       out.cut = MP::seamster_cut(mesh, seams, extremities);
     }
-    if(!out.cut) return out.cut;
+    if(!out.cut) return out.cut.outcome;
     out.cut.genus = tree.genus;
     out.cut.border_loops = tree.border_loops;
     out.cut.border_length = tree.border_length - 2 * tree.cut_length + 2 * out.cut.cut_length;
@@ -84,7 +84,7 @@ MP::Result cut_into_disk(const Mesh& mesh, const std::string& how, Cut_mesh& out
     }
     ++i;
   }
-  return out.cut;
+  return out.cut.outcome;
 }
 
 } // namespace unwrap

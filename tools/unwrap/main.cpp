@@ -612,7 +612,7 @@ int run(int argc, char** argv)
     const bool cutting = cl.cut != "none";
     if(cutting) {
       progress.phase("cutting into a disk");
-      if(const MP::Result c = cut_into_disk(mesh, cl.cut, cut); !c)
+      if(const MP::Outcome c = cut_into_disk(mesh, cl.cut, cut); !c)
         fail(exit_code_of(c.status()), cl.input + ": " + c.message());
       lap("cut");
       cut_json.add("method", cl.cut)
@@ -646,7 +646,7 @@ int run(int argc, char** argv)
       if(!unwrapped.is_border(h))
         put(corner_uv, cutting ? cut.original[std::size_t(h)] : h, get(uv, target(h, unwrapped)));
   }
-  for(const auto& t : result.timings) seconds.emplace_back(t.first, t.second);
+  for(const auto& t : result.outcome.timings) seconds.emplace_back(t.first, t.second);
   clock = std::chrono::steady_clock::now();
 
   // judge

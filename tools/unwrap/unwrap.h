@@ -135,7 +135,7 @@ struct Cut_mesh
 
 /// Cuts `mesh` into a disk (cut.cpp), `how` being "tree" (cut_graph()), "gu" (then
 /// distortion_driven_cut()) or "seamster" (then seamster_cut()); on failure the status of the cut.
-MP::Result cut_into_disk(const Mesh& mesh, const std::string& how, Cut_mesh& out);
+MP::Outcome cut_into_disk(const Mesh& mesh, const std::string& how, Cut_mesh& out);
 
 } // namespace unwrap
 

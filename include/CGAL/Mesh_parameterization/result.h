@@ -5,7 +5,9 @@
 #define CGAL_MESH_PARAMETERIZATION_RESULT_H
 
 /// \file result.h
-/// The status, message and figures that every method of the package returns.
+/// What every function of the package returns: an `Outcome` (a status, a message and the time of
+/// each phase), alone or as the `outcome` member of a result that holds what the function
+/// computed (`Result` for a uv map, `Cut_result` for seams, ...).
 
 #include <chrono>
 #include <cstddef>
@@ -45,8 +47,12 @@ enum class Status {
   Unreadable_input,       ///< a file could not be read as a polygon mesh
   Not_converged,          ///< an iterative method stopped at its maximum number of iterations
                           ///< before reaching its tolerance; the uv of the last iterate are written
-  Non_positive_angle      ///< an angle-space method reached an angle outside (0, π): the faces
+  Non_positive_angle,     ///< an angle-space method reached an angle outside (0, π): the faces
                           ///< would flip, so no uv are written
+  Invalid_map             ///< the uv map was computed and written, but the validity check that was
+                          ///< asked for (named parameter `check_validity`) found it is not valid:
+                          ///< flipped or degenerate faces, folds, or, with the full check, border
+                          ///< self-intersections or overlapping faces; the message gives the counts
 };
 
 /// \ingroup PkgMeshParameterizationResult
@@ -76,6 +82,7 @@ inline std::string_view to_string(Status s)
     case Status::Unreadable_input: return "unreadable-input";
     case Status::Not_converged: return "not-converged";
     case Status::Non_positive_angle: return "non-positive-angle";
+    case Status::Invalid_map: return "invalid-map";
   }
   return "unknown";
 }
@@ -85,15 +92,17 @@ inline std::string_view to_string(Status s)
 inline std::ostream& operator<<(std::ostream& os, Status s) { return os << to_string(s); }
 
 /// \ingroup PkgMeshParameterizationResult
-/// The outcome of a parameterization method: a status, a human-readable message and the figures
-/// of the run. Converts to `true` exactly when the status is `Status::Success`.
-class Result
+/// The part of every result that says how the call went: a status, a message and the wall-clock
+/// time of each phase. Converts to `true` exactly when the status is `Status::Success`. Functions
+/// that compute nothing but a verdict (input checks, file readers) return it alone; the others
+/// return a result with an `outcome` member.
+class Outcome
 {
 public:
-  /// a successful result with no figures
-  Result() = default;
-  /// a result with status `s` and message `m`
-  Result(Status s, std::string m) : status_(s), message_(std::move(m)) {}
+  /// a success
+  Outcome() = default;
+  /// an outcome with status `s` and message `m`
+  Outcome(Status s, std::string m) : status_(s), message_(std::move(m)) {}
 
   /// the status
   Status status() const { return status_; }
@@ -101,6 +110,107 @@ public:
   const std::string& message() const { return message_; }
   /// `true` if and only if `status() == Status::Success`
   explicit operator bool() const { return status_ == Status::Success; }
+  /// sets the status and message, keeping the timings gathered so far
+  Outcome& fail(Status s, std::string m)
+  {
+    status_ = s;
+    message_ = std::move(m);
+    return *this;
+  }
+
+  /// wall-clock time of each phase, in seconds, in the order they ran
+  std::vector<std::pair<std::string, double>> timings;
+  /// total time of all phases, in seconds
+  double total_time() const
+  {
+    double t = 0;
+    for(const auto& p : timings) t += p.second;
+    return t;
+  }
+
+private:
+  Status status_ = Status::Success;
+  std::string message_ = "success";
+};
+
+/// \ingroup PkgMeshParameterizationResult
+/// Writes the status and message of an outcome.
+inline std::ostream& operator<<(std::ostream& os, const Outcome& o)
+{
+  return os << o.status() << ": " << o.message();
+}
+
+/// \ingroup PkgMeshParameterizationResult
+/// The accessors that every result class with an `Outcome outcome` member offers, so that
+/// `if(!r) std::cerr << r.message();` reads the same for all of them.
+template <typename Derived>
+class Outcome_accessors
+{
+public:
+  /// the status of the outcome
+  Status status() const { return self().outcome.status(); }
+  /// the message of the outcome
+  const std::string& message() const { return self().outcome.message(); }
+  /// `true` if and only if `status() == Status::Success`
+  explicit operator bool() const { return bool(self().outcome); }
+  /// total time of all phases, in seconds
+  double total_time() const { return self().outcome.total_time(); }
+
+private:
+  const Derived& self() const { return static_cast<const Derived&>(*this); }
+};
+
+/// \ingroup PkgMeshParameterizationResult
+/// The counts found by the validity check of a method's result (named parameter
+/// `check_validity`, see `check_uv_validity()`). The last two are only known after the full check.
+struct Validity_counts
+{
+  /// number of faces whose uv orientation is opposite to the majority's
+  std::size_t flipped_faces = 0;
+  /// number of faces whose uv corners are collinear
+  std::size_t degenerate_uv_faces = 0;
+  /// number of vertices around which the well oriented faces wind more than once
+  std::size_t non_injective_vertices = 0;
+  /// number of pairs of uv border segments that cross, touch or overlap (full check only)
+  std::optional<std::size_t> border_intersections;
+  /// number of pairs of faces whose uv triangles overlap (full check only; a lower bound if the
+  /// search stopped at `maximum_overlaps`)
+  std::optional<std::size_t> overlapping_face_pairs;
+
+  /// `true` if no face is flipped or degenerate in uv and no vertex has a fan that winds more
+  /// than once
+  bool is_locally_injective() const
+  {
+    return flipped_faces == 0 && degenerate_uv_faces == 0 && non_injective_vertices == 0;
+  }
+  /// `true` if the full check ran, the map is locally injective and no faces overlap (as
+  /// `Uv_validity::is_bijective()`)
+  bool is_bijective() const
+  {
+    return is_locally_injective() && overlapping_face_pairs && *overlapping_face_pairs == 0;
+  }
+  /// `true` if the map passed the check that ran: bijective after the full check, locally
+  /// injective after the local one
+  bool is_valid() const { return overlapping_face_pairs ? is_bijective() : is_locally_injective(); }
+};
+
+/// \ingroup PkgMeshParameterizationResult
+/// The result of a method that computes a uv map: its `outcome` and the figures of the run
+/// (solver, size of the system, iterations) and, when it was checked, the validity verdict.
+/// Converts to `true` exactly when the status is `Status::Success`; a map that was checked and
+/// found not valid has `Status::Invalid_map`, and its uv are written.
+class Result : public Outcome_accessors<Result>
+{
+public:
+  /// a successful result with no figures
+  Result() = default;
+  /// a result with status `s` and message `m`
+  Result(Status s, std::string m) : outcome(s, std::move(m)) {}
+  /// a result with this outcome and no figures
+  Result(Outcome o) : outcome(std::move(o)) {}
+
+  /// the status, the message and the timings
+  Outcome outcome;
 
   /// \name Figures
   /// @{
@@ -108,8 +218,6 @@ public:
   std::string solver;
   /// name of the method (e.g. `"barycentric map, mean value weights"`)
   std::string method;
-  /// wall-clock time of each phase, in seconds, in the order they ran
-  std::vector<std::pair<std::string, double>> timings;
   /// number of free (unknown) vertices of the linear system
   std::size_t unknowns = 0;
   /// number of non-zero entries of the matrix that was factored
@@ -119,72 +227,41 @@ public:
   /// number of negative weights (interior vertex, neighbour) pairs; negative weights are allowed
   /// by the discrete harmonic and Wachspress coordinates and may fold the map (course §3.3)
   std::size_t negative_weights = 0;
-  /// \name Validity
-  /// Filled when validity was checked (named parameter `check_validity`, see
-  /// `check_uv_validity()`); empty otherwise.
-  /// @{
-  /// number of faces whose uv orientation is opposite to the majority's
-  std::optional<std::size_t> flipped_faces;
-  /// number of faces whose uv corners are collinear
-  std::optional<std::size_t> degenerate_uv_faces;
-  /// number of vertices around which the well oriented faces wind more than once
-  std::optional<std::size_t> non_injective_vertices;
-  /// number of pairs of uv border segments that cross, touch or overlap (full check only)
-  std::optional<std::size_t> border_intersections;
-  /// number of pairs of faces whose uv triangles overlap (full check only; a lower bound if the
-  /// search stopped at `maximum_overlaps`)
-  std::optional<std::size_t> overlapping_face_pairs;
   /// @}
 
-  /// total time of all phases, in seconds
-  double total_time() const
-  {
-    double t = 0;
-    for(const auto& p : timings) t += p.second;
-    return t;
-  }
-  /// `true` if validity was checked and no face is flipped or degenerate in uv, and no vertex
-  /// has a fan that winds more than once
-  bool is_locally_injective() const
-  {
-    return flipped_faces && degenerate_uv_faces && *flipped_faces == 0 && *degenerate_uv_faces == 0 &&
-           non_injective_vertices && *non_injective_vertices == 0;
-  }
-  /// `true` if the full validity check ran, the map is locally injective and no faces overlap
-  bool is_bijective() const
-  {
-    return is_locally_injective() && overlapping_face_pairs && *overlapping_face_pairs == 0;
-  }
+  /// the verdict of the validity check, empty when the check was not asked for
+  /// (`check_validity(Validity_check::none)`)
+  std::optional<Validity_counts> validity;
+
+  /// `true` if validity was checked and the map is locally injective
+  bool is_locally_injective() const { return validity && validity->is_locally_injective(); }
+  /// `true` if the full validity check ran and the map is bijective
+  bool is_bijective() const { return validity && validity->is_bijective(); }
 
   /// sets the status and message, keeping the figures gathered so far
   Result& fail(Status s, std::string m)
   {
-    status_ = s;
-    message_ = std::move(m);
+    outcome.fail(s, std::move(m));
     return *this;
   }
-
-private:
-  Status status_ = Status::Success;
-  std::string message_ = "success";
 };
 
 namespace internal {
 
-// Measures the phases of a run into Result::timings.
+// Measures the phases of a run into the timings of an outcome.
 class Phase_timer
 {
 public:
-  explicit Phase_timer(Result& r) : r_(r), start_(std::chrono::steady_clock::now()) {}
+  explicit Phase_timer(Outcome& o) : o_(o), start_(std::chrono::steady_clock::now()) {}
   void lap(std::string name)
   {
     const auto now = std::chrono::steady_clock::now();
-    r_.timings.emplace_back(std::move(name), std::chrono::duration<double>(now - start_).count());
+    o_.timings.emplace_back(std::move(name), std::chrono::duration<double>(now - start_).count());
     start_ = now;
   }
 
 private:
-  Result& r_;
+  Outcome& o_;
   std::chrono::steady_clock::time_point start_;
 };
 

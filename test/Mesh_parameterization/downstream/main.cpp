@@ -31,7 +31,7 @@ int main(int argc, char** argv)
   };
 
   const MP::Result r = MP::barycentric_map(mesh, uv);
-  std::cout << r.message() << ", " << r.solver << ", flipped faces: " << r.flipped_faces.value_or(0) << '\n';
+  std::cout << r.message() << ", " << r.solver << ", flipped faces: " << (r.validity ? r.validity->flipped_faces : 0) << '\n';
   check(bool(r), "barycentric_map failed");
   check(r.is_bijective(), "the mean value map onto a circle is not reported bijective");
   // the border is on the unit circle

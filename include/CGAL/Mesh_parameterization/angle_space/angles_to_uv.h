@@ -74,8 +74,8 @@ Result angles_to_uv(const TriangleMesh& tm, const CornerAngleMap& angles, UvMap 
   Result r;
   r.method = "angles to uv (least squares conformal)";
   {
-    internal::Phase_timer timer(r);
-    if(Result c = check_input_mesh(tm, Topology_requirement::Has_border, np); !c) return r.fail(c.status(), c.message());
+    internal::Phase_timer timer(r.outcome);
+    if(Outcome c = check_input_mesh(tm, Topology_requirement::Has_border, np); !c) return r.fail(c.status(), c.message());
     for(auto h : halfedges(tm)) {
       if(is_border(h, tm)) continue;
       const double a = CGAL::to_double(get(angles, h));
@@ -85,7 +85,7 @@ Result angles_to_uv(const TriangleMesh& tm, const CornerAngleMap& angles, UvMap 
     timer.lap("input checks");
   }
   internal::solve_uv_from_angles(tm, angles, uv, np, r);
-  return r;
+  return internal::conclude_validity(r);
 }
 
 } // namespace Mesh_parameterization

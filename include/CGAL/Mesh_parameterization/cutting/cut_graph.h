@@ -35,16 +35,22 @@ namespace Mesh_parameterization {
 
 /// \ingroup PkgMeshParameterizationCutting
 /// What `cut_graph()` did: its status, and the size of the cut.
-struct Cut_result : Result
+struct Cut_result : Outcome_accessors<Cut_result>
 {
+  Outcome outcome;             ///< the status, the message and the timings
+  std::string method;          ///< name of the cut (e.g. `"cut graph (tree-cotree, pruned)"`)
   std::size_t cut_edges = 0;   ///< edges marked as seams
   double cut_length = 0;       ///< their total 3D length
   double border_length = 0;    ///< length of the one border of the cut mesh: the original borders plus both sides of every seam
   std::size_t genus = 0;       ///< genus of the input
   std::size_t border_loops = 0;///< border loops of the input
+  std::size_t steps = 0;       ///< what the cut did step by step: `cut_graph()`, the seam chains it
+                               ///< shortened; `distortion_driven_cut()`, the paths it added;
+                               ///< `seamster_cut()`, the extremities it joined
 
   Cut_result() = default;
-  Cut_result(Result r) : Result(std::move(r)) {}
+  /// a result with this outcome and no figures
+  Cut_result(Outcome o) : outcome(std::move(o)) {}
 };
 
 namespace internal {
@@ -270,9 +276,9 @@ Cut_result cut_graph(const TriangleMesh& tm, SeamEdgeMap seams,
                                                       get_const_property_map(CGAL::vertex_point, tm));
   Cut_result r;
   r.method = "cut graph (tree-cotree, pruned)";
-  internal::Phase_timer timer(r);
+  internal::Phase_timer timer(r.outcome);
   for(auto e : edges(tm)) put(seams, e, false);
-  if(Result c = check_input_mesh(tm, Topology_requirement::Any, np); !c) return Cut_result(c);
+  if(Outcome c = check_input_mesh(tm, Topology_requirement::Any, np); !c) return Cut_result(c);
   timer.lap("input checks");
 
   // topology of the input
@@ -371,7 +377,7 @@ Cut_result cut_graph(const TriangleMesh& tm, SeamEdgeMap seams,
     if(get(in_cut, h) && !CGAL::is_border(e, tm)) put(seams, e, true);
   }
   // 4. shortened: the chains between branch points become shortest paths where that keeps a disk
-  r.iterations = internal::shorten_cut_chains(tm, vpm, seams);
+  r.steps = internal::shorten_cut_chains(tm, vpm, seams);
   timer.lap("shortening");
   for(auto e : edges(tm))
     if(get(seams, e)) {

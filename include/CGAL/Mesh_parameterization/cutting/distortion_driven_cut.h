@@ -79,14 +79,14 @@ Cut_result distortion_driven_cut(const TriangleMesh& tm, SeamEdgeMap seams, std:
   const double stretch_target = double(choose_parameter(get_parameter(np, internal_np::tolerance), 1.));
   Cut_result r;
   r.method = "distortion-driven cut (Gu et al. 2002)";
-  internal::Phase_timer timer(r);
+  internal::Phase_timer timer(r.outcome);
   worst_stretch.clear();
-  if(Result c = check_input_mesh(tm, Topology_requirement::Any, np); !c) return Cut_result(c);
+  if(Outcome c = check_input_mesh(tm, Topology_requirement::Any, np); !c) return Cut_result(c);
 
   auto face_stretch = internal::face_map<double>(tm, 0.);
   double worst = internal::worst_stretch_after_cut(tm, seams, face_stretch);
   if(!std::isfinite(worst))
-    return Cut_result(Result(Status::Invalid_option, "the seams do not cut the mesh into a disk"));
+    return Cut_result(Outcome(Status::Invalid_option, "the seams do not cut the mesh into a disk"));
   worst_stretch.push_back(worst);
   auto predecessor = internal::vertex_map<vertex_descriptor>(tm, GTr::null_vertex());
   auto distance = internal::vertex_map<double>(tm, 0.);
@@ -123,7 +123,7 @@ Cut_result distortion_driven_cut(const TriangleMesh& tm, SeamEdgeMap seams, std:
       worst = after;
       worst_stretch.push_back(worst);
       for(auto f : faces(tm)) put(face_stretch, f, get(trial, f));
-      ++r.iterations;
+      ++r.steps;
     }
     if(!improved) break;
   }

@@ -77,14 +77,14 @@ Cut_result seamster_cut(const TriangleMesh& tm, SeamEdgeMap seams,
   const double threshold = double(choose_parameter(get_parameter(np, internal_np::tolerance), std::numbers::pi / 2));
   Cut_result r;
   r.method = "Seamster cut (Sheffer & Hart 2002)";
-  internal::Phase_timer timer(r);
+  internal::Phase_timer timer(r.outcome);
   extremities.clear();
-  if(Result c = check_input_mesh(tm, Topology_requirement::Any, np); !c) return Cut_result(c);
+  if(Outcome c = check_input_mesh(tm, Topology_requirement::Any, np); !c) return Cut_result(c);
   if(!(most >= 0) || !(threshold > 0))
-    return Cut_result(Result(Status::Invalid_option, "the number of extremities and the curvature must be positive"));
+    return Cut_result(Outcome(Status::Invalid_option, "the number of extremities and the curvature must be positive"));
 
   if(!internal::seams_make_a_disk(tm, seams))
-    return Cut_result(Result(Status::Invalid_option, "the seams do not cut the mesh into a disk"));
+    return Cut_result(Outcome(Status::Invalid_option, "the seams do not cut the mesh into a disk"));
   auto on_cut = internal::vertex_map<bool>(tm, false);
   internal::mark_cut_vertices(tm, seams, on_cut);
 
@@ -130,7 +130,7 @@ Cut_result seamster_cut(const TriangleMesh& tm, SeamEdgeMap seams,
     }
     extremities.push_back(apex);
   }
-  r.iterations = extremities.size();
+  r.steps = extremities.size();
   for(auto e : edges(tm))
     if(get(seams, e) && !CGAL::is_border(e, tm)) {
       ++r.cut_edges;

@@ -177,8 +177,8 @@ Result barycentric_map(const TriangleMesh& tm, UvMap uv,
 
   Result r;
   r.method = std::string("barycentric map, ") + std::string(weights.name()) + " weights";
-  internal::Phase_timer timer(r);
-  if(Result c = check_input_mesh(tm, Topology_requirement::Disk, np); !c)
+  internal::Phase_timer timer(r.outcome);
+  if(Outcome c = check_input_mesh(tm, Topology_requirement::Disk, np); !c)
     return r.fail(c.status(), c.message());
   timer.lap("input checks");
 
@@ -243,8 +243,8 @@ Result barycentric_map(const TriangleMesh& tm, UvMap uv,
     put(uv, interior[i], Uv_point(X(Eigen::Index(i), 0), X(Eigen::Index(i), 1)));
 
   internal::record_validity(r, tm, uv, np);
-  if(r.flipped_faces) timer.lap("validity");
-  return r;
+  if(r.validity) timer.lap("validity");
+  return internal::conclude_validity(r);
 }
 
 } // namespace Mesh_parameterization

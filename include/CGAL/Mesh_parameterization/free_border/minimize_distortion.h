@@ -220,7 +220,7 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   r.method = "minimize distortion, " + std::string(energy.name()) +
              (optimizer == Distortion_optimizer::newton ? ", projected Newton" : ", vertex relaxation") +
              (multiresolution ? ", multiresolution" : "");
-  internal::Phase_timer timer(r);
+  internal::Phase_timer timer(r.outcome);
   auto fail = [&r](Status s, std::string m) -> Distortion_result {
     r.fail(s, std::move(m));
     return r;
@@ -235,7 +235,7 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
     return fail(Status::Invalid_option, "multiresolution starts from the mean-value map of its coarsest level: "
                                         "it cannot be combined with start_from_uv");
   const Topology_requirement needs = start_from_uv ? Topology_requirement::Has_border : Topology_requirement::Disk;
-  if(Result c = check_input_mesh(tm, needs, np); !c) return fail(c.status(), c.message());
+  if(Outcome c = check_input_mesh(tm, needs, np); !c) return fail(c.status(), c.message());
   timer.lap("input checks");
 
   // the arrays of the optimizers
@@ -360,7 +360,7 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   for(std::size_t i = 0; i < P.vertices; ++i)
     put(uv, vertex_of[i], Uv_point(x[Eigen::Index(2 * i)], x[Eigen::Index(2 * i + 1)]));
   internal::record_validity(r, tm, uv, np);
-  if(r.flipped_faces) timer.lap("validity");
+  if(r.validity) timer.lap("validity");
   if(out.stop == internal::Minimization_stop::stalled)
     r.fail(Status::Not_converged, "stalled after " + std::to_string(out.iterations) +
                                     " iterations: the steps are cut short by faces about to degenerate or by "
@@ -371,6 +371,7 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
                                     " iterations, the last one decreasing the energy by a fraction " +
                                     std::to_string(out.relative_decrease) + " (tolerance " +
                                     std::to_string(options.energy_tolerance) + ")");
+  internal::conclude_validity(r);
   return r;
 }
 

@@ -69,10 +69,10 @@ Result spectral_conformal_map(const TriangleMesh& tm, UvMap uv,
 
   Result r;
   r.method = "spectral conformal map";
-  internal::Phase_timer timer(r);
+  internal::Phase_timer timer(r.outcome);
   if(!(max_iterations > 0) || !(tolerance > 0))
     return r.fail(Status::Invalid_option, "maximum_iterations and tolerance must be positive");
-  if(Result c = check_input_mesh(tm, Topology_requirement::Has_border, np); !c)
+  if(Outcome c = check_input_mesh(tm, Topology_requirement::Has_border, np); !c)
     return r.fail(c.status(), c.message());
   if constexpr(requires { solver.set_symmetric(true); }) solver.set_symmetric(true);
   timer.lap("input checks");
@@ -167,8 +167,8 @@ Result spectral_conformal_map(const TriangleMesh& tm, UvMap uv,
   for(std::size_t i = 0; i < S.vertices.size(); ++i)
     put(uv, S.vertices[i], Uv_point(scale * x(Eigen::Index(2 * i)), scale * x(Eigen::Index(2 * i + 1))));
   internal::record_validity(r, tm, uv, np);
-  if(r.flipped_faces) timer.lap("validity");
-  return r;
+  if(r.validity) timer.lap("validity");
+  return internal::conclude_validity(r);
 }
 
 } // namespace Mesh_parameterization

@@ -27,9 +27,9 @@ constexpr bool has_parameter()
 
 // np with the named parameter Tag set to value, overriding a value np may already have
 template <typename Tag, typename T, typename NP>
-Named_parameters<T, Tag, NP> with_parameter(const NP& np, const T& value)
+CGAL::Named_function_parameters<T, Tag, NP> with_parameter(const NP& np, const T& value)
 {
-  return Named_parameters<T, Tag, NP>(value, np);
+  return CGAL::Named_function_parameters<T, Tag, NP>(value, np);
 }
 
 // Dynamic property maps filled with an initial value (CGAL 5.5 has no such overload of get()).

@@ -44,7 +44,7 @@ enum class Topology_requirement {
 /// \cgalNamedParamsEnd
 template <Triangle_face_graph TriangleMesh,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
-Result check_input_mesh(const TriangleMesh& tm, Topology_requirement requirement,
+Outcome check_input_mesh(const TriangleMesh& tm, Topology_requirement requirement,
                         const NamedParameters& np = CGAL::parameters::default_values())
 {
   using CGAL::parameters::choose_parameter;
@@ -62,11 +62,11 @@ Result check_input_mesh(const TriangleMesh& tm, Topology_requirement requirement
     for([[maybe_unused]] auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
       if(++degree > 3) break;
     if(degree != 3)
-      return Result(Status::Not_triangle_mesh,
+      return Outcome(Status::Not_triangle_mesh,
                     "a face is not a triangle; triangulate the mesh first "
                     "(CGAL::Polygon_mesh_processing::triangulate_faces)");
   }
-  if(nf == 0) return Result(Status::Empty_mesh, "the mesh has no face");
+  if(nf == 0) return Outcome(Status::Empty_mesh, "the mesh has no face");
 
   // vertices used by faces, non-finite coordinates and pinched vertices
   auto incident = internal::vertex_map<int>(tm, 0);
@@ -79,7 +79,7 @@ Result check_input_mesh(const TriangleMesh& tm, Topology_requirement requirement
     ++nv;
     const auto p = internal::to_array(get(vpm, v));
     if(!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      return Result(Status::Non_finite_coordinates, "a vertex has a NaN or infinite coordinate");
+      return Outcome(Status::Non_finite_coordinates, "a vertex has a NaN or infinite coordinate");
     // A manifold vertex has one fan: circulating around it meets all its faces, and at most
     // one border halfedge (a pinch linked through the border cycle meets several).
     int around = 0, borders = 0;
@@ -88,7 +88,7 @@ Result check_input_mesh(const TriangleMesh& tm, Topology_requirement requirement
       else ++borders;
     }
     if(around != n || borders > 1)
-      return Result(Status::Non_manifold_vertex,
+      return Outcome(Status::Non_manifold_vertex,
                     "a vertex joins several fans of faces (non-manifold); split it first "
                     "(CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices)");
   }
@@ -97,7 +97,7 @@ Result check_input_mesh(const TriangleMesh& tm, Topology_requirement requirement
   for(auto f : faces(tm)) {
     const auto h = halfedge(f, tm);
     if(collinear(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm))))
-      return Result(Status::Degenerate_face,
+      return Outcome(Status::Degenerate_face,
                     "a face has zero area (collinear corners); remove degenerate faces first "
                     "(CGAL::Polygon_mesh_processing::remove_degenerate_faces)");
   }
@@ -120,18 +120,18 @@ Result check_input_mesh(const TriangleMesh& tm, Topology_requirement requirement
     }
   }
   if(reached != nf)
-    return Result(Status::Several_components,
+    return Outcome(Status::Several_components,
                   "the mesh has several connected components; parameterize each one "
                   "(CGAL::Polygon_mesh_processing::split_connected_components)");
-  if(requirement == Topology_requirement::Any) return Result();
+  if(requirement == Topology_requirement::Any) return Outcome();
 
   const auto loops = border_loops(tm);
   if(loops.empty())
-    return Result(Status::No_border,
+    return Outcome(Status::No_border,
                   "the mesh is closed: this method needs a border; cut it into a disk first");
-  if(requirement == Topology_requirement::Has_border) return Result();
+  if(requirement == Topology_requirement::Has_border) return Outcome();
   if(loops.size() > 1)
-    return Result(Status::Several_borders,
+    return Outcome(Status::Several_borders,
                   "the mesh has " + std::to_string(loops.size()) +
                     " border loops: a fixed-border map needs a disk; fill the holes or cut "
                     "them to one border first");
@@ -140,10 +140,10 @@ Result check_input_mesh(const TriangleMesh& tm, Topology_requirement requirement
   // Euler characteristic of a disk: V - E + F = 1
   const long chi = long(nv) - long(ne2 / 2) + long(nf);
   if(chi != 1)
-    return Result(Status::Not_a_disk,
+    return Outcome(Status::Not_a_disk,
                   "the mesh has one border loop but genus " + std::to_string((1 - chi) / 2) +
                     ": cut its handles first");
-  return Result();
+  return Outcome();
 }
 
 } // namespace Mesh_parameterization

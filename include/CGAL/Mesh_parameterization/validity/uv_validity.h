@@ -537,7 +537,8 @@ bool is_bijective(const TriangleMesh& tm, const UvMap& uv,
 namespace internal {
 
 // The validity part of a method's run: checks `uv` at the level the `check_validity` named
-// parameter asks for (default `Validity_check::full`) and writes the counts into `r`.
+// parameter asks for (default `Validity_check::full`) and writes the counts into `r`. The status
+// is set by `conclude_validity()`, at the end of the method, once it knows whether it converged.
 template <typename TM, typename UvMap, typename NP>
 void record_validity(Result& r, const TM& tm, const UvMap& uv, const NP& np)
 {
@@ -547,13 +548,36 @@ void record_validity(Result& r, const TM& tm, const UvMap& uv, const NP& np)
     choose_parameter(get_parameter(np, internal_np::check_validity), Validity_check::full));
   if(level == Validity_check::none) return;
   const auto v = check_uv_validity(tm, uv, with_parameter<internal_np::check_validity_t>(np, level));
-  r.flipped_faces = v.flipped_faces.size();
-  r.degenerate_uv_faces = v.degenerate_faces.size();
-  r.non_injective_vertices = v.non_injective_vertices.size();
+  Validity_counts c;
+  c.flipped_faces = v.flipped_faces.size();
+  c.degenerate_uv_faces = v.degenerate_faces.size();
+  c.non_injective_vertices = v.non_injective_vertices.size();
   if(v.global_checked) {
-    r.border_intersections = v.border_intersections.size();
-    r.overlapping_face_pairs = v.overlaps.size() + (v.overlaps_truncated ? 1 : 0);
+    c.border_intersections = v.border_intersections.size();
+    c.overlapping_face_pairs = v.overlaps.size() + (v.overlaps_truncated ? 1 : 0);
   }
+  r.validity = c;
+}
+
+// The last step of every method that writes a uv map: a map whose validity was checked and
+// found wanting is never a success. `Status::Invalid_map` replaces `Status::Success` and
+// `Status::Not_converged` (whose message is kept after the counts); other failures wrote no map.
+inline Result& conclude_validity(Result& r)
+{
+  if(!r.validity || r.validity->is_valid()) return r;
+  if(r.status() != Status::Success && r.status() != Status::Not_converged) return r;
+  const Validity_counts& c = *r.validity;
+  auto count = [](std::size_t n, const char* what) { return std::to_string(n) + " " + what; };
+  std::string m = "the map is not valid: " + count(c.flipped_faces, "flipped") + ", " +
+                  count(c.degenerate_uv_faces, "degenerate") + " faces, " +
+                  count(c.non_injective_vertices, "fold vertices");
+  if(c.overlapping_face_pairs)
+    m += ", " + count(*c.overlapping_face_pairs, "overlapping face pairs") + ", " +
+         count(c.border_intersections.value_or(0), "border intersections");
+  m += "; the uv are written";
+  if(r.status() == Status::Not_converged) m += "; also " + r.message();
+  r.fail(Status::Invalid_map, std::move(m));
+  return r;
 }
 
 } // namespace internal

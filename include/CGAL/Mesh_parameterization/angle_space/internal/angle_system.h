@@ -247,8 +247,8 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
   const bool keep_positive = choose_parameter(get_parameter(np, internal_np::keep_angles_positive), true);
   const auto callback = choose_parameter(get_parameter(np, internal_np::iteration_callback), [](std::size_t, double) {});
   {
-    Phase_timer timer(r);
-    if(Result c = check_input_mesh(tm, Topology_requirement::Has_border, np); !c) {
+    Phase_timer timer(r.outcome);
+    if(Outcome c = check_input_mesh(tm, Topology_requirement::Has_border, np); !c) {
       r.fail(c.status(), c.message());
       return r;
     }
@@ -262,7 +262,7 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
   Angle_problem<TM> P;
   Angle_state S, D;
   {
-    Phase_timer timer(r);
+    Phase_timer timer(r.outcome);
     if(Result s = set_up_angle_problem(tm, vpm, np, P); !s) {
       r.fail(s.status(), s.message());
       return r;
@@ -276,7 +276,7 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
   bool converged = false, diverged = false;
   double smallest_gradient = std::numeric_limits<double>::infinity();
   {
-    Phase_timer timer(r);
+    Phase_timer timer(r.outcome);
     for(;;) { // a round of the active set
       for(std::size_t k = 0;; ++k) {
         r.gradient_norm = method.gradient(P, S);
@@ -369,6 +369,7 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
     r.fail(Status::Not_converged, "the gradient norm is " + std::to_string(r.gradient_norm) + " after " +
                                     std::to_string(r.iterations) + " iterations (tolerance " +
                                     std::to_string(tolerance) + "); the uv are those of the last angles");
+  conclude_validity(r);
   return r;
 }
 

@@ -407,7 +407,7 @@ void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool conformal, F
   auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_solver{});
   using Solver = std::remove_cv_t<decltype(solver)>;
   static_assert(Sparse_solver_traits<Solver>, "the `solver` named parameter must be a model of Sparse_solver_traits");
-  Phase_timer timer(r);
+  Phase_timer timer(r.outcome);
   const bool symmetric = conformal;
   if(!symmetric && Solver::requires_symmetric) {
     r.fail(Status::Solver_not_applicable,
@@ -468,7 +468,7 @@ void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool conformal, F
   for(std::size_t i = 0; i < S.vertices.size(); ++i)
     put(uv, S.vertices[i], Uv_point(X(Eigen::Index(2 * i), 0), X(Eigen::Index(2 * i + 1), 0)));
   record_validity(r, tm, uv, np);
-  if(r.flipped_faces) timer.lap("validity");
+  if(r.validity) timer.lap("validity");
 }
 
 // The run of a free-border method whose uv minimize (or solve) one linear system: input
@@ -479,13 +479,13 @@ Result free_border_solve(const TM& tm, UvMap uv, const NP& np, std::string metho
   Result r;
   r.method = std::move(method);
   {
-    Phase_timer timer(r);
-    if(Result c = check_input_mesh(tm, Topology_requirement::Has_border, np); !c)
+    Phase_timer timer(r.outcome);
+    if(Outcome c = check_input_mesh(tm, Topology_requirement::Has_border, np); !c)
       return r.fail(c.status(), c.message());
     timer.lap("input checks");
   }
   solve_pinned_system(tm, uv, np, conformal, fill, r);
-  return r;
+  return conclude_validity(r);
 }
 
 } // namespace internal
