@@ -8,7 +8,7 @@
 #include <CGAL/Mesh_parameterization/result.h>
 #include <CGAL/Mesh_parameterization/solvers/eigen_solvers.h>
 
-#include <boost/test/tools/assertion_result.hpp>
+#include <boost/test/unit_test.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -55,6 +55,19 @@ inline std::string data_file(const std::string& name) { return std::string(MP_TE
 // a mesh of shared/data/meshes
 inline std::string shared_file(const std::string& name) { return std::string(MP_SHARED_MESH_DIR) + "/" + name; }
 inline bool shared_meshes_available() { return std::filesystem::exists(shared_file("MANIFEST.md")); }
+
+// The precondition of a case over the large shared mesh set: without it, the case is reported as
+// skipped by name, `BOOST_AUTO_TEST_CASE(name, *boost::unit_test::precondition(shared_set_present{}))`.
+// A lone clone of the repository runs every other case, on the meshes of data/.
+struct shared_set_present
+{
+  boost::test_tools::assertion_result operator()(boost::unit_test::test_unit_id) const
+  {
+    boost::test_tools::assertion_result present(shared_meshes_available());
+    if(!present) present.message() << "the shared mesh set is not at " << MP_SHARED_MESH_DIR;
+    return present;
+  }
+};
 
 inline Mesh read_mesh(const std::string& path)
 {
