@@ -27,7 +27,23 @@ if(MP_HAS_OPENMESH)
   target_link_libraries(mesh_parameterization_tests PRIVATE OpenMeshCore)
   target_compile_definitions(mesh_parameterization_tests PRIVATE MP_TEST_WITH_OPENMESH)
 endif()
-add_test(NAME mesh_parameterization_tests COMMAND mesh_parameterization_tests --log_level=message)
+# The suites that take longest run as ctest cases of their own, in parallel (ctest -j); one
+# more case runs all the others. A case that checks no assertion fails (Boost.Test says so on a
+# line of its own), and the cases skipped for want of the shared mesh set are listed by name.
+set(MP_SUITES_ALONE unwrap_tool angle_space distortion_energies free_border vertex_relaxation
+    cutting barycentric_map validity)
+set(MP_OTHER_SUITES "")
+foreach(suite ${MP_SUITES_ALONE})
+  add_test(NAME mesh_parameterization_tests.${suite}
+           COMMAND mesh_parameterization_tests --run_test=${suite} --log_level=message)
+  list(APPEND MP_OTHER_SUITES "--run_test=!${suite}")
+endforeach()
+add_test(NAME mesh_parameterization_tests.others
+         COMMAND mesh_parameterization_tests ${MP_OTHER_SUITES} --log_level=message)
+foreach(suite ${MP_SUITES_ALONE} others)
+  set_tests_properties(mesh_parameterization_tests.${suite} PROPERTIES
+                       FAIL_REGULAR_EXPRESSION "did not check any assertions")
+endforeach()
 
 # The package config: a separate project finds the installed package and links it.
 add_test(NAME downstream_install

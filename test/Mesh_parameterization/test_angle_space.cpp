@@ -158,11 +158,7 @@ BOOST_AUTO_TEST_CASE(developable_meshes_keep_their_angles)
 // below LSCM's.
 BOOST_AUTO_TEST_CASE(converges_on_the_open_disks)
 {
-  std::vector<std::string> files = {data_file("nefertiti.off"), data_file("cat_head.obj")};
-  if(shared_meshes_available()) {
-    files.clear(); // the shared list has these two
-    for(const std::string& f : shared_open_disks()) files.push_back(shared_file(f));
-  }
+  const std::vector<std::string> files = open_disks();
   // Gauss-Newton alone leaves out the curvature of the sine-rule constraints and converges
   // linearly, slowly where that curvature is large (mannequin-devil.off, needles of 0.026
   // degrees: 33 steps; three_peaks.off: 12); the Newton steps near the solution bring both to
@@ -192,7 +188,7 @@ BOOST_AUTO_TEST_CASE(converges_on_the_open_disks)
 BOOST_AUTO_TEST_CASE(abf_and_abf_plus_plus_agree)
 {
   std::vector<std::string> files = {data_file("nefertiti.off"), data_file("cat_head.obj")};
-  if(shared_meshes_available()) files.push_back(shared_file("blob.off"));
+  files.push_back(data_file("blob.off"));
   for(const std::string& file : files) {
     BOOST_TEST_CONTEXT(file)
     {
@@ -261,10 +257,8 @@ BOOST_AUTO_TEST_CASE(needles_and_spikes)
     needle.point(v1) = Point_3(x, y, saddle(x, y));
   }
   std::vector<Mesh> meshes = {spike, needle};
-  if(shared_meshes_available()) {
-    meshes.push_back(read_mesh(shared_file("camelhead.off")));
-    meshes.push_back(read_mesh(shared_file("three_peaks.off")));
-  }
+  meshes.push_back(read_mesh(data_file("three_peaks.off")));
+  if(shared_meshes_available()) meshes.push_back(read_mesh(shared_file("camelhead.off")));
   int k = 0;
   for(Mesh& m : meshes) {
     BOOST_TEST_CONTEXT("mesh " << k++)
@@ -313,8 +307,8 @@ BOOST_AUTO_TEST_CASE(several_borders_and_seam_mesh)
 // distortion-driven cut then flattens without a flip.
 BOOST_AUTO_TEST_CASE(divergence_is_reported)
 {
-  if(!shared_meshes_available()) return;
-  Mesh cow = read_mesh(shared_file("cow.off"));
+  Mesh cow = read_mesh(data_file("cow.off"));
+  BOOST_TEST_REQUIRE(num_faces(cow) > 0u);
   auto seams = cow.add_property_map<Mesh::Edge_index, bool>("e:cut", false).first;
   BOOST_REQUIRE(MP::cut_graph(cow, seams));
   auto run = [&]() {
@@ -400,8 +394,8 @@ BOOST_AUTO_TEST_CASE(statuses)
   BOOST_TEST(get(uv2, *vertices(m).begin()) == Point_2(0, 0));
 
   // the full steps leave (0, pi) on a mesh with needles; the shortened ones do not
-  if(shared_meshes_available()) {
-    Mesh devil = read_mesh(shared_file("mannequin-devil.off"));
+  {
+    Mesh devil = read_mesh(data_file("mannequin-devil.off"));
     Uv d_uv = fresh_uv(devil);
     BOOST_TEST(MP::abf_plus_plus(devil, d_uv, MP::parameters::keep_angles_positive(false).check_validity(false)).status() ==
                MP::Status::Non_positive_angle);
@@ -435,7 +429,7 @@ BOOST_AUTO_TEST_CASE(newton_steps_need_a_pivot_count)
   BOOST_TEST(solver.negative_pivots() == 0u);
   BOOST_TEST(solver.is_positive_definite());
 
-  Mesh m = read_mesh(shared_meshes_available() ? shared_file("three_peaks.off") : data_file("nefertiti.off"));
+  Mesh m = read_mesh(data_file("three_peaks.off"));
   Uv uv = fresh_uv(m), uv2 = fresh_uv(m, "v:uv2");
   Angles newton = fresh_angles(m, "h:newton"), gauss_newton = fresh_angles(m, "h:gauss_newton");
   const MP::Angle_space_result a = MP::abf_plus_plus(m, uv, MP::parameters::corner_angle_map(newton));

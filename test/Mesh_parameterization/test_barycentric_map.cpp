@@ -12,6 +12,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <cmath>
@@ -124,12 +125,14 @@ std::set<Mesh::Face_index> faces_forced_onto_a_side(const Mesh& m, const Uv_map&
   return forced;
 }
 
-BOOST_AUTO_TEST_CASE(positive_weights_on_convex_borders_never_flip)
+// Tutte-Floater on each file: positive weights on a circle give a bijection; on a square, only
+// the faces with all their corners on one side may be flat. Returns the number of such faces.
+std::size_t check_positive_weights_never_flip(const std::vector<std::string>& files)
 {
-  BOOST_REQUIRE(shared_meshes_available());
   std::size_t forced_total = 0;
-  for(const auto& name : shared_open_disks()) {
-    Mesh m = read_mesh(shared_file(name));
+  for(const auto& file : files) {
+    const std::string name = std::filesystem::path(file).filename().string();
+    Mesh m = read_mesh(file);
     BOOST_TEST_REQUIRE(m.number_of_faces() > 0u, name);
     Uv_map uv = add_uv(m);
     auto check = [&](auto weights, auto shape) {
@@ -180,7 +183,23 @@ BOOST_AUTO_TEST_CASE(positive_weights_on_convex_borders_never_flip)
     run(MP::Circle_border{});
     run(MP::Square_border{});
   }
-  BOOST_TEST(forced_total > 0u); // maze.obj has 109 border ears: the case is exercised
+  return forced_total;
+}
+
+BOOST_AUTO_TEST_CASE(positive_weights_on_convex_borders_never_flip)
+{
+  std::vector<std::string> bundled;
+  for(const auto& name : shared_open_disks())
+    if(std::filesystem::exists(data_file(name))) bundled.push_back(data_file(name));
+  BOOST_TEST_REQUIRE(bundled.size() >= 8u);
+  // maze.obj has 109 border ears: the square's case is exercised
+  BOOST_TEST(check_positive_weights_never_flip(bundled) > 0u);
+}
+
+BOOST_AUTO_TEST_CASE(positive_weights_never_flip_on_the_shared_disks,
+                     *boost::unit_test::precondition(shared_set_present{}))
+{
+  check_positive_weights_never_flip(shared_only_open_disks());
 }
 
 BOOST_AUTO_TEST_CASE(vanishing_wachspress_weight_sum_is_reported)

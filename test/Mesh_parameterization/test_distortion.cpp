@@ -74,15 +74,7 @@ MP::Distortion_result run_checked(Mesh& m, Uv uv, const Energy& energy, std::siz
   return r;
 }
 
-std::vector<std::string> disks_to_test()
-{
-  if(shared_meshes_available()) {
-    std::vector<std::string> files;
-    for(const auto& f : shared_open_disks()) files.push_back(shared_file(f));
-    return files;
-  }
-  return {data_file("nefertiti.off"), data_file("cat_head.obj")};
-}
+std::vector<std::string> disks_to_test() { return open_disks(); }
 
 // A ramp: the annulus 1 <= r <= 1.6 over 1.3 turns lifted along z. Nearly developable, so a
 // distortion minimizer wants it flat with its angle, 1.3 turns: its border would overlap itself.

@@ -139,8 +139,7 @@ BOOST_AUTO_TEST_CASE(developable_meshes_are_unrolled_isometrically)
 BOOST_AUTO_TEST_CASE(lscm_and_dcp_agree)
 {
   std::vector<std::string> files = {data_file("nefertiti.off"), data_file("cat_head.obj")};
-  if(shared_meshes_available())
-    for(const char* f : {"mannequin-devil.off", "three_peaks.off", "mushroom.off"}) files.push_back(shared_file(f));
+  for(const char* f : {"mannequin-devil.off", "three_peaks.off", "mushroom.off"}) files.push_back(data_file(f));
   for(const auto& file : files) {
     Mesh m = read_mesh(file);
     BOOST_REQUIRE(num_faces(m) > 0u);
@@ -162,8 +161,8 @@ BOOST_AUTO_TEST_CASE(hermitian_and_real_systems_give_the_same_uv)
   for(const char* f : {"nefertiti.off", "cat_head.obj"}) meshes.push_back(read_mesh(data_file(f)));
   meshes.push_back(make_spiral_strip().mesh);
   meshes.push_back(make_grid(12, 12, [](int i, int j) { return (i == 3 && j == 3) || (i == 8 && (j == 7 || j == 8)); }));
-  if(shared_meshes_available())
-    for(const char* f : {"camelhead.off", "three_peaks.off"}) meshes.push_back(read_mesh(shared_file(f)));
+  meshes.push_back(read_mesh(data_file("three_peaks.off")));
+  if(shared_meshes_available()) meshes.push_back(read_mesh(shared_file("camelhead.off")));
   int k = 0;
   for(Mesh& m : meshes) {
     BOOST_TEST_CONTEXT("mesh " << k++ << ", " << num_faces(m) << " faces")
@@ -275,11 +274,10 @@ double lscm_energy(const Mesh& m, const Uv& uv)
 // not divided by the triangle's area as in Lévy et al. 2002 and course eq. 4.10, so CGAL
 // minimizes the residuals weighted by |T|^2 instead of |T|. Ours minimizes eq. 4.10: its energy
 // is below CGAL's, which is what can be checked.
-BOOST_AUTO_TEST_CASE(lscm_against_cgal)
+void check_lscm_against_cgal(const std::string& name)
 {
-  BOOST_REQUIRE(shared_meshes_available());
-  for(const char* name : {"nefertiti_9k.off", "hemisphere.obj"}) {
-    Mesh m = read_mesh(shared_file(name));
+  {
+    Mesh m = read_mesh(mesh_file(name));
     BOOST_REQUIRE(num_faces(m) > 0u);
     const auto bhd = CGAL::Polygon_mesh_processing::longest_border(m).first;
     auto cgal_uv = m.add_property_map<vertex_descriptor, Point_2>("v:cgal", Point_2(0, 0)).first;
@@ -315,15 +313,19 @@ BOOST_AUTO_TEST_CASE(lscm_against_cgal)
   }
 }
 
-// On the shared open disks and multi-border meshes, the result reports exactly the flips and
-// overlaps the judge finds.
-BOOST_AUTO_TEST_CASE(results_report_what_the_judges_find)
+BOOST_AUTO_TEST_CASE(lscm_against_cgal) { check_lscm_against_cgal("hemisphere.obj"); }
+
+BOOST_AUTO_TEST_CASE(lscm_against_cgal_on_nefertiti_9k, *boost::unit_test::precondition(shared_set_present{}))
 {
-  BOOST_REQUIRE(shared_meshes_available());
-  std::vector<std::string> names = shared_open_disks();
-  names.push_back("elephant-with-holes.off");
-  for(const auto& name : names) {
-    Mesh m = read_mesh(shared_file(name));
+  check_lscm_against_cgal("nefertiti_9k.off");
+}
+
+// The result reports exactly the flips and overlaps the judge finds.
+void check_results_report_what_the_judges_find(const std::vector<std::string>& files)
+{
+  for(const auto& file : files) {
+    const std::string name = std::filesystem::path(file).filename().string();
+    Mesh m = read_mesh(file);
     if(num_faces(m) == 0u) continue; // not a valid polygon mesh for CGAL's reader
     Uv uv = fresh_uv(m);
     const MP::Result r = MP::lscm(m, uv);
@@ -336,6 +338,22 @@ BOOST_AUTO_TEST_CASE(results_report_what_the_judges_find)
                             << *r.validity->overlapping_face_pairs << " overlapping pairs");
     if(name == "camelhead.off") BOOST_TEST(r.validity->flipped_faces == 0u); // CGAL's LSCM flips > 5000 here
   }
+}
+
+// on the open disks and the multi-border meshes of data/
+BOOST_AUTO_TEST_CASE(results_report_what_the_judges_find)
+{
+  std::vector<std::string> files;
+  for(const auto& f : open_disks())
+    if(f.rfind(MP_TEST_DATA_DIR, 0) == 0) files.push_back(f);
+  for(const char* f : {"elephant-with-holes.off", "lion.off", "head_3_borders.off"}) files.push_back(data_file(f));
+  check_results_report_what_the_judges_find(files);
+}
+
+BOOST_AUTO_TEST_CASE(results_report_what_the_judges_find_on_the_shared_disks,
+                     *boost::unit_test::precondition(shared_set_present{}))
+{
+  check_results_report_what_the_judges_find(shared_only_open_disks());
 }
 
 BOOST_AUTO_TEST_CASE(spectral_is_invariant_under_rigid_motions)

@@ -111,9 +111,9 @@ BOOST_AUTO_TEST_CASE(broken_files_get_their_own_status)
   BOOST_TEST(read_status(data_file("hourglass_ico.obj")) == MP::Status::Non_manifold_vertex);
   BOOST_TEST(read_status(data_file("moebius.off")) == MP::Status::Not_oriented);
   BOOST_TEST(read_status(data_file("nefertiti.off")) == MP::Status::Success);
+  BOOST_TEST(read_status(data_file("triple_vierbein.obj")) == MP::Status::Non_manifold_edge);
+  BOOST_TEST(read_status(data_file("blobby-shuffled.off")) == MP::Status::Not_oriented);
   if(shared_meshes_available()) {
-    BOOST_TEST(read_status(shared_file("triple_vierbein.obj")) == MP::Status::Non_manifold_edge);
-    BOOST_TEST(read_status(shared_file("blobby-shuffled.off")) == MP::Status::Not_oriented);
     BOOST_TEST(read_status(shared_file("inverted_triangles.obj")) == MP::Status::Not_oriented);
     BOOST_TEST(read_status(shared_file("cow_common3d.obj")) == MP::Status::Non_manifold_vertex);
   }

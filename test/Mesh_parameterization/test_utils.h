@@ -84,6 +84,34 @@ inline std::vector<std::string> shared_open_disks()
           "mannequin-devil.off", "face.obj"};
 }
 
+// a mesh of data/ if the repository ships it, else of the shared set
+inline std::string mesh_file(const std::string& name)
+{
+  const std::string bundled = data_file(name);
+  return std::filesystem::exists(bundled) ? bundled : shared_file(name);
+}
+
+// The paths of the open disks to test on: those data/ ships (a lone clone has them), and the
+// others of the shared set when it is there. In the order of shared_open_disks().
+inline std::vector<std::string> open_disks()
+{
+  std::vector<std::string> files;
+  for(const auto& name : shared_open_disks()) {
+    const std::string f = mesh_file(name);
+    if(std::filesystem::exists(f)) files.push_back(f);
+  }
+  return files;
+}
+
+// the shared open disks that data/ does not ship
+inline std::vector<std::string> shared_only_open_disks()
+{
+  std::vector<std::string> files;
+  for(const auto& name : shared_open_disks())
+    if(!std::filesystem::exists(data_file(name))) files.push_back(shared_file(name));
+  return files;
+}
+
 // A triangulated disk: `rings` concentric rings around a center vertex, ring k with 6k vertices,
 // z = height(x, y). Planar when height is zero.
 template <typename Height>

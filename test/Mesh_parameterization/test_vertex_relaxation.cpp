@@ -180,14 +180,18 @@ BOOST_AUTO_TEST_CASE(flip_free_and_monotone_on_nefertiti)
   check_relaxation("nefertiti", d, MP::Symmetric_dirichlet_energy{}, 300);
 }
 
-BOOST_AUTO_TEST_CASE(flip_free_and_monotone_on_shared_meshes)
+BOOST_AUTO_TEST_CASE(flip_free_and_monotone_on_three_peaks)
 {
-  if(!shared_meshes_available()) return;
-  for(const std::string name : {"three_peaks.off", "nefertiti_9k.off"}) {
-    const Disk d = make_disk_problem(read_mesh(shared_file(name)));
-    check_relaxation(name, d, MP::Mips_energy{}, 40);
-    check_relaxation(name, d, MP::Symmetric_dirichlet_energy{}, 40);
-  }
+  const Disk d = make_disk_problem(read_mesh(data_file("three_peaks.off")));
+  check_relaxation("three_peaks.off", d, MP::Mips_energy{}, 40);
+  check_relaxation("three_peaks.off", d, MP::Symmetric_dirichlet_energy{}, 40);
+}
+
+BOOST_AUTO_TEST_CASE(flip_free_and_monotone_on_nefertiti_9k, *boost::unit_test::precondition(shared_set_present{}))
+{
+  const Disk d = make_disk_problem(read_mesh(shared_file("nefertiti_9k.off")));
+  check_relaxation("nefertiti_9k.off", d, MP::Mips_energy{}, 40);
+  check_relaxation("nefertiti_9k.off", d, MP::Symmetric_dirichlet_energy{}, 40);
 }
 
 BOOST_AUTO_TEST_CASE(stop_rules)
@@ -341,8 +345,7 @@ BOOST_AUTO_TEST_CASE(border_barrier_keeps_the_border_simple)
 {
   // maze.obj, a disk with a long winding border (3064 edges): relaxed with MIPS from the circle
   // without the barrier, its border overlaps itself from the 25th sweep on; with it, never.
-  if(!shared_meshes_available()) return;
-  const Disk d = make_disk_problem(read_mesh(shared_file("maze.obj")));
+  const Disk d = make_disk_problem(read_mesh(data_file("maze.obj")));
   for(bool barrier : {false, true}) {
     Eigen::VectorXd x = d.start;
     MPI::Minimization_options o;
@@ -408,13 +411,13 @@ BOOST_AUTO_TEST_CASE(multiresolution_levels_are_flip_free)
   }
 }
 
-BOOST_AUTO_TEST_CASE(multiresolution_against_plain_relaxation)
+// 60 sweeps at most on each level: the multiresolution's finest level starts near the end;
+// the energies are compared, the sweeps and times reported
+void check_multiresolution_against_plain_relaxation(const std::string& file)
 {
-  // 60 sweeps at most on each level: the multiresolution's finest level starts near the end;
-  // the energies are compared, the sweeps and times reported
-  if(!shared_meshes_available()) return;
-  for(const std::string name : {"three_peaks.off", "nefertiti_9k.off"}) {
-    const Disk d = make_disk_problem(read_mesh(shared_file(name)));
+  const std::string name = std::filesystem::path(file).filename().string();
+  {
+    const Disk d = make_disk_problem(read_mesh(file));
     auto run = [&](const auto& energy) {
       MPI::Minimization_options o;
       o.maximum_iterations = 60;
@@ -444,6 +447,17 @@ BOOST_AUTO_TEST_CASE(multiresolution_against_plain_relaxation)
     run(MP::Mips_energy{});
     run(MP::Symmetric_dirichlet_energy{});
   }
+}
+
+BOOST_AUTO_TEST_CASE(multiresolution_against_plain_relaxation)
+{
+  check_multiresolution_against_plain_relaxation(data_file("three_peaks.off"));
+}
+
+BOOST_AUTO_TEST_CASE(multiresolution_against_plain_relaxation_on_nefertiti_9k,
+                     *boost::unit_test::precondition(shared_set_present{}))
+{
+  check_multiresolution_against_plain_relaxation(shared_file("nefertiti_9k.off"));
 }
 
 BOOST_AUTO_TEST_SUITE_END()
