@@ -5,27 +5,26 @@
 #define CGAL_MESH_PARAMETERIZATION_IO_READ_MESH_H
 
 /// \file read_mesh.h
-/// Reads a mesh file and says, with a status, why a file that is not a valid polygon mesh was
-/// refused (CGAL's readers only say that they failed), and reads an OBJ file with its texture
-/// coordinates, so that any uv layout can be judged.
+/// Reads a mesh file (OFF, OBJ, PLY, STL) and says, with a status and the line where the file is
+/// wrong, why a file that is not a valid polygon mesh was refused (CGAL's readers only say that
+/// they failed), and reads an OBJ file with its texture coordinates, so that any uv layout can be
+/// judged. The readers are the package's own: they never allocate more than the file can hold.
 
 #include <CGAL/Mesh_parameterization/result.h>
+#include <CGAL/Mesh_parameterization/IO/internal/polygon_soup.h>
+#include <CGAL/Mesh_parameterization/IO/internal/read_obj.h>
+#include <CGAL/Mesh_parameterization/IO/internal/read_off.h>
+#include <CGAL/Mesh_parameterization/IO/internal/read_ply.h>
+#include <CGAL/Mesh_parameterization/IO/internal/read_stl.h>
+#include <CGAL/Mesh_parameterization/IO/internal/scan_text.h>
 
-#include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-
-#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
-#include <array>
-#include <cmath>
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
+#include <cctype>
+#include <new>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -34,98 +33,93 @@ namespace IO {
 
 namespace internal {
 
-// Why a polygon soup is not a valid oriented manifold polygon mesh, or success.
-template <typename Point>
-Result check_polygon_soup(const std::string& filename, const std::vector<Point>& points,
-                          const std::vector<std::vector<std::size_t>>& polygons)
+// The lower-case extension of `filename`, without the dot.
+inline std::string file_extension(const std::string& filename)
 {
-  if(polygons.empty()) return Result(Status::Empty_mesh, "'" + filename + "' has no face");
-  for(const auto& poly : polygons) {
-    if(poly.size() < 3)
-      return Result(Status::Unreadable_input, "'" + filename + "' has a face with fewer than 3 vertices");
-    for(std::size_t i : poly)
-      if(i >= points.size())
-        return Result(Status::Unreadable_input, "'" + filename + "' has a face with a bad vertex index");
-    for(std::size_t k = 0; k < poly.size(); ++k)
-      if(poly[k] == poly[(k + 1) % poly.size()] ||
-         std::count(poly.begin(), poly.end(), poly[k]) > 1)
-        return Result(Status::Degenerate_face, "'" + filename + "' has a face with a repeated vertex");
-  }
-  // every directed edge, sorted by its undirected edge: an edge is manifold when it has at most
-  // two uses, oriented when they run in opposite directions (sorting is several times faster
-  // than a map on large soups)
-  struct Use
-  {
-    std::size_t lo, hi;
-    bool forward;
-    bool operator<(const Use& o) const { return lo != o.lo ? lo < o.lo : hi != o.hi ? hi < o.hi : forward < o.forward; }
-  };
-  std::vector<Use> uses;
-  for(const auto& poly : polygons)
-    for(std::size_t k = 0; k < poly.size(); ++k) {
-      const std::size_t a = poly[k], b = poly[(k + 1) % poly.size()];
-      uses.push_back({std::min(a, b), std::max(a, b), a < b});
-    }
-  std::sort(uses.begin(), uses.end());
-  bool oriented = true;
-  for(std::size_t i = 0, j = 0; i < uses.size(); i = j) {
-    while(j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) ++j;
-    if(j - i > 2)
-      return Result(Status::Non_manifold_edge,
-                    "'" + filename + "' has an edge shared by more than two faces (non-manifold); "
-                    "repair it first (CGAL::Polygon_mesh_processing::repair_polygon_soup)");
-    if(j - i == 2 && uses[i].forward == uses[i + 1].forward) oriented = false;
-  }
-  if(!oriented)
-    return Result(Status::Not_oriented,
-                  "'" + filename + "' has faces that are not consistently oriented (or the "
-                  "surface is not orientable); reorient it first "
-                  "(CGAL::Polygon_mesh_processing::orient_polygon_soup)");
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-    return Result(Status::Non_manifold_vertex,
-                  "'" + filename + "' has a vertex where several fans of faces meet "
-                  "(non-manifold); split it first (CGAL::Polygon_mesh_processing::orient_polygon_soup "
-                  "duplicates such vertices)");
-  return Result();
+  const std::size_t dot = filename.rfind('.'), slash = filename.find_last_of("/\\");
+  if(dot == std::string::npos || (slash != std::string::npos && dot < slash)) return std::string();
+  std::string ext = filename.substr(dot + 1);
+  for(char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
 }
 
-// One index of an OBJ face corner ("7", "-1"): 1-based, negative counts from the end.
-inline bool obj_index(const std::string& text, std::size_t count, std::size_t& index)
+// Reads the file into `soup` with the reader of its extension; `texture` (OBJ only) receives its
+// texture coordinates.
+inline Read_result read_polygon_soup(const std::string& filename, Polygon_soup& soup, Obj_texture* texture = nullptr)
 {
-  if(text.empty()) return false;
-  char* end = nullptr;
-  const long long i = std::strtoll(text.c_str(), &end, 10);
-  if(*end != '\0' || i == 0) return false;
-  const long long k = i > 0 ? i - 1 : (long long)(count) + i;
-  if(k < 0 || k >= (long long)(count)) return false;
-  index = std::size_t(k);
-  return true;
+  const std::string ext = file_extension(filename);
+  if(ext != "off" && ext != "obj" && ext != "ply" && ext != "stl") {
+    if(ext == "ts")
+      return Read_result(Status::Unreadable_input, "'" + filename + "': GOCAD (.ts) files are not read; "
+                                                   "convert it to OFF, OBJ, PLY or STL");
+    return Read_result(Status::Unreadable_input, "'" + filename + "': unknown file extension " +
+                                                   (ext.empty() ? std::string("(none)") : "'." + ext + "'") +
+                                                   " (.off, .obj, .ply or .stl expected)");
+  }
+  if(texture != nullptr && ext != "obj")
+    return Read_result(Status::Unreadable_input, "'" + filename + "' is not an OBJ file (.obj expected)");
+  std::string bytes, why;
+  if(!read_whole_file(filename, bytes, why))
+    return Read_result(Status::Unreadable_input, "cannot read '" + filename + "': " + why);
+  if(ext == "off") return read_off(filename, bytes, soup);
+  if(ext == "obj") return read_obj(filename, bytes, soup, texture);
+  if(ext == "ply") return read_ply(filename, bytes, soup);
+  return read_stl(filename, bytes, soup);
+}
+
+inline Read_result out_of_memory(const std::string& filename)
+{
+  return Read_result(Status::Unreadable_input, "'" + filename + "': not enough memory to read it");
 }
 
 } // namespace internal
 
 /// \ingroup PkgMeshParameterizationIO
-/// Reads the OFF, OBJ, PLY or STL file `filename` (by extension) into `mesh`, a mesh with
-/// `CGAL::Euler` operations (`CGAL::Surface_mesh`, `CGAL::Polyhedron_3`, ...). The file is read
-/// as a polygon soup first, so that a file that is not a valid mesh gets a precise status:
-/// `Status::Unreadable_input` (no such file, or not parsable), `Status::Empty_mesh`,
-/// `Status::Non_manifold_edge` (an edge of three faces or more), `Status::Not_oriented` (two
-/// faces run along an edge in the same direction: the faces are not consistently oriented, or
-/// the surface is not orientable), `Status::Non_manifold_vertex` (the faces around a vertex form
-/// several fans). Faces that are not triangles are kept (the methods report them). On failure,
-/// `mesh` is left empty.
+/// Reads the mesh file `filename` into `mesh`, a mesh with `CGAL::Euler` operations
+/// (`CGAL::Surface_mesh`, `CGAL::Polyhedron_3`, ...), and says with a status and a message
+/// (with the line, or for a binary file the face and its byte offset, where the file is wrong)
+/// why a file that is not a valid polygon mesh was refused. The format is chosen by the extension,
+/// in any case:
+/// - `.off`: OFF text files with the header `OFF`, `COFF`, `NOFF`, `CNOFF`, `STOFF`, ... (normals,
+///   colours and texture coordinates after the coordinates are ignored) or `4OFF` (homogeneous
+///   coordinates), and `#` comments; binary OFF, `nOFF` and `SKEL` files are refused;
+/// - `.obj`: Wavefront OBJ, its `v` and `f` lines (corners `v`, `v/vt`, `v//vn`, `v/vt/vn`, negative
+///   indices counted from the last vertex); other lines are ignored;
+/// - `.ply`: PLY, ASCII and binary (both byte orders), the `x`, `y`, `z` of the `vertex` element
+///   of any numeric type and the `vertex_indices` list of the `face` element of any integer types;
+///   other elements and properties are skipped;
+/// - `.stl`: STL, ASCII and binary; corners with the same coordinates are merged into one vertex,
+///   numbered in the order they first appear, as CGAL's reader does.
+///
+/// Other extensions (GOCAD `.ts`, VTK `.vtp`, ...) are refused. The file is read in one go and
+/// parsed as a polygon soup, whose counts are checked against the size of the file before
+/// anything is allocated; it is then checked to be an oriented manifold polygon mesh (in
+/// O(n log n) time for n face corners) before the mesh is built. Faces that are not triangles
+/// are kept (the methods report them).
+///
+/// \return `Status::Unreadable_input` (no such file, an unknown extension, a malformed line, a
+///   count that the file cannot hold, a bad vertex index, a face with fewer than 3 vertices, not
+///   enough memory), `Status::Non_finite_coordinates` (a coordinate is NaN, infinite or too large
+///   for a double: such points are refused when read, whatever the method), `Status::Empty_mesh`
+///   (no face), `Status::Degenerate_face` (a face has a repeated vertex), `Status::Non_manifold_edge`
+///   (an edge of three faces or more), `Status::Not_oriented` (two faces run along an edge in the
+///   same direction: the faces are not consistently oriented, or the surface is not orientable),
+///   `Status::Non_manifold_vertex` (the faces around a vertex form several fans), or success. On
+///   failure, `mesh` is left empty.
 template <typename PolygonMesh>
 Result read_mesh(const std::string& filename, PolygonMesh& mesh)
 {
-  using Point = typename boost::property_traits<
-    typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type;
   clear(mesh);
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t>> polygons;
-  if(!CGAL::IO::read_polygon_soup(filename, points, polygons))
-    return Result(Status::Unreadable_input, "cannot read '" + filename + "' as a polygon mesh");
-  if(Result c = internal::check_polygon_soup(filename, points, polygons); !c) return c;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  try {
+    internal::Polygon_soup soup;
+    if(internal::Read_result r = internal::read_polygon_soup(filename, soup); !r) return r;
+    internal::Soup_edges edges;
+    if(internal::Read_result r = internal::check_polygon_soup(filename, soup, edges); !r) return r;
+    internal::build_polygon_mesh(soup, edges, mesh);
+  } catch(const std::bad_alloc&) {
+    clear(mesh);
+    return internal::out_of_memory(filename);
+  }
   return Result();
 }
 
@@ -145,84 +139,30 @@ Result read_mesh(const std::string& filename, PolygonMesh& mesh)
 /// \param mesh an empty mesh with `CGAL::Euler` operations; on failure it is left empty
 /// \param corner_uv receives the uv of every corner
 /// \return `Status::Unreadable_input` (no such file, a malformed line, a bad index, a corner
-///   without texture coordinates, `mesh` not empty), the statuses of `read_mesh()`, or success.
+///   without texture coordinates, `mesh` not empty), `Status::Non_finite_coordinates` (also for
+///   a `vt` line), the statuses of `read_mesh()`, or success.
 template <typename PolygonMesh, typename CornerUvMap>
 Result read_obj_with_uv(const std::string& filename, PolygonMesh& mesh, CornerUvMap corner_uv)
 {
-  using Point = typename boost::property_traits<
-    typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type;
   using Uv_point = typename boost::property_traits<CornerUvMap>::value_type;
+  using halfedge_descriptor = typename boost::graph_traits<PolygonMesh>::halfedge_descriptor;
   if(!CGAL::is_empty(mesh))
     return Result(Status::Unreadable_input, "read_obj_with_uv() needs an empty mesh");
-  std::ifstream in(filename);
-  if(!in) return Result(Status::Unreadable_input, "cannot open '" + filename + "'");
-  std::vector<Point> points;
-  std::vector<std::array<double, 2>> texture;
-  std::vector<std::vector<std::size_t>> polygons, polygon_uv;
-  std::string line;
-  std::size_t line_number = 0;
-  auto bad = [&](const std::string& why) {
-    return Result(Status::Unreadable_input,
-                  "'" + filename + "' line " + std::to_string(line_number) + ": " + why);
-  };
-  while(std::getline(in, line)) {
-    ++line_number;
-    if(!line.empty() && line.back() == '\r') line.pop_back(); // a file written on Windows
-    std::istringstream ls(line);
-    std::string key;
-    if(!(ls >> key) || key[0] == '#') continue;
-    if(key == "v") {
-      double x, y, z;
-      if(!(ls >> x >> y >> z)) return bad("a vertex needs three coordinates");
-      points.emplace_back(x, y, z);
-    } else if(key == "vt") {
-      double u, v;
-      if(!(ls >> u >> v)) return bad("a texture coordinate needs two values");
-      texture.push_back({u, v});
-    } else if(key == "f") {
-      std::vector<std::size_t> poly, poly_uv;
-      std::string corner;
-      while(ls >> corner) {
-        const std::size_t slash = corner.find('/');
-        std::size_t vi = 0, ti = 0;
-        if(!internal::obj_index(corner.substr(0, slash), points.size(), vi))
-          return bad("bad vertex index '" + corner + "'");
-        const std::string t = slash == std::string::npos ? std::string()
-                                                         : corner.substr(slash + 1, corner.find('/', slash + 1) - slash - 1);
-        if(t.empty()) return bad("a face corner has no texture coordinate ('f v/vt' expected)");
-        if(!internal::obj_index(t, texture.size(), ti)) return bad("bad texture index '" + corner + "'");
-        poly.push_back(vi);
-        poly_uv.push_back(ti);
-      }
-      polygons.push_back(std::move(poly));
-      polygon_uv.push_back(std::move(poly_uv));
+  try {
+    internal::Polygon_soup soup;
+    internal::Obj_texture texture;
+    if(internal::Read_result r = internal::read_polygon_soup(filename, soup, &texture); !r) return r;
+    internal::Soup_edges edges;
+    if(internal::Read_result r = internal::check_polygon_soup(filename, soup, edges); !r) return r;
+    std::vector<halfedge_descriptor> corner_halfedge;
+    internal::build_polygon_mesh(soup, edges, mesh, &corner_halfedge);
+    for(std::size_t k = 0; k < corner_halfedge.size(); ++k) {
+      const auto& q = texture.uv[texture.corner_uv[k]];
+      put(corner_uv, corner_halfedge[k], Uv_point(q[0], q[1]));
     }
-  }
-  if(in.bad()) return Result(Status::Unreadable_input, "cannot read '" + filename + "'");
-  if(Result c = internal::check_polygon_soup(filename, points, polygons); !c) return c;
-
-  // Build the mesh face by face, so that each corner of each polygon finds its halfedge.
-  using GTr = boost::graph_traits<PolygonMesh>;
-  auto vpm = get(CGAL::vertex_point, mesh);
-  std::vector<typename GTr::vertex_descriptor> vertex_of(points.size());
-  for(std::size_t i = 0; i < points.size(); ++i) {
-    vertex_of[i] = add_vertex(mesh);
-    put(vpm, vertex_of[i], points[i]);
-  }
-  std::vector<typename GTr::vertex_descriptor> corners;
-  for(std::size_t i = 0; i < polygons.size(); ++i) {
-    corners.clear();
-    for(std::size_t k : polygons[i]) corners.push_back(vertex_of[k]);
-    const auto f = CGAL::Euler::add_face(corners, mesh);
-    if(f == GTr::null_face()) { // cannot happen after the soup checks; never leave half a mesh
-      clear(mesh);
-      return Result(Status::Non_manifold_vertex, "'" + filename + "' is not a valid polygon mesh");
-    }
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh)) {
-      const std::size_t k = std::size_t(std::find(corners.begin(), corners.end(), target(h, mesh)) - corners.begin());
-      const auto& q = texture[polygon_uv[i][k]];
-      put(corner_uv, h, Uv_point(q[0], q[1]));
-    }
+  } catch(const std::bad_alloc&) {
+    clear(mesh);
+    return internal::out_of_memory(filename);
   }
   return Result();
 }
