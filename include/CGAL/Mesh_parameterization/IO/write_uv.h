@@ -14,17 +14,72 @@
 
 #include <CGAL/boost/graph/iterator.h>
 
-#include <algorithm>
 #include <array>
-#include <fstream>
-#include <limits>
+#include <charconv>
+#include <cstdio>
 #include <string>
-#include <utility>
+#include <string_view>
 #include <vector>
 
 namespace CGAL {
 namespace Mesh_parameterization {
 namespace IO {
+
+namespace internal {
+
+// Text written through a buffer with std::to_chars (shortest round-trip form of a double), to a
+// C stream whose every failure, from the writes to the close, is remembered.
+class Text_writer
+{
+public:
+  explicit Text_writer(const std::string& filename) : file_(std::fopen(filename.c_str(), "wb")) { buffer_.reserve(capacity); }
+  Text_writer(const Text_writer&) = delete;
+  Text_writer& operator=(const Text_writer&) = delete;
+  ~Text_writer() { if(file_ != nullptr) std::fclose(file_); }
+
+  bool is_open() const { return file_ != nullptr; }
+  void text(std::string_view s)
+  {
+    buffer_.append(s);
+    if(buffer_.size() >= capacity) flush_buffer();
+  }
+  void character(char c) { buffer_.push_back(c); }
+  template <typename Number>
+  void number(Number x)
+  {
+    char digits[32];
+    const auto end = std::to_chars(digits, digits + sizeof digits, x).ptr;
+    buffer_.append(digits, std::size_t(end - digits));
+  }
+  void end_line()
+  {
+    buffer_.push_back('\n');
+    if(buffer_.size() >= capacity) flush_buffer();
+  }
+  // writes what is left and closes the file; false if any write failed
+  bool close()
+  {
+    if(file_ == nullptr) return false;
+    flush_buffer();
+    if(std::fflush(file_) != 0) failed_ = true;
+    if(std::fclose(file_) != 0) failed_ = true;
+    file_ = nullptr;
+    return !failed_;
+  }
+
+private:
+  static constexpr std::size_t capacity = std::size_t(1) << 16;
+  void flush_buffer()
+  {
+    if(!buffer_.empty() && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) failed_ = true;
+    buffer_.clear();
+  }
+  std::FILE* file_;
+  std::string buffer_;
+  bool failed_ = false;
+};
+
+} // namespace internal
 
 /// \ingroup PkgMeshParameterizationIO
 /// Writes `tm` with its uv map to the OBJ file `filename`: `v` lines, `vt` lines and `f v/vt`
@@ -32,50 +87,76 @@ namespace IO {
 /// for its material `material`. The uv map may be keyed by vertex or by face corner (a
 /// `Corner_uv_map`): a vertex gets one `vt` line per distinct uv of its corners, so that a seam
 /// splits the texture coordinates but not the vertex, and `read_obj_with_uv()` reads the same
-/// mesh and corners back. Coordinates are written with 17 significant digits (exact for
-/// doubles). Returns `false` if the file cannot be written.
+/// mesh and corners back. Coordinates are written in the shortest form that reads back as the
+/// same double (`std::to_chars`): exact. Returns `false` if the file cannot be opened or any
+/// write, the final flush or the close fails (a full disk: the file is then incomplete).
 template <Triangle_face_graph TriangleMesh, typename UvMap, typename VertexPointMap>
   requires Readable_uv_map<UvMap, TriangleMesh> && Vertex_point_map<VertexPointMap, TriangleMesh>
 bool write_obj_with_uv(const std::string& filename, const TriangleMesh& tm, const UvMap& uv,
                        const VertexPointMap& vpm, const std::string& material_library = "",
                        const std::string& material = "checkerboard")
 {
-  std::ofstream out(filename);
-  if(!out) return false;
-  out.precision(17);
-  out << "# written by CGAL Mesh Parameterization\n";
-  if(!material_library.empty()) out << "mtllib " << material_library << "\n";
+  internal::Text_writer out(filename);
+  if(!out.is_open()) return false;
+  out.text("# written by CGAL Mesh Parameterization\n");
+  if(!material_library.empty()) {
+    out.text("mtllib ");
+    out.text(material_library);
+    out.end_line();
+  }
   auto index = Mesh_parameterization::internal::vertex_map<std::size_t>(tm, 0);
   std::size_t n = 0;
   for(auto v : vertices(tm)) {
     put(index, v, ++n);
     const auto p = Mesh_parameterization::internal::to_array(get(vpm, v));
-    out << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    out.text("v ");
+    out.number(p[0]);
+    out.character(' ');
+    out.number(p[1]);
+    out.character(' ');
+    out.number(p[2]);
+    out.end_line();
   }
-  // one vt per distinct (vertex, uv): the corners of a vertex usually share one
+  // one vt per distinct (vertex, uv): the vt of a vertex are chained from its first, and the
+  // corners of a vertex usually share one
   auto texture_index = Mesh_parameterization::internal::halfedge_map<std::size_t>(tm, 0);
-  std::vector<std::vector<std::pair<std::array<double, 2>, std::size_t>>> seen(n);
-  std::size_t m = 0;
+  std::vector<std::size_t> first_vt(n, 0), next_vt(1, 0); // 0: none; vt are numbered from 1
+  std::vector<std::array<double, 2>> vt_uv(1);
   for(auto f : faces(tm))
     for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
       const std::array<double, 2> q = Mesh_parameterization::internal::corner_uv(tm, uv, h);
-      auto& list = seen[get(index, target(h, tm)) - 1];
-      auto it = std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.first == q; });
-      if(it == list.end()) {
-        list.emplace_back(q, ++m);
-        out << "vt " << q[0] << ' ' << q[1] << '\n';
-        it = list.end() - 1;
+      std::size_t& first = first_vt[get(index, target(h, tm)) - 1];
+      std::size_t t = first;
+      while(t != 0 && vt_uv[t] != q) t = next_vt[t];
+      if(t == 0) {
+        t = vt_uv.size();
+        vt_uv.push_back(q);
+        next_vt.push_back(first);
+        first = t;
+        out.text("vt ");
+        out.number(q[0]);
+        out.character(' ');
+        out.number(q[1]);
+        out.end_line();
       }
-      put(texture_index, h, it->second);
+      put(texture_index, h, t);
     }
-  if(!material_library.empty()) out << "usemtl " << material << "\n";
-  for(auto f : faces(tm)) {
-    out << 'f';
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
-      out << ' ' << get(index, target(h, tm)) << '/' << get(texture_index, h);
-    out << '\n';
+  if(!material_library.empty()) {
+    out.text("usemtl ");
+    out.text(material);
+    out.end_line();
   }
-  return bool(out);
+  for(auto f : faces(tm)) {
+    out.character('f');
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
+      out.character(' ');
+      out.number(get(index, target(h, tm)));
+      out.character('/');
+      out.number(get(texture_index, h));
+    }
+    out.end_line();
+  }
+  return out.close();
 }
 
 } // namespace IO

@@ -56,28 +56,33 @@ inline Read_result read_obj(const std::string& filename, std::string_view text, 
   auto bad = [&](const std::string& why) {
     return soup_error(Status::Unreadable_input, filename, "line " + std::to_string(in.line()), why);
   };
-  auto coordinates = [&](double* x, int n, const char* what) -> Read_result {
+  // the coordinates of a v or vt line; on failure `error` says why (no result is made per line)
+  Read_result error;
+  auto coordinates = [&](double* x, int n, const char* what) {
     for(int c = 0; c < n; ++c) {
-      if(in.at_line_end())
-        return bad(std::string(what) + " needs " + std::to_string(n) + " coordinates, this line has " + std::to_string(c));
+      if(in.at_line_end()) {
+        error = bad(std::string(what) + " needs " + std::to_string(n) + " coordinates, this line has " + std::to_string(c));
+        return false;
+      }
       std::string_view token;
       const Number r = in.real(x[c], token);
-      if(r == Number::malformed) return bad(quote_token(token) + " is not a number");
+      if(r == Number::malformed) error = bad(quote_token(token) + " is not a number");
       if(r == Number::non_finite)
-        return soup_error(Status::Non_finite_coordinates, filename, "line " + std::to_string(in.line()),
-                          "a coordinate is not finite (NaN, infinite, or too large for a double)");
+        error = soup_error(Status::Non_finite_coordinates, filename, "line " + std::to_string(in.line()),
+                           "a coordinate is not finite (NaN, infinite, or too large for a double)");
+      if(r != Number::ok) return false;
     }
-    return Read_result();
+    return true;
   };
   for(; !in.at_end(); in.next_line()) {
     const std::string_view key = in.token();
     if(key == "v") {
       double x[3];
-      if(Read_result r = coordinates(x, 3, "a vertex"); !r) return r;
+      if(!coordinates(x, 3, "a vertex")) return error;
       soup.points.push_back({x[0], x[1], x[2]});
     } else if(key == "vt" && texture != nullptr) {
       double x[2];
-      if(Read_result r = coordinates(x, 2, "a texture coordinate"); !r) return r;
+      if(!coordinates(x, 2, "a texture coordinate")) return error;
       texture->uv.push_back({x[0], x[1]});
     } else if(key == "f") {
       while(!in.at_line_end()) {

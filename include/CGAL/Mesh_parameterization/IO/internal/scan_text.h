@@ -102,13 +102,21 @@ inline Number parse_real(const char*& p, const char* end, double& x)
 }
 
 // Parses a decimal unsigned integer (no sign) that starts at `p`; false if there is none or it is
-// larger than `max`.
+// larger than `max`. (A loop of our own: std::from_chars for integers handles every base and is
+// several times slower on the short indices of mesh files.)
 inline bool parse_unsigned(const char*& p, const char* end, std::uint64_t& n,
                            std::uint64_t max = std::numeric_limits<std::uint64_t>::max())
 {
-  if(p == end || *p < '0' || *p > '9') return false;
-  const auto [q, ec] = std::from_chars(p, end, n);
-  if(ec != std::errc() || n > max) return false;
+  const char* q = p;
+  std::uint64_t value = 0;
+  const std::uint64_t tenth = max / 10, last = max % 10;
+  for(; q != end && *q >= '0' && *q <= '9'; ++q) {
+    const unsigned digit = unsigned(*q - '0');
+    if(value >= tenth && (value > tenth || digit > last)) return false;
+    value = 10 * value + digit;
+  }
+  if(q == p) return false;
+  n = value;
   p = q;
   return true;
 }
@@ -116,11 +124,14 @@ inline bool parse_unsigned(const char*& p, const char* end, std::uint64_t& n,
 // Parses a decimal signed integer (an optional '-' or '+') that starts at `p`.
 inline bool parse_signed(const char*& p, const char* end, std::int64_t& n)
 {
-  const char* s = p;
-  if(s != end && *s == '+') ++s;
-  if(s == end || !((*s >= '0' && *s <= '9') || *s == '-')) return false;
-  const auto [q, ec] = std::from_chars(s, end, n);
-  if(ec != std::errc()) return false;
+  const char* q = p;
+  const bool negative = q != end && *q == '-';
+  if(q != end && (*q == '-' || *q == '+')) ++q;
+  std::uint64_t magnitude = 0;
+  const std::uint64_t max = negative ? std::uint64_t(std::numeric_limits<std::int64_t>::max()) + 1
+                                     : std::uint64_t(std::numeric_limits<std::int64_t>::max());
+  if(!parse_unsigned(q, end, magnitude, max)) return false;
+  n = negative ? std::int64_t(0 - magnitude) : std::int64_t(magnitude); // 0 - 2^63 wraps to INT64_MIN
   p = q;
   return true;
 }
