@@ -8,7 +8,7 @@ set(MESH_PARAMETERIZATION_SHARED_MESHES "${PROJECT_SOURCE_DIR}/../shared/data/me
 set(MP_TEST_SOURCES test_main.cpp test_border.cpp test_barycentric_map.cpp test_input_checks.cpp
     test_metrics.cpp test_validity.cpp test_free_border.cpp test_io_png.cpp test_io_svg.cpp
     test_unwrap_tool.cpp test_cutting.cpp test_angle_space.cpp test_distortion.cpp
-    test_border_barrier.cpp test_vertex_relaxation.cpp)
+    test_border_barrier.cpp test_vertex_relaxation.cpp test_io_read.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_genericity.cpp)
   list(APPEND MP_TEST_SOURCES test_genericity.cpp)
 endif()
@@ -42,3 +42,26 @@ add_test(NAME downstream_run
 set_tests_properties(downstream_configure PROPERTIES DEPENDS downstream_install)
 set_tests_properties(downstream_build PROPERTIES DEPENDS downstream_configure)
 set_tests_properties(downstream_run PROPERTIES DEPENDS downstream_build)
+
+# The mesh readers under AddressSanitizer and UndefinedBehaviorSanitizer over generated malformed
+# files (fuzz/fuzz_readers.cpp): only the readers' headers, no method, to keep its compile short.
+# GCC brings the sanitizer runtimes (libasan, libubsan); without them the case is not built.
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_FLAGS "-fsanitize=address,undefined")
+set(CMAKE_REQUIRED_LINK_OPTIONS "-fsanitize=address,undefined")
+check_cxx_source_compiles("int main() { return 0; }" MP_HAS_ADDRESS_UNDEFINED_SANITIZERS)
+unset(CMAKE_REQUIRED_FLAGS)
+unset(CMAKE_REQUIRED_LINK_OPTIONS)
+if(MP_HAS_ADDRESS_UNDEFINED_SANITIZERS)
+  add_executable(fuzz_readers fuzz/fuzz_readers.cpp)
+  target_include_directories(fuzz_readers PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(fuzz_readers PRIVATE CGAL::CGAL)
+  target_compile_options(fuzz_readers PRIVATE -O1 -g -fno-omit-frame-pointer
+                         -fsanitize=address,undefined -fno-sanitize-recover=all)
+  target_link_options(fuzz_readers PRIVATE -fsanitize=address,undefined)
+  add_test(NAME fuzz_readers COMMAND fuzz_readers ${CMAKE_CURRENT_BINARY_DIR}/fuzz_files 100)
+  set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 900
+    ENVIRONMENT "ASAN_OPTIONS=abort_on_error=0:halt_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+else()
+  message(STATUS "fuzz_readers not built: the compiler cannot link -fsanitize=address,undefined")
+endif()

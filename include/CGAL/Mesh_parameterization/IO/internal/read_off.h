@@ -53,19 +53,17 @@ inline Read_result read_off(const std::string& filename, std::string_view text, 
   if(!in.at_line_end() && !in.unsigned_integer(n_edges)) // the edges, ignored, may be left out
     return bad("the number of edges is not a number: " + quote_token(in.peek_token()));
   if(!in.at_line_end()) return bad("unexpected " + quote_token(in.peek_token()) + " after the numbers of the header");
-  const std::size_t header_line = in.line();
   in.next_line();
-  // a vertex line holds at least "0 0 0\n", a face line "3 0 1 2\n"; the last one may end the file
+  // a vertex line holds at least "0 0 0\n", a face line "3 0 1 2\n" (the last one may end the
+  // file): only counts that the rest of the file can hold are reserved; larger ones cannot be
+  // read, and the parse stops where the file ends
   const std::uint64_t room = in.remaining() + 1;
-  if(n_vertices > room / 6 || n_faces > room / 8 || 6 * n_vertices + 8 * n_faces > room)
-    return soup_error(Status::Unreadable_input, filename, "line " + std::to_string(header_line),
-                      "the header announces " + std::to_string(n_vertices) + " vertices and " +
-                        std::to_string(n_faces) + " faces, more than the " + std::to_string(in.remaining()) +
-                        " bytes after it can hold");
-  soup.points.reserve(std::size_t(n_vertices));
-  soup.face_start.reserve(std::size_t(n_faces) + 1);
-  soup.face_where.reserve(std::size_t(n_faces));
-  soup.corners.reserve(3 * std::size_t(n_faces));
+  if(n_vertices <= room / 6 && n_faces <= room / 8 && 6 * n_vertices + 8 * n_faces <= room) {
+    soup.points.reserve(std::size_t(n_vertices));
+    soup.face_start.reserve(std::size_t(n_faces) + 1);
+    soup.face_where.reserve(std::size_t(n_faces));
+    soup.corners.reserve(3 * std::size_t(n_faces));
+  }
 
   const int dimension = homogeneous ? 4 : 3;
   for(std::uint64_t i = 0; i < n_vertices; ++i) {

@@ -140,9 +140,11 @@ inline Read_result read_ply(const std::string& filename, std::string_view text, 
   if(format == Format::none) return bad("the header has no format line");
   in.next_line();
 
-  // what is read from which element; the counts against the size of the rest of the file
+  // what is read from which element; the counts against the size of the rest of the file, an
+  // item taking at least one byte per property in binary, two (a digit and a space) in ascii
   const std::uint64_t room = in.remaining() + 1;
   std::uint64_t needed = 0;
+  bool fits = true;
   for(Ply_element& e : elements) {
     const bool is_vertex = e.name == "vertex" || e.name == "vertices", is_face = e.name == "face" || e.name == "faces";
     std::uint64_t item_bytes = 0;
@@ -165,10 +167,10 @@ inline Read_result read_ply(const std::string& filename, std::string_view text, 
     if(is_face && e.count > 0 && e.indices < 0)
       return soup_error(Status::Unreadable_input, filename, "line " + std::to_string(e.line),
                         "the face element has no vertex_indices list");
-    if(item_bytes > 0 && (e.count > room / item_bytes || (needed += e.count * item_bytes) > room))
-      return soup_error(Status::Unreadable_input, filename, "line " + std::to_string(e.line),
-                        "the header announces " + std::to_string(e.count) + " " + quote_token(e.name) +
-                          " elements, more than the " + std::to_string(in.remaining()) + " bytes after it can hold");
+    // only counts that the rest of the file can hold are reserved; larger ones cannot be read, and
+    // the parse stops where the file ends
+    if(item_bytes > 0 && (e.count > room / item_bytes || (needed += e.count * item_bytes) > room)) fits = false;
+    if(!fits) continue;
     if(is_vertex) soup.points.reserve(soup.points.size() + std::size_t(e.count));
     if(is_face) {
       soup.face_start.reserve(soup.face_start.size() + std::size_t(e.count));

@@ -31,21 +31,23 @@ namespace internal {
 // merged by coordinates: a sort, O(n log n).
 inline void merge_stl_corners(const std::vector<std::array<double, 3>>& corner_points, Polygon_soup& soup)
 {
+  struct Corner
+  {
+    std::array<double, 3> p;
+    std::size_t k;
+  };
   const std::size_t n = corner_points.size();
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const auto& p = corner_points[a];
-    const auto& q = corner_points[b];
-    if(p[0] != q[0]) return p[0] < q[0];
-    if(p[1] != q[1]) return p[1] < q[1];
-    if(p[2] != q[2]) return p[2] < q[2];
-    return a < b;
+  std::vector<Corner> sorted(n);
+  for(std::size_t k = 0; k < n; ++k) sorted[k] = Corner{corner_points[k], k};
+  std::sort(sorted.begin(), sorted.end(), [](const Corner& a, const Corner& b) {
+    if(a.p[0] != b.p[0]) return a.p[0] < b.p[0];
+    if(a.p[1] != b.p[1]) return a.p[1] < b.p[1];
+    if(a.p[2] != b.p[2]) return a.p[2] < b.p[2];
+    return a.k < b.k;
   });
   std::vector<std::size_t> first_corner(n); // the first corner with the same coordinates
   for(std::size_t i = 0; i < n; ++i)
-    first_corner[order[i]] = i > 0 && corner_points[order[i]] == corner_points[order[i - 1]]
-                               ? first_corner[order[i - 1]] : order[i];
+    first_corner[sorted[i].k] = i > 0 && sorted[i].p == sorted[i - 1].p ? first_corner[sorted[i - 1].k] : sorted[i].k;
   soup.corners.resize(n);
   for(std::size_t k = 0; k < n; ++k) {
     if(first_corner[k] == k) {
@@ -54,6 +56,7 @@ inline void merge_stl_corners(const std::vector<std::array<double, 3>>& corner_p
     } else
       soup.corners[k] = soup.corners[first_corner[k]];
   }
+  soup.face_start.reserve(n / 3 + 1);
   for(std::size_t f = 1; f <= n / 3; ++f) soup.face_start.push_back(3 * f);
 }
 
