@@ -3,6 +3,8 @@
 #   solver_study           : bare assembly + factorization + solve with many sparse solvers
 #   free_border_benchmark  : lscm() vs CGAL 5.5 LSCM_parameterizer_3 vs a bare solve
 #   judges_benchmark       : check_uv_validity() and distortion_metrics() on one-million-face layouts
+#   io_benchmark           : read_mesh() and write_obj_with_uv() vs CGAL's readers and an iostream writer
+#   cgal_smp_unwrap        : CGAL SMP's whole process (read, map, write), for whole_process.sh
 #   cutting_benchmark      : cut_graph() and distortion_driven_cut() on the shared meshes
 #   angle_space_benchmark  : abf_plus_plus() and abf() (with lscm() for comparison) on the shared meshes
 #   non_linear_benchmark   : minimize_distortion() (MIPS, symmetric Dirichlet, L2 stretch; Newton and
@@ -40,6 +42,19 @@ add_executable(newton_curvature_study newton_curvature_study.cpp)
 target_link_libraries(newton_curvature_study PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(newton_curvature_study PRIVATE
   MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+
+# The mesh readers (read_mesh.h) and the OBJ writer (write_uv.h) against CGAL's readers, on the
+# shared kitten.obj written in every format; CGAL only.
+add_executable(io_benchmark io_benchmark.cpp)
+target_link_libraries(io_benchmark PRIVATE CGAL::Mesh_parameterization)
+target_compile_definitions(io_benchmark PRIVATE
+  MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+
+# The whole process with CGAL's Surface_mesh_parameterization (read, parameterize, write an OBJ),
+# against the unwrap tool in whole_process.sh; CGAL and Eigen only.
+add_executable(cgal_smp_unwrap cgal_smp_unwrap.cpp)
+target_link_libraries(cgal_smp_unwrap PRIVATE CGAL::CGAL Eigen3::Eigen)
+target_compile_definitions(cgal_smp_unwrap PRIVATE CGAL_EIGEN3_ENABLED)
 
 # The judges (validity/ and metrics/) on one-million-face layouts; CGAL and Eigen only.
 add_executable(judges_benchmark judges_benchmark.cpp)

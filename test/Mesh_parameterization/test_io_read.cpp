@@ -346,11 +346,7 @@ BOOST_AUTO_TEST_CASE(counts_the_file_cannot_hold_are_refused)
 BOOST_AUTO_TEST_CASE(repeated_vertex_of_a_huge_face_is_refused)
 {
   const std::size_t n = 60000;
-  std::string off = "OFF\n" + std::to_string(n) + " 1 0\n";
-  for(std::size_t i = 0; i < n; ++i) off += std::to_string(i) + " " + std::to_string(i % 7) + " 0\n";
-  off += std::to_string(n);
-  for(std::size_t i = 0; i + 1 < n; ++i) off += " " + std::to_string(i);
-  off += " 0\n";
+  const std::string off = huge_face_off(n);
   const MP::Result r = read(file_with("huge_face_repeated.off", off));
   BOOST_TEST(r.status() == MP::Status::Degenerate_face);
   BOOST_TEST(r.message().find("line " + std::to_string(n + 3)) != std::string::npos, r.message());

@@ -169,6 +169,12 @@ std::string mutate(const Seed& seed, const std::vector<Seed>& seeds, Random& rng
 
 int failures = 0;
 
+void fail(const std::string& path, const std::string& why)
+{
+  ++failures;
+  std::cerr << "FAILED " << path << ": " << why << "\n";
+}
+
 // Reads one file both ways; returns the status of read_mesh().
 MP::Status read_and_check(const std::string& path, bool obj)
 {

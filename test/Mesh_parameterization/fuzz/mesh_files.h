@@ -166,6 +166,16 @@ inline std::string ply_binary(const Soup& s, const Ply_layout& l)
   return t;
 }
 
+// An OFF file of one face of n vertices whose last is its first (a repeated vertex).
+inline std::string huge_face_off(std::size_t n)
+{
+  std::string off = "OFF\n" + std::to_string(n) + " 1 0\n";
+  for(std::size_t i = 0; i < n; ++i) off += std::to_string(i) + " " + std::to_string(i % 7) + " 0\n";
+  off += std::to_string(n);
+  for(std::size_t i = 0; i + 1 < n; ++i) off += " " + std::to_string(i);
+  return off + " 0\n";
+}
+
 // STL of a triangle soup: every corner written with its coordinates
 inline std::string stl_ascii(const Soup& s)
 {
