@@ -105,6 +105,32 @@ BOOST_AUTO_TEST_CASE(bundled_files_read_as_cgal_reads_them)
   }
 }
 
+// Halfedge for halfedge, the mesh that CGAL's polygon_soup_to_polygon_mesh() builds: the methods
+// that start from the first border halfedge, or go around a vertex from halfedge(v), give the
+// same maps as with a mesh read by CGAL.
+BOOST_AUTO_TEST_CASE(meshes_are_those_of_cgal_index_for_index)
+{
+  std::vector<std::string> files;
+  for(const char* name : {"nefertiti.off", "cat_head.obj", "cube_quad.off", "head_3_borders.off"}) files.push_back(data_file(name));
+  if(shared_meshes_available())
+    for(const char* name : {"face.obj", "mannequin-devil.off", "kitten.obj"}) files.push_back(shared_file(name));
+  for(const std::string& file : files) {
+    Mesh ours, cgal;
+    BOOST_REQUIRE(MP::IO::read_mesh(file, ours));
+    std::vector<Point_3> points;
+    std::vector<std::vector<std::size_t>> polygons;
+    BOOST_REQUIRE(CGAL::IO::read_polygon_soup(file, points, polygons));
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, cgal);
+    BOOST_REQUIRE_EQUAL(ours.number_of_halfedges(), cgal.number_of_halfedges());
+    std::size_t differences = 0;
+    for(auto h : cgal.halfedges())
+      differences += ours.target(h) != cgal.target(h) || ours.next(h) != cgal.next(h) || ours.face(h) != cgal.face(h);
+    for(auto v : cgal.vertices()) differences += ours.halfedge(v) != cgal.halfedge(v) || ours.point(v) != cgal.point(v);
+    for(auto f : cgal.faces()) differences += ours.halfedge(f) != cgal.halfedge(f);
+    BOOST_TEST(differences == 0u, file);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(shared_meshes_read_as_cgal_reads_them,
                      *boost::unit_test::precondition([](boost::unit_test::test_unit_id) { return shared_meshes_available(); }))
 {

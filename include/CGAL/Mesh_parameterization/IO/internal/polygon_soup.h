@@ -210,7 +210,8 @@ inline Read_result check_polygon_soup(const std::string& filename, const Polygon
 // operations of a MutableFaceGraph: each edge is created once with its two halfedges and linked
 // directly, without the search for existing halfedges that CGAL::Euler::add_face() makes for every
 // face. The faces and vertices come in the order of the file; halfedge(f) ends at the first corner
-// of f, as CGAL::Euler::add_face() makes it. If `corner_halfedge` is given, it receives for every
+// of f and halfedge(v) is the border halfedge that ends at v or, for an inner vertex, the one of its
+// last face, as CGAL::Euler::add_face() makes them. If `corner_halfedge` is given, it receives for every
 // corner the halfedge of its face that ends at it.
 template <typename PolygonMesh>
 void build_polygon_mesh(const Polygon_soup& soup, const Soup_edges& edges, PolygonMesh& mesh,
@@ -232,8 +233,13 @@ void build_polygon_mesh(const Polygon_soup& soup, const Soup_edges& edges, Polyg
     const auto& p = soup.points[i];
     put(vpm, vertex_of[i], Point(p[0], p[1], p[2]));
   }
+  // the edges in the order of their first use, along the first face that has them: the order in
+  // which CGAL::Euler::add_face() creates them, so that the mesh is, index for index, the one of
+  // CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh() (methods that take the first
+  // border halfedge, for one, give the same map)
   std::vector<halfedge_descriptor> edge_halfedge(edges.number_of_edges);
-  for(auto& h : edge_halfedge) h = halfedge(add_edge(mesh), mesh);
+  for(std::size_t k = 0; k < n_corners; ++k)
+    if(edges.first[k]) edge_halfedge[edges.edge[k]] = halfedge(add_edge(mesh), mesh);
   // out[k]: the halfedge from corner k to the next corner of its face
   std::vector<halfedge_descriptor> out(n_corners);
   for(std::size_t k = 0; k < n_corners; ++k) {
