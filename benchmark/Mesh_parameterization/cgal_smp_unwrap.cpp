@@ -6,7 +6,7 @@
 //   cgal_smp_unwrap tutte|mvc|lscm MESH OUT.obj
 //   cgal_smp_unwrap --loop-subdivide N MESH OUT.off     (makes the benchmark's large disk)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>

@@ -17,6 +17,7 @@
 #include <cstring>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -69,22 +70,43 @@ struct Ply_element
   int indices = -1;
 };
 
+// A binary number of type T at `p`, its bytes reversed when the file's byte order is not the
+// machine's.
+template <typename T>
+T ply_load(const unsigned char* p, bool swap)
+{
+  if constexpr(sizeof(T) == 1) {
+    T v;
+    std::memcpy(&v, p, 1);
+    return v;
+  } else {
+    using Bits = std::conditional_t<sizeof(T) == 2, std::uint16_t, std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>>;
+    Bits b;
+    std::memcpy(&b, p, sizeof b);
+    if(swap) { // shifts that compilers turn into one byte-swap instruction
+      Bits r = 0;
+      for(std::size_t i = 0; i < sizeof(Bits); ++i) r = Bits((r << 8) | ((b >> (8 * i)) & 0xff));
+      b = r;
+    }
+    T v;
+    std::memcpy(&v, &b, sizeof v);
+    return v;
+  }
+}
+
 // A binary value of type `t` at `p` (which has room for it), as a double and, for integer types,
 // as an integer.
 inline void ply_binary_value(const unsigned char* p, Ply_type t, bool swap, double& real, std::int64_t& integer)
 {
-  unsigned char b[8];
-  const std::size_t n = ply_size(t);
-  for(std::size_t i = 0; i < n; ++i) b[i] = swap ? p[n - 1 - i] : p[i];
   switch(t) {
-    case Ply_type::int8: { std::int8_t v; std::memcpy(&v, b, 1); integer = v; break; }
-    case Ply_type::uint8: { std::uint8_t v; std::memcpy(&v, b, 1); integer = v; break; }
-    case Ply_type::int16: { std::int16_t v; std::memcpy(&v, b, 2); integer = v; break; }
-    case Ply_type::uint16: { std::uint16_t v; std::memcpy(&v, b, 2); integer = v; break; }
-    case Ply_type::int32: { std::int32_t v; std::memcpy(&v, b, 4); integer = v; break; }
-    case Ply_type::uint32: { std::uint32_t v; std::memcpy(&v, b, 4); integer = v; break; }
-    case Ply_type::float32: { float v; std::memcpy(&v, b, 4); real = v; return; }
-    case Ply_type::float64: { std::memcpy(&real, b, 8); return; }
+    case Ply_type::int8: integer = ply_load<std::int8_t>(p, swap); break;
+    case Ply_type::uint8: integer = ply_load<std::uint8_t>(p, swap); break;
+    case Ply_type::int16: integer = ply_load<std::int16_t>(p, swap); break;
+    case Ply_type::uint16: integer = ply_load<std::uint16_t>(p, swap); break;
+    case Ply_type::int32: integer = ply_load<std::int32_t>(p, swap); break;
+    case Ply_type::uint32: integer = ply_load<std::uint32_t>(p, swap); break;
+    case Ply_type::float32: real = ply_load<float>(p, swap); return;
+    case Ply_type::float64: real = ply_load<double>(p, swap); return;
   }
   real = double(integer);
 }

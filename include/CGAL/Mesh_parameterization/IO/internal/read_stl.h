@@ -7,7 +7,7 @@
 // The STL reader, ASCII (`solid`, `facet ... vertex x y z ... endfacet`, `endsolid`) and binary
 // (80 bytes of header, a count, 50 bytes per triangle). STL repeats the corners of every
 // triangle: as CGAL's reader does, corners with the same coordinates are one vertex, numbered in
-// the order they first appear (0 and -0 are the same coordinate).
+// the order they first appear (0 and -0 are the same coordinate; NaN never gets here).
 
 #include <CGAL/Mesh_parameterization/IO/internal/polygon_soup.h>
 #include <CGAL/Mesh_parameterization/IO/internal/scan_text.h>
@@ -17,7 +17,6 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
-#include <numeric>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,33 +27,34 @@ namespace IO {
 namespace internal {
 
 // The triangles of `corner_points` (three corners each) as faces of `soup`, with their corners
-// merged by coordinates: a sort, O(n log n).
+// merged by coordinates: an open-addressing hash table of the points met so far, O(n).
 inline void merge_stl_corners(const std::vector<std::array<double, 3>>& corner_points, Polygon_soup& soup)
 {
-  struct Corner
-  {
-    std::array<double, 3> p;
-    std::size_t k;
-  };
   const std::size_t n = corner_points.size();
-  std::vector<Corner> sorted(n);
-  for(std::size_t k = 0; k < n; ++k) sorted[k] = Corner{corner_points[k], k};
-  std::sort(sorted.begin(), sorted.end(), [](const Corner& a, const Corner& b) {
-    if(a.p[0] != b.p[0]) return a.p[0] < b.p[0];
-    if(a.p[1] != b.p[1]) return a.p[1] < b.p[1];
-    if(a.p[2] != b.p[2]) return a.p[2] < b.p[2];
-    return a.k < b.k;
-  });
-  std::vector<std::size_t> first_corner(n); // the first corner with the same coordinates
-  for(std::size_t i = 0; i < n; ++i)
-    first_corner[sorted[i].k] = i > 0 && sorted[i].p == sorted[i - 1].p ? first_corner[sorted[i - 1].k] : sorted[i].k;
+  auto bits = [](double x) {
+    std::uint64_t b;
+    x += 0.0; // -0 + 0 is +0: equal coordinates hash equally
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+  };
+  std::size_t size = 16;
+  while(size < 2 * n) size *= 2;
+  const std::size_t none = std::size_t(-1);
+  std::vector<std::size_t> table(size, none); // the vertex of each occupied slot
+  soup.points.reserve(n / 4);
   soup.corners.resize(n);
   for(std::size_t k = 0; k < n; ++k) {
-    if(first_corner[k] == k) {
-      soup.corners[k] = soup.points.size();
-      soup.points.push_back(corner_points[k]);
-    } else
-      soup.corners[k] = soup.corners[first_corner[k]];
+    const auto& p = corner_points[k];
+    std::uint64_t h = bits(p[0]) * 0x9e3779b97f4a7c15ull;
+    h = (h ^ (h >> 29) ^ bits(p[1])) * 0xbf58476d1ce4e5b9ull;
+    h = (h ^ (h >> 31) ^ bits(p[2])) * 0x94d049bb133111ebull;
+    std::size_t slot = std::size_t(h ^ (h >> 32)) & (size - 1);
+    while(table[slot] != none && soup.points[table[slot]] != p) slot = (slot + 1) & (size - 1);
+    if(table[slot] == none) {
+      table[slot] = soup.points.size();
+      soup.points.push_back(p);
+    }
+    soup.corners[k] = table[slot];
   }
   soup.face_start.reserve(n / 3 + 1);
   for(std::size_t f = 1; f <= n / 3; ++f) soup.face_start.push_back(3 * f);
