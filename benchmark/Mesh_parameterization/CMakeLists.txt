@@ -101,3 +101,10 @@ add_executable(supernodal_study supernodal_study.cpp)
 target_link_libraries(supernodal_study PRIVATE CGAL::Mesh_parameterization mp_benchmark_suitesparse)
 target_compile_definitions(supernodal_study PRIVATE
   MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+
+# The package's own factorization kernels against SuiteSparse's on the same ordering, in whole
+# calls, with the process tuning off and on (the 1.3x rule of issue 31).
+add_executable(kernel_rule_benchmark kernel_rule_benchmark.cpp)
+target_link_libraries(kernel_rule_benchmark PRIVATE CGAL::Mesh_parameterization mp_benchmark_suitesparse)
+target_compile_definitions(kernel_rule_benchmark PRIVATE
+  MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")

@@ -10,7 +10,7 @@
 /// links CHOLMOD and defines `CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD` when it is found.
 
 #include <CGAL/Mesh_parameterization/solvers/eigen_solvers.h>
-#include <CGAL/Mesh_parameterization/solvers/internal/suitesparse_tuning.h>
+#include <CGAL/Mesh_parameterization/solvers/internal/solver_threads.h>
 #include <CGAL/Mesh_parameterization/solvers/internal/supernodal_cholesky.h>
 
 #include <Eigen/CholmodSupport>
@@ -26,6 +26,15 @@
 namespace CGAL {
 namespace Mesh_parameterization {
 namespace internal {
+
+// Whether the package's numeric supernodal factorization and solves are used (else CHOLMOD's,
+// on the same analysis and permuted layout): a switch for benchmark/kernel_rule_benchmark.cpp,
+// which decides whether they stay.
+inline bool& own_supernodal_kernels()
+{
+  static bool on = true;
+  return on;
+}
 
 // Eigen's CHOLMOD supernodal factorization, which can also be given the fill-reducing ordering
 // of its analysis, and which permutes the matrix itself. CHOLMOD factors P A P^T: given the
@@ -101,7 +110,7 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
     write_permuted_values(a);
     cholmod_common& c = this->cholmod();
     bool ok;
-    if(has_supernodal_cholesky<Scalar>()) {
+    if(has_supernodal_cholesky<Scalar>() && own_supernodal_kernels()) {
       make_schedule();
       ok = supernodal_cholesky<Scalar>(*permuted_, L, c, &schedule_);
     } else {
@@ -124,7 +133,7 @@ struct Cholmod_supernodal : Eigen::CholmodSupernodalLLT<M, Eigen::Lower>
   {
     cholmod_factor* L = this->m_cholmodFactor;
     if(!this->m_analysisIsOk || !a.isCompressed() || !L->is_super || L->itype != CHOLMOD_INT ||
-       !has_supernodal_cholesky<Scalar>() || !(has_permuted_matrix_of(a) || lay_out_permuted_matrix(a)))
+       !has_supernodal_cholesky<Scalar>() || !own_supernodal_kernels() || !(has_permuted_matrix_of(a) || lay_out_permuted_matrix(a)))
       return;
     make_schedule();
     constexpr int xtype = Eigen::NumTraits<Scalar>::IsComplex ? CHOLMOD_COMPLEX : CHOLMOD_REAL;
@@ -206,7 +215,8 @@ private:
   {
     const cholmod_factor* L = this->m_cholmodFactor;
     return L && this->m_factorizationIsOk && this->m_info == Eigen::Success && L->is_super &&
-           L->xtype == CHOLMOD_REAL && L->itype == CHOLMOD_INT && Supernodal_solve_kernels<Real>::instance().found();
+           L->xtype == CHOLMOD_REAL && L->itype == CHOLMOD_INT && Supernodal_solve_kernels<Real>::instance().found() &&
+           own_supernodal_kernels();
   }
   // X = A^-1 B by supernodal_solve() with the factor's values `values` (in Real), column by column
   template <typename D, typename Real>
@@ -267,7 +277,7 @@ private:
 
   // The pattern of the lower triangle of P a P^T, its rows not sorted (cholmod_super_numeric()
   // and supernodal_cholesky() add each entry into the factor wherever it is). Its memory comes
-  // from SuiteSparse, on huge pages when `huge_pages` is set.
+  // from SuiteSparse (on huge pages in a tuned process, tune_suitesparse_for_this_process()).
   bool lay_out_permuted_matrix(const M& a)
   {
     forget_permuted_matrix();
@@ -479,16 +489,6 @@ struct Cholmod_supernodal_llt
   /// benchmark/Mesh_parameterization/solver_study.cpp)
   Cholmod_ordering ordering = Cholmod_ordering::Amd;
 
-  /// the threads the factorization and the solves may use: the limit set on OpenBLAS (when it is
-  /// the BLAS) and, at 1, on the OpenMP parallel regions of CHOLMOD, for the duration of each call
-  /// (the process's settings are restored after it); 0 leaves the process's settings alone.
-  /// One is the default because it is the fastest measured: on the 2-core test machine the
-  /// supernodes of mesh matrices are too small for threads to pay for their synchronization
-  /// (refactorizations at 34K unknowns: 82 to 108 ms against 149 to 176 ms; at 547K unknowns:
-  /// 2.2 to 2.7 s against 3.1 to 3.6 s). Where a machine has many cores and the meshes are
-  /// large, try 0 or more.
-  int threads = 1;
-
   /// whether the real factorizations share the independent subtrees of the elimination tree among
   /// TBB's threads (when CGAL is linked with TBB: the package's CMake target links it when found),
   /// each subtree factored on one thread, which then sums its updates to the top of the tree (the
@@ -501,16 +501,6 @@ struct Cholmod_supernodal_llt
   /// matrix of the benchmark's 74K-face disk (whose top is one supernode of 888 columns);
   /// results.md.
   bool concurrent_subtrees = true;
-
-  /// whether SuiteSparse allocates its large blocks on transparent huge pages (Linux): the first
-  /// factorization of a pattern touches every page of the factor, and with 4 KB pages that costs
-  /// about as much as the factorization itself on the test machine (547K unknowns: ordering and
-  /// first factorization 4.9 to 5.6 s, 3.1 to 3.6 s with huge pages; the next factorization 2.2
-  /// to 2.7 s). Each block of 2 MB and more gets a mapping of its own, aligned on 2 MB, advised
-  /// to huge pages and unmapped when freed; smaller blocks come from `malloc`. The allocators
-  /// are installed in SuiteSparse once, process-wide, and only if SuiteSparse still uses the C
-  /// library's `malloc`, `calloc`, `realloc` and `free`.
-  bool huge_pages = true;
 
   /// CHOLMOD's relaxed supernodal amalgamation (its `nrelax`): a supernode and its parent are
   /// merged when the result has at most `amalgamation_columns[0]` columns, or at most
@@ -542,7 +532,7 @@ struct Cholmod_supernodal_llt
   bool refactor(const Matrix& A)
   {
     if(!solver) return factor(A);
-    internal::Scoped_solver_threads limit(threads);
+    internal::Scoped_solver_threads limit;
     solver->set_workers(workers());
     solver->factorize(A);
     return solver->info() == Eigen::Success;
@@ -557,7 +547,7 @@ struct Cholmod_supernodal_llt
   bool analyze(const Matrix& A, const int* order = nullptr)
   {
     if(!analyze_into(solver, A, order)) return false;
-    internal::Scoped_solver_threads limit(threads);
+    internal::Scoped_solver_threads limit;
     solver->prepare_factorization(A);
     return true;
   }
@@ -575,7 +565,7 @@ struct Cholmod_supernodal_llt
   {
     if(!solver) return false;
     {
-      internal::Scoped_solver_threads limit(threads);
+      internal::Scoped_solver_threads limit;
       if(solver->solve_in_single_precision(B, X)) return true;
     }
     return solve(B, X);
@@ -605,8 +595,7 @@ private:
   template <typename S, typename M>
   bool analyze_into(std::shared_ptr<S>& s, const M& A, const int* order)
   {
-    if(huge_pages) internal::use_huge_pages_in_suitesparse();
-    internal::Scoped_solver_threads limit(threads);
+    internal::Scoped_solver_threads limit;
     s = std::make_shared<S>();
     s->set_workers(workers());
     configure(s->cholmod());
@@ -619,7 +608,7 @@ private:
   bool compute(std::shared_ptr<S>& s, const M& A, const int* order = nullptr)
   {
     if(!analyze_into(s, A, order)) return false;
-    internal::Scoped_solver_threads limit(threads);
+    internal::Scoped_solver_threads limit;
     s->factorize(A);
     return s->info() == Eigen::Success;
   }
@@ -627,7 +616,7 @@ private:
   bool solve_with(const std::shared_ptr<S>& s, const D& B, D& X) const
   {
     if(!s) return false;
-    internal::Scoped_solver_threads limit(threads);
+    internal::Scoped_solver_threads limit;
     if(s->solve_concurrently(B, X)) return true;
     X = s->solve(B);
     return s->info() == Eigen::Success && X.allFinite();

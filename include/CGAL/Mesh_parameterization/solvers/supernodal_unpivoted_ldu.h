@@ -81,7 +81,6 @@ private:
 
     State()
     {
-      internal::use_huge_pages_in_suitesparse();
       cholmod_start(&c);
       c.print = 0;
     }

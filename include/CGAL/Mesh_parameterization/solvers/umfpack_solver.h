@@ -10,7 +10,6 @@
 /// links it and defines `CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK` when it is found.
 
 #include <CGAL/Mesh_parameterization/solvers/eigen_solvers.h>
-#include <CGAL/Mesh_parameterization/solvers/internal/suitesparse_tuning.h>
 
 #include <Eigen/UmfPackSupport>
 
@@ -29,24 +28,7 @@ struct Umfpack_lu : internal::Eigen_direct_solver<Eigen::UmfPackLU<Sparse_matrix
 {
   using Base = internal::Eigen_direct_solver<Eigen::UmfPackLU<Sparse_matrix>, false>;
 
-  /// whether SuiteSparse allocates its large blocks on transparent huge pages (Linux), as
-  /// `Cholmod_supernodal_llt::huge_pages` does. On the test machine, where the first touch of a
-  /// 4 KB page is slow, the LU of a 17K-vertex mesh matrix takes 48 to 67 ms instead of 78 to
-  /// 83 ms, and of a 273K-vertex one 1.5 to 2.5 s instead of 2.4 to 2.5 s
-  bool huge_pages = true;
-
   std::string_view name() const { return "UMFPACK LU"; }
-
-  bool factor(const Matrix& A)
-  {
-    if(huge_pages) internal::use_huge_pages_in_suitesparse();
-    return Base::factor(A);
-  }
-  bool refactor(const Matrix& A)
-  {
-    if(huge_pages) internal::use_huge_pages_in_suitesparse();
-    return Base::refactor(A);
-  }
 };
 
 } // namespace Mesh_parameterization

@@ -25,7 +25,7 @@
 // missing, the caller uses cholmod_super_numeric().
 
 #include <CGAL/Mesh_parameterization/internal/parallel_chunks.h>
-#include <CGAL/Mesh_parameterization/solvers/internal/suitesparse_tuning.h>
+#include <CGAL/Mesh_parameterization/solvers/internal/solver_threads.h>
 #include <CGAL/Mesh_parameterization/solvers/internal/supernodal_schedule.h>
 
 #include <cholmod.h>
