@@ -5,6 +5,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Mesh_parameterization/free_border/minimize_distortion.h>
+#include <CGAL/Mesh_parameterization/free_border/multiresolution.h>
 #include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
 
 #include <iostream>
@@ -52,6 +53,6 @@ int main(int argc, char** argv)
   // the course's scheme: each vertex moved alone inside the kernel of its one-ring, on a
   // progressive-mesh hierarchy
   ok = report(mesh, uv, MP::Mips_energy{},
-              MP::parameters::optimizer(MP::Distortion_optimizer::vertex_relaxation).multiresolution(true)) && ok;
+              MP::parameters::optimizer(MP::Distortion_optimizer::vertex_relaxation).multiresolution(MP::Multiresolution{})) && ok;
   return ok ? 0 : 1;
 }

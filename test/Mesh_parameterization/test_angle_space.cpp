@@ -427,7 +427,7 @@ BOOST_AUTO_TEST_CASE(newton_steps_need_a_pivot_count)
   solver.set_symmetric(true);
   BOOST_REQUIRE(solver.factor(indefinite));
   BOOST_TEST(solver.negative_pivots() == 1u);
-  solver.supernodal_threshold = 1; // CHOLMOD's LL^T when it is there: it cannot count
+  solver.symmetric.supernodal_threshold = 1; // CHOLMOD's LL^T when it is there: it cannot count
   if(!solver.factor(indefinite)) BOOST_TEST(solver.negative_pivots() == std::numeric_limits<std::size_t>::max());
   BOOST_REQUIRE(solver.factor(definite));
   BOOST_TEST(solver.negative_pivots() == 0u);

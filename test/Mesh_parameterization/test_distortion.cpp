@@ -10,6 +10,7 @@
 #include <CGAL/Mesh_parameterization/fixed_border.h>
 #include <CGAL/Mesh_parameterization/free_border.h>
 #include <CGAL/Mesh_parameterization/free_border/minimize_distortion.h>
+#include <CGAL/Mesh_parameterization/free_border/multiresolution.h>
 #include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
 
 #include <CGAL/boost/graph/generators.h>
@@ -375,7 +376,7 @@ BOOST_AUTO_TEST_CASE(vertex_relaxation_and_multiresolution)
   BOOST_TEST(relaxed.energy - 2 <= 1.05 * (newton.energy - 2)); // MIPS >= 2; compare the excess
   for(auto optimizer : {MP::Distortion_optimizer::newton, MP::Distortion_optimizer::vertex_relaxation}) {
     const MP::Distortion_result multi = MP::minimize_distortion(
-      m, uv, MP::Mips_energy{}, MP::parameters::optimizer(optimizer).multiresolution(true).maximum_iterations(500));
+      m, uv, MP::Mips_energy{}, MP::parameters::optimizer(optimizer).multiresolution(MP::Multiresolution{}).maximum_iterations(500));
     BOOST_TEST_MESSAGE("  multiresolution: " << multi.energy << " in " << multi.iterations << " iterations");
     BOOST_TEST(bool(multi), multi.message());
     BOOST_TEST(multi.is_bijective());
@@ -508,8 +509,11 @@ BOOST_AUTO_TEST_CASE(statuses)
              MP::Status::Invalid_option);
   BOOST_TEST(MP::minimize_distortion(m, uv, MP::Stretch_energy{-1}).status() == MP::Status::Invalid_option);
   BOOST_TEST(MP::minimize_distortion(m, uv, MP::Combined_energy{-0.5}).status() == MP::Status::Invalid_option);
-  BOOST_TEST(MP::minimize_distortion(m, uv, MP::Mips_energy{}, MP::parameters::start_from_uv(true).multiresolution(true))
+  BOOST_TEST(MP::minimize_distortion(m, uv, MP::Mips_energy{}, MP::parameters::start_from_uv(true).multiresolution(MP::Multiresolution{}))
                .status() == MP::Status::Invalid_option);
+  // multiresolution(true): the hierarchy needs its header and its type
+  BOOST_TEST(MP::minimize_distortion(m, uv, MP::Mips_energy{}, MP::parameters::multiresolution(true)).status() ==
+             MP::Status::Invalid_option);
   for(auto v : vertices(m)) BOOST_TEST(get(uv, v) == Point_2(0, 0)); // not written on failure
 
   // a start with a flipped face

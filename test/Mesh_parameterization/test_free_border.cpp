@@ -176,7 +176,7 @@ BOOST_AUTO_TEST_CASE(hermitian_and_real_systems_give_the_same_uv)
       BOOST_TEST(a.unknowns == 2 * num_vertices(m));
       const double tol = 1e-9 * uv_size(m, real);
       MP::Default_solver supernodal;
-      supernodal.hermitian_supernodal_threshold = 1;
+      supernodal.symmetric.hermitian_supernodal_threshold = 1;
       const MP::Result b = MP::lscm(m, herm, MP::parameters::solver(MP::Eigen_simplicial_ldlt{}));
       BOOST_REQUIRE_MESSAGE(bool(b), b.message());
       BOOST_TEST(b.solver == "Eigen SimplicialLDLT (complex Hermitian)");

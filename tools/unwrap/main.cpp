@@ -17,6 +17,7 @@
 #include <CGAL/Mesh_parameterization/IO/write_uv.h>
 #include <CGAL/Mesh_parameterization/IO/write_uv_svg.h>
 #include <CGAL/Mesh_parameterization/border/border_loops.h>
+#include <CGAL/Mesh_parameterization/solvers/suitesparse_tuning.h>
 #include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
 #include <CGAL/Mesh_parameterization/validity/uv_validity.h>
 
@@ -808,6 +809,7 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
+  CGAL::Mesh_parameterization::tune_suitesparse_for_this_process(); // an application may: see its doc
   try {
     return unwrap::run(argc, argv);
   } catch(const unwrap::Failure& f) {

@@ -50,7 +50,7 @@ const Register_method abf_plus_plus{{
   .options = {"pin", "iterations", "tolerance", "convex-border"},
   .order = 200,
   .run = [](const Mesh& mesh, Vertex_uv_map uv, const Method_options& o, const Progress& p) {
-    return run_angle_space([](const auto&... a) { return MP::abf_plus_plus(a...); }, "ABF++", mesh, uv, o, p);
+    return run_angle_space([](const auto&... a) { return MP::abf_plus_plus<CGAL::Parallel_if_available_tag>(a...); }, "ABF++", mesh, uv, o, p);
   }}};
 
 const Register_method abf{{

@@ -38,7 +38,7 @@ MP::Result run_barycentric(const Mesh& mesh, Vertex_uv_map uv, const Method_opti
 {
   progress.phase("solving the barycentric system");
   // the tool judges the result itself (on the corner map it writes), so the method does not
-  return MP::barycentric_map(mesh, uv,
+  return MP::barycentric_map<CGAL::Parallel_if_available_tag>(mesh, uv,
                              MP::parameters::weights(weights)
                                .border_shape(shape_of(o))
                                .border_distribution(distribution_of(o))

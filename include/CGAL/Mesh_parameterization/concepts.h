@@ -129,16 +129,17 @@ concept Readable_uv_map = Vertex_uv_read_map<Map, G> || Corner_uv_map<Map, G>;
 /// (a singular or non-positive matrix, no convergence): the caller turns it into a status.
 /// A model may also have `bool refactor(const Matrix& A)`, which factors a matrix with the
 /// pattern of the last one factored and keeps its symbolic analysis; the iterative methods call
-/// it when it exists (`Default_solver`, `Eigen_simplicial_ldlt`, `Cholmod_supernodal_llt` have it).
+/// it when it exists (`Default_solver`, `Default_symmetric_solver`, `Eigen_simplicial_ldlt`,
+/// `Cholmod_supernodal_llt` have it).
 /// With `refactor()`, it may have `bool analyze(const Matrix& A)`: the symbolic analysis of `A`'s
 /// pattern alone (its values are not read), after which `refactor()` factors a matrix of that
 /// pattern; `minimize_distortion()` calls it, when it exists, while the mean-value start is
-/// computed (the same three have it).
+/// computed (the same four have it).
 /// It may also have `bool is_positive_definite() const` and `std::size_t negative_pivots() const`:
 /// whether the symmetric matrix last factored was positive definite, and how many negative
 /// eigenvalues it has (the largest `std::size_t` when the factorization cannot tell);
 /// `abf_plus_plus()` takes Newton steps only with a solver that has `negative_pivots()` (the same
-/// three have both).
+/// four have both).
 template <typename S>
 concept Sparse_solver_traits =
   requires(S s, const typename S::Matrix& A, const typename S::Dense_matrix& B,
@@ -159,8 +160,8 @@ concept Sparse_solver_traits =
 /// `discrete_conformal_map()`, `angles_to_uv()` and so `abf_plus_plus()`) have 2x2 blocks
 /// \f$\begin{pmatrix} a & -b \\ b & a \end{pmatrix}\f$, those of the complex number \f$a + ib\f$
 /// (Lévy et al. 2002 write LSCM in complex numbers): with such a solver they are solved as the
-/// \f$n \times n\f$ Hermitian system over \f$z = u + iv\f$ (`lscm()` 1.1 to 1.7 times faster on
-/// the shared meshes, its factorization 1.9 times on a million faces). `Default_solver`,
+/// \f$n \times n\f$ Hermitian system over \f$z = u + iv\f$, which has a quarter of the real
+/// system's entries and factors faster. `Default_solver`, `Default_symmetric_solver`,
 /// `Eigen_simplicial_ldlt` and `Cholmod_supernodal_llt` are models; with any other solver the
 /// real system is solved.
 template <typename S>

@@ -6,7 +6,8 @@
 
 /// \file fixed_border.h
 /// Everything needed for fixed-border maps: `barycentric_map()`, every weight policy, the border
-/// shapes and distributions, and the solver traits.
+/// shapes and distributions, and the default solver (include a solver's own header, e.g.
+/// `solvers/cholmod_solver.h`, to name it).
 
 #include <CGAL/Mesh_parameterization/border/border_map.h>
 #include <CGAL/Mesh_parameterization/fixed_border/barycentric_map.h>
@@ -18,15 +19,5 @@
 #include <CGAL/Mesh_parameterization/fixed_border/weights/uniform_weights.h>
 #include <CGAL/Mesh_parameterization/fixed_border/weights/wachspress_weights.h>
 #include <CGAL/Mesh_parameterization/solvers/default_solver.h>
-#include <CGAL/Mesh_parameterization/solvers/eigen_solvers.h>
-#include <CGAL/Mesh_parameterization/solvers/sor_solver.h>
-#include <CGAL/Mesh_parameterization/solvers/unpivoted_ldu.h>
-#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
-#include <CGAL/Mesh_parameterization/solvers/cholmod_solver.h>
-#include <CGAL/Mesh_parameterization/solvers/supernodal_unpivoted_ldu.h>
-#endif
-#ifdef CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK
-#include <CGAL/Mesh_parameterization/solvers/umfpack_solver.h>
-#endif
 
 #endif

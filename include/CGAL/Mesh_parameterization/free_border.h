@@ -12,6 +12,5 @@
 #include <CGAL/Mesh_parameterization/free_border/lscm.h>
 #include <CGAL/Mesh_parameterization/free_border/spectral_conformal_map.h>
 #include <CGAL/Mesh_parameterization/solvers/default_solver.h>
-#include <CGAL/Mesh_parameterization/solvers/eigen_solvers.h>
 
 #endif

@@ -190,7 +190,7 @@ Angle_space_result abf(const TriangleMesh& tm, UvMap uv, const NamedParameters& 
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_solver{});
+  auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_nonsymmetric_solver{});
   using Solver = std::remove_cv_t<decltype(solver)>;
   static_assert(Sparse_solver_traits<Solver>, "the `solver` named parameter must be a model of Sparse_solver_traits");
   if constexpr(Solver::requires_symmetric) {

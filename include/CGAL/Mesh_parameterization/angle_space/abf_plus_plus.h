@@ -8,6 +8,7 @@
 /// ABF++ (Sheffer, Lévy, Mogilnitsky & Bogomyakov 2005; course ch. 5).
 
 #include <CGAL/Mesh_parameterization/angle_space/internal/angle_system.h>
+#include <CGAL/Mesh_parameterization/internal/parallel_chunks.h>
 
 #include <algorithm>
 #include <array>
@@ -489,6 +490,10 @@ private:
 /// set. The `Angle_space_result` gives the iterations, the final gradient norm and the
 /// constraint residuals, and says whether the map is valid (`check_validity`).
 ///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or `CGAL::Parallel_tag`: with the
+///   second, the default solver may share its large factorizations among TBB's threads
+///   (`Default_symmetric_solver::set_concurrent_subtrees()`); with the first, everything runs on the
+///   calling thread
 /// \tparam TriangleMesh a model of `Triangle_face_graph`
 /// \tparam UvMap a model of `Uv_map`
 /// \param tm a connected triangle mesh with at least one border loop (several loops are fine),
@@ -513,7 +518,7 @@ private:
 ///   \cgalParamNBegin{corner_angle_map} \cgalParamDescription{receives the solved angles}
 ///     \cgalParamNEnd
 ///   \cgalParamNBegin{pins} \cgalParamDefault{as `lscm()`} \cgalParamNEnd
-///   \cgalParamNBegin{solver} \cgalParamDefault{`Default_solver` (symmetric; for the steps and
+///   \cgalParamNBegin{solver} \cgalParamDefault{`Default_symmetric_solver` (for the steps and
 ///     for the angles to uv)} \cgalParamNEnd
 ///   \cgalParamNBegin{check_validity} \cgalParamDefault{`Validity_check::full`} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
@@ -523,7 +528,7 @@ private:
 ///   `check_input_mesh()` with `Topology_requirement::Has_border`, `Status::Non_positive_angle`
 ///   with `keep_angles_positive(false)`, `Status::Invalid_option`, `Status::Solver_failure`)
 ///   `uv` is not written.
-template <Triangle_face_graph TriangleMesh, typename UvMap,
+template <typename ConcurrencyTag = CGAL::Sequential_tag, Triangle_face_graph TriangleMesh, typename UvMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
   requires Uv_map<UvMap, TriangleMesh>
 Angle_space_result abf_plus_plus(const TriangleMesh& tm, UvMap uv,
@@ -531,9 +536,11 @@ Angle_space_result abf_plus_plus(const TriangleMesh& tm, UvMap uv,
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_solver{});
+  auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_symmetric_solver{});
   using Solver = std::remove_cv_t<decltype(solver)>;
   static_assert(Sparse_solver_traits<Solver>, "the `solver` named parameter must be a model of Sparse_solver_traits");
+  if constexpr(requires { solver.set_concurrent_subtrees(true); })
+    solver.set_concurrent_subtrees(internal::runs_in_parallel<ConcurrencyTag>());
   std::optional<internal::Abf_plus_plus_iteration<TriangleMesh, Solver>> iteration(std::in_place, solver);
   return internal::run_angle_method(tm, uv, np, "ABF++", iteration);
 }

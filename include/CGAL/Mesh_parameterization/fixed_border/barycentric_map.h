@@ -18,6 +18,7 @@
 #include <CGAL/Mesh_parameterization/solvers/default_solver.h>
 #include <CGAL/Mesh_parameterization/validity/check_input_mesh.h>
 #include <CGAL/Mesh_parameterization/validity/uv_validity.h>
+#include <CGAL/Mesh_parameterization/internal/parallel_chunks.h>
 
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/Dynamic_property_map.h>
@@ -116,6 +117,10 @@ Result assemble_barycentric_system(const TM& tm, const VPM& vpm, const Weights& 
 /// with linear reproduction (Wachspress, discrete harmonic, mean value, shape-preserving) map a
 /// planar mesh with a `Projected_border` onto itself (course §3.3, Table 1).
 ///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or `CGAL::Parallel_tag`: with the
+///   second, the default solver may share a large symmetric factorization among TBB's threads
+///   (`Default_symmetric_solver::set_concurrent_subtrees()`); with the first, everything runs on the
+///   calling thread
 /// \tparam TriangleMesh a model of `Triangle_face_graph`
 /// \tparam UvMap a model of `Uv_map`: a vertex (or, for a `Seam_mesh`, a halfedge) property map
 ///   with a 2D point value type
@@ -136,7 +141,7 @@ Result assemble_barycentric_system(const TM& tm, const VPM& vpm, const Weights& 
 ///   \cgalParamNBegin{solver}
 ///     \cgalParamDescription{a model of `Sparse_solver_traits`; a solver with
 ///       `requires_symmetric` is refused for non-symmetric weights}
-///     \cgalParamDefault{`Default_solver`}
+///     \cgalParamDefault{`Default_solver`: its symmetric or non-symmetric part, as the weights are}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{check_validity}
 ///     \cgalParamDescription{a `Validity_check` (or a `bool`): how much of the validity of the
@@ -150,7 +155,7 @@ Result assemble_barycentric_system(const TM& tm, const VPM& vpm, const Weights& 
 /// \return a `Result`: on failure its status says why (the input checks of `check_input_mesh()`
 ///   for a disk, the statuses of `map_border()`, `Status::Vanishing_weight_sum`,
 ///   `Status::Solver_not_applicable`, `Status::Solver_failure`) and `uv` is not written.
-template <Triangle_face_graph TriangleMesh, typename UvMap,
+template <typename ConcurrencyTag = CGAL::Sequential_tag, Triangle_face_graph TriangleMesh, typename UvMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
   requires Uv_map<UvMap, TriangleMesh>
 Result barycentric_map(const TriangleMesh& tm, UvMap uv,
@@ -170,7 +175,9 @@ Result barycentric_map(const TriangleMesh& tm, UvMap uv,
   using Weights = std::remove_cv_t<decltype(weights)>;
   static_assert(Weight_policy<Weights, TriangleMesh, VPM>,
                 "the `weights` named parameter must be a model of Weight_policy");
-  auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_solver{});
+  // by default, the part of Default_solver for this symmetry only: the other one is not compiled
+  auto solver =
+    choose_parameter(get_parameter(np, internal_np::solver), internal::Default_solver_for<Weights::is_symmetric>{});
   using Solver = std::remove_cv_t<decltype(solver)>;
   static_assert(Sparse_solver_traits<Solver>,
                 "the `solver` named parameter must be a model of Sparse_solver_traits");
@@ -189,6 +196,8 @@ Result barycentric_map(const TriangleMesh& tm, UvMap uv,
                     "BiCGSTAB solver");
   if constexpr(requires { solver.set_symmetric(true); })
     solver.set_symmetric(Weights::is_symmetric);
+  if constexpr(requires { solver.set_concurrent_subtrees(true); })
+    solver.set_concurrent_subtrees(internal::runs_in_parallel<ConcurrencyTag>());
 
   // the border
   typename GTr::halfedge_descriptor hb;

@@ -12,7 +12,6 @@
 #include <CGAL/Mesh_parameterization/fixed_border/barycentric_map.h>
 #include <CGAL/Mesh_parameterization/free_border/distortion_energies.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/distortion_problem.h>
-#include <CGAL/Mesh_parameterization/free_border/internal/multiresolution.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/newton_minimizer.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/vertex_relaxation.h>
 #include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
@@ -23,6 +22,7 @@
 #include <CGAL/Mesh_parameterization/validity/uv_validity.h>
 
 #include <cmath>
+#include <type_traits>
 #include <functional>
 #include <ostream>
 #include <string>
@@ -129,14 +129,15 @@ inline Distortion_stop to_public(Minimization_stop s)
 /// between border vertices and non-adjacent border edges, and a line search that stops before
 /// any contact; Smith & Schaefer 2015): a bijective start then gives a bijective result.
 ///
-/// \tparam ConcurrencyTag `CGAL::Parallel_tag` or `CGAL::Sequential_tag` (the default
-///   `CGAL::Parallel_if_available_tag` is the first when CGAL is linked with TBB): with the first,
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or `CGAL::Parallel_tag` (which
+///   `CGAL::Parallel_if_available_tag` is when CGAL is linked with TBB): with the second,
 ///   the projected Newton optimizer evaluates the energy, its derivatives and the steps that
 ///   degenerate a face over its faces in one contiguous chunk per TBB thread, concurrently
 ///   (at least 2048 faces per chunk), and its conjugate gradient multiplies by the Hessian by
 ///   columns and updates its vectors in chunks too; the default solver's supernodal
-///   factorizations and solves are then shared among the threads
-///   (`Cholmod_supernodal_llt::concurrent_subtrees`), and the Newton matrix's pattern is analyzed
+///   factorizations and solves are then shared among the threads in a process tuned by
+///   `tune_suitesparse_for_this_process()` (`Cholmod_supernodal_llt::concurrent_subtrees`), and
+///   the Newton matrix's pattern is analyzed
 ///   (the solver's `analyze()`) while the mean-value start is computed. The chunks, not the
 ///   scheduling, fix the order of the sums, so a run is repeatable on a given machine; a
 ///   different number of threads can change the last digits and, through them, the path of a
@@ -155,9 +156,11 @@ inline Distortion_stop to_public(Minimization_stop s)
 ///   \cgalParamNBegin{optimizer} \cgalParamDescription{a `Distortion_optimizer`}
 ///     \cgalParamDefault{`Distortion_optimizer::newton`} \cgalParamNEnd
 ///   \cgalParamNBegin{multiresolution}
-///     \cgalParamDescription{whether to optimize a simplified mesh first (half-edge collapses with
-///       CGAL's Surface_mesh_simplification) and put the vertices back level by level, each level
-///       optimized in turn (course Fig. 4.7); needs a disk}
+///     \cgalParamDescription{a `Multiresolution` (free_border/multiresolution.h, whose code only
+///       the translation units including it compile): optimize a simplified mesh first (half-edge
+///       collapses with CGAL's Surface_mesh_simplification) and put the vertices back level by
+///       level, each level optimized in turn (course Fig. 4.7); needs a disk. `false` for none;
+///       `true` gives `Status::Invalid_option`}
 ///     \cgalParamDefault{`false`} \cgalParamNEnd
 ///   \cgalParamNBegin{start_from_uv}
 ///     \cgalParamDescription{whether `uv` holds the start, which must be locally injective (not
@@ -188,7 +191,7 @@ inline Distortion_stop to_public(Minimization_stop s)
 ///   with the last iterate written. On failure (the statuses of `check_input_mesh()`, those of
 ///   `barycentric_map()` for the default start, `Status::Invalid_option` for a bad option or a
 ///   start that is not locally injective) `uv` is not written.
-template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, Triangle_face_graph TriangleMesh, typename UvMap,
+template <typename ConcurrencyTag = CGAL::Sequential_tag, Triangle_face_graph TriangleMesh, typename UvMap,
           Distortion_energy Energy, typename NamedParameters = CGAL::parameters::Default_named_parameters>
   requires Uv_map<UvMap, TriangleMesh>
 Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const Energy& energy,
@@ -203,7 +206,12 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
                                     get_const_property_map(CGAL::vertex_point, tm));
   const Distortion_optimizer optimizer =
     choose_parameter(get_parameter(np, internal_np::optimizer), Distortion_optimizer::newton);
-  const bool multiresolution = choose_parameter(get_parameter(np, internal_np::multiresolution), false);
+  // the hierarchy's code is compiled only when the parameter is a Multiresolution (multiresolution.h)
+  const auto hierarchy = choose_parameter(get_parameter(np, internal_np::multiresolution), false);
+  constexpr bool has_hierarchy = !std::is_convertible_v<decltype(hierarchy), bool>;
+  bool multiresolution = false;
+  if constexpr(has_hierarchy) multiresolution = true;
+  else multiresolution = hierarchy;
   const bool start_from_uv = choose_parameter(get_parameter(np, internal_np::start_from_uv), false);
   internal::Minimization_options options;
   options.maximum_iterations = std::size_t(choose_parameter(get_parameter(np, internal_np::maximum_iterations), 200));
@@ -212,7 +220,7 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   options.border_barrier = choose_parameter(get_parameter(np, internal_np::prevent_border_overlaps), true);
   options.parallel = internal::runs_in_parallel<ConcurrencyTag>();
   const auto callback = choose_parameter(get_parameter(np, internal_np::iteration_callback), [](std::size_t, double) {});
-  auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_solver{});
+  auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_symmetric_solver{});
   using Solver = std::remove_cv_t<decltype(solver)>;
   static_assert(Sparse_solver_traits<Solver>, "the `solver` named parameter must be a model of Sparse_solver_traits");
 
@@ -231,6 +239,10 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   if constexpr(requires { energy.has_valid_parameters(); })
     if(!energy.has_valid_parameters())
       return fail(Status::Invalid_option, "the parameters of the " + std::string(energy.name()) + " energy are out of range");
+  if constexpr(!has_hierarchy)
+    if(multiresolution)
+      return fail(Status::Invalid_option, "multiresolution(true): include <CGAL/Mesh_parameterization/free_border/"
+                                          "multiresolution.h> and pass multiresolution(Multiresolution{})");
   if(start_from_uv && multiresolution)
     return fail(Status::Invalid_option, "multiresolution starts from the mean-value map of its coarsest level: "
                                         "it cannot be combined with start_from_uv");
@@ -326,8 +338,8 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
                                : internal::newton_minimize(e, Q, y, o, newton_system);
       return internal::relax_vertices(e, Q, y, o);
     };
-    return multiresolution ? internal::multiresolution_minimize(e, points, triangles, x, options, optimize_e)
-                           : optimize_e(P, x, options);
+    if constexpr(has_hierarchy) return hierarchy.minimize(e, points, triangles, x, options, optimize_e);
+    else return optimize_e(P, x, options);
   };
   const double initial_energy = internal::mean_energy(energy, P, x);
   std::size_t warm_up_iterations = 0;

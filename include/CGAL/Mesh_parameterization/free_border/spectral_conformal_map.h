@@ -61,7 +61,7 @@ Result spectral_conformal_map(const TriangleMesh& tm, UvMap uv,
   using Uv_point = typename boost::property_traits<UvMap>::value_type;
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
-  auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_solver{});
+  auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_symmetric_solver{});
   using Solver = std::remove_cv_t<decltype(solver)>;
   static_assert(Sparse_solver_traits<Solver>, "the `solver` named parameter must be a model of Sparse_solver_traits");
   const int max_iterations = int(choose_parameter(get_parameter(np, internal_np::maximum_iterations), 200));

@@ -92,7 +92,7 @@ struct Eigen_direct_solver
 // Eigen's SimplicialLDLT, which also tells the size of its factor, and can be given the ordering
 // of its analysis: a caller that learns the size of the factor elsewhere (CHOLMOD's symbolic
 // analysis) chooses the factorization without allocating this one's factor, whose complex values
-// Eigen's analysis writes, zeros, page by page (6 MB for LSCM on camelhead.off).
+// Eigen's analysis writes, zeros, page by page.
 template <typename M>
 struct Simplicial_ldlt : Eigen::SimplicialLDLT<M>
 {
@@ -118,9 +118,14 @@ struct Simplicial_ldlt : Eigen::SimplicialLDLT<M>
 
 /// \ingroup PkgMeshParameterizationSolvers
 /// Eigen's `SimplicialLDLT` (AMD ordering): a sparse Cholesky factorization for symmetric
-/// positive definite matrices. The default symmetric solver when CHOLMOD is not available.
-/// Model of `Sparse_solver_traits` and `Hermitian_solver_traits`.
-struct Eigen_simplicial_ldlt : internal::Eigen_direct_solver<internal::Simplicial_ldlt<Sparse_matrix>, true>
+/// positive definite matrices, and complex Hermitian ones. `Default_solver` uses it for small
+/// symmetric systems, and for all of them when CHOLMOD is not available. Model of
+/// `Sparse_solver_traits` and `Hermitian_solver_traits`.
+///
+/// Use it as `Eigen_simplicial_ldlt`; the template parameter only defers the compilation of its
+/// members to the translation units that call them.
+template <typename Instantiate_on_use = void>
+struct Basic_eigen_simplicial_ldlt : internal::Eigen_direct_solver<internal::Simplicial_ldlt<Sparse_matrix>, true>
 {
   using Complex_matrix = Complex_sparse_matrix;
   using Complex_dense_matrix = Mesh_parameterization::Complex_dense_matrix;
@@ -149,8 +154,12 @@ struct Eigen_simplicial_ldlt : internal::Eigen_direct_solver<internal::Simplicia
 };
 
 /// \ingroup PkgMeshParameterizationSolvers
-/// Eigen's `SparseLU` (COLAMD ordering), for general square matrices: the default solver of
-/// non-symmetric systems. Model of `Sparse_solver_traits`.
+/// Eigen's `SimplicialLDLT`: see `Basic_eigen_simplicial_ldlt`.
+using Eigen_simplicial_ldlt = Basic_eigen_simplicial_ldlt<>;
+
+/// \ingroup PkgMeshParameterizationSolvers
+/// Eigen's `SparseLU` (COLAMD ordering), for general square matrices: the pivoting LU of
+/// `Default_solver` when UMFPACK is not available. Model of `Sparse_solver_traits`.
 struct Eigen_sparse_lu : internal::Eigen_direct_solver<Eigen::SparseLU<Sparse_matrix>, false>
 {
   std::string_view name() const { return "Eigen SparseLU"; }

@@ -21,9 +21,8 @@ namespace Mesh_parameterization {
 /// \ingroup PkgMeshParameterizationSolvers
 /// UMFPACK's multifrontal LU factorization with partial pivoting, for general square matrices;
 /// with an optimized BLAS it is the fastest pivoting LU of the package on non-symmetric systems
-/// (mean value, Wachspress, shape-preserving weights): 121 ms against 167 ms for Eigen's
-/// `SparseLU` on a 34K-face disk, 6.6 s against 15.7 s on a 1M-face disk. Model of
-/// `Sparse_solver_traits`.
+/// (mean value, Wachspress, shape-preserving weights), faster than Eigen's `SparseLU` on large
+/// meshes (benchmark/Mesh_parameterization/solver_study.cpp). Model of `Sparse_solver_traits`.
 struct Umfpack_lu : internal::Eigen_direct_solver<Eigen::UmfPackLU<Sparse_matrix>, false>
 {
   using Base = internal::Eigen_direct_solver<Eigen::UmfPackLU<Sparse_matrix>, false>;

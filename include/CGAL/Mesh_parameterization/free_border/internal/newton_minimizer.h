@@ -281,9 +281,8 @@ struct Newton_system
     if constexpr(requires { solver.set_symmetric(true); }) solver.set_symmetric(true);
     // the u and v of a vertex share their pattern: the ordering is computed on the vertices
     if constexpr(requires { solver.set_block_size(2); }) solver.set_block_size(2);
-    // sequential means sequential: the factorizations too
-    if constexpr(requires { solver.set_concurrent_subtrees(false); })
-      if(!parallel) solver.set_concurrent_subtrees(false);
+    // the factorizations follow the concurrency tag too
+    if constexpr(requires { solver.set_concurrent_subtrees(parallel); }) solver.set_concurrent_subtrees(parallel);
     pattern.build(P);
     if constexpr(requires { solver.analyze(pattern.H); solver.refactor(pattern.H); })
       analyzed = solver.analyze(pattern.H);
@@ -446,7 +445,7 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
   return out;
 }
 
-template <typename Energy, typename Solver = Default_solver>
+template <typename Energy, typename Solver = Default_symmetric_solver>
   requires Sparse_solver_traits<Solver>
 Minimization_outcome newton_minimize(const Energy& energy, const Distortion_problem& P, Eigen::VectorXd& x,
                                      const Minimization_options& options, Solver solver = Solver())

@@ -11,9 +11,8 @@
 // whole subtrees given to different workers never wait for each other. The schedule gives each
 // worker whole subtrees of about the same estimated work and keeps the supernodes above them,
 // the top of the tree, for one thread afterwards. On the 2D meshes' matrices, ordered by nested
-// dissection or AMD, the root separators are that top: on the 74K-face disk of the benchmark it is
-// one supernode of 888 columns, 30% of the estimated work (below); once the workers have summed
-// its updates it takes 6.6 ms of a 41 ms factorization (results.md).
+// dissection or AMD, the root separators are that top, a few large supernodes; the workers sum
+// their updates to it, so that little of its work is left for the one thread.
 
 #include <cholmod.h>
 
