@@ -14,32 +14,35 @@
 # newton_curvature_study need SuiteSparse (CHOLMOD, UMFPACK) for
 # their bare solves, independently of how the library itself was configured.
 
+set(MESH_PARAMETERIZATION_SHARED_MESHES "${PROJECT_SOURCE_DIR}/../shared/data/meshes"
+    CACHE PATH "Folder of the shared test meshes (shared/data/meshes)")
+
 # Cutting into a disk (cut_graph, distortion_driven_cut) on the shared meshes; CGAL and Eigen only.
 add_executable(cutting_benchmark cutting_benchmark.cpp)
 target_link_libraries(cutting_benchmark PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(cutting_benchmark PRIVATE
-  MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
 
 # Angle space (abf_plus_plus, abf, with lscm for comparison) on the shared meshes and their Loop
 # subdivisions (CGAL Subdivision_method_3, headers only); CGAL and Eigen only.
 add_executable(angle_space_benchmark angle_space_benchmark.cpp)
 target_link_libraries(angle_space_benchmark PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(angle_space_benchmark PRIVATE
-  MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
 
 # The non-linear free-border methods (minimize_distortion) on the shared open disks; CGAL and Eigen
 # only (the library's own CHOLMOD when it was configured with it).
 add_executable(non_linear_benchmark non_linear_benchmark.cpp)
 target_link_libraries(non_linear_benchmark PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(non_linear_benchmark PRIVATE
-  MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
 
 # The projected Newton steps of minimize_distortion() against the exact curvature of the energy
 # along them (results.md); CGAL and Eigen only.
 add_executable(newton_curvature_study newton_curvature_study.cpp)
 target_link_libraries(newton_curvature_study PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(newton_curvature_study PRIVATE
-  MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
 
 # The judges (validity/ and metrics/) on one-million-face layouts; CGAL and Eigen only.
 add_executable(judges_benchmark judges_benchmark.cpp)
@@ -100,11 +103,11 @@ target_link_libraries(solver_study PRIVATE CGAL::CGAL Eigen3::Eigen mp_benchmark
 add_executable(supernodal_study supernodal_study.cpp)
 target_link_libraries(supernodal_study PRIVATE CGAL::Mesh_parameterization mp_benchmark_suitesparse)
 target_compile_definitions(supernodal_study PRIVATE
-  MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
 
 # The package's own factorization kernels against SuiteSparse's on the same ordering, in whole
 # calls, with the process tuning off and on (the 1.3x rule of issue 31).
 add_executable(kernel_rule_benchmark kernel_rule_benchmark.cpp)
 target_link_libraries(kernel_rule_benchmark PRIVATE CGAL::Mesh_parameterization mp_benchmark_suitesparse)
 target_compile_definitions(kernel_rule_benchmark PRIVATE
-  MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")

@@ -22,6 +22,7 @@
 // linear-ish growth up to 270K faces. All times are wall-clock, in one process.
 #include "benchmark_common.h" // first: Surface_mesh's graph traits before Seam_mesh.h
 
+#include <CGAL/Mesh_parameterization/solvers/suitesparse_tuning.h>
 #include <CGAL/Mesh_parameterization/IO/read_mesh.h>
 #include <CGAL/Mesh_parameterization/angle_space.h>
 #include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
@@ -40,6 +41,14 @@
 #include <vector>
 
 namespace MP = CGAL::Mesh_parameterization;
+
+// with the concurrency tag the unwrap tool passes, or the default one (mp_bench::sequential_wanted())
+template <typename... Args>
+auto run_abf_plus_plus(const Args&... args)
+{
+  return mp_bench::sequential_wanted() ? MP::abf_plus_plus<CGAL::Sequential_tag>(args...)
+                                       : MP::abf_plus_plus<CGAL::Parallel_if_available_tag>(args...);
+}
 using namespace mp_bench; // Mesh (Surface_mesh of Simple_cartesian<double>), now_ms()
 
 namespace {
@@ -109,7 +118,7 @@ Phase_run steps_of(const std::string& name, const Mesh& m, Uv uv, const MP::Angl
   Phase_run p{name, best, {}, {}};
   std::vector<double> at;
   const double t0 = now_ms();
-  const MP::Angle_space_result r = MP::abf_plus_plus(m, uv, MP::parameters::check_validity(MP::Validity_check::none)
+  const MP::Angle_space_result r = run_abf_plus_plus(m, uv, MP::parameters::check_validity(MP::Validity_check::none)
     .iteration_callback([&](std::size_t, double g) { at.push_back(now_ms()); p.gradient.push_back(g); }));
   double last = t0 + 1e3 * (r.timings.at(0).second + r.timings.at(1).second); // after input checks and set-up
   for(double t : at) { p.step_ms.push_back(t - last); last = t; }
@@ -124,8 +133,8 @@ void disk_row(const std::string& name)
   auto uv = m.add_property_map<VD, Point_2>("v:uv", Point_2(0, 0)).first;
   const int n = repetitions(m);
   MP::Angle_space_result fast, full;
-  const double fast_ms = best_of(n, fast, [&] { return MP::abf_plus_plus(m, uv, MP::parameters::check_validity(MP::Validity_check::none)); });
-  const double full_ms = best_of(1, full, [&] { return MP::abf_plus_plus(m, uv); });
+  const double fast_ms = best_of(n, fast, [&] { return run_abf_plus_plus(m, uv, MP::parameters::check_validity(MP::Validity_check::none)); });
+  const double full_ms = best_of(1, full, [&] { return run_abf_plus_plus(m, uv); });
   const MP::Distortion_metrics d = MP::distortion_metrics(m, uv);
   if(name == "nefertiti_9k.off" || name == "face.obj") phases.push_back(steps_of(name, m, uv, fast));
 
@@ -148,7 +157,7 @@ template <typename TM, typename Uv>
 void growth_row(const std::string& label, const TM& tm, Uv uv)
 {
   MP::Angle_space_result r;
-  const double ms = best_of(1, r, [&] { return MP::abf_plus_plus(tm, uv, MP::parameters::check_validity(MP::Validity_check::none)); });
+  const double ms = best_of(1, r, [&] { return run_abf_plus_plus(tm, uv, MP::parameters::check_validity(MP::Validity_check::none)); });
   const std::size_t faces = std::size_t(num_faces(tm));
   std::printf("| %s | %zu | %zu | %.2f | %.2f | %zu (%zu) | %.1e | %.2f | %.2f | %s |\n", label.c_str(), faces, r.unknowns,
               ms / 1e3, ms / 1e3 / (double(faces) / 1e5), r.iterations, r.newton_steps, r.gradient_norm,
@@ -192,7 +201,7 @@ void abf_row(const std::string& name)
   const auto none = MP::parameters::check_validity(MP::Validity_check::none);
   MP::Angle_space_result rn, rg;
   const double newton_ms = best_of(3, rn, [&] { return MP::abf(m, uv, none.corner_angle_map(a_newton)); });
-  const double gauss_ms = best_of(3, rg, [&] { return MP::abf_plus_plus(m, uv, none.corner_angle_map(a_gauss)); });
+  const double gauss_ms = best_of(3, rg, [&] { return run_abf_plus_plus(m, uv, none.corner_angle_map(a_gauss)); });
   double diff = 0;
   for(HD h : m.halfedges())
     if(!m.is_border(h)) diff = std::max(diff, std::abs(a_newton[h] - a_gauss[h]));
@@ -206,6 +215,11 @@ void abf_row(const std::string& name)
 
 int main(int argc, char** argv)
 {
+  if(mp_bench::tuning_wanted()) CGAL::Mesh_parameterization::tune_suitesparse_for_this_process();
+  std::printf("# SuiteSparse tuning (tune_suitesparse_for_this_process()): %s\n",
+              mp_bench::tuning_wanted() ? "on" : "off (MP_BENCH_UNTUNED)");
+  std::printf("# concurrency tag: %s\n", mp_bench::sequential_wanted() ? "CGAL::Sequential_tag (MP_BENCH_SEQUENTIAL)"
+                                                                      : "CGAL::Parallel_if_available_tag");
   if(argc > 1) filter = argv[1];
   print_blas_info();
   print_library_config();

@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -78,6 +79,24 @@ inline void print_blas_info(const char* prefix = "# ")
   const char* ct = std::getenv("OPENBLAS_CORETYPE");
   const char* th = std::getenv("OPENBLAS_NUM_THREADS");
   std::printf("%sOPENBLAS_CORETYPE=%s OPENBLAS_NUM_THREADS=%s\n", prefix, ct ? ct : "(unset)", th ? th : "(unset)");
+}
+
+// Whether the benchmark tunes its process for SuiteSparse as the unwrap tool does
+// (CGAL::Mesh_parameterization::tune_suitesparse_for_this_process()): yes unless the environment
+// variable MP_BENCH_UNTUNED is set to something other than 0.
+inline bool tuning_wanted()
+{
+  const char* e = std::getenv("MP_BENCH_UNTUNED");
+  return !(e && *e && std::string(e) != "0");
+}
+
+// Whether the benchmark runs the package's calls with CGAL::Sequential_tag (their default) instead
+// of CGAL::Parallel_if_available_tag, as the unwrap tool does: when the environment variable
+// MP_BENCH_SEQUENTIAL is set to something other than 0.
+inline bool sequential_wanted()
+{
+  const char* e = std::getenv("MP_BENCH_SEQUENTIAL");
+  return e && *e && std::string(e) != "0";
 }
 
 // Which optional solvers the library under test was configured with.

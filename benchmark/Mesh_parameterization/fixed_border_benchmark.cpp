@@ -31,6 +31,7 @@
 //     faces; 0 = no disk)] [--quick (no disk)] [--methods tutte,harmonic,mvc,chord,wachspress,shape]
 //     [--reps 5] [--large 200000] [--skip-cgal-large] [--no-cgal] [--no-bare]
 
+#include <CGAL/Mesh_parameterization/solvers/suitesparse_tuning.h>
 #include <CGAL/Mesh_parameterization/fixed_border.h>
 #include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
 #include <CGAL/Mesh_parameterization/validity/uv_validity.h>
@@ -65,6 +66,14 @@
 #include <unistd.h>
 
 namespace MP = CGAL::Mesh_parameterization;
+
+// with the concurrency tag the unwrap tool passes, or the default one (mp_bench::sequential_wanted())
+template <typename... Args>
+auto run_barycentric_map(const Args&... args)
+{
+  return mp_bench::sequential_wanted() ? MP::barycentric_map<CGAL::Sequential_tag>(args...)
+                                       : MP::barycentric_map<CGAL::Parallel_if_available_tag>(args...);
+}
 namespace SMP = CGAL::Surface_mesh_parameterization;
 using namespace mp_bench;
 
@@ -228,7 +237,7 @@ static Report run_ours(Mesh& mesh, const std::string& key, int reps, double* uv_
     MP::Result best;
     for(int k = 0; k < reps; ++k) {
       const double t0 = now_ms();
-      MP::Result r = MP::barycentric_map(mesh, uv, MP::parameters::weights(w).check_validity(false));
+      MP::Result r = run_barycentric_map(mesh, uv, MP::parameters::weights(w).check_validity(false));
       const double t = now_ms() - t0;
       if(!r) {
         std::snprintf(rep.msg, sizeof rep.msg, "%s: %s", std::string(MP::to_string(r.status())).c_str(),
@@ -258,7 +267,7 @@ static Report run_ours(Mesh& mesh, const std::string& key, int reps, double* uv_
     }
     // the default call, with the flip check
     const double t0 = now_ms();
-    MP::Result r = MP::barycentric_map(mesh, uv, MP::parameters::weights(w));
+    MP::Result r = run_barycentric_map(mesh, uv, MP::parameters::weights(w));
     rep.default_ms = now_ms() - t0;
     for(const auto& p : r.timings)
       if(p.first == "validity") rep.check_ms = 1e3 * p.second;
@@ -315,9 +324,8 @@ static Report run_bare(const Mesh& mesh, Weights wt, int reps, double* uv_out)
     const double t2 = now_ms();
     double t3, t4;
     const char* solver;
-    // the process settings the library's SuiteSparse traits use (CHOLMOD: one thread; both:
-    // huge pages), so that ours/bare compares the work done and not the settings
-    MP::internal::use_huge_pages_in_suitesparse();
+    // the limits the library's CHOLMOD traits set in a tuned process (one thread), so that
+    // ours/bare compares the work done and not the settings
     if(is_symmetric(wt)) {
       MP::internal::Scoped_solver_threads one_thread(1);
       Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> s;
@@ -404,6 +412,11 @@ static std::vector<std::string> split(const std::string& s)
 
 int main(int argc, char** argv)
 {
+  if(mp_bench::tuning_wanted()) CGAL::Mesh_parameterization::tune_suitesparse_for_this_process();
+  std::printf("# SuiteSparse tuning (tune_suitesparse_for_this_process()): %s\n",
+              mp_bench::tuning_wanted() ? "on" : "off (MP_BENCH_UNTUNED)");
+  std::printf("# concurrency tag: %s\n", mp_bench::sequential_wanted() ? "CGAL::Sequential_tag (MP_BENCH_SEQUENTIAL)"
+                                                                      : "CGAL::Parallel_if_available_tag");
   std::string dir = "/work/shared/data/meshes";
   std::vector<std::string> files = {"cat_head.obj",   "blob.off",      "nefertiti.off",    "three_peaks.off",
                                     "hemisphere.obj", "mushroom.off",  "nefertiti_9k.off", "maze.obj",

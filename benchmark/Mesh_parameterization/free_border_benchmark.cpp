@@ -21,6 +21,7 @@
 // Usage: free_border_benchmark [--meshes DIR] [--files a,b] [--quick] [--disk-rings N]
 //          [--reps N] [--large F] [--skip-cgal-large] [--no-cgal]
 
+#include <CGAL/Mesh_parameterization/solvers/suitesparse_tuning.h>
 #include <CGAL/Mesh_parameterization/free_border.h>
 #include <CGAL/Mesh_parameterization/validity/uv_validity.h>
 
@@ -288,9 +289,8 @@ static Report run_bare(const Mesh& m, int reps, double* uv_out)
     outer[N] = int(pos);
     A.resizeNonZeros(pos);
     const double t2 = now_ms();
-    // the process settings the library's CHOLMOD traits use (one thread, huge pages), so that
+    // the limits the library's CHOLMOD traits set in a tuned process (one thread), so that
     // ours/bare compares the work done and not the settings
-    MP::internal::use_huge_pages_in_suitesparse();
     MP::internal::Scoped_solver_threads one_thread(1);
     Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> s;
     s.cholmod().nmethods = 1;
@@ -360,6 +360,9 @@ static void compare(const Shared_uv& a, const Shared_uv& b, double& diff, double
 
 int main(int argc, char** argv)
 {
+  if(mp_bench::tuning_wanted()) CGAL::Mesh_parameterization::tune_suitesparse_for_this_process();
+  std::printf("# SuiteSparse tuning (tune_suitesparse_for_this_process()): %s\n",
+              mp_bench::tuning_wanted() ? "on" : "off (MP_BENCH_UNTUNED)");
   std::string dir = "/work/shared/data/meshes";
   // the open disks and the multi-border meshes of MANIFEST.md (none of 100K+ faces is open)
   std::vector<std::string> files = {"cat_head.obj", "blob.off", "nefertiti.off", "three_peaks.off", "hemisphere.obj",

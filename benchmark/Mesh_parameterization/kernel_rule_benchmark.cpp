@@ -7,15 +7,15 @@
 // calls:
 //   mvc-supernodal  barycentric_map(mean value), Supernodal_unpivoted_ldu against UMFPACK given its
 //                   ordering (CHOLMOD's AMD of A + A^T, postordered, as the LDU's analysis)
-//   mvc-simplicial  barycentric_map(mean value), Unpivoted_ldu against UMFPACK given its ordering
-//                   (Eigen's AMD of A + A^T)
+//   (mvc-simplicial, Unpivoted_ldu against UMFPACK given Eigen's AMD of A + A^T, was measured at
+//   commit 1dbee9d; the kernel failed the rule and was removed)
 //   harmonic        barycentric_map(discrete harmonic), Default_solver: the package's supernodal
 //                   Cholesky against CHOLMOD's cholmod_super_numeric() on the same analysis and
 //                   permuted layout (internal::own_supernodal_kernels())
-//   harmonic-seq    the same, the factorization on one thread (Default_solver::set_concurrent_subtrees(false))
+//   harmonic-seq    the same, barycentric_map<CGAL::Sequential_tag> (harmonic: CGAL::Parallel_tag)
 //   lscm            lscm() (Hermitian), the same switch
 //   abf++           abf_plus_plus(), the same switch
-//   abf++-seq       the same, on one thread
+//   abf++-seq       the same, abf_plus_plus<CGAL::Sequential_tag> (abf++: CGAL::Parallel_tag)
 //   mips-seq        minimize_distortion<CGAL::Sequential_tag>(MIPS), the same switch
 //   mips-par        minimize_distortion<CGAL::Parallel_tag>(MIPS), the same switch (the package's
 //                   kernels then share the factor's subtrees among TBB's threads; CHOLMOD's do not)
@@ -115,18 +115,6 @@ struct Umfpack_given_ordering
   }
 };
 
-// Eigen's AMD of A + A^T: Unpivoted_ldu's ordering
-struct Eigen_amd
-{
-  static std::vector<int> order(const MP::Sparse_matrix& A)
-  {
-    Eigen::AMDOrdering<int> amd;
-    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> p;
-    amd(A, p);
-    return std::vector<int>(p.indices().data(), p.indices().data() + A.rows());
-  }
-};
-
 // CHOLMOD's AMD of the pattern of A + A^T, postordered: Supernodal_unpivoted_ldu's ordering
 struct Cholmod_amd
 {
@@ -186,20 +174,15 @@ bool run_call(const std::string& call, const Mesh& m, bool own, double& sum)
     const auto np = MP::parameters::weights(MP::Mean_value_weights{}).check_validity(false);
     ok = own ? bool(MP::barycentric_map(m, uv, np.solver(MP::Supernodal_unpivoted_ldu{})))
              : bool(MP::barycentric_map(m, uv, np.solver(Umfpack_given_ordering<Cholmod_amd>{})));
-  } else if(call == "mvc-simplicial") {
-    const auto np = MP::parameters::weights(MP::Mean_value_weights{}).check_validity(false);
-    ok = own ? bool(MP::barycentric_map(m, uv, np.solver(MP::Unpivoted_ldu{})))
-             : bool(MP::barycentric_map(m, uv, np.solver(Umfpack_given_ordering<Eigen_amd>{})));
   } else if(call == "harmonic" || call == "harmonic-seq") {
-    MP::Default_solver solver;
-    solver.set_concurrent_subtrees(call == "harmonic");
-    ok = bool(MP::barycentric_map(m, uv, MP::parameters::weights(MP::Discrete_harmonic_weights{}).check_validity(false).solver(solver)));
+    const auto np = MP::parameters::weights(MP::Discrete_harmonic_weights{}).check_validity(false);
+    ok = call == "harmonic" ? bool(MP::barycentric_map<CGAL::Parallel_tag>(m, uv, np))
+                            : bool(MP::barycentric_map<CGAL::Sequential_tag>(m, uv, np));
   } else if(call == "lscm") {
     ok = bool(MP::lscm(m, uv, none));
   } else if(call == "abf++" || call == "abf++-seq") {
-    MP::Default_solver solver;
-    solver.set_concurrent_subtrees(call == "abf++");
-    ok = bool(MP::abf_plus_plus(m, uv, none.solver(solver)));
+    ok = call == "abf++" ? bool(MP::abf_plus_plus<CGAL::Parallel_tag>(m, uv, none))
+                         : bool(MP::abf_plus_plus<CGAL::Sequential_tag>(m, uv, none));
   } else if(call == "mips-seq") {
     ok = bool(MP::minimize_distortion<CGAL::Sequential_tag>(m, uv, MP::Mips_energy{}, none));
   } else if(call == "mips-par") {
@@ -280,7 +263,7 @@ bool make_mesh(const std::string& spec, Mesh& m)
 int main(int argc, char** argv)
 {
   int reps = 2, rounds = 2;
-  std::string calls = "mvc-supernodal,mvc-simplicial,harmonic,harmonic-seq,lscm,abf++,abf++-seq,mips-seq,mips-par";
+  std::string calls = "mvc-supernodal,harmonic,harmonic-seq,lscm,abf++,abf++-seq,mips-seq,mips-par";
   std::string meshes = "camelhead.off,face.obj,face.obj:loop1,disk:290";
   for(int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];

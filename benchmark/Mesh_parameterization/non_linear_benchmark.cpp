@@ -22,8 +22,10 @@
 // symmetric Dirichlet and L2 stretch. All times are wall-clock, in one process.
 #include "benchmark_common.h"
 
+#include <CGAL/Mesh_parameterization/solvers/suitesparse_tuning.h>
 #include <CGAL/Mesh_parameterization/IO/read_mesh.h>
 #include <CGAL/Mesh_parameterization/free_border/minimize_distortion.h>
+#include <CGAL/Mesh_parameterization/free_border/multiresolution.h>
 #include <CGAL/Mesh_parameterization/validity/uv_validity.h>
 
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
@@ -47,10 +49,12 @@ void row(const std::string& name, const Mesh& m, const Energy& energy, MP::Disto
 {
   auto uv = get(CGAL::dynamic_vertex_property_t<Point_2>(), m);
   const double t0 = now_ms();
-  const auto np =
-    MP::parameters::optimizer(optimizer).multiresolution(multiresolution).check_validity(MP::Validity_check::none);
-  const MP::Distortion_result r = sequential ? MP::minimize_distortion<CGAL::Sequential_tag>(m, uv, energy, np)
-                                             : MP::minimize_distortion(m, uv, energy, np);
+  const auto np = MP::parameters::optimizer(optimizer).check_validity(MP::Validity_check::none);
+  auto run = [&](const auto& p) {
+    return sequential ? MP::minimize_distortion<CGAL::Sequential_tag>(m, uv, energy, p)
+                      : MP::minimize_distortion<CGAL::Parallel_if_available_tag>(m, uv, energy, p);
+  };
+  const MP::Distortion_result r = multiresolution ? run(np.multiresolution(MP::Multiresolution{})) : run(np);
   const double ms = now_ms() - t0;
   const bool bijective = MP::is_bijective(m, uv);
   std::printf("| %s | %zu | %s | %s | %.0f | %zu | %.6f | %s | %s | %s |\n", name.c_str(), std::size_t(m.number_of_faces()),
@@ -82,6 +86,9 @@ void mesh_rows(const std::string& name, const Mesh& m)
 
 int main(int argc, char** argv)
 {
+  if(mp_bench::tuning_wanted()) CGAL::Mesh_parameterization::tune_suitesparse_for_this_process();
+  std::printf("# SuiteSparse tuning (tune_suitesparse_for_this_process()): %s\n",
+              mp_bench::tuning_wanted() ? "on" : "off (MP_BENCH_UNTUNED)");
   if(argc > 1) filter = argv[1];
   if(argc > 2) energies = argv[2];
   if(argc > 3) optimizers = argv[3];

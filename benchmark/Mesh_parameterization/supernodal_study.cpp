@@ -18,6 +18,7 @@
 //   (default files: the shared open disks from 3.6K to 69K faces, face.obj Loop-subdivided once,
 //   "face.obj:loop1", and the generated bumpy disks of benchmark_common.h, "disk:K" with 6 K^2 faces)
 
+#include <CGAL/Mesh_parameterization/solvers/suitesparse_tuning.h>
 #include <CGAL/Mesh_parameterization/angle_space/abf_plus_plus.h>
 #include <CGAL/Mesh_parameterization/fixed_border/barycentric_map.h>
 #include <CGAL/Mesh_parameterization/fixed_border/weights/discrete_harmonic_weights.h>
@@ -107,8 +108,7 @@ void study(const std::string& what, const M& A, int reps)
       t[0].entries = double(s.matrixL().nestedExpression().nonZeros());
     }
     for(int k = 1; k < 3; ++k) { // CHOLMOD, configured as Cholmod_supernodal_llt does
-      MP::internal::use_huge_pages_in_suitesparse();
-      MP::internal::Scoped_solver_threads limit(1);
+      MP::internal::Scoped_solver_threads limit(1); // in a tuned process, as the library's traits
       Open_cholmod<M> s;
       cholmod_common& c = s.cholmod();
       c.nmethods = 1;
@@ -145,6 +145,9 @@ void study(const std::string& what, const M& A, int reps)
 
 int main(int argc, char** argv)
 {
+  if(mp_bench::tuning_wanted()) CGAL::Mesh_parameterization::tune_suitesparse_for_this_process();
+  std::printf("# SuiteSparse tuning (tune_suitesparse_for_this_process()): %s\n",
+              mp_bench::tuning_wanted() ? "on" : "off (MP_BENCH_UNTUNED)");
   std::string dir = MP_SHARED_MESH_DIR;
   std::string files = "three_peaks.off,mushroom.off,nefertiti_9k.off,camelhead.off,mannequin-devil.off,face.obj,beetle.off,maze.obj,stanford-bunny.obj,face.obj:loop1,disk:60,disk:80,disk:100,disk:130";
   std::string kinds = "fixed,lscm,abf++,newton";
