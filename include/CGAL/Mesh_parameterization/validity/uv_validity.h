@@ -172,6 +172,307 @@ inline bool boxes_meet(const std::array<Uv, 3>& t, const std::array<Uv, 3>& s)
 inline Validity_check to_validity_check(Validity_check c) { return c; }
 inline Validity_check to_validity_check(bool b) { return b ? Validity_check::full : Validity_check::none; }
 
+// An edge is continuous in uv when both its faces exist and give its ends the same uv.
+template <typename TM, typename UvMap>
+struct Uv_continuity
+{
+  const TM& tm;
+  const UvMap& uv;
+  bool operator()(typename boost::graph_traits<TM>::halfedge_descriptor h) const
+  {
+    const auto o = opposite(h, tm);
+    if(face(h, tm) == boost::graph_traits<TM>::null_face() || face(o, tm) == boost::graph_traits<TM>::null_face())
+      return false;
+    if constexpr(Vertex_uv_read_map<UvMap, TM>) return true; // one uv per vertex
+    else return corner_uv(tm, uv, h) == corner_uv(tm, uv, prev(o, tm)) &&
+                corner_uv(tm, uv, prev(h, tm)) == corner_uv(tm, uv, o);
+  }
+};
+
+// What the steps of check_uv_validity() share: the predicates, the orientation of each face
+// (+1 counterclockwise, -1 clockwise, 0 degenerate) and the orientation that is not flipped.
+template <typename TM, typename UvMap, typename Kernel>
+struct Uv_validity_context
+{
+  const TM& tm;
+  const UvMap& uv;
+  Uv_predicates<Kernel> pred;
+  Uv_continuity<TM, UvMap> continuous;
+  decltype(face_map<signed char>(std::declval<const TM&>(), 0)) face_orientation;
+  signed char good = 1;
+
+  // the orientation of (a, b, c) as if the good orientation were counterclockwise
+  CGAL::Orientation oriented(const Uv& a, const Uv& b, const Uv& c) const
+  {
+    return CGAL::Orientation(int(pred.orientation(a, b, c)) * int(good));
+  }
+};
+
+// Step 1: the orientation of every face, the majority's (or the requested one), the flipped and
+// degenerate faces.
+template <typename TM, typename UvMap, typename Kernel, typename NP>
+void orient_uv_faces(Uv_validity_context<TM, UvMap, Kernel>& c, const NP& np, Uv_validity<TM>& result)
+{
+  for(auto f : faces(c.tm)) {
+    const auto t = face_uv(c.tm, c.uv, halfedge(f, c.tm));
+    const CGAL::Orientation o = c.pred.orientation(t[0], t[1], t[2]);
+    put(c.face_orientation, f, static_cast<signed char>(o));
+    if(o == CGAL::COUNTERCLOCKWISE) ++result.counterclockwise_faces;
+    else if(o == CGAL::CLOCKWISE) ++result.clockwise_faces;
+    else result.degenerate_faces.push_back(f);
+  }
+  result.orientation = result.counterclockwise_faces >= result.clockwise_faces ? CGAL::COUNTERCLOCKWISE
+                                                                               : CGAL::CLOCKWISE;
+  if constexpr(has_parameter<NP, internal_np::uv_orientation_t>()) {
+    const int requested = int(CGAL::parameters::get_parameter(np, internal_np::uv_orientation));
+    if(requested != 0) result.orientation = requested > 0 ? CGAL::COUNTERCLOCKWISE : CGAL::CLOCKWISE;
+  }
+  c.good = static_cast<signed char>(result.orientation);
+  for(auto f : faces(c.tm))
+    if(get(c.face_orientation, f) == -c.good) result.flipped_faces.push_back(f);
+}
+
+// Step 2: the fans around each vertex, split at uv borders and seams. A fan of well oriented
+// faces must wind exactly once if closed, less than once if open.
+template <typename TM, typename UvMap, typename Kernel>
+void find_folding_vertices(const Uv_validity_context<TM, UvMap, Kernel>& c, Uv_validity<TM>& result)
+{
+  using GTr = boost::graph_traits<TM>;
+  using halfedge_descriptor = typename GTr::halfedge_descriptor;
+  const TM& tm = c.tm;
+  std::vector<halfedge_descriptor> ring; // halfedges with target v, counterclockwise
+  std::vector<bool> cut;                 // cut[i]: the edge between ring[i] and ring[i+1] breaks the fan
+  for(auto v : vertices(tm)) {
+    const halfedge_descriptor h0 = halfedge(v, tm);
+    if(h0 == GTr::null_halfedge()) continue;
+    ring.clear();
+    halfedge_descriptor h = h0;
+    do {
+      ring.push_back(h);
+      h = prev(opposite(h, tm), tm); // the next halfedge counterclockwise around v
+    } while(h != h0 && ring.size() <= 1000000);
+    const std::size_t k = ring.size();
+    cut.assign(k, false);
+    std::size_t first_cut = k;
+    for(std::size_t i = 0; i < k; ++i) {
+      // the edge shared by ring[i] and ring[i + 1] is the one of opposite(ring[i])
+      cut[i] = face(ring[i], tm) == GTr::null_face() || !c.continuous(ring[i]);
+      if(cut[i] && first_cut == k) first_cut = i;
+    }
+    bool folds = false;
+    auto check_fan = [&](std::size_t start, std::size_t count, bool closed) {
+      // wedge j: from the uv of target(next(h)) to the uv of source(h), around the corner of h
+      const Uv q = corner_uv(tm, c.uv, ring[start]);
+      const Uv q0 = corner_uv(tm, c.uv, next(ring[start], tm));
+      int winding = 0;
+      for(std::size_t j = 0; j < count; ++j) {
+        const halfedge_descriptor hj = ring[(start + j) % k];
+        if(get(c.face_orientation, face(hj, tm)) != c.good) return; // judged as a face already
+        const Uv n = corner_uv(tm, c.uv, next(hj, tm));
+        const Uv p = corner_uv(tm, c.uv, prev(hj, tm));
+        // does the wedge (n, p] contain the direction of q0? At the end of an open fan, an
+        // angle of exactly 2 pi is no fold: the faces meet along the border (the two sides of
+        // a slit), which the border check judges
+        const CGAL::Orientation end = c.oriented(q, q0, p);
+        const bool last_of_open = !closed && j + 1 == count;
+        if(c.oriented(q, n, q0) == CGAL::LEFT_TURN &&
+           (last_of_open ? end == CGAL::LEFT_TURN : end != CGAL::RIGHT_TURN))
+          ++winding;
+      }
+      if(winding != (closed ? 1 : 0)) folds = true;
+    };
+    if(first_cut == k) {
+      check_fan(0, k, true);
+    } else {
+      // runs of faces between cuts, starting after each cut
+      for(std::size_t i = 0; i < k; ++i) {
+        if(!cut[i]) continue;
+        std::size_t start = (i + 1) % k, count = 0;
+        while(face(ring[(start + count) % k], tm) != GTr::null_face()) {
+          ++count;
+          if(cut[(start + count - 1) % k] || count == k) break;
+        }
+        if(count > 0) check_fan(start, count, false);
+      }
+    }
+    if(folds) result.non_injective_vertices.push_back(v);
+  }
+}
+
+using Uv_box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
+
+inline Uv_box segment_box(const Uv_segment& s, std::size_t i)
+{
+  double lo[2] = {std::min(s.a[0], s.b[0]), std::min(s.a[1], s.b[1])};
+  double hi[2] = {std::max(s.a[0], s.b[0]), std::max(s.a[1], s.b[1])};
+  return Uv_box(lo, hi, i);
+}
+
+inline Uv_box triangle_box(const std::array<Uv, 3>& t, std::size_t i)
+{
+  double lo[2] = {std::min({t[0][0], t[1][0], t[2][0]}), std::min({t[0][1], t[1][1], t[2][1]})};
+  double hi[2] = {std::max({t[0][0], t[1][0], t[2][0]}), std::max({t[0][1], t[1][1], t[2][1]})};
+  return Uv_box(lo, hi, i);
+}
+
+// Step 3: the uv border, the face sides of edges that are not continuous (returned, as
+// `all_sides`), and its self-intersections. The returned segments are the border after the two
+// sides of each seam mapped onto each other are glued.
+template <typename TM, typename UvMap, typename Kernel>
+std::vector<Uv_segment> find_border_intersections(const Uv_validity_context<TM, UvMap, Kernel>& c,
+                                                  std::vector<Uv_segment>& all_sides, Uv_validity<TM>& result)
+{
+  using halfedge_descriptor = typename boost::graph_traits<TM>::halfedge_descriptor;
+  std::vector<halfedge_descriptor> border_halfedges;
+  std::vector<Uv_segment> segments;
+  std::size_t face_ordinal = 0;
+  for(auto f : faces(c.tm)) {
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, c.tm), c.tm)) {
+      if(c.continuous(h)) continue;
+      const Uv a = corner_uv(c.tm, c.uv, prev(h, c.tm)), b = corner_uv(c.tm, c.uv, h);
+      if(a == b) continue; // a zero-length side of a degenerate face
+      segments.push_back({a, b, border_halfedges.size(), face_ordinal});
+      border_halfedges.push_back(h);
+    }
+    ++face_ordinal;
+  }
+  all_sides = segments; // before the seams are glued
+  cancel_reversed_segments(segments);
+  std::vector<Uv_box> segment_boxes;
+  segment_boxes.reserve(segments.size());
+  for(std::size_t i = 0; i < segments.size(); ++i) segment_boxes.push_back(segment_box(segments[i], i));
+  CGAL::box_self_intersection_d(segment_boxes.begin(), segment_boxes.end(), [&](const Uv_box& x, const Uv_box& y) {
+    const auto& s = segments[x.info()];
+    const auto& t = segments[y.info()];
+    if(c.pred.segments_intersect(s.a, s.b, t.a, t.b))
+      result.border_intersections.emplace_back(border_halfedges[s.id], border_halfedges[t.id]);
+  });
+  return segments;
+}
+
+// Step 4: the overlapping faces. Let W be the faces of the majority orientation, X the flipped
+// and degenerate ones. Over a point (off the images of edges), the number of W faces changes only
+// across a side of a W face that is not glued to another W face: a border, a seam, or an edge of
+// an X face. So every region covered twice by W reaches such a side, where two of its faces both
+// meet the box of that side: testing the pairs of faces that meet each side's box finds at least
+// one overlapping pair per region ("seeds"), and walking from the seeds to the pairs of
+// edge-adjacent faces (one or both faces replaced by a neighbour across an edge) finds all the
+// pairs of the region. Pairs with an X face are found by testing each X face against the faces
+// that meet its box. Only the faces near the sides are tested, and then the overlapping pairs and
+// their neighbours: for a valid map the cost is that of one box intersection of the sides with
+// the faces. (check_uv_validity() skips this step when there is no X face and the border is one
+// simple polygon, whose winding number, at most one, is the number of faces over a point.)
+template <typename TM, typename UvMap, typename Kernel>
+void find_overlapping_faces(const Uv_validity_context<TM, UvMap, Kernel>& c, const std::vector<Uv_segment>& all_sides,
+                            std::size_t max_overlaps, Uv_validity<TM>& result)
+{
+  using GTr = boost::graph_traits<TM>;
+  using face_descriptor = typename GTr::face_descriptor;
+  const TM& tm = c.tm;
+  // the counterclockwise uv triangles, in the order of faces(tm), and the boxes of those that
+  // have an interior
+  std::vector<std::array<Uv, 3>> triangles;
+  std::vector<face_descriptor> triangle_face;
+  std::vector<signed char> triangle_orientation;
+  std::vector<Uv_box> boxes;
+  auto ordinal = face_map<std::size_t>(tm, 0);
+  for(auto f : faces(tm)) {
+    const signed char o = get(c.face_orientation, f);
+    auto tri = face_uv(tm, c.uv, halfedge(f, tm));
+    if(o < 0) std::swap(tri[1], tri[2]);
+    put(ordinal, f, triangles.size());
+    if(o != 0) boxes.push_back(triangle_box(tri, triangles.size()));
+    triangles.push_back(tri);
+    triangle_face.push_back(f);
+    triangle_orientation.push_back(o);
+  }
+
+  // the triggers: the unglued sides of faces, the sides of X faces, and the X faces themselves
+  constexpr std::size_t no_face = std::size_t(-1);
+  std::vector<Uv_box> triggers;
+  std::vector<std::size_t> trigger_face; // the X face of a face trigger, else no_face
+  for(const auto& side : all_sides) {
+    triggers.push_back(segment_box(side, triggers.size()));
+    trigger_face.push_back(no_face);
+  }
+  for(std::size_t t = 0; t < triangles.size(); ++t) {
+    if(triangle_orientation[t] == c.good) continue;
+    for(int e = 0; e < 3; ++e) {
+      triggers.push_back(segment_box({triangles[t][e], triangles[t][(e + 1) % 3], 0, t}, triggers.size()));
+      trigger_face.push_back(no_face);
+    }
+    if(triangle_orientation[t] != 0) {
+      triggers.push_back(triangle_box(triangles[t], triggers.size()));
+      trigger_face.push_back(t);
+    }
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> near; // (trigger, triangle) whose boxes meet
+  CGAL::box_intersection_d(triggers.begin(), triggers.end(), boxes.begin(), boxes.end(),
+                           [&](const Uv_box& x, const Uv_box& y) { near.emplace_back(x.info(), y.info()); });
+  std::sort(near.begin(), near.end());
+
+  // a group of faces too large to test pairwise (a huge flipped sliver): test all pairs of boxes
+  constexpr std::size_t largest_group = 2000;
+  bool brute = false;
+  for(std::size_t i = 0, j = 0; i < near.size(); i = j) {
+    for(j = i; j < near.size() && near[j].first == near[i].first; ++j) {}
+    if(j - i > largest_group) brute = true;
+  }
+
+  auto overlap = [&](std::size_t a, std::size_t b) {
+    return a != b && triangle_orientation[a] != 0 && triangle_orientation[b] != 0 &&
+           boxes_meet(triangles[a], triangles[b]) && c.pred.interiors_intersect(triangles[a], triangles[b]);
+  };
+  std::unordered_set<std::uint64_t> tested;
+  std::vector<std::pair<std::size_t, std::size_t>> queue;
+  auto visit = [&](std::size_t a, std::size_t b) {
+    if(a == b) return;
+    if(a > b) std::swap(a, b);
+    if(!tested.insert((std::uint64_t(a) << 32) | std::uint64_t(b)).second) return;
+    if(!overlap(a, b)) return;
+    if(result.overlaps.size() >= max_overlaps) {
+      result.overlaps_truncated = true;
+      throw Stop_search();
+    }
+    result.overlaps.emplace_back(triangle_face[a], triangle_face[b]);
+    queue.emplace_back(a, b);
+  };
+  try {
+    if(brute) {
+      CGAL::box_self_intersection_d(boxes.begin(), boxes.end(),
+                                    [&](const Uv_box& x, const Uv_box& y) { visit(x.info(), y.info()); });
+      return;
+    }
+    for(std::size_t i = 0, j = 0; i < near.size(); i = j) {
+      for(j = i; j < near.size() && near[j].first == near[i].first; ++j) {}
+      if(const std::size_t t = trigger_face[near[i].first]; t != no_face) {
+        for(std::size_t k = i; k < j; ++k) visit(t, near[k].second);
+      } else {
+        for(std::size_t k = i; k < j; ++k)
+          for(std::size_t l = k + 1; l < j; ++l) visit(near[k].second, near[l].second);
+      }
+    }
+    // the walk: neighbours across the edges of either face, or of both
+    std::vector<std::size_t> na, nb;
+    auto neighbours = [&](std::size_t t, std::vector<std::size_t>& out) {
+      out.assign(1, t);
+      for(auto h : CGAL::halfedges_around_face(halfedge(triangle_face[t], tm), tm)) {
+        const auto g = face(opposite(h, tm), tm);
+        if(g != GTr::null_face()) out.push_back(get(ordinal, g));
+      }
+    };
+    while(!queue.empty()) {
+      const auto [a, b] = queue.back();
+      queue.pop_back();
+      neighbours(a, na);
+      neighbours(b, nb);
+      for(std::size_t x : na)
+        for(std::size_t y : nb) visit(x, y);
+    }
+  } catch(const Stop_search&) {
+  }
+}
+
 } // namespace internal
 
 /// \ingroup PkgMeshParameterizationValidity
@@ -232,14 +533,9 @@ Uv_validity<TriangleMesh> check_uv_validity(const TriangleMesh& tm, const UvMap&
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  using GTr = boost::graph_traits<TriangleMesh>;
-  using halfedge_descriptor = typename GTr::halfedge_descriptor;
-  using face_descriptor = typename GTr::face_descriptor;
   using Kernel = typename internal::Uv_kernel<NamedParameters>::type;
-  using internal::Uv;
 
   const Kernel gt = choose_parameter<Kernel>(get_parameter(np, CGAL::internal_np::geom_traits));
-  const internal::Uv_predicates<Kernel> pred(gt);
   const Validity_check level = internal::to_validity_check(
     choose_parameter(get_parameter(np, internal_np::check_validity), Validity_check::full));
   const std::size_t max_overlaps =
@@ -247,279 +543,21 @@ Uv_validity<TriangleMesh> check_uv_validity(const TriangleMesh& tm, const UvMap&
 
   Uv_validity<TriangleMesh> result;
   if(level == Validity_check::none) return result;
-
-  // 1. orientation of every face
-  auto face_orientation = internal::face_map<signed char>(tm, 0);
-  for(auto f : faces(tm)) {
-    const auto t = internal::face_uv(tm, uv, halfedge(f, tm));
-    const CGAL::Orientation o = pred.orientation(t[0], t[1], t[2]);
-    put(face_orientation, f, static_cast<signed char>(o));
-    if(o == CGAL::COUNTERCLOCKWISE) ++result.counterclockwise_faces;
-    else if(o == CGAL::CLOCKWISE) ++result.clockwise_faces;
-    else result.degenerate_faces.push_back(f);
-  }
-  result.orientation = result.counterclockwise_faces >= result.clockwise_faces ? CGAL::COUNTERCLOCKWISE
-                                                                               : CGAL::CLOCKWISE;
-  if constexpr(internal::has_parameter<NamedParameters, internal_np::uv_orientation_t>()) {
-    const int requested = int(get_parameter(np, internal_np::uv_orientation));
-    if(requested != 0) result.orientation = requested > 0 ? CGAL::COUNTERCLOCKWISE : CGAL::CLOCKWISE;
-  }
-  const signed char good = static_cast<signed char>(result.orientation);
-  for(auto f : faces(tm))
-    if(get(face_orientation, f) == -good) result.flipped_faces.push_back(f);
-  // orientation as if the good orientation were counterclockwise
-  auto oriented = [&](const Uv& a, const Uv& b, const Uv& c) {
-    return CGAL::Orientation(int(pred.orientation(a, b, c)) * int(good));
-  };
-
-  // An edge is continuous in uv when both its faces exist and give its ends the same uv.
-  auto continuous = [&](halfedge_descriptor h) {
-    const halfedge_descriptor o = opposite(h, tm);
-    if(face(h, tm) == GTr::null_face() || face(o, tm) == GTr::null_face()) return false;
-    if constexpr(Vertex_uv_read_map<UvMap, TriangleMesh>) return true; // one uv per vertex
-    else return internal::corner_uv(tm, uv, h) == internal::corner_uv(tm, uv, prev(o, tm)) &&
-           internal::corner_uv(tm, uv, prev(h, tm)) == internal::corner_uv(tm, uv, o);
-  };
-
-  // 2. the fans around each vertex: split at uv borders and seams; a fan of well oriented
-  // faces must wind exactly once if closed, less than once if open
-  {
-    std::vector<halfedge_descriptor> ring; // halfedges with target v, counterclockwise
-    std::vector<bool> cut;                 // cut[i]: the edge between ring[i] and ring[i+1] breaks the fan
-    for(auto v : vertices(tm)) {
-      const halfedge_descriptor h0 = halfedge(v, tm);
-      if(h0 == GTr::null_halfedge()) continue;
-      ring.clear();
-      halfedge_descriptor h = h0;
-      do {
-        ring.push_back(h);
-        h = prev(opposite(h, tm), tm); // the next halfedge counterclockwise around v
-      } while(h != h0 && ring.size() <= 1000000);
-      const std::size_t k = ring.size();
-      cut.assign(k, false);
-      std::size_t first_cut = k;
-      for(std::size_t i = 0; i < k; ++i) {
-        // the edge shared by ring[i] and ring[i + 1] is the one of opposite(ring[i])
-        cut[i] = face(ring[i], tm) == GTr::null_face() || !continuous(ring[i]);
-        if(cut[i] && first_cut == k) first_cut = i;
-      }
-      bool folds = false;
-      auto check_fan = [&](std::size_t start, std::size_t count, bool closed) {
-        // wedge j: from the uv of target(next(h)) to the uv of source(h), around the corner of h
-        const Uv c = internal::corner_uv(tm, uv, ring[start]);
-        const Uv q0 = internal::corner_uv(tm, uv, next(ring[start], tm));
-        int winding = 0;
-        for(std::size_t j = 0; j < count; ++j) {
-          const halfedge_descriptor hj = ring[(start + j) % k];
-          if(get(face_orientation, face(hj, tm)) != good) return; // judged as a face already
-          const Uv n = internal::corner_uv(tm, uv, next(hj, tm));
-          const Uv p = internal::corner_uv(tm, uv, prev(hj, tm));
-          // does the wedge (n, p] contain the direction of q0? At the end of an open fan, an
-          // angle of exactly 2 pi is no fold: the faces meet along the border (the two sides of
-          // a slit), which the border check judges
-          const CGAL::Orientation end = oriented(c, q0, p);
-          const bool last_of_open = !closed && j + 1 == count;
-          if(oriented(c, n, q0) == CGAL::LEFT_TURN &&
-             (last_of_open ? end == CGAL::LEFT_TURN : end != CGAL::RIGHT_TURN))
-            ++winding;
-        }
-        if(winding != (closed ? 1 : 0)) folds = true;
-      };
-      if(first_cut == k) {
-        check_fan(0, k, true);
-      } else {
-        // runs of faces between cuts, starting after each cut
-        for(std::size_t i = 0; i < k; ++i) {
-          if(!cut[i]) continue;
-          std::size_t start = (i + 1) % k, count = 0;
-          while(face(ring[(start + count) % k], tm) != GTr::null_face()) {
-            ++count;
-            if(cut[(start + count - 1) % k] || count == k) break;
-          }
-          if(count > 0) check_fan(start, count, false);
-        }
-      }
-      if(folds) result.non_injective_vertices.push_back(v);
-    }
-  }
-
+  internal::Uv_validity_context<TriangleMesh, UvMap, Kernel> context{
+    tm, uv, internal::Uv_predicates<Kernel>(gt), {tm, uv}, internal::face_map<signed char>(tm, 0)};
+  internal::orient_uv_faces(context, np, result);
+  internal::find_folding_vertices(context, result);
   if(level != Validity_check::full) return result;
+
   result.global_checked = true;
-
-  // 3. the uv border: face sides of edges that are not continuous, minus reversed pairs
-  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
-  std::vector<halfedge_descriptor> border_halfedges;
-  std::vector<internal::Uv_segment> segments;
-  std::size_t face_ordinal = 0;
-  for(auto f : faces(tm)) {
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
-      if(continuous(h)) continue;
-      const Uv a = internal::corner_uv(tm, uv, prev(h, tm)), b = internal::corner_uv(tm, uv, h);
-      if(a == b) continue; // a zero-length side of a degenerate face
-      segments.push_back({a, b, border_halfedges.size(), face_ordinal});
-      border_halfedges.push_back(h);
-    }
-    ++face_ordinal;
-  }
-  const std::vector<internal::Uv_segment> all_sides = segments; // before the seams are glued
-  internal::cancel_reversed_segments(segments);
-  auto segment_box = [](const internal::Uv_segment& s, std::size_t i) {
-    double lo[2] = {std::min(s.a[0], s.b[0]), std::min(s.a[1], s.b[1])};
-    double hi[2] = {std::max(s.a[0], s.b[0]), std::max(s.a[1], s.b[1])};
-    return Box(lo, hi, i);
-  };
-  auto triangle_box = [](const std::array<Uv, 3>& t, std::size_t i) {
-    double lo[2] = {std::min({t[0][0], t[1][0], t[2][0]}), std::min({t[0][1], t[1][1], t[2][1]})};
-    double hi[2] = {std::max({t[0][0], t[1][0], t[2][0]}), std::max({t[0][1], t[1][1], t[2][1]})};
-    return Box(lo, hi, i);
-  };
-  std::vector<Box> segment_boxes;
-  segment_boxes.reserve(segments.size());
-  for(std::size_t i = 0; i < segments.size(); ++i) segment_boxes.push_back(segment_box(segments[i], i));
-  CGAL::box_self_intersection_d(segment_boxes.begin(), segment_boxes.end(), [&](const Box& x, const Box& y) {
-    const auto& s = segments[x.info()];
-    const auto& t = segments[y.info()];
-    if(pred.segments_intersect(s.a, s.b, t.a, t.b))
-      result.border_intersections.emplace_back(border_halfedges[s.id], border_halfedges[t.id]);
-  });
-
-  // 4. overlaps. Let W be the faces of the majority orientation, X the flipped and degenerate
-  // ones. Over a point (off the images of edges), the number of W faces changes only across a
-  // side of a W face that is not glued to another W face: a border, a seam, or an edge of an X
-  // face. So:
-  //  - if X is empty and those sides form one simple closed polygon (a disk), the number is its
-  //    winding number, at most one: no two faces overlap, and there is nothing to search;
-  //  - otherwise, every region covered twice by W reaches such a side, where two of its faces
-  //    both meet the box of that side: testing the pairs of faces that meet each side's box finds
-  //    at least one overlapping pair per region ("seeds"), and walking from the seeds to the
-  //    pairs of edge-adjacent faces (one or both faces replaced by a neighbour across an edge)
-  //    finds all the pairs of the region. Pairs with an X face are found by testing each X face
-  //    against the faces that meet its box.
-  // Only the faces near the sides are tested, and then the overlapping pairs and their
-  // neighbours: for a valid map the cost is that of one box intersection of the sides with the
-  // faces.
+  std::vector<internal::Uv_segment> all_sides;
+  const std::vector<internal::Uv_segment> border = internal::find_border_intersections(context, all_sides, result);
+  // a disk without flipped or degenerate faces, whose border is one simple polygon: its winding
+  // number, at most one, is the number of faces over a point, and no two faces overlap
   const bool no_bad_face = result.flipped_faces.empty() && result.degenerate_faces.empty();
-  if(no_bad_face && result.border_intersections.empty() && internal::is_one_simple_cycle(segments))
-    return result;
-
-  // the counterclockwise uv triangles, in the order of faces(tm), and the boxes of those that
-  // have an interior
-  std::vector<std::array<Uv, 3>> triangles;
-  std::vector<face_descriptor> triangle_face;
-  std::vector<signed char> triangle_orientation;
-  std::vector<Box> boxes;
-  triangles.reserve(face_ordinal);
-  triangle_face.reserve(face_ordinal);
-  boxes.reserve(face_ordinal);
-  auto ordinal = internal::face_map<std::size_t>(tm, 0);
-  for(auto f : faces(tm)) {
-    const signed char o = get(face_orientation, f);
-    auto tri = internal::face_uv(tm, uv, halfedge(f, tm));
-    if(o < 0) std::swap(tri[1], tri[2]);
-    put(ordinal, f, triangles.size());
-    if(o != 0) boxes.push_back(triangle_box(tri, triangles.size()));
-    triangles.push_back(tri);
-    triangle_face.push_back(f);
-    triangle_orientation.push_back(o);
-  }
-
-  // the triggers: the unglued sides of faces, the sides of X faces, and the X faces themselves
-  constexpr std::size_t no_face = std::size_t(-1);
-  std::vector<Box> triggers;
-  std::vector<std::size_t> trigger_face; // the X face of a face trigger, else no_face
-  for(const auto& side : all_sides) {
-    triggers.push_back(segment_box(side, triggers.size()));
-    trigger_face.push_back(no_face);
-  }
-  for(std::size_t t = 0; t < triangles.size(); ++t) {
-    if(triangle_orientation[t] == good) continue;
-    for(int e = 0; e < 3; ++e) {
-      triggers.push_back(segment_box({triangles[t][e], triangles[t][(e + 1) % 3], 0, t}, triggers.size()));
-      trigger_face.push_back(no_face);
-    }
-    if(triangle_orientation[t] != 0) {
-      triggers.push_back(triangle_box(triangles[t], triggers.size()));
-      trigger_face.push_back(t);
-    }
-  }
-  std::vector<std::pair<std::size_t, std::size_t>> near; // (trigger, triangle) whose boxes meet
-  CGAL::box_intersection_d(triggers.begin(), triggers.end(), boxes.begin(), boxes.end(),
-                           [&](const Box& x, const Box& y) { near.emplace_back(x.info(), y.info()); });
-  std::sort(near.begin(), near.end());
-
-  // a group of faces too large to test pairwise (a huge flipped sliver): test all pairs of boxes
-  constexpr std::size_t largest_group = 2000;
-  bool brute = false;
-  for(std::size_t i = 0, j = 0; i < near.size(); i = j) {
-    for(j = i; j < near.size() && near[j].first == near[i].first; ++j) {}
-    if(j - i > largest_group) brute = true;
-  }
-
-  auto overlap = [&](std::size_t a, std::size_t b) {
-    return a != b && triangle_orientation[a] != 0 && triangle_orientation[b] != 0 &&
-           internal::boxes_meet(triangles[a], triangles[b]) && pred.interiors_intersect(triangles[a], triangles[b]);
-  };
-  std::unordered_set<std::uint64_t> tested;
-  std::vector<std::pair<std::size_t, std::size_t>> queue;
-  auto visit = [&](std::size_t a, std::size_t b) {
-    if(a == b) return;
-    if(a > b) std::swap(a, b);
-    if(!tested.insert((std::uint64_t(a) << 32) | std::uint64_t(b)).second) return;
-    if(!overlap(a, b)) return;
-    if(result.overlaps.size() >= max_overlaps) {
-      result.overlaps_truncated = true;
-      throw internal::Stop_search();
-    }
-    result.overlaps.emplace_back(triangle_face[a], triangle_face[b]);
-    queue.emplace_back(a, b);
-  };
-  try {
-    if(brute) {
-      CGAL::box_self_intersection_d(boxes.begin(), boxes.end(),
-                                    [&](const Box& x, const Box& y) { visit(x.info(), y.info()); });
-    } else {
-      for(std::size_t i = 0, j = 0; i < near.size(); i = j) {
-        for(j = i; j < near.size() && near[j].first == near[i].first; ++j) {}
-        if(const std::size_t t = trigger_face[near[i].first]; t != no_face) {
-          for(std::size_t k = i; k < j; ++k) visit(t, near[k].second);
-        } else {
-          for(std::size_t k = i; k < j; ++k)
-            for(std::size_t l = k + 1; l < j; ++l) visit(near[k].second, near[l].second);
-        }
-      }
-      // the walk: neighbours across the edges of either face, or of both
-      std::vector<std::size_t> na, nb;
-      auto neighbours = [&](std::size_t t, std::vector<std::size_t>& out) {
-        out.assign(1, t);
-        for(auto h : CGAL::halfedges_around_face(halfedge(triangle_face[t], tm), tm)) {
-          const auto g = face(opposite(h, tm), tm);
-          if(g != GTr::null_face()) out.push_back(get(ordinal, g));
-        }
-      };
-      while(!queue.empty()) {
-        const auto [a, b] = queue.back();
-        queue.pop_back();
-        neighbours(a, na);
-        neighbours(b, nb);
-        for(std::size_t x : na)
-          for(std::size_t y : nb) visit(x, y);
-      }
-    }
-  } catch(const internal::Stop_search&) {
-  }
+  if(no_bad_face && result.border_intersections.empty() && internal::is_one_simple_cycle(border)) return result;
+  internal::find_overlapping_faces(context, all_sides, max_overlaps, result);
   return result;
-}
-
-/// \ingroup PkgMeshParameterizationValidity
-/// `true` if the uv map has no flipped face, no degenerate face and no vertex around which it
-/// folds (`check_uv_validity()` with `Validity_check::local`).
-template <Triangle_face_graph TriangleMesh, typename UvMap,
-          typename NamedParameters = CGAL::parameters::Default_named_parameters>
-  requires Readable_uv_map<UvMap, TriangleMesh>
-bool is_locally_injective(const TriangleMesh& tm, const UvMap& uv,
-                          const NamedParameters& np = CGAL::parameters::default_values())
-{
-  return check_uv_validity(tm, uv, internal::with_parameter<internal_np::check_validity_t>(np, Validity_check::local)).is_locally_injective();
 }
 
 /// \ingroup PkgMeshParameterizationValidity
