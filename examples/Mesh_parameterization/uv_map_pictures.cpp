@@ -24,7 +24,7 @@ int main(int argc, char** argv)
 {
   const std::string file = argc > 1 ? argv[1] : std::string(MP_DATA_DIR) + "/nefertiti.off";
   Mesh mesh;
-  if(MP::Result r = MP::IO::read_mesh(file, mesh); !r) {
+  if(MP::Outcome r = MP::IO::read_mesh(file, mesh); !r) {
     std::cerr << r.message() << '\n';
     return 1;
   }
@@ -55,7 +55,7 @@ int main(int argc, char** argv)
   // read the OBJ back, with the uv of every corner, and judge it again
   Mesh back;
   auto corner_uv = back.add_property_map<Mesh::Halfedge_index, Point_2>("h:uv").first;
-  if(MP::Result r = MP::IO::read_obj_with_uv("uv_map.obj", back, corner_uv); !r) {
+  if(MP::Outcome r = MP::IO::read_obj_with_uv("uv_map.obj", back, corner_uv); !r) {
     std::cerr << r.message() << '\n';
     return 1;
   }

@@ -17,8 +17,10 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <malloc.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -79,7 +81,7 @@ Soup read_by_cgal(const std::string& path)
 Soup read_by_us(const std::string& path)
 {
   Mesh m;
-  const MP::Result r = MP::IO::read_mesh(path, m);
+  const MP::Outcome r = MP::IO::read_mesh(path, m);
   BOOST_TEST_REQUIRE(bool(r), path << ": " << r.message());
   BOOST_TEST(is_valid_but_for_isolated_vertices(m), path);
   return soup_of(m);
@@ -88,7 +90,7 @@ Soup read_by_us(const std::string& path)
 MP::Result read(const std::string& path)
 {
   Mesh m;
-  MP::Result r = MP::IO::read_mesh(path, m);
+  MP::Outcome r = MP::IO::read_mesh(path, m);
   if(!r) BOOST_TEST(m.is_empty(), path << " left a mesh behind");
   return r;
 }
@@ -379,11 +381,18 @@ BOOST_AUTO_TEST_CASE(repeated_vertex_of_a_huge_face_is_refused)
 }
 
 // Not enough memory is a status, not an exception: with the address space limited to what the
-// test uses plus twice the file, the reader's allocation of the points fails.
+// test uses plus twice the file, the reader's allocation of the points fails. Earlier cases may
+// leave free memory inside the heap, which the limit does not count: the file is made large
+// enough that its points cannot fit in it.
 BOOST_AUTO_TEST_CASE(out_of_memory_is_unreadable_input)
 {
-  std::string off = "OFF\n1000000 0 0\n";
-  for(int i = 0; i < 1000000; ++i) off += "0 0 0\n";
+  malloc_trim(0);
+  const std::size_t free_in_heap = mallinfo2().fordblks;
+  // points take 24 bytes a vertex and the file 6; with 12 allowed, 18 must come from the heap
+  const std::size_t n = std::max<std::size_t>(1000000, free_in_heap / 8);
+  std::string off = "OFF\n" + std::to_string(n) + " 0 0\n";
+  off.reserve(off.size() + 6 * n);
+  for(std::size_t i = 0; i < n; ++i) off += "0 0 0\n";
   const std::string path = file_with("memory.off", off);
   std::ifstream statm("/proc/self/statm");
   std::size_t pages = 0;
@@ -396,7 +405,7 @@ BOOST_AUTO_TEST_CASE(out_of_memory_is_unreadable_input)
   if(old.rlim_cur != RLIM_INFINITY && old.rlim_cur < tight.rlim_cur) return; // already tighter: nothing to show
   Mesh m;
   BOOST_REQUIRE(setrlimit(RLIMIT_AS, &tight) == 0);
-  const MP::Result r = MP::IO::read_mesh(path, m);
+  const MP::Outcome r = MP::IO::read_mesh(path, m);
   setrlimit(RLIMIT_AS, &old);
   BOOST_TEST(r.status() == MP::Status::Unreadable_input);
   BOOST_TEST(r.message().find("not enough memory") != std::string::npos, r.message());
@@ -430,7 +439,7 @@ BOOST_AUTO_TEST_CASE(obj_with_uv_reads_back_what_was_written_exactly)
   BOOST_REQUIRE(MP::IO::write_obj_with_uv(path, m, uv, m.points(), "m.mtl"));
   Mesh back;
   auto back_uv = back.add_property_map<Mesh::Halfedge_index, Point_2>("h:uv").first;
-  const MP::Result r = MP::IO::read_obj_with_uv(path, back, back_uv);
+  const MP::Outcome r = MP::IO::read_obj_with_uv(path, back, back_uv);
   BOOST_TEST_REQUIRE(bool(r), r.message());
   BOOST_TEST(same_soup(soup_of(back), soup_of(m)));
   // faces, vertices and halfedge(f) come in the same order: compare corner by corner
@@ -451,7 +460,7 @@ BOOST_AUTO_TEST_CASE(obj_with_uv_reads_back_what_was_written_exactly)
   for(const auto& [text, where] : bad) {
     Mesh e;
     auto e_uv = e.add_property_map<Mesh::Halfedge_index, Point_2>("h:uv").first;
-    const MP::Result b = MP::IO::read_obj_with_uv(file_with("bad_uv.obj", text), e, e_uv);
+    const MP::Outcome b = MP::IO::read_obj_with_uv(file_with("bad_uv.obj", text), e, e_uv);
     BOOST_TEST(!b);
     BOOST_TEST(b.message().find(where) != std::string::npos, b.message());
     BOOST_TEST(e.is_empty());

@@ -183,7 +183,7 @@ MP::Status read_and_check(const std::string& path, bool obj)
   alarm(20); // the default action of SIGALRM ends the process: a hang fails the test
   try {
     Mesh m;
-    const MP::Result r = MP::IO::read_mesh(path, m);
+    const MP::Outcome r = MP::IO::read_mesh(path, m);
     status = r.status();
     if(r && !mp_test::is_valid_but_for_isolated_vertices(m)) fail(path, "read_mesh() made an invalid mesh");
     if(!r && !m.is_empty()) fail(path, "read_mesh() failed but left a mesh");
@@ -191,7 +191,7 @@ MP::Status read_and_check(const std::string& path, bool obj)
     if(obj) {
       Mesh u;
       auto uv = u.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
-      const MP::Result ru = MP::IO::read_obj_with_uv(path, u, uv);
+      const MP::Outcome ru = MP::IO::read_obj_with_uv(path, u, uv);
       if(ru && !mp_test::is_valid_but_for_isolated_vertices(u)) fail(path, "read_obj_with_uv() made an invalid mesh");
       if(!ru && !u.is_empty()) fail(path, "read_obj_with_uv() failed but left a mesh");
     }
@@ -224,7 +224,7 @@ int main(int argc, char** argv)
     const std::string path = (dir / ("seed" + std::to_string(i) + "." + seeds[i].extension)).string();
     mp_test::write_file(path, seeds[i].bytes);
     Mesh m;
-    const MP::Result r = MP::IO::read_mesh(path, m);
+    const MP::Outcome r = MP::IO::read_mesh(path, m);
     if(!r || m.number_of_vertices() != seeds[i].vertices || m.number_of_faces() != seeds[i].faces)
       fail(path, "a valid seed does not read: " + r.message());
     if(seeds[i].extension == "obj" && seeds[i].bytes.find("/") != std::string::npos &&

@@ -107,7 +107,7 @@ inline Read_result out_of_memory(const std::string& filename)
 ///   `Status::Non_manifold_vertex` (the faces around a vertex form several fans), or success. On
 ///   failure, `mesh` is left empty.
 template <typename PolygonMesh>
-Result read_mesh(const std::string& filename, PolygonMesh& mesh)
+Outcome read_mesh(const std::string& filename, PolygonMesh& mesh)
 {
   clear(mesh);
   try {
@@ -120,7 +120,7 @@ Result read_mesh(const std::string& filename, PolygonMesh& mesh)
     clear(mesh);
     return internal::out_of_memory(filename);
   }
-  return Result();
+  return Outcome();
 }
 
 /// \ingroup PkgMeshParameterizationIO
@@ -142,12 +142,12 @@ Result read_mesh(const std::string& filename, PolygonMesh& mesh)
 ///   without texture coordinates, `mesh` not empty), `Status::Non_finite_coordinates` (also for
 ///   a `vt` line), the statuses of `read_mesh()`, or success.
 template <typename PolygonMesh, typename CornerUvMap>
-Result read_obj_with_uv(const std::string& filename, PolygonMesh& mesh, CornerUvMap corner_uv)
+Outcome read_obj_with_uv(const std::string& filename, PolygonMesh& mesh, CornerUvMap corner_uv)
 {
   using Uv_point = typename boost::property_traits<CornerUvMap>::value_type;
   using halfedge_descriptor = typename boost::graph_traits<PolygonMesh>::halfedge_descriptor;
   if(!CGAL::is_empty(mesh))
-    return Result(Status::Unreadable_input, "read_obj_with_uv() needs an empty mesh");
+    return Outcome(Status::Unreadable_input, "read_obj_with_uv() needs an empty mesh");
   try {
     internal::Polygon_soup soup;
     internal::Obj_texture texture;
@@ -164,7 +164,7 @@ Result read_obj_with_uv(const std::string& filename, PolygonMesh& mesh, CornerUv
     clear(mesh);
     return internal::out_of_memory(filename);
   }
-  return Result();
+  return Outcome();
 }
 
 } // namespace IO

@@ -25,7 +25,7 @@ namespace IO {
 namespace internal {
 
 // What the readers return (the common part of a result: status and message).
-using Read_result = Result;
+using Read_result = Outcome;
 
 // The points and the faces of a file, and where each face is in the file, for the messages.
 struct Polygon_soup
