@@ -126,6 +126,7 @@ if(MESH_PARAMETERIZATION_BUILD_EXAMPLES)
 endif()
 if(MESH_PARAMETERIZATION_BUILD_TESTS)
   add_subdirectory(test/Mesh_parameterization)
+  add_subdirectory(doc/Mesh_parameterization) # the `documentation` test
 endif()
 if(MESH_PARAMETERIZATION_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Mesh_parameterization)
