@@ -214,6 +214,7 @@ public:
 
   /// \name Figures
   /// @{
+
   /// name of the sparse solver that was used (empty if none ran)
   std::string solver;
   /// name of the method (e.g. `"barycentric map, mean value weights"`)

@@ -5,9 +5,10 @@
 #define CGAL_MESH_PARAMETERIZATION_IO_WRITE_PNG_H
 
 /// \file write_png.h
-/// A minimal PNG writer with no image library: 8-bit RGB, the image data stored in uncompressed
-/// deflate blocks. The files are larger than compressed ones, but every PNG reader opens them
-/// and the package needs no dependency to write its pictures.
+/// A minimal PNG writer with no image library: 8-bit RGB, the image data compressed with zlib
+/// when the package was configured with it (`CGAL_MESH_PARAMETERIZATION_HAS_ZLIB`), else stored
+/// in uncompressed deflate blocks, which every PNG reader opens too: the package needs no
+/// dependency to write its pictures.
 
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_ZLIB
 #include <zlib.h>
@@ -83,9 +84,8 @@ inline std::vector<unsigned char> zlib_stored(const std::vector<unsigned char>& 
   return z;
 }
 
-// The image data compressed with zlib when the package was configured with it (the tool's
-// 512² checkerboard goes from 787 KB to 3.8 KB, its two views of nefertiti from 1.5 MB to
-// 97 KB), else in stored blocks.
+// The image data compressed with zlib when the package was configured with it (the files are
+// many times smaller: benchmark/Mesh_parameterization/results.md), else in stored blocks.
 inline std::vector<unsigned char> zlib_stream(const std::vector<unsigned char>& raw)
 {
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_ZLIB

@@ -149,7 +149,9 @@ Result assemble_barycentric_system(const TM& tm, const VPM& vpm, const Weights& 
 /// \cgalNamedParamsEnd
 /// \return a `Result`: on failure its status says why (the input checks of `check_input_mesh()`
 ///   for a disk, the statuses of `map_border()`, `Status::Vanishing_weight_sum`,
-///   `Status::Solver_not_applicable`, `Status::Solver_failure`) and `uv` is not written.
+///   `Status::Solver_not_applicable`, `Status::Solver_failure`) and `uv` is not written;
+///   `Status::Invalid_map` when the validity check found flipped faces, folds or overlaps, with
+///   `uv` written.
 template <Triangle_face_graph TriangleMesh, typename UvMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
   requires Uv_map<UvMap, TriangleMesh>

@@ -47,8 +47,11 @@ enum class Validity_check {
 template <typename TriangleMesh>
 struct Uv_validity
 {
+  /// the vertex type of `TriangleMesh`
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  /// the halfedge type of `TriangleMesh`
   using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+  /// the face type of `TriangleMesh`
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
 
   /// the orientation a uv face must have not to be flipped: the requested one, else that of
