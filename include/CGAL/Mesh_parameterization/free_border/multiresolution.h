@@ -29,6 +29,7 @@ struct Multiresolution
   /// the vertices of the coarsest level; 0, the default, for a sixteenth of the mesh's (at least 300)
   std::size_t coarse_vertices = 0;
 
+  /// \cond SKIP_IN_MANUAL
   // the hierarchy's minimization, called by minimize_distortion()
   template <typename Energy, typename Optimize>
   internal::Minimization_outcome minimize(const Energy& energy, const std::vector<std::array<double, 3>>& points,
@@ -37,6 +38,7 @@ struct Multiresolution
   {
     return internal::multiresolution_minimize(energy, points, triangles, x, options, optimize_level, coarse_vertices);
   }
+  /// \endcond
 };
 
 } // namespace Mesh_parameterization

@@ -50,8 +50,11 @@ enum class Cholmod_ordering {
 template <typename Instantiate_on_use = void>
 struct Basic_cholmod_supernodal_llt
 {
+  /// the sparse matrix type
   using Matrix = Sparse_matrix;
+  /// the dense matrix type of right-hand sides and solutions
   using Dense_matrix = Mesh_parameterization::Dense_matrix;
+  /// whether the matrices given to `factor()` must be symmetric
   static constexpr bool requires_symmetric = true;
 
   /// the fill-reducing ordering. AMD by default: METIS's orderings of mesh matrices have less fill,
@@ -80,11 +83,15 @@ struct Basic_cholmod_supernodal_llt
   /// (larger supernodes only paid while CHOLMOD's OpenMP regions cost a system call each).
   std::array<std::size_t, 3> amalgamation_columns = {4, 16, 48};
 
+  /// the name that results and reports give
   std::string_view name() const { return "CHOLMOD supernodal LLT"; }
 
+  /// the complex sparse matrix type of the Hermitian systems
   using Complex_matrix = Complex_sparse_matrix;
+  /// the complex dense matrix type of their right-hand sides and solutions
   using Complex_dense_matrix = Mesh_parameterization::Complex_dense_matrix;
 
+  /// factors `A`; false if the factorization fails
   bool factor(const Matrix& A) { return compute(solver, A); }
 
   /// factors a complex Hermitian matrix, of which only the lower triangle is read (see
@@ -119,6 +126,7 @@ struct Basic_cholmod_supernodal_llt
     return true;
   }
 
+  /// solves for each column of `B` with the last factorization into `X`; false on failure
   bool solve(const Dense_matrix& B, Dense_matrix& X) { return solve_with(solver, B, X); }
 
   /// solves with the matrix last factored, its factor rounded to single precision (once per
@@ -150,10 +158,12 @@ struct Basic_cholmod_supernodal_llt
   /// 0 if the matrix last factored is positive definite, else unknown: the largest `std::size_t`
   std::size_t negative_pivots() const { return is_positive_definite() ? 0 : std::numeric_limits<std::size_t>::max(); }
 
+  /// \cond SKIP_IN_MANUAL
   using Solver = internal::Cholmod_supernodal<Sparse_matrix>;
   std::shared_ptr<Solver> solver; // created by factor(): Eigen's solvers are not copyable
   using Hermitian_solver = internal::Cholmod_supernodal<Complex_matrix>;
   std::shared_ptr<Hermitian_solver> hermitian; // created by factor_hermitian()
+  /// \endcond
 
 private:
   std::size_t workers() const

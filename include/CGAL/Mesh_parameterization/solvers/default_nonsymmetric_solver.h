@@ -34,9 +34,13 @@ namespace Mesh_parameterization {
 template <typename Instantiate_on_use = void>
 struct Basic_default_nonsymmetric_solver
 {
+  /// the sparse matrix type
   using Matrix = Sparse_matrix;
+  /// the dense matrix type of right-hand sides and solutions
   using Dense_matrix = Mesh_parameterization::Dense_matrix;
+  /// whether the matrices given to `factor()` must be symmetric
   static constexpr bool requires_symmetric = false;
+  /// the pivoting LU that takes over on a doubtful pivot
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK
   using Pivoting_solver = Umfpack_lu;
 #else
@@ -47,6 +51,7 @@ struct Basic_default_nonsymmetric_solver
   /// positive barycentric weights), so that no factorization without pivoting is tried
   void set_pivoting_needed(bool p) { pivoting_needed = p; }
 
+  /// the name that results and reports give
   std::string_view name() const
   {
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
@@ -55,6 +60,7 @@ struct Basic_default_nonsymmetric_solver
     return pivoting.name();
   }
 
+  /// factors `A`; false if the factorization fails
   bool factor(const Matrix& A)
   {
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
@@ -64,6 +70,7 @@ struct Basic_default_nonsymmetric_solver
     return pivoting.factor(A);
   }
 
+  /// solves for each column of `B` with the last factorization into `X`; false on failure
   bool solve(const Dense_matrix& B, Dense_matrix& X)
   {
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD

@@ -32,10 +32,15 @@ namespace Mesh_parameterization {
 template <typename Instantiate_on_use = void>
 struct Basic_default_solver
 {
+  /// the sparse matrix type
   using Matrix = Sparse_matrix;
+  /// the dense matrix type of right-hand sides and solutions
   using Dense_matrix = Mesh_parameterization::Dense_matrix;
+  /// the complex sparse matrix type of the Hermitian systems
   using Complex_matrix = Complex_sparse_matrix;
+  /// the complex dense matrix type of their right-hand sides and solutions
   using Complex_dense_matrix = Mesh_parameterization::Complex_dense_matrix;
+  /// whether the matrices given to `factor()` must be symmetric
   static constexpr bool requires_symmetric = false;
 
   /// the solver of the symmetric and Hermitian systems, with its thresholds
@@ -54,14 +59,17 @@ struct Basic_default_solver
   /// see `Basic_default_symmetric_solver::set_concurrent_subtrees()`
   void set_concurrent_subtrees(bool c) { symmetric.set_concurrent_subtrees(c); }
 
+  /// the name that results and reports give
   std::string_view name() const { return is_symmetric ? symmetric.name() : nonsymmetric.name(); }
 
+  /// factors `A`; false if the factorization fails
   bool factor(const Matrix& A) { return is_symmetric ? symmetric.factor(A) : nonsymmetric.factor(A); }
   /// see `Basic_default_symmetric_solver::analyze()`; false for a non-symmetric matrix
   bool analyze(const Matrix& A) { return is_symmetric && symmetric.analyze(A); }
   /// factors a matrix with the same pattern and symmetry as the last one, keeping the symbolic
   /// analysis of the symmetric factorizations
   bool refactor(const Matrix& A) { return is_symmetric ? symmetric.refactor(A) : nonsymmetric.factor(A); }
+  /// solves for each column of `B` with the last factorization into `X`; false on failure
   bool solve(const Dense_matrix& B, Dense_matrix& X)
   {
     return is_symmetric ? symmetric.solve(B, X) : nonsymmetric.solve(B, X);

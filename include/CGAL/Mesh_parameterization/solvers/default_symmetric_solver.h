@@ -51,10 +51,15 @@ namespace Mesh_parameterization {
 template <typename Instantiate_on_use = void>
 struct Basic_default_symmetric_solver
 {
+  /// the sparse matrix type
   using Matrix = Sparse_matrix;
+  /// the dense matrix type of right-hand sides and solutions
   using Dense_matrix = Mesh_parameterization::Dense_matrix;
+  /// the complex sparse matrix type of the Hermitian systems
   using Complex_matrix = Complex_sparse_matrix;
+  /// the complex dense matrix type of their right-hand sides and solutions
   using Complex_dense_matrix = Mesh_parameterization::Complex_dense_matrix;
+  /// whether the matrices given to `factor()` must be symmetric
   static constexpr bool requires_symmetric = true;
 
   /// symmetric systems with at least this many unknowns use the supernodal factorization without
@@ -102,6 +107,7 @@ struct Basic_default_symmetric_solver
 #endif
   }
 
+  /// the name that results and reports give
   std::string_view name() const
   {
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
@@ -110,6 +116,7 @@ struct Basic_default_symmetric_solver
     return simplicial.name();
   }
 
+  /// factors `A`; false if the factorization fails
   bool factor(const Matrix& A)
   {
 #ifndef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
@@ -142,6 +149,7 @@ struct Basic_default_symmetric_solver
   /// factors a matrix with the same pattern as the last one, keeping the symbolic analysis
   bool refactor(const Matrix& A) { return factor_same_pattern(A); }
 
+  /// solves for each column of `B` with the last factorization into `X`; false on failure
   bool solve(const Dense_matrix& B, Dense_matrix& X)
   {
 #ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD

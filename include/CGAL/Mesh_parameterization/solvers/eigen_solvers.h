@@ -44,10 +44,14 @@ inline bool all_finite(const Dense_matrix& X) { return X.allFinite(); }
 template <typename Solver, bool symmetric>
 struct Eigen_direct_solver
 {
+  /// the sparse matrix type
   using Matrix = typename Solver::MatrixType;
+  /// the dense matrix type of right-hand sides and solutions
   using Dense_matrix = Eigen::Matrix<typename Matrix::Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  /// whether the matrices given to `factor()` must be symmetric
   static constexpr bool requires_symmetric = symmetric;
 
+  /// factors `A`; false if the factorization fails
   bool factor(const Matrix& A)
   {
     solver = std::make_shared<Solver>();
@@ -77,6 +81,7 @@ struct Eigen_direct_solver
     solver->factorize(A);
     return solver->info() == Eigen::Success;
   }
+  /// solves for each column of `B` with the last factorization into `X`; false on failure
   bool solve(const Dense_matrix& B, Dense_matrix& X)
   {
     if(!solver) return false;
@@ -86,7 +91,9 @@ struct Eigen_direct_solver
 
   // Eigen's solvers are not copyable; traits are (they are passed by value as options), so the
   // factorization lives behind a pointer, created by factor().
+  /// \cond SKIP_IN_MANUAL
   std::shared_ptr<Solver> solver;
+  /// \endcond
 };
 
 // Eigen's SimplicialLDLT, which also tells the size of its factor, and can be given the ordering
@@ -96,7 +103,9 @@ struct Eigen_direct_solver
 template <typename M>
 struct Simplicial_ldlt : Eigen::SimplicialLDLT<M>
 {
+  /// \cond SKIP_IN_MANUAL
   using Base = Eigen::SimplicialLDLT<M>;
+  /// \endcond
   using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, typename M::StorageIndex>;
 
   // the entries of L below the diagonal, known from analyzePattern() on
@@ -127,9 +136,12 @@ struct Simplicial_ldlt : Eigen::SimplicialLDLT<M>
 template <typename Instantiate_on_use = void>
 struct Basic_eigen_simplicial_ldlt : internal::Eigen_direct_solver<internal::Simplicial_ldlt<Sparse_matrix>, true>
 {
+  /// the complex sparse matrix type of the Hermitian systems
   using Complex_matrix = Complex_sparse_matrix;
+  /// the complex dense matrix type of their right-hand sides and solutions
   using Complex_dense_matrix = Mesh_parameterization::Complex_dense_matrix;
 
+  /// the name that results and reports give
   std::string_view name() const { return "Eigen SimplicialLDLT"; }
 
   /// factors a complex Hermitian matrix, of which only the lower triangle is read (see
@@ -150,7 +162,9 @@ struct Basic_eigen_simplicial_ldlt : internal::Eigen_direct_solver<internal::Sim
     return std::size_t((solver->vectorD().array() <= 0).count());
   }
 
+  /// \cond SKIP_IN_MANUAL
   internal::Eigen_direct_solver<internal::Simplicial_ldlt<Complex_matrix>, true> hermitian;
+  /// \endcond
 };
 
 /// \ingroup PkgMeshParameterizationSolvers
@@ -162,6 +176,7 @@ using Eigen_simplicial_ldlt = Basic_eigen_simplicial_ldlt<>;
 /// `Default_solver` when UMFPACK is not available. Model of `Sparse_solver_traits`.
 struct Eigen_sparse_lu : internal::Eigen_direct_solver<Eigen::SparseLU<Sparse_matrix>, false>
 {
+  /// the name that results and reports give
   std::string_view name() const { return "Eigen SparseLU"; }
 };
 
@@ -170,8 +185,11 @@ namespace internal {
 template <typename Solver, bool symmetric>
 struct Eigen_iterative_solver
 {
+  /// the sparse matrix type
   using Matrix = Sparse_matrix;
+  /// the dense matrix type of right-hand sides and solutions
   using Dense_matrix = Mesh_parameterization::Dense_matrix;
+  /// whether the matrices given to `factor()` must be symmetric
   static constexpr bool requires_symmetric = symmetric;
 
   /// relative residual tolerance \f$ \|AX - B\| / \|B\| \f$
@@ -181,6 +199,7 @@ struct Eigen_iterative_solver
   /// iterations used by the last solve (the largest over the columns)
   int iterations = 0;
 
+  /// factors `A`; false if the factorization fails
   bool factor(const Matrix& A)
   {
     solver = std::make_shared<Solver>();
@@ -189,6 +208,7 @@ struct Eigen_iterative_solver
     solver->compute(A);
     return solver->info() == Eigen::Success;
   }
+  /// solves for each column of `B` with the last factorization into `X`; false on failure
   bool solve(const Dense_matrix& B, Dense_matrix& X)
   {
     if(!solver) return false;
@@ -202,7 +222,9 @@ struct Eigen_iterative_solver
     return all_finite(X);
   }
 
+  /// \cond SKIP_IN_MANUAL
   std::shared_ptr<Solver> solver;
+  /// \endcond
 };
 
 } // namespace internal
@@ -215,6 +237,7 @@ struct Eigen_conjugate_gradient
   : internal::Eigen_iterative_solver<
       Eigen::ConjugateGradient<Sparse_matrix, Eigen::Lower | Eigen::Upper, Preconditioner>, true>
 {
+  /// the name that results and reports give
   std::string_view name() const { return "Eigen ConjugateGradient"; }
 };
 
@@ -225,6 +248,7 @@ template <typename Preconditioner = Eigen::IncompleteLUT<double>>
 struct Eigen_bicgstab
   : internal::Eigen_iterative_solver<Eigen::BiCGSTAB<Sparse_matrix, Preconditioner>, false>
 {
+  /// the name that results and reports give
   std::string_view name() const { return "Eigen BiCGSTAB"; }
 };
 

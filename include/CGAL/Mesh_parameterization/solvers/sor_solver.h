@@ -22,8 +22,11 @@ namespace Mesh_parameterization {
 /// is here for comparison, not as a default. Model of `Sparse_solver_traits`.
 struct SOR_solver
 {
+  /// the sparse matrix type
   using Matrix = Sparse_matrix;
+  /// the dense matrix type of right-hand sides and solutions
   using Dense_matrix = Mesh_parameterization::Dense_matrix;
+  /// whether the matrices given to `factor()` must be symmetric
   static constexpr bool requires_symmetric = false;
 
   /// relaxation factor
@@ -35,8 +38,10 @@ struct SOR_solver
   /// sweeps used by the last solve
   int iterations = 0;
 
+  /// the name that results and reports give
   std::string_view name() const { return "SOR"; }
 
+  /// factors `A`; false if the factorization fails
   bool factor(const Matrix& A)
   {
     if(!(omega > 0 && omega < 2) || A.rows() != A.cols()) return false;
@@ -45,6 +50,7 @@ struct SOR_solver
     return (diagonal.array() != 0).all();
   }
 
+  /// solves for each column of `B` with the last factorization into `X`; false on failure
   bool solve(const Dense_matrix& B, Dense_matrix& X)
   {
     X = Dense_matrix::Zero(B.rows(), B.cols());

@@ -41,18 +41,23 @@ namespace Mesh_parameterization {
 template <typename Instantiate_on_use = void>
 struct Basic_supernodal_unpivoted_ldu
 {
+  /// the sparse matrix type
   using Matrix = Sparse_matrix;
+  /// the dense matrix type of right-hand sides and solutions
   using Dense_matrix = Mesh_parameterization::Dense_matrix;
+  /// whether the matrices given to `factor()` must be symmetric
   static constexpr bool requires_symmetric = false;
 
   /// a pivot smaller than this fraction of its row's largest entry fails the factorization
   double pivot_tolerance = 1e-10;
 
+  /// the name that results and reports give
   std::string_view name() const { return "supernodal unpivoted LDU"; }
 
   /// whether the dense kernels were found in the process (else `factor()` returns `false`)
   static bool is_available() { return internal::Dense_cholesky_kernels<double>::instance().found(); }
 
+  /// factors `A`; false if the factorization fails
   bool factor(const Matrix& A)
   {
     factored_ = false;
@@ -62,6 +67,7 @@ struct Basic_supernodal_unpivoted_ldu
     return factored_;
   }
 
+  /// solves for each column of `B` with the last factorization into `X`; false on failure
   bool solve(const Dense_matrix& B, Dense_matrix& X)
   {
     if(!factored_ || std::size_t(B.rows()) != state_->perm.size()) return false;

@@ -25,8 +25,11 @@ namespace Mesh_parameterization {
 /// meshes (benchmark/Mesh_parameterization/solver_study.cpp). Model of `Sparse_solver_traits`.
 struct Umfpack_lu : internal::Eigen_direct_solver<Eigen::UmfPackLU<Sparse_matrix>, false>
 {
+  /// \cond SKIP_IN_MANUAL
   using Base = internal::Eigen_direct_solver<Eigen::UmfPackLU<Sparse_matrix>, false>;
+  /// \endcond
 
+  /// the name that results and reports give
   std::string_view name() const { return "UMFPACK LU"; }
 };
 
