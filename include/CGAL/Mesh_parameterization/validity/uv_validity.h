@@ -564,6 +564,18 @@ Uv_validity<TriangleMesh> check_uv_validity(const TriangleMesh& tm, const UvMap&
 }
 
 /// \ingroup PkgMeshParameterizationValidity
+/// `true` if the uv map has no flipped face, no degenerate face and no vertex around which it
+/// folds (`check_uv_validity()` with `Validity_check::local`).
+template <Triangle_face_graph TriangleMesh, typename UvMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+  requires Readable_uv_map<UvMap, TriangleMesh>
+bool is_locally_injective(const TriangleMesh& tm, const UvMap& uv,
+                          const NamedParameters& np = CGAL::parameters::default_values())
+{
+  return check_uv_validity(tm, uv, internal::with_parameter<internal_np::check_validity_t>(np, Validity_check::local)).is_locally_injective();
+}
+
+/// \ingroup PkgMeshParameterizationValidity
 /// `true` if the uv map is locally injective and no two faces overlap (`check_uv_validity()`
 /// with `Validity_check::full`): the map is then a bijection onto its image.
 template <Triangle_face_graph TriangleMesh, typename UvMap,
