@@ -1,5 +1,6 @@
-// Cutting into a disk: cut_graph() (tree-cotree, pruned), seamster_cut() (Sheffer & Hart 2002) and distortion_driven_cut() (Gu et al.
-// 2002) on the shared meshes, with each cut's time (best of 3), seam edges and length.
+// Cutting into a disk: cut_graph() (tree-cotree, pruned, shortened), seamster_cut() (Sheffer & Hart 2002)
+// and distortion_driven_cut() (Gu et al. 2002) on the shared meshes, with each cut's time (the tree cut
+// best of 3, the others one run from the tree cut), seam edges and length.
 //
 //   cutting_benchmark [mesh folder] [--no-gu]
 //
@@ -12,9 +13,12 @@
 #include <CGAL/Mesh_parameterization/cutting/distortion_driven_cut.h>
 #include <CGAL/Mesh_parameterization/cutting/seamster_cut.h>
 
+#include <boost/iterator/function_output_iterator.hpp>
+
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -60,21 +64,25 @@ int main(int argc, char** argv)
       // Seamster from the tree cut, on a copy of its seams
       auto more = mesh.add_property_map<Mesh::Edge_index, bool>("e:seamster", false).first;
       for(auto e : mesh.edges()) more[e] = seams[e];
-      std::vector<Mesh::Vertex_index> extremities;
+      std::size_t extremities = 0;
       const auto t0 = std::chrono::steady_clock::now();
-      const MP::Cut_result s = MP::seamster_cut(mesh, more, extremities);
+      const MP::Cut_result s =
+        MP::seamster_cut(mesh, more, MP::parameters::extremities_output(boost::make_function_output_iterator(
+                                       [&](Mesh::Vertex_index) { ++extremities; })));
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      if(s) std::printf(" %.0f | %zu | %zu | %.4g |", ms, extremities.size(), s.cut_edges, s.cut_length);
+      if(s) std::printf(" %.0f | %zu | %zu | %.4g |", ms, extremities, s.cut_edges, s.cut_length);
       else std::printf(" %s | - | - | - |", s.message().c_str());
       mesh.remove_property_map(more);
     }
-    if(gu && mesh.number_of_faces() < 120000) {
+    if(gu) {
       std::vector<double> worst;
       const auto t0 = std::chrono::steady_clock::now();
-      const MP::Cut_result g = MP::distortion_driven_cut(mesh, seams, worst);
+      const MP::Cut_result g = MP::distortion_driven_cut(mesh, seams, MP::parameters::worst_stretch_output(std::back_inserter(worst)));
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      std::printf(" %.0f | %zu | %zu | %.4g -> %.4g |\n", ms, g.steps, g.cut_edges, worst.empty() ? 0. : worst.front(),
-                  worst.empty() ? 0. : worst.back());
+      if(g)
+        std::printf(" %.0f | %zu | %zu | %.4g -> %.4g |\n", ms, g.steps, g.cut_edges, worst.front(), worst.back());
+      else
+        std::printf(" %s | - | - | - |\n", g.message().c_str());
     } else {
       std::printf(" - | - | - | - |\n");
     }

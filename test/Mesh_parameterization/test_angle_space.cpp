@@ -333,8 +333,7 @@ BOOST_AUTO_TEST_CASE(divergence_is_reported)
   BOOST_TEST((short_cut.status() == MP::Status::Not_converged || short_cut.status() == MP::Status::Invalid_map));
   BOOST_TEST(short_cut.message().find("diverges") != std::string::npos);
   BOOST_TEST(short_cut.iterations < 20u);
-  std::vector<double> worst;
-  BOOST_REQUIRE(MP::distortion_driven_cut(cow, seams, worst));
+  BOOST_REQUIRE(MP::distortion_driven_cut(cow, seams));
   const MP::Angle_space_result long_cut = run();
   check_converged(long_cut);
 }

@@ -14,6 +14,8 @@
 
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
+#include <iterator>
+
 namespace unwrap {
 
 MP::Outcome cut_into_disk(const Mesh& mesh, const std::string& how, Cut_mesh& out)
@@ -24,19 +26,16 @@ MP::Outcome cut_into_disk(const Mesh& mesh, const std::string& how, Cut_mesh& ou
   if(!out.cut) return out.cut.outcome;
   if(how == "gu" || how == "seamster") {
     // lengthen the tree cut towards the worst stretch while it helps, or to the most curved stars
-    const MP::Cut_result tree = out.cut;
-    if(how == "gu") {
-      out.cut = MP::distortion_driven_cut(mesh, seams, out.worst_stretch);
-    } else {
-      std::vector<Mesh::Vertex_index> extremities;
-      out.cut = MP::seamster_cut(mesh, seams, extremities);
-    }
+    const auto tree_timings = out.cut.outcome.timings;
+    if(how == "gu")
+      out.cut = MP::distortion_driven_cut(mesh, seams, MP::parameters::worst_stretch_output(std::back_inserter(out.worst_stretch)));
+    else
+      out.cut = MP::seamster_cut(mesh, seams);
     if(!out.cut) return out.cut.outcome;
-    out.cut.genus = tree.genus;
-    out.cut.border_loops = tree.border_loops;
-    out.cut.border_length = tree.border_length - 2 * tree.cut_length + 2 * out.cut.cut_length;
+    out.cut.outcome.timings.insert(out.cut.outcome.timings.begin(), tree_timings.begin(), tree_timings.end());
   }
-  auto separates = [&](Halfedge h) { return mesh.is_border(mesh.edge(h)) || get(seams, mesh.edge(h)); };
+  // the mesh opens along the cut edges; the border edges separate wedges already
+  auto separates = [&](Halfedge h) { return mesh.is_border(mesh.edge(h)) || MP::is_cut_edge(mesh.edge(h), mesh, seams); };
 
   // one new vertex per wedge: the corners around a vertex between two seam or border edges
   std::vector<std::size_t> wedge_of(mesh.number_of_halfedges(), 0); // by incoming halfedge

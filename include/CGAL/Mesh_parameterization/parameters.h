@@ -83,6 +83,10 @@
 ///   `Distortion_optimizer::newton`
 /// - `multiresolution`: whether `minimize_distortion()` first optimizes a simplified mesh and
 ///   then puts the removed vertices back level by level (course Fig. 4.7); default `false`
+/// - `worst_stretch_output`: an output iterator of `double` that receives the largest L∞ stretch
+///   of `distortion_driven_cut()` before its first step and after each kept one; default none
+/// - `extremities_output`: an output iterator of vertex descriptors that receives the
+///   extremities `seamster_cut()` joins to the cut, most curved first; default none
 /// - `vertex_point_map`: the vertex → 3D point map; default `get(CGAL::vertex_point, tm)`
 /// - `geom_traits`: a CGAL kernel whose predicates decide orientation and collinearity; default
 ///   the kernel of the points of the vertex point map

@@ -5,17 +5,12 @@
 #define CGAL_MESH_PARAMETERIZATION_CUTTING_CUT_GRAPH_H
 
 /// \file cut_graph.h
-/// Cuts a mesh of any genus and any number of border loops into a topological disk (course
-/// §6.1.2): the seams to give to a `CGAL::Seam_mesh`.
+/// Cuts a mesh of any genus, any number of border loops and any number of components into
+/// topological disks, one per component (course §6.1.2): the seams to give to a `CGAL::Seam_mesh`.
 
-#include <CGAL/Mesh_parameterization/border/border_loops.h>
-#include <CGAL/Mesh_parameterization/concepts.h>
-#include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
-#include <CGAL/Mesh_parameterization/result.h>
+#include <CGAL/Mesh_parameterization/cutting/seams.h>
 #include <CGAL/Mesh_parameterization/validity/check_input_mesh.h>
 
-#include <CGAL/Polygon_mesh_processing/measure.h>
-#include <CGAL/boost/graph/Seam_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
@@ -24,61 +19,76 @@
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/property_map/function_property_map.hpp>
 
-#include <cmath>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
 
 namespace CGAL {
 namespace Mesh_parameterization {
-
-/// \ingroup PkgMeshParameterizationCutting
-/// What `cut_graph()` did: its status, and the size of the cut.
-struct Cut_result : Outcome_accessors<Cut_result>
-{
-  Outcome outcome;             ///< the status, the message and the timings
-  std::string method;          ///< name of the cut (e.g. `"cut graph (tree-cotree, pruned)"`)
-  std::size_t cut_edges = 0;   ///< edges marked as seams
-  double cut_length = 0;       ///< their total 3D length
-  double border_length = 0;    ///< length of the one border of the cut mesh: the original borders plus both sides of every seam
-  std::size_t genus = 0;       ///< genus of the input
-  std::size_t border_loops = 0;///< border loops of the input
-  std::size_t steps = 0;       ///< what the cut did step by step: `cut_graph()`, the seam chains it
-                               ///< shortened; `distortion_driven_cut()`, the paths it added;
-                               ///< `seamster_cut()`, the extremities it joined
-
-  Cut_result() = default;
-  /// a result with this outcome and no figures
-  Cut_result(Outcome o) : outcome(std::move(o)) {}
-};
-
 namespace internal {
 
-// the 3D length of the edge of h
-template <typename TM, typename VPM>
-double edge_length(const TM& tm, const VPM& vpm, typename boost::graph_traits<TM>::halfedge_descriptor h)
+// Shortest paths along the edges from the nearest of `sources` (Boost.Graph's Dijkstra on the
+// mesh itself), with the edge weights `weight(e)`; an infinite weight closes an edge. A vertex
+// that no source reaches (another component) keeps an infinite distance and is its own
+// predecessor, as a source is. The search ends early at the first vertex v, in the order of
+// distance, for which `stop(v)` is true: the distances and paths of the vertices before it are
+// final.
+struct Shortest_paths_stopped
+{};
+template <typename Stop>
+struct Stopping_visitor : boost::default_dijkstra_visitor
 {
-  return CGAL::to_double(CGAL::Polygon_mesh_processing::edge_length(h, tm, CGAL::parameters::vertex_point_map(vpm)));
+  Stop stop;
+  explicit Stopping_visitor(Stop s) : stop(std::move(s)) {}
+  template <typename Vertex, typename Graph>
+  void examine_vertex(Vertex v, const Graph&)
+  {
+    if(stop(v)) throw Shortest_paths_stopped{};
+  }
+};
+
+template <typename TM, typename Weight, typename PredecessorMap, typename DistanceMap,
+          typename Stop = bool (*)(typename boost::graph_traits<TM>::vertex_descriptor)>
+void shortest_paths(const TM& tm, const std::vector<typename boost::graph_traits<TM>::vertex_descriptor>& sources,
+                    const Weight& weight, PredecessorMap predecessor, DistanceMap distance,
+                    Stop stop = [](typename boost::graph_traits<TM>::vertex_descriptor) { return false; })
+{
+  using edge_descriptor = typename boost::graph_traits<TM>::edge_descriptor;
+  try {
+    boost::dijkstra_shortest_paths(tm, sources.begin(), sources.end(), predecessor, distance,
+                                   boost::make_function_property_map<edge_descriptor, double>(weight),
+                                   CGAL::get_initialized_vertex_index_map(tm), std::less<double>(),
+                                   std::plus<double>(), std::numeric_limits<double>::infinity(), 0.,
+                                   Stopping_visitor<Stop>(std::move(stop)));
+  } catch(const Shortest_paths_stopped&) {
+  }
 }
 
-// Shortest paths from `root` along the edges (Boost.Graph's Dijkstra on the mesh itself):
-// the predecessor of every vertex and its distance.
+// The same along the 3D lengths of the edges.
 template <typename TM, typename VPM, typename PredecessorMap, typename DistanceMap>
-void shortest_path_tree(const TM& tm, const VPM& vpm, typename boost::graph_traits<TM>::vertex_descriptor root,
+void shortest_path_tree(const TM& tm, const VPM& vpm,
+                        const std::vector<typename boost::graph_traits<TM>::vertex_descriptor>& sources,
                         PredecessorMap predecessor, DistanceMap distance)
 {
   using edge_descriptor = typename boost::graph_traits<TM>::edge_descriptor;
-  const auto length = boost::make_function_property_map<edge_descriptor, double>(
-    [&](edge_descriptor e) { return edge_length(tm, vpm, halfedge(e, tm)); });
-  boost::dijkstra_shortest_paths(tm, root,
-                                 boost::predecessor_map(predecessor)
-                                   .distance_map(distance)
-                                   .weight_map(length)
-                                   .vertex_index_map(CGAL::get_initialized_vertex_index_map(tm)));
+  shortest_paths(tm, sources, [&](edge_descriptor e) { return edge_length(tm, vpm, halfedge(e, tm)); },
+                 predecessor, distance);
 }
 
-// Marks the vertices on the cut: those of a seam or of a border edge.
+// The edges of the path of a shortest-path tree from `from` back to its source.
+template <typename TM, typename PredecessorMap>
+std::vector<typename boost::graph_traits<TM>::edge_descriptor>
+path_to_source(const TM& tm, const PredecessorMap& predecessor, typename boost::graph_traits<TM>::vertex_descriptor from)
+{
+  std::vector<typename boost::graph_traits<TM>::edge_descriptor> path;
+  for(auto v = from; get(predecessor, v) != v; v = get(predecessor, v))
+    path.push_back(edge(halfedge(get(predecessor, v), v, tm).first, tm));
+  return path;
+}
+
+// Marks the vertices on the cut: those of a cut edge or of a border edge.
 template <typename TM, typename SeamEdgeMap, typename VertexFlags>
 void mark_cut_vertices(const TM& tm, const SeamEdgeMap& seams, VertexFlags on_cut)
 {
@@ -87,74 +97,30 @@ void mark_cut_vertices(const TM& tm, const SeamEdgeMap& seams, VertexFlags on_cu
     if(get(seams, e) || CGAL::is_border(e, tm)) put(on_cut, source(e, tm), true), put(on_cut, target(e, tm), true);
 }
 
-// The shortest path of edges from `apex` to the nearest vertex on the cut, listed from that
-// vertex (empty if the apex reaches none). Its other vertices are off the cut: they are closer
-// to the apex than the nearest cut vertex.
+// The shortest path of edges from `apex` to the nearest vertex on the cut of its component,
+// listed from that vertex (empty if there is none). Its other vertices are off the cut: they are
+// closer to the apex than the nearest cut vertex.
 template <typename TM, typename VPM, typename VertexFlags, typename PredecessorMap, typename DistanceMap>
 std::vector<typename boost::graph_traits<TM>::edge_descriptor>
 shortest_path_to_cut(const TM& tm, const VPM& vpm, typename boost::graph_traits<TM>::vertex_descriptor apex,
                      const VertexFlags& on_cut, PredecessorMap predecessor, DistanceMap distance)
 {
   using vertex_descriptor = typename boost::graph_traits<TM>::vertex_descriptor;
-  shortest_path_tree(tm, vpm, apex, predecessor, distance);
+  shortest_path_tree(tm, vpm, {apex}, predecessor, distance);
   vertex_descriptor nearest = boost::graph_traits<TM>::null_vertex();
+  double nearest_distance = std::numeric_limits<double>::infinity();
   for(auto v : vertices(tm))
-    if(get(on_cut, v) && (nearest == boost::graph_traits<TM>::null_vertex() || get(distance, v) < get(distance, nearest)))
-      nearest = v;
-  std::vector<typename boost::graph_traits<TM>::edge_descriptor> path;
-  if(nearest == boost::graph_traits<TM>::null_vertex()) return path;
-  for(vertex_descriptor v = nearest; v != apex; v = get(predecessor, v))
-    path.push_back(edge(halfedge(get(predecessor, v), v, tm).first, tm));
-  return path;
-}
-
-} // namespace internal
-
-/// \ingroup PkgMeshParameterizationCutting
-/// Marks the seams of `cut` (an edge → `bool` map, as `cut_graph()` writes it) in the seam mesh
-/// `seam_mesh`, built on the same mesh, with `CGAL::Seam_mesh::add_seam()`. Returns the number
-/// of seams added.
-template <typename SeamMesh, typename TriangleMesh, typename SeamEdgeMap>
-std::size_t add_seams(SeamMesh& seam_mesh, const TriangleMesh& tm, const SeamEdgeMap& cut)
-{
-  std::size_t n = 0;
-  for(auto e : edges(tm))
-    if(get(cut, e) && seam_mesh.add_seam(source(e, tm), target(e, tm))) ++n;
-  return n;
-}
-
-namespace internal {
-
-// Shortest paths along the edges from `root` with the edge weights `weight(e)`.
-template <typename TM, typename Weight, typename PredecessorMap, typename DistanceMap>
-void weighted_shortest_path_tree(const TM& tm, typename boost::graph_traits<TM>::vertex_descriptor root,
-                                 const Weight& weight, PredecessorMap predecessor, DistanceMap distance)
-{
-  using edge_descriptor = typename boost::graph_traits<TM>::edge_descriptor;
-  boost::dijkstra_shortest_paths(tm, root,
-                                 boost::predecessor_map(predecessor)
-                                   .distance_map(distance)
-                                   .weight_map(boost::make_function_property_map<edge_descriptor, double>(weight))
-                                   .vertex_index_map(CGAL::get_initialized_vertex_index_map(tm)));
-}
-
-// Whether the seams make tm a disk (the Seam_mesh they define passes the disk check).
-template <typename TM, typename SeamEdgeMap>
-bool seams_make_a_disk(const TM& tm, const SeamEdgeMap& seams)
-{
-  auto seam_edges = edge_map<bool>(tm, false);
-  auto seam_vertices = vertex_map<bool>(tm, false);
-  CGAL::Seam_mesh<TM, decltype(seam_edges), decltype(seam_vertices)> cut_mesh(tm, seam_edges, seam_vertices);
-  add_seams(cut_mesh, tm, seams);
-  return bool(check_input_mesh(cut_mesh, Topology_requirement::Disk));
+    if(get(on_cut, v) && get(distance, v) < nearest_distance) nearest = v, nearest_distance = get(distance, v);
+  if(nearest == boost::graph_traits<TM>::null_vertex()) return {};
+  return path_to_source(tm, predecessor, nearest);
 }
 
 // Shortens a cut graph: each chain of seams between two distinct branch points (vertices with
 // other than two seams, or on a border) is replaced by the shortest path of edges between them
-// that keeps off the rest of the cut, when that path is shorter and the mesh stays a disk.
-// Returns the number of chains replaced.
+// that keeps off the rest of the cut (its edges, its other vertices and the borders), when that
+// path is shorter and every component stays a disk. Returns the number of chains replaced.
 template <typename TM, typename VPM, typename SeamEdgeMap>
-std::size_t shorten_cut_chains(const TM& tm, const VPM& vpm, SeamEdgeMap seams)
+std::size_t shorten_cut_chains(const TM& tm, const VPM& vpm, SeamEdgeMap seams, std::size_t components)
 {
   using GTr = boost::graph_traits<TM>;
   using vertex_descriptor = typename GTr::vertex_descriptor;
@@ -207,24 +173,23 @@ std::size_t shorten_cut_chains(const TM& tm, const VPM& vpm, SeamEdgeMap seams)
   for(const Chain& c : chains) {
     for(auto e : c.edges) put(seams, e, false);
     mark_cut_vertices(tm, seams, on_cut);
-    // off the rest of the cut: edges of the border, or reaching a cut vertex other than the
-    // chain's ends, cost too much to be taken
-    constexpr double too_much = 1e300;
-    weighted_shortest_path_tree(tm, c.from, [&](edge_descriptor e) {
+    // The path must not take an edge of the rest of the cut: where two chains join the same
+    // two branch points, the other chain may be a single edge between them, and a path along
+    // it would be no replacement (and undoing the trial would remove that chain).
+    shortest_paths(tm, {c.from}, [&](edge_descriptor e) {
       const vertex_descriptor a = source(e, tm), b = target(e, tm);
-      const bool blocked = CGAL::is_border(e, tm) || (get(on_cut, a) && a != c.from && a != c.to) ||
-                           (get(on_cut, b) && b != c.from && b != c.to);
-      return blocked ? too_much : edge_length(tm, vpm, halfedge(e, tm));
-    }, predecessor, distance);
+      const bool closed = get(seams, e) || CGAL::is_border(e, tm) || (get(on_cut, a) && a != c.from && a != c.to) ||
+                          (get(on_cut, b) && b != c.from && b != c.to);
+      return closed ? std::numeric_limits<double>::infinity() : edge_length(tm, vpm, halfedge(e, tm));
+    }, predecessor, distance, [&](vertex_descriptor v) { return v == c.to || !(get(distance, v) < c.length); });
     std::vector<edge_descriptor> path;
-    if(get(distance, c.to) < c.length * (1 - 1e-9))
-      for(vertex_descriptor v = c.to; v != c.from; v = get(predecessor, v))
-        path.push_back(edge(halfedge(get(predecessor, v), v, tm).first, tm));
+    if(get(distance, c.to) < c.length * (1 - 1e-9)) path = path_to_source(tm, predecessor, c.to);
     for(auto e : path) put(seams, e, true);
-    if(!path.empty() && seams_make_a_disk(tm, seams)) {
+    if(!path.empty() && seams_make_disks(tm, seams, components)) {
       ++replaced;
       continue;
     }
+    // none of the path's edges was a seam: this restores the cut
     for(auto e : path) put(seams, e, false);
     for(auto e : c.edges) put(seams, e, true);
   }
@@ -234,9 +199,9 @@ std::size_t shorten_cut_chains(const TM& tm, const VPM& vpm, SeamEdgeMap seams)
 } // namespace internal
 
 /// \ingroup PkgMeshParameterizationCutting
-/// Computes seams that cut `tm` into a topological disk (Gu, Gortler & Hoppe 2002, course
-/// §6.1.2, with the tree-cotree construction of Eppstein and of Erickson & Whittlesey so that
-/// the loops follow shortest paths):
+/// Computes seams that cut each connected component of `tm` into a topological disk (Gu,
+/// Gortler & Hoppe 2002, course §6.1.2, with the tree-cotree construction of Eppstein and of
+/// Erickson & Whittlesey so that the loops follow shortest paths). In each component:
 /// 1. a shortest-path tree T of the edges from a root vertex (on a border when there is one);
 /// 2. a spanning tree of the dual graph over the interior edges not in T (the cotree), which
 ///    crosses T only where T separates the faces (a path of T between two border vertices):
@@ -247,22 +212,33 @@ std::size_t shorten_cut_chains(const TM& tm, const VPM& vpm, SeamEdgeMap seams)
 /// 4. it is shortened: each chain of seams between two distinct branch points (vertices with
 ///    other than two seams, or on a border) is replaced by the shortest path of edges between
 ///    them that keeps off the rest of the cut, when that path is shorter and the mesh stays a
-///    disk (`iterations` in the result counts the chains replaced);
-/// 5. a closed genus-0 mesh would be pruned to nothing: it gets the shortest path between two
-///    far vertices (a double sweep of Dijkstra) instead.
+///    disk (`steps` in the result counts the chains replaced);
+/// 5. a closed genus-0 component would be pruned to nothing: it gets the shortest path between
+///    two far vertices (a double sweep of Dijkstra) instead.
 ///
-/// A mesh that is already a disk gets no seam. The border of the cut mesh is one loop, made of
-/// the original border loops and both sides of every seam, and its Euler characteristic is 1.
+/// A component that is already a disk gets no seam. The cut mesh (a `CGAL::Seam_mesh` with these
+/// seams, `add_seams()`) has one border loop per component of `tm`, made of the component's
+/// border loops and both sides of its seams, and each of its components has Euler characteristic
+/// 1. The methods map one connected mesh at a time: to map a mesh of several components, copy each
+/// component with its seams into a mesh of its own (a `CGAL::Face_filtered_graph` of the component
+/// and `CGAL::copy_face_graph()` with `halfedge_to_halfedge_output_iterator`, which says where
+/// each seam went), as the `unwrap` tool does (`tools/unwrap/components.cpp`, which also lays the
+/// charts out side by side), or split the mesh first
+/// (`CGAL::Polygon_mesh_processing::split_connected_components()`) and cut each part.
 ///
 /// \tparam SeamEdgeMap a writable edge → `bool` property map (the `CGAL::Seam_mesh` convention)
-/// \param tm a connected, oriented, manifold triangle mesh of any genus and any number of border
-///   loops; it is not modified (to cut a mesh with several components, cut each one: a
-///   `CGAL::Face_filtered_graph` per component of
-///   `CGAL::Polygon_mesh_processing::connected_components()`)
-/// \param seams receives `true` for the seam edges and `false` for the others
-/// \param np optional named parameters: `vertex_point_map`, `geom_traits`
-/// \return a `Cut_result`: the statuses of `check_input_mesh()` with `Topology_requirement::Any`,
-///   or success with the number and length of the seams.
+/// \param tm an oriented, manifold triangle mesh of any genus, any number of border loops and
+///   any number of connected components; it is not modified
+/// \param seams receives `true` for the seam edges and `false` for the others; no border edge
+///   is a seam
+/// \param np optional named parameters
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the vertex points} \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \return a `Cut_result`: the statuses of `check_input_mesh()` with `Topology_requirement::Any`
+///   other than `Status::Several_components`, or success with the figures of the seams
+///   (`cut_statistics()`).
 template <Triangle_face_graph TriangleMesh, typename SeamEdgeMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Cut_result cut_graph(const TriangleMesh& tm, SeamEdgeMap seams,
@@ -278,29 +254,28 @@ Cut_result cut_graph(const TriangleMesh& tm, SeamEdgeMap seams,
   r.method = "cut graph (tree-cotree, pruned)";
   internal::Phase_timer timer(r.outcome);
   for(auto e : edges(tm)) put(seams, e, false);
-  if(Outcome c = check_input_mesh(tm, Topology_requirement::Any, np); !c) return Cut_result(c);
+  if(Outcome c = check_input_mesh(tm, Topology_requirement::Any, np);
+     !c && c.status() != Status::Several_components)
+    return Cut_result(c);
   timer.lap("input checks");
 
-  // topology of the input
-  std::size_t nv = 0, ne = 0, nf = 0;
+  // the components, and a root in each: on a border if it has one, else any vertex with a face
+  const auto topology = internal::mesh_topology(tm);
+  const std::size_t components = topology.count();
+  auto component_of = [&](halfedge_descriptor h) {
+    return get(topology.component, face(h, tm) != GTr::null_face() ? face(h, tm) : face(opposite(h, tm), tm));
+  };
+  std::vector<vertex_descriptor> roots(components, GTr::null_vertex());
+  for(auto h : border_loops(tm))
+    if(roots[component_of(h)] == GTr::null_vertex()) roots[component_of(h)] = target(h, tm);
   for(auto v : vertices(tm))
-    if(halfedge(v, tm) != GTr::null_halfedge()) ++nv;
-  ne = std::size_t(std::distance(edges(tm).begin(), edges(tm).end()));
-  nf = std::size_t(std::distance(faces(tm).begin(), faces(tm).end()));
-  const auto loops = border_loops(tm);
-  r.border_loops = loops.size();
-  for(auto h : loops) r.border_length += border_loop_length(h, tm, vpm);
-  const long chi = long(nv) - long(ne) + long(nf);
-  r.genus = std::size_t((2 - long(r.border_loops) - chi) / 2);
-  // the root: on a border if there is one, else any vertex with a face
-  vertex_descriptor root = loops.empty() ? GTr::null_vertex() : target(loops.front(), tm);
-  for(auto v : vertices(tm))
-    if(root == GTr::null_vertex() && halfedge(v, tm) != GTr::null_halfedge()) root = v;
+    if(halfedge(v, tm) != GTr::null_halfedge() && roots[component_of(halfedge(v, tm))] == GTr::null_vertex())
+      roots[component_of(halfedge(v, tm))] = v;
 
-  // 1. the shortest-path tree
+  // 1. the shortest-path trees, one per component
   auto predecessor = internal::vertex_map<vertex_descriptor>(tm, GTr::null_vertex());
   auto distance = internal::vertex_map<double>(tm, 0.);
-  internal::shortest_path_tree(tm, vpm, root, predecessor, distance);
+  internal::shortest_path_tree(tm, vpm, roots, predecessor, distance);
   auto in_tree = internal::halfedge_map<bool>(tm, false); // by edge: both halfedges
   for(auto v : vertices(tm)) {
     const vertex_descriptor p = get(predecessor, v);
@@ -310,34 +285,39 @@ Cut_result cut_graph(const TriangleMesh& tm, SeamEdgeMap seams,
   }
   timer.lap("shortest-path tree");
 
-  // 2. the cotree: faces glued across interior edges not in the tree, breadth first. With a
-  // border, tree paths between border vertices separate the faces; the search then crosses a
-  // tree edge, as few times as it can: the dual tree spans all faces, so the cut mesh is a disk.
+  // 2. the cotrees: faces glued across interior edges not in the tree, breadth first from a face
+  // of each component. With a border, tree paths between border vertices separate the faces;
+  // the search then crosses a tree edge, as few times as it can: the dual tree spans all faces
+  // of the component, so the cut component is a disk.
   auto glued = internal::halfedge_map<bool>(tm, false);
   auto reached = internal::face_map<bool>(tm, false);
-  std::deque<face_descriptor> queue{*faces(tm).begin()};
+  std::deque<face_descriptor> queue;
   std::vector<halfedge_descriptor> across_tree;
-  put(reached, queue.front(), true);
   auto glue = [&](halfedge_descriptor h) {
     const face_descriptor g = face(opposite(h, tm), tm);
     put(reached, g, true);
     put(glued, h, true), put(glued, opposite(h, tm), true);
     queue.push_back(g);
   };
-  while(!queue.empty() || !across_tree.empty()) {
-    if(queue.empty()) {
-      const halfedge_descriptor h = across_tree.back();
-      across_tree.pop_back();
-      if(!get(reached, face(opposite(h, tm), tm))) glue(h);
-      continue;
-    }
-    const face_descriptor f = queue.front();
-    queue.pop_front();
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
-      const face_descriptor g = face(opposite(h, tm), tm);
-      if(g == GTr::null_face() || get(reached, g)) continue;
-      if(get(in_tree, h)) across_tree.push_back(h);
-      else glue(h);
+  for(face_descriptor seed : faces(tm)) {
+    if(get(reached, seed)) continue;
+    put(reached, seed, true);
+    queue.push_back(seed);
+    while(!queue.empty() || !across_tree.empty()) {
+      if(queue.empty()) {
+        const halfedge_descriptor h = across_tree.back();
+        across_tree.pop_back();
+        if(!get(reached, face(opposite(h, tm), tm))) glue(h);
+        continue;
+      }
+      const face_descriptor f = queue.front();
+      queue.pop_front();
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
+        const face_descriptor g = face(opposite(h, tm), tm);
+        if(g == GTr::null_face() || get(reached, g)) continue;
+        if(get(in_tree, h)) across_tree.push_back(h);
+        else glue(h);
+      }
     }
   }
   timer.lap("cotree");
@@ -376,37 +356,36 @@ Cut_result cut_graph(const TriangleMesh& tm, SeamEdgeMap seams,
     const halfedge_descriptor h = halfedge(e, tm);
     if(get(in_cut, h) && !CGAL::is_border(e, tm)) put(seams, e, true);
   }
-  // 4. shortened: the chains between branch points become shortest paths where that keeps a disk
-  r.steps = internal::shorten_cut_chains(tm, vpm, seams);
+  // 4. shortened: the chains between branch points become shortest paths where that keeps disks
+  r.steps = internal::shorten_cut_chains(tm, vpm, seams, components);
   timer.lap("shortening");
-  for(auto e : edges(tm))
-    if(get(seams, e)) {
-      ++r.cut_edges;
-      r.cut_length += internal::edge_length(tm, vpm, halfedge(e, tm));
-    }
 
-  // 5. a closed sphere: the shortest path between two far vertices
-  if(r.border_loops == 0 && r.genus == 0) {
-    auto farthest = [&](vertex_descriptor from) {
+  // 5. the closed spheres: the shortest path between two far vertices of each, all spheres in
+  // one double sweep (the first from their roots, the second from the farthest vertices found)
+  std::vector<vertex_descriptor> sweep;
+  for(std::size_t c = 0; c < components; ++c)
+    if(topology.loops[c] == 0 && topology.genus(c) == 0) sweep.push_back(roots[c]);
+  if(!sweep.empty()) {
+    auto farthest = [&](const std::vector<vertex_descriptor>& from) {
       internal::shortest_path_tree(tm, vpm, from, predecessor, distance);
-      vertex_descriptor best = from;
-      for(auto v : vertices(tm))
-        if(halfedge(v, tm) != GTr::null_halfedge() && get(distance, v) > get(distance, best)) best = v;
-      return best;
+      std::vector<vertex_descriptor> best(components, GTr::null_vertex());
+      for(auto v : vertices(tm)) {
+        if(halfedge(v, tm) == GTr::null_halfedge() || !(get(distance, v) < std::numeric_limits<double>::infinity()))
+          continue;
+        vertex_descriptor& b = best[component_of(halfedge(v, tm))];
+        if(b == GTr::null_vertex() || get(distance, v) > get(distance, b)) b = v;
+      }
+      std::vector<vertex_descriptor> found;
+      for(vertex_descriptor b : best)
+        if(b != GTr::null_vertex()) found.push_back(b);
+      return found;
     };
-    const vertex_descriptor a = farthest(root);
-    const vertex_descriptor b = farthest(a); // the tree is now rooted at a
-    for(vertex_descriptor v = b; v != a;) {
-      const vertex_descriptor p = get(predecessor, v);
-      const auto e = edge(halfedge(p, v, tm).first, tm);
-      put(seams, e, true);
-      ++r.cut_edges;
-      r.cut_length += internal::edge_length(tm, vpm, halfedge(e, tm));
-      v = p;
-    }
+    const std::vector<vertex_descriptor> ends = farthest(farthest(sweep)); // the trees are rooted at the first ends
+    for(vertex_descriptor b : ends)
+      for(auto e : internal::path_to_source(tm, predecessor, b)) put(seams, e, true);
     timer.lap("sphere cut");
   }
-  r.border_length += 2 * r.cut_length;
+  static_cast<Cut_statistics&>(r) = cut_statistics(tm, seams, np);
   return r;
 }
 

@@ -14,8 +14,13 @@
 #include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
 
 #include <CGAL/boost/graph/Seam_mesh.h>
+#include <CGAL/iterator.h>
+
+#include <boost/property_map/function_property_map.hpp>
 
 #include <algorithm>
+#include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -23,25 +28,37 @@ namespace Mesh_parameterization {
 
 namespace internal {
 
-// The L-infinity stretch (Sander et al.) of the worst face of the mean value map of `tm` cut
-// along `seams` onto a circle, and that of every face; infinity if the map cannot be made.
-template <typename TM, typename SeamEdgeMap, typename FaceValues>
-double worst_stretch_after_cut(const TM& tm, const SeamEdgeMap& seams, FaceValues& face_stretch)
+// The mean value map onto a circle of `tm` cut along `seams` (a disk): the L-infinity stretch
+// (Sander et al.) of its worst face and, in `face_stretch`, that of every face; the outcome of
+// the map if it could not be made.
+template <typename TM, typename VPM, typename SeamEdgeMap, typename FaceValues>
+std::pair<Outcome, double> worst_stretch_after_cut(const TM& tm, const VPM& vpm, const SeamEdgeMap& seams,
+                                                   FaceValues& face_stretch)
 {
   auto seam_edges = edge_map<bool>(tm, false);
   auto seam_vertices = vertex_map<bool>(tm, false);
   using Seam = CGAL::Seam_mesh<TM, decltype(seam_edges), decltype(seam_vertices)>;
   Seam seam(tm, seam_edges, seam_vertices);
   add_seams(seam, tm, seams);
+  // the points of the seam mesh's vertices: those of the vertices of tm they are copies of
+  using Point_3 = typename boost::property_traits<VPM>::value_type;
+  const auto seam_points = boost::make_function_property_map<typename boost::graph_traits<Seam>::vertex_descriptor, Point_3>(
+    [&](typename boost::graph_traits<Seam>::vertex_descriptor v) {
+      const typename boost::graph_traits<TM>::halfedge_descriptor h = v;
+      return Point_3(get(vpm, target(h, tm)));
+    });
   // uv on the halfedges of the underlying mesh, the vertices of the seam mesh
-  using Point_2 = typename CGAL::GetGeomTraits<TM>::type::Point_2;
+  using Point_2 = typename CGAL::Kernel_traits<Point_3>::Kernel::Point_2;
   auto uv = halfedge_map<Point_2>(tm, Point_2(0, 0));
-  if(!barycentric_map(seam, uv, parameters::weights(Mean_value_weights{}).check_validity(Validity_check::none)))
-    return std::numeric_limits<double>::infinity();
+  const Result map = barycentric_map(seam, uv, parameters::weights(Mean_value_weights{})
+                                                 .check_validity(Validity_check::none)
+                                                 .vertex_point_map(seam_points));
+  if(!map) return {map.outcome, std::numeric_limits<double>::infinity()};
   auto distortion = face_map<Face_distortion>(tm, Face_distortion{});
-  const Distortion_metrics m = distortion_metrics(seam, uv, parameters::face_distortion_map(distortion));
+  const Distortion_metrics m =
+    distortion_metrics(seam, uv, parameters::face_distortion_map(distortion).vertex_point_map(seam_points));
   for(auto f : faces(tm)) put(face_stretch, f, get(distortion, f).linf_stretch);
-  return m.linf_stretch.max;
+  return {Outcome(), m.linf_stretch.max};
 }
 
 } // namespace internal
@@ -53,20 +70,35 @@ double worst_stretch_after_cut(const TM& tm, const SeamEdgeMap& seams, FaceValue
 /// borders whose faces have the largest L∞ stretch (Sander et al.), and cut the shortest path
 /// of edges from the seams or borders to it. A step is kept only if it lowers the largest L∞
 /// stretch (if it does not, the next two worst vertices are tried); the cut stops when no
-/// step does, when the stretch is below
-/// `tolerance`, or after `maximum_iterations` steps. The mesh stays a disk: each step cuts a
-/// path from the border to an interior vertex.
+/// step does, when the stretch is below `tolerance`, or after `maximum_iterations` steps. The
+/// mesh stays a disk: each step cuts a path from the border to an interior vertex.
 ///
-/// \param tm a connected, oriented, manifold triangle mesh; it is not modified
-/// \param seams an edge → `bool` map of seams that make `tm` a disk; edges are added to it
-/// \param np optional named parameters: `maximum_iterations` (steps, default 20), `tolerance`
-///   (the L∞ stretch to reach, default 1), `vertex_point_map`
-/// \return a `Cut_result` with the seams' count and length, whose `iterations` are the steps
-///   kept; `worst_stretch` receives the largest L∞ stretch before the first step and after
-///   each kept one (decreasing)
+/// The stretch after each step is an optional output, so it is a named parameter that takes an
+/// output iterator (`worst_stretch_output`), as CGAL's newer functions take their optional
+/// outputs and visitors; the main output, the seams, stays positional.
+///
+/// \tparam SeamEdgeMap a readable and writable edge → `bool` property map
+/// \param tm a connected, oriented, manifold triangle mesh (the cut mesh is mapped as a whole,
+///   so a mesh of several components is refused: cut each one on its own,
+///   `CGAL::Polygon_mesh_processing::split_connected_components()`); it is not modified
+/// \param seams the seams, which make `tm` a disk; edges are added to them
+/// \param np optional named parameters
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{maximum_iterations} \cgalParamDescription{the most steps} \cgalParamDefault{20} \cgalParamNEnd
+///   \cgalParamNBegin{tolerance} \cgalParamDescription{the largest L∞ stretch at which the cut
+///     stops} \cgalParamDefault{1} \cgalParamNEnd
+///   \cgalParamNBegin{worst_stretch_output} \cgalParamDescription{an output iterator of `double`
+///     that receives the largest L∞ stretch before the first step and after each kept one (a
+///     decreasing sequence of `steps + 1` values)} \cgalParamDefault{none} \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the vertex points} \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \return a `Cut_result` with the figures of the seams, whose `steps` are the steps kept: the
+///   statuses of `check_input_mesh()` with `Topology_requirement::Any`, `Status::Invalid_option`
+///   if the seams do not make a disk, or the status of the first mean value map if it fails
 template <Triangle_face_graph TriangleMesh, typename SeamEdgeMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
-Cut_result distortion_driven_cut(const TriangleMesh& tm, SeamEdgeMap seams, std::vector<double>& worst_stretch,
+Cut_result distortion_driven_cut(const TriangleMesh& tm, SeamEdgeMap seams,
                                  const NamedParameters& np = CGAL::parameters::default_values())
 {
   using CGAL::parameters::choose_parameter;
@@ -77,22 +109,25 @@ Cut_result distortion_driven_cut(const TriangleMesh& tm, SeamEdgeMap seams, std:
                                     get_const_property_map(CGAL::vertex_point, tm));
   const int max_steps = int(choose_parameter(get_parameter(np, internal_np::maximum_iterations), 20));
   const double stretch_target = double(choose_parameter(get_parameter(np, internal_np::tolerance), 1.));
+  auto worst_stretch = choose_parameter(get_parameter(np, internal_np::worst_stretch_output), CGAL::Emptyset_iterator());
   Cut_result r;
   r.method = "distortion-driven cut (Gu et al. 2002)";
   internal::Phase_timer timer(r.outcome);
-  worst_stretch.clear();
   if(Outcome c = check_input_mesh(tm, Topology_requirement::Any, np); !c) return Cut_result(c);
+  if(!internal::seams_make_disks(tm, seams, 1))
+    return Cut_result(Outcome(Status::Invalid_option, "the seams do not cut the mesh into a disk"));
 
   auto face_stretch = internal::face_map<double>(tm, 0.);
-  double worst = internal::worst_stretch_after_cut(tm, seams, face_stretch);
-  if(!std::isfinite(worst))
-    return Cut_result(Outcome(Status::Invalid_option, "the seams do not cut the mesh into a disk"));
-  worst_stretch.push_back(worst);
+  const auto [map, first] = internal::worst_stretch_after_cut(tm, vpm, seams, face_stretch);
+  if(!map) return Cut_result(Outcome(map.status(), "the mean value map of the cut mesh failed: " + map.message()));
+  double worst = first;
+  *worst_stretch++ = worst;
   auto predecessor = internal::vertex_map<vertex_descriptor>(tm, GTr::null_vertex());
   auto distance = internal::vertex_map<double>(tm, 0.);
+  auto on_cut = internal::vertex_map<bool>(tm, false);
+  auto trial = internal::face_map<double>(tm, 0.);
   for(int step = 0; step < max_steps && worst > stretch_target; ++step) {
     // the vertices off the cut whose faces stretch most, worst first
-    auto on_cut = internal::vertex_map<bool>(tm, false);
     internal::mark_cut_vertices(tm, seams, on_cut);
     std::vector<std::pair<double, vertex_descriptor>> candidates;
     for(auto v : vertices(tm)) {
@@ -113,26 +148,21 @@ Cut_result distortion_driven_cut(const TriangleMesh& tm, SeamEdgeMap seams, std:
       const auto path = internal::shortest_path_to_cut(tm, vpm, apex, on_cut, predecessor, distance);
       if(path.empty()) break;
       for(auto e : path) put(seams, e, true);
-      auto trial = internal::face_map<double>(tm, 0.);
-      const double after = internal::worst_stretch_after_cut(tm, seams, trial);
-      if(!(after < worst)) { // no better: undo this path
+      const double after = internal::worst_stretch_after_cut(tm, vpm, seams, trial).second;
+      if(!(after < worst)) { // no better (or no map): undo this path, whose edges were off the cut
         for(auto e : path) put(seams, e, false);
         continue;
       }
       improved = true;
       worst = after;
-      worst_stretch.push_back(worst);
+      *worst_stretch++ = worst;
       for(auto f : faces(tm)) put(face_stretch, f, get(trial, f));
       ++r.steps;
     }
     if(!improved) break;
   }
-  for(auto e : edges(tm))
-    if(get(seams, e)) {
-      ++r.cut_edges;
-      r.cut_length += internal::edge_length(tm, vpm, halfedge(e, tm));
-    }
   timer.lap("cutting");
+  static_cast<Cut_statistics&>(r) = cut_statistics(tm, seams, np);
   return r;
 }
 

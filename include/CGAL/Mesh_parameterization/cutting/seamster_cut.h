@@ -11,6 +11,7 @@
 #include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
 #include <CGAL/Mesh_parameterization/internal/one_ring.h>
 
+#include <CGAL/iterator.h>
 
 #include <algorithm>
 #include <cmath>
@@ -42,29 +43,43 @@ void angle_defects(const TM& tm, const VPM& vpm, DefectMap defect)
 } // namespace internal
 
 /// \ingroup PkgMeshParameterizationCutting
-/// Lengthens the seams of `seams` (which must already cut `tm` into a disk, as those of
-/// `cut_graph()`) by the rule of Seamster (Sheffer & Hart 2002, course §6.1.2): the extremities
-/// are the vertices off the seams and borders whose angle defect is a local maximum and the
-/// positive curvature of whose star (the positive defects of the vertex and its neighbours,
-/// less dependent on the resolution than the vertex's own) is at least `tolerance`; from
-/// the most curved one down, each is joined to the seams by the shortest path of edges (a
-/// Steiner tree grown by shortest paths, so that every path leaves the cut at one vertex and the
-/// mesh stays a disk). A flattening then opens the cut at the extremities instead of stretching
-/// around them. Seamster also scales the edge lengths by a visibility term, to hide the seams;
-/// that term is not implemented here (plain 3D lengths).
+/// Lengthens the seams of `seams` (which must already cut each component of `tm` into a disk, as
+/// those of `cut_graph()`) by the rule of Seamster (Sheffer & Hart 2002, course §6.1.2): the
+/// extremities are the vertices off the seams and borders whose angle defect is a local maximum
+/// and the positive curvature of whose star (the positive defects of the vertex and its
+/// neighbours, less dependent on the resolution than the vertex's own) is at least `tolerance`;
+/// from the most curved one down, each is joined to the seams of its component by the shortest
+/// path of edges (a Steiner tree grown by shortest paths, so that every path leaves the cut at
+/// one vertex and the mesh stays a disk). A flattening then opens the cut at the extremities
+/// instead of stretching around them. Seamster also scales the edge lengths by a visibility
+/// term, to hide the seams; that term is not implemented here (plain 3D lengths).
 ///
-/// \param tm a connected, oriented, manifold triangle mesh; it is not modified
-/// \param seams an edge → `bool` map of seams that make `tm` a disk; edges are added to it
-/// \param extremities receives the extremities that were joined, most curved first
-/// \param np optional named parameters: `maximum_iterations` (the most extremities, default 16),
-///   `tolerance` (the smallest curvature of the star of an extremity, in radians, default
-///   π/2), `vertex_point_map`
-/// \return a `Cut_result` with the seams' count and length (`iterations`: the extremities joined);
-///   `Status::Invalid_option` if the seams do not make a disk or the options are not positive
+/// The extremities are an optional output, so they go to an output iterator given as a named
+/// parameter (`extremities_output`), as CGAL's newer functions take their optional outputs and
+/// visitors; the main output, the seams, stays positional.
+///
+/// \tparam SeamEdgeMap a readable and writable edge → `bool` property map
+/// \param tm an oriented, manifold triangle mesh, of one or several components; it is not modified
+/// \param seams the seams, which make each component of `tm` a disk; edges are added to them
+/// \param np optional named parameters
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{maximum_iterations} \cgalParamDescription{the most extremities joined}
+///     \cgalParamDefault{16} \cgalParamNEnd
+///   \cgalParamNBegin{tolerance} \cgalParamDescription{the smallest positive curvature of the star
+///     of an extremity, in radians} \cgalParamDefault{π/2} \cgalParamNEnd
+///   \cgalParamNBegin{extremities_output} \cgalParamDescription{an output iterator of vertex
+///     descriptors of `tm` that receives the extremities joined, most curved first}
+///     \cgalParamDefault{none} \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the vertex points} \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \return a `Cut_result` with the figures of the seams (`steps`: the extremities joined): the
+///   statuses of `check_input_mesh()` with `Topology_requirement::Any` other than
+///   `Status::Several_components`, or `Status::Invalid_option` if the seams do not make each
+///   component a disk or the options are not positive
 template <Triangle_face_graph TriangleMesh, typename SeamEdgeMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Cut_result seamster_cut(const TriangleMesh& tm, SeamEdgeMap seams,
-                        std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& extremities,
                         const NamedParameters& np = CGAL::parameters::default_values())
 {
   using CGAL::parameters::choose_parameter;
@@ -75,16 +90,17 @@ Cut_result seamster_cut(const TriangleMesh& tm, SeamEdgeMap seams,
                                     get_const_property_map(CGAL::vertex_point, tm));
   const double most = double(choose_parameter(get_parameter(np, internal_np::maximum_iterations), 16));
   const double threshold = double(choose_parameter(get_parameter(np, internal_np::tolerance), std::numbers::pi / 2));
+  auto extremities = choose_parameter(get_parameter(np, internal_np::extremities_output), CGAL::Emptyset_iterator());
   Cut_result r;
   r.method = "Seamster cut (Sheffer & Hart 2002)";
   internal::Phase_timer timer(r.outcome);
-  extremities.clear();
-  if(Outcome c = check_input_mesh(tm, Topology_requirement::Any, np); !c) return Cut_result(c);
+  if(Outcome c = check_input_mesh(tm, Topology_requirement::Any, np);
+     !c && c.status() != Status::Several_components)
+    return Cut_result(c);
   if(!(most >= 0) || !(threshold > 0))
     return Cut_result(Outcome(Status::Invalid_option, "the number of extremities and the curvature must be positive"));
-
-  if(!internal::seams_make_a_disk(tm, seams))
-    return Cut_result(Outcome(Status::Invalid_option, "the seams do not cut the mesh into a disk"));
+  if(!internal::seams_make_disks(tm, seams, internal::mesh_topology(tm).count()))
+    return Cut_result(Outcome(Status::Invalid_option, "the seams do not cut each component of the mesh into a disk"));
   auto on_cut = internal::vertex_map<bool>(tm, false);
   internal::mark_cut_vertices(tm, seams, on_cut);
 
@@ -119,24 +135,20 @@ Cut_result seamster_cut(const TriangleMesh& tm, SeamEdgeMap seams,
   auto predecessor = internal::vertex_map<vertex_descriptor>(tm, GTr::null_vertex());
   auto distance = internal::vertex_map<double>(tm, 0.);
   for(const auto& candidate : candidates) {
-    if(double(extremities.size()) >= most) break;
+    if(double(r.steps) >= most) break;
     const vertex_descriptor apex = candidate.second;
     if(get(on_cut, apex)) continue; // an earlier path went through it
     const auto path = internal::shortest_path_to_cut(tm, vpm, apex, on_cut, predecessor, distance);
-    if(path.empty()) break;
+    if(path.empty()) continue;
     for(auto e : path) {
       put(seams, e, true);
       put(on_cut, source(e, tm), true), put(on_cut, target(e, tm), true);
     }
-    extremities.push_back(apex);
+    *extremities++ = apex;
+    ++r.steps;
   }
-  r.steps = extremities.size();
-  for(auto e : edges(tm))
-    if(get(seams, e) && !CGAL::is_border(e, tm)) {
-      ++r.cut_edges;
-      r.cut_length += internal::edge_length(tm, vpm, halfedge(e, tm));
-    }
   timer.lap("cutting");
+  static_cast<Cut_statistics&>(r) = cut_statistics(tm, seams, np);
   return r;
 }
 

@@ -33,3 +33,5 @@ CGAL_add_named_parameter(gradient_tolerance_t, gradient_tolerance, gradient_tole
 CGAL_add_named_parameter(prevent_border_overlaps_t, prevent_border_overlaps, prevent_border_overlaps)
 CGAL_add_named_parameter(optimizer_t, optimizer, optimizer)
 CGAL_add_named_parameter(multiresolution_t, multiresolution, multiresolution)
+CGAL_add_named_parameter(worst_stretch_output_t, worst_stretch_output, worst_stretch_output)
+CGAL_add_named_parameter(extremities_output_t, extremities_output, extremities_output)
