@@ -429,8 +429,8 @@ std::string hint_for(MP::Status s, const Method& m, const Input_stats& stats)
     case MP::Status::Not_a_disk: return "try --cut tree";
     case MP::Status::Several_components:
       return "the mesh has " + std::to_string(stats.components) +
-             " connected components: unwrap them one by one "
-             "(CGAL::Polygon_mesh_processing::split_connected_components)";
+             " connected components, which the tool unwraps one by one: a part that came apart is a bug of the "
+             "tool, please report it";
     case MP::Status::Not_triangle_mesh:
       return "the mesh has " + std::to_string(stats.non_triangle_faces) +
              " faces that are not triangles: triangulate it first "
@@ -607,14 +607,22 @@ int run(int argc, char** argv)
     if(stats.non_triangle_faces > 0)
       fail(exit_unsupported, cl.input + ": " + hint_for(MP::Status::Not_triangle_mesh, method, stats));
   } else {
-    // with --cut, the method runs on the mesh split along the seams, a disk
+    // with --cut, the method runs on the mesh split along the seams, a disk; with several
+    // components, on each component (components.cpp, which cuts them and fills corner_uv)
     Cut_mesh cut;
     const bool cutting = cl.cut != "none";
-    if(cutting) {
+    const bool several = stats.components > 1;
+    if(cutting && !several) {
       progress.phase("cutting into a disk");
       if(const MP::Outcome c = cut_into_disk(mesh, cl.cut, cut); !c)
         fail(exit_code_of(c.status()), cl.input + ": " + c.message());
       lap("cut");
+    }
+    Mesh& unwrapped = cutting && !several ? cut.mesh : mesh;
+    Vertex_uv_map uv = unwrapped.add_property_map<Vertex, Point_2>("v:uv", Point_2(0, 0)).first;
+    Method_result run = several ? unwrap_components(mesh, cl.cut, method, cl.options, progress, corner_uv, cut)
+                                : method.run(unwrapped, uv, cl.options, progress);
+    if(cutting) {
       cut_json.add("method", cl.cut)
         .add("input_genus", cut.cut.genus)
         .add("input_border_loops", cut.cut.border_loops)
@@ -627,9 +635,6 @@ int run(int argc, char** argv)
         cut_json.add("linf_stretch_per_step", steps);
       }
     }
-    Mesh& unwrapped = cutting ? cut.mesh : mesh;
-    Vertex_uv_map uv = unwrapped.add_property_map<Vertex, Point_2>("v:uv", Point_2(0, 0)).first;
-    Method_result run = method.run(unwrapped, uv, cl.options, progress);
     result = std::move(run.result);
     for(const auto& f : run.figures) method_figures.add(f.first, f.second);
     for(const auto& w : run.words) method_figures.add(w.first, w.second);
@@ -643,7 +648,7 @@ int run(int argc, char** argv)
       fail(exit_code_of(result.status()), cl.input + ": " + result.message() + (hint.empty() ? "" : "; " + hint));
     }
     for(auto h : halfedges(unwrapped))
-      if(!unwrapped.is_border(h))
+      if(!several && !unwrapped.is_border(h))
         put(corner_uv, cutting ? cut.original[std::size_t(h)] : h, get(uv, target(h, unwrapped)));
   }
   for(const auto& t : result.outcome.timings) seconds.emplace_back(t.first, t.second);

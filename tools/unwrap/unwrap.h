@@ -131,11 +131,23 @@ struct Cut_mesh
   std::vector<Mesh::Halfedge_index> original;
   MP::Cut_result cut;
   std::vector<double> worst_stretch; // --cut gu: the largest Linf stretch after each kept step
+                                     // (with several components, their lists one after the other)
 };
 
 /// Cuts `mesh` into a disk (cut.cpp), `how` being "tree" (cut_graph()), "gu" (then
 /// distortion_driven_cut()) or "seamster" (then seamster_cut()); on failure the status of the cut.
 MP::Outcome cut_into_disk(const Mesh& mesh, const std::string& how, Cut_mesh& out);
+
+/// Unwraps a mesh of several connected components (components.cpp): each component is copied
+/// into a mesh of its own, cut with `how` unless it is "none" (cut_into_disk()) and unwrapped by
+/// `method`; the charts are scaled so that their uv area is their 3D area, turned
+/// counterclockwise and placed side by side with a gap. Writes the uv of every corner of `mesh`
+/// to `corner_uv`, and the sums of the cuts' figures to `cuts.cut` (`cuts.mesh` stays empty).
+/// Returns the first failure of a cut or a method (its message names the component), or the
+/// figures of all the runs (summed; the method's own figures prefixed by the component).
+Method_result unwrap_components(const Mesh& mesh, const std::string& how, const Method& method,
+                                const Method_options& options, const Progress& progress,
+                                Mesh::Property_map<Mesh::Halfedge_index, Point_2> corner_uv, Cut_mesh& cuts);
 
 } // namespace unwrap
 
