@@ -89,6 +89,14 @@ void place_side_by_side(std::vector<Chart>& charts)
   }
 }
 
+// Adds `seconds` to the phase `name` of `timings`: the phases of all components are summed.
+void add_time(std::vector<std::pair<std::string, double>>& timings, const std::string& name, double seconds)
+{
+  auto same = std::find_if(timings.begin(), timings.end(), [&](const auto& t) { return t.first == name; });
+  if(same == timings.end()) timings.emplace_back(name, seconds);
+  else same->second += seconds;
+}
+
 // Adds the figures and timings of one component's run to the whole run's.
 void accumulate(Method_result& whole, const Method_result& part, std::size_t k, std::size_t n)
 {
@@ -99,11 +107,7 @@ void accumulate(Method_result& whole, const Method_result& part, std::size_t k, 
   w.nonzeros += p.nonzeros;
   w.iterations = std::max(w.iterations, p.iterations);
   w.negative_weights += p.negative_weights;
-  for(const auto& t : p.outcome.timings) {
-    auto same = std::find_if(w.outcome.timings.begin(), w.outcome.timings.end(), [&](const auto& s) { return s.first == t.first; });
-    if(same == w.outcome.timings.end()) w.outcome.timings.push_back(t);
-    else same->second += t.second;
-  }
+  for(const auto& t : p.outcome.timings) add_time(w.outcome.timings, t.first, t.second);
   const std::string prefix = "component_" + std::to_string(k + 1) + "_of_" + std::to_string(n) + "_";
   for(const auto& f : part.figures) whole.figures.emplace_back(prefix + f.first, f.second);
   for(const auto& f : part.words) whole.words.emplace_back(prefix + f.first, f.second);
@@ -146,7 +150,8 @@ Method_result unwrap_components(const Mesh& mesh, const std::string& how, const 
       const auto start = std::chrono::steady_clock::now();
       if(const MP::Outcome c = cut_into_disk(piece, how, cut); !c)
         return Method_result(MP::Result(c.status(), which + size + ": " + c.message()));
-      whole.result.outcome.timings.emplace_back("cut", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      add_time(whole.result.outcome.timings, "cut",
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       MP::Cut_result& sum = cuts.cut;
       sum.cut_edges += cut.cut.cut_edges;
       sum.cut_length += cut.cut.cut_length;
