@@ -36,6 +36,11 @@ target_compile_definitions(non_linear_benchmark PRIVATE
 
 # The projected Newton steps of minimize_distortion() against the exact curvature of the energy
 # along them (results.md); CGAL and Eigen only.
+add_executable(degenerate_study degenerate_study.cpp)
+target_link_libraries(degenerate_study PRIVATE CGAL::Mesh_parameterization)
+target_compile_definitions(degenerate_study PRIVATE
+  MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+
 add_executable(newton_curvature_study newton_curvature_study.cpp)
 target_link_libraries(newton_curvature_study PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(newton_curvature_study PRIVATE

@@ -19,6 +19,13 @@ MP::Status fixed_border_status(const Mesh& m)
   return MP::barycentric_map(m, uv).status();
 }
 
+// the lengths as they are: no mollification, so zero-area faces are refused
+MP::Status unmollified_fixed_border_status(const Mesh& m)
+{
+  auto uv = get(CGAL::dynamic_vertex_property_t<Point_2>(), m);
+  return MP::barycentric_map(m, uv, MP::parameters::mollification_factor(0.)).status();
+}
+
 MP::Status read_status(const std::string& path)
 {
   Mesh m;
@@ -42,13 +49,29 @@ BOOST_AUTO_TEST_CASE(quad_faces_are_reported)
   BOOST_TEST(fixed_border_status(m) == MP::Status::Not_triangle_mesh);
 }
 
-BOOST_AUTO_TEST_CASE(zero_area_faces_are_reported)
+// Zero-area faces are refused when the lengths are not mollified, and mapped (to a valid map)
+// when they are, the default (test_degenerate.cpp has the rest).
+BOOST_AUTO_TEST_CASE(zero_area_faces_are_reported_without_mollification)
 {
   for(const char* name : {"zero_area_face.obj", "degtri_sliding.off"}) {
     const Mesh m = read_mesh(data_file(name));
     BOOST_REQUIRE(m.number_of_faces() > 0);
-    BOOST_TEST(fixed_border_status(m) == MP::Status::Degenerate_face, name);
+    BOOST_TEST(unmollified_fixed_border_status(m) == MP::Status::Degenerate_face, name);
+    BOOST_TEST(fixed_border_status(m) == MP::Status::Success, name);
+    BOOST_TEST(MP::check_input_mesh(m, MP::Topology_requirement::Disk).status() == MP::Status::Success, name);
+    BOOST_TEST(MP::check_input_mesh(m, MP::Topology_requirement::Disk, MP::parameters::mollification_factor(0.)).status() ==
+                 MP::Status::Degenerate_face, name);
   }
+}
+
+BOOST_AUTO_TEST_CASE(bad_mollification_factor_and_stretch_bound_are_reported)
+{
+  const Mesh m = make_planar_grid(3);
+  auto uv = get(CGAL::dynamic_vertex_property_t<Point_2>(), m);
+  for(const double f : {-1e-4, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
+    BOOST_TEST(MP::barycentric_map(m, uv, MP::parameters::mollification_factor(f)).status() == MP::Status::Invalid_option);
+  for(const double b : {0., -1., std::numeric_limits<double>::quiet_NaN()})
+    BOOST_TEST(MP::barycentric_map(m, uv, MP::parameters::stretch_bound(b)).status() == MP::Status::Invalid_option);
 }
 
 BOOST_AUTO_TEST_CASE(non_finite_coordinates_are_reported)
@@ -122,7 +145,7 @@ BOOST_AUTO_TEST_CASE(broken_files_get_their_own_status)
   BOOST_REQUIRE(MP::IO::read_mesh(data_file("cube_quad.off"), m));
   BOOST_TEST(fixed_border_status(m) == MP::Status::Not_triangle_mesh);
   BOOST_REQUIRE(MP::IO::read_mesh(data_file("zero_area_face.obj"), m));
-  BOOST_TEST(fixed_border_status(m) == MP::Status::Degenerate_face);
+  BOOST_TEST(unmollified_fixed_border_status(m) == MP::Status::Degenerate_face);
 }
 
 BOOST_AUTO_TEST_CASE(input_mesh_is_not_modified)

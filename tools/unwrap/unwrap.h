@@ -82,7 +82,15 @@ struct Method_result
   Method_result(MP::Result r, std::vector<std::pair<std::string, double>> f = {},
                 std::vector<std::pair<std::string, std::string>> w = {})
     : result(std::move(r)), figures(std::move(f)), words(std::move(w))
-  {}
+  {
+    // the figures every method gives: its quality verdict, the mollification of the lengths
+    if(result.quality) {
+      figures.emplace_back("faces_above_stretch_bound", double(result.quality->faces_above_stretch_bound));
+      figures.emplace_back("stretch_bound", result.quality->stretch_bound);
+    }
+    figures.emplace_back("mollification_offset", result.mollification_offset);
+    if(result.repaired_faces > 0) figures.emplace_back("repaired_faces", double(result.repaired_faces));
+  }
   MP::Result result;
   std::vector<std::pair<std::string, double>> figures;
   std::vector<std::pair<std::string, std::string>> words;

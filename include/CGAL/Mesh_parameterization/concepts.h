@@ -178,7 +178,11 @@ concept Hermitian_solver_traits =
 /// `h_0, h_1, ...` are the halfedges of `halfedges_around_target(halfedge(v, tm), tm)`.
 /// Weights may be negative; their sum may vanish (the caller reports it). `is_symmetric` is true
 /// when \f$w_{ij} = w_{ji}\f$ always holds (uniform, chord, cotangent), which lets the system be
-/// solved as a symmetric positive definite one.
+/// solved as a symmetric positive definite one. A policy may also take a fifth argument,
+/// `double length_offset`: the weights are then those of the edge lengths all lengthened by
+/// it (intrinsic mollification, named parameter `mollification_factor`), and
+/// `barycentric_map()` passes it; the policies of the package do. A policy without it is given
+/// no mesh with a zero-area face.
 template <typename W, typename G, typename VPM>
 concept Weight_policy =
   Triangle_face_graph<G> && Vertex_point_map<VPM, G> &&

@@ -83,6 +83,19 @@
 ///   `Distortion_optimizer::newton`
 /// - `multiresolution`: whether `minimize_distortion()` first optimizes a simplified mesh and
 ///   then puts the removed vertices back level by level (course Fig. 4.7); default `false`
+/// - `mollification_factor`: the margin, relative to the mean edge length, with which the edge
+///   lengths seen by the methods satisfy every triangle inequality: all of them are lengthened by
+///   the smallest offset that gives every face this margin (intrinsic mollification, Sharp &
+///   Crane 2020, §4.5), so that faces of zero or nearly zero area have finite angles, cotangents
+///   and frames (`Result::mollification_offset` gives the offset, 0 when no face needed it);
+///   0 uses the lengths as they are, and then a zero-area face is refused
+///   (`Status::Degenerate_face`); default 1e-4
+/// - `stretch_bound`: the bound of the quality verdict that every method gives with its map
+///   (`Result::quality`, `Quality_verdict`): the faces whose stretch exceeds it are counted;
+///   default 100
+/// - `repair_flips`: whether `lscm()`, `abf()` and `abf_plus_plus()` relax a map that is not
+///   valid (not locally injective, or overlapping after the full check) into a bijective one (from a flip-free start, towards the method's
+///   triangles; `Result::repaired_faces`); needs a disk; default `false`
 /// - `vertex_point_map`: the vertex → 3D point map; default `get(CGAL::vertex_point, tm)`
 /// - `geom_traits`: a CGAL kernel whose predicates decide orientation and collinearity; default
 ///   the kernel of the points of the vertex point map

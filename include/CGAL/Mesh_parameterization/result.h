@@ -195,6 +195,25 @@ struct Validity_counts
 };
 
 /// \ingroup PkgMeshParameterizationResult
+/// The quality verdict of a uv map, next to the exact validity verdict: how many faces are
+/// stretched beyond a bound. The stretch of a face is Sander's \f$L^\infty\f$ stretch
+/// \f$1/\sigma_2\f$ (the largest singular value of its plane → surface map, see
+/// `Face_jacobian`) once the layout is scaled to the area of the surface, as
+/// `Distortion_metrics::linf_stretch`: a face collapsed towards a segment in uv has a huge one.
+/// It does not change the status: a valid map with stretched faces is valid.
+struct Quality_verdict
+{
+  /// the bound (named parameter `stretch_bound`)
+  double stretch_bound = 100;
+  /// number of faces whose stretch exceeds `stretch_bound` (degenerate uv faces included)
+  std::size_t faces_above_stretch_bound = 0;
+  /// the largest stretch of a face (infinite when a uv face is degenerate)
+  double largest_stretch = 0;
+  /// number of faces of zero 3D area, which have no stretch and are left out
+  std::size_t unmeasured_faces = 0;
+};
+
+/// \ingroup PkgMeshParameterizationResult
 /// The result of a method that computes a uv map: its `outcome` and the figures of the run
 /// (solver, size of the system, iterations) and, when it was checked, the validity verdict.
 /// Converts to `true` exactly when the status is `Status::Success`; a map that was checked and
@@ -227,11 +246,21 @@ public:
   /// number of negative weights (interior vertex, neighbour) pairs; negative weights are allowed
   /// by the discrete harmonic and Wachspress coordinates and may fold the map (course §3.3)
   std::size_t negative_weights = 0;
+  /// the offset that intrinsic mollification added to every edge length (named parameter
+  /// `mollification_factor`, see `check_input_mesh()`): 0 when every face already met its
+  /// triangle inequalities with the margin, positive on a mesh with zero-area or nearly
+  /// degenerate faces
+  double mollification_offset = 0;
+  /// number of faces that were flipped or degenerate in uv before the map was repaired (named
+  /// parameter `repair_flips`); 0 when no repair ran
+  std::size_t repaired_faces = 0;
   /// @}
 
   /// the verdict of the validity check, empty when the check was not asked for
   /// (`check_validity(Validity_check::none)`)
   std::optional<Validity_counts> validity;
+  /// the quality verdict of the map, given with every map written
+  std::optional<Quality_verdict> quality;
 
   /// `true` if validity was checked and the map is locally injective
   bool is_locally_injective() const { return validity && validity->is_locally_injective(); }

@@ -486,7 +486,11 @@ private:
 ///
 /// The map has no flipped face when the constraints are met and the angles are in (0, π)
 /// (local injectivity); the border is free and may overlap itself unless `convex_border` is
-/// set. The `Angle_space_result` gives the iterations, the final gradient norm and the
+/// set. Where the solved angles cannot be met exactly (a long iteration, a mesh whose cut leaves
+/// much curvature to the border), faces may flip: with `repair_flips(true)`, such a map is
+/// replaced by a relaxed one, as in `lscm()`, whose target is the triangle of the solved angles
+/// of each face (`Result::repaired_faces`). The optimal angles of faces of zero or nearly zero
+/// area are those of the mollified edge lengths (`mollification_factor`), in (0, π). The `Angle_space_result` gives the iterations, the final gradient norm and the
 /// constraint residuals, and says whether the map is valid (`check_validity`).
 ///
 /// \tparam TriangleMesh a model of `Triangle_face_graph`
@@ -516,6 +520,10 @@ private:
 ///   \cgalParamNBegin{solver} \cgalParamDefault{`Default_solver` (symmetric; for the steps and
 ///     for the angles to uv)} \cgalParamNEnd
 ///   \cgalParamNBegin{check_validity} \cgalParamDefault{`Validity_check::full`} \cgalParamNEnd
+///   \cgalParamNBegin{repair_flips} \cgalParamDescription{relax a map that is not valid into a
+///     bijective one, as above} \cgalParamDefault{`false`} \cgalParamNEnd
+///   \cgalParamNBegin{mollification_factor} \cgalParamDefault{1e-4 (see `check_input_mesh()`)} \cgalParamNEnd
+///   \cgalParamNBegin{stretch_bound} \cgalParamDefault{100 (`Result::quality`)} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \return an `Angle_space_result`. `Status::Not_converged` when `maximum_iterations` is reached

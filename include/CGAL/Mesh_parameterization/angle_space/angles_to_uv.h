@@ -17,21 +17,29 @@ namespace CGAL {
 namespace Mesh_parameterization {
 namespace internal {
 
+// The triangle of the angles of the face of h0 (sine rule): source(h0) at (0, 0), source(h1) at
+// (sin a1, 0), source(h2) at sin a0 (cos a2, sin a2), where a_k is the angle at target(h_k);
+// false when the angles make no such triangle.
+template <typename TM, typename AngleMap>
+bool angle_triangle(const TM& tm, const AngleMap& angles, typename boost::graph_traits<TM>::halfedge_descriptor h0,
+                    double& x1, double& x2, double& y2)
+{
+  const double a0 = CGAL::to_double(get(angles, h0)), a1 = CGAL::to_double(get(angles, next(h0, tm))),
+               a2 = CGAL::to_double(get(angles, prev(h0, tm)));
+  x1 = std::sin(a1);
+  x2 = std::sin(a0) * std::cos(a2);
+  y2 = std::sin(a0) * std::sin(a2);
+  return x1 > 0 && y2 > 0 && std::isfinite(x2);
+}
+
 // The least squares conformal map whose reference triangle of each face is the triangle of its
-// angles (sine rule): source(h0) at (0, 0), source(h1) at (sin a1, 0), source(h2) at
-// sin a0 (cos a2, sin a2), where a_k is the angle at target(h_k). On a mesh already checked;
-// the status and figures go to r.
+// angles (angle_triangle()). On a mesh already checked; the status and figures go to r.
 template <typename TM, typename AngleMap, typename UvMap, typename NP>
 void solve_uv_from_angles(const TM& tm, const AngleMap& angles, UvMap uv, const NP& np, Result& r)
 {
-  solve_pinned_system(tm, uv, np, true, [&](auto& S, const auto& index, const auto& offsets, const auto&) {
+  solve_pinned_system(tm, uv, np, true, [&](auto& S, const auto& index, const auto& offsets, const auto&, double) {
     const bool ok = add_lscm_energy(tm, index, offsets, S, [&](auto h0, double& x1, double& x2, double& y2) {
-      const double a0 = CGAL::to_double(get(angles, h0)), a1 = CGAL::to_double(get(angles, next(h0, tm))),
-                   a2 = CGAL::to_double(get(angles, prev(h0, tm)));
-      x1 = std::sin(a1);
-      x2 = std::sin(a0) * std::cos(a2);
-      y2 = std::sin(a0) * std::sin(a2);
-      return x1 > 0 && y2 > 0 && std::isfinite(x2);
+      return angle_triangle(tm, angles, h0, x1, x2, y2);
     });
     return ok ? Result() : Result(Status::Non_positive_angle, "a face has an angle outside (0, pi)");
   }, r);

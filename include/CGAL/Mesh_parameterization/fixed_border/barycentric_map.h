@@ -12,7 +12,9 @@
 #include <CGAL/Mesh_parameterization/border/border_map.h>
 #include <CGAL/Mesh_parameterization/concepts.h>
 #include <CGAL/Mesh_parameterization/fixed_border/weights/mean_value_weights.h>
+#include <CGAL/Mesh_parameterization/internal/mollified_lengths.h>
 #include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
+#include <CGAL/Mesh_parameterization/metrics/quality_verdict.h>
 #include <CGAL/Mesh_parameterization/parameters.h>
 #include <CGAL/Mesh_parameterization/result.h>
 #include <CGAL/Mesh_parameterization/solvers/default_solver.h>
@@ -26,20 +28,47 @@
 #include <cmath>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 namespace CGAL {
 namespace Mesh_parameterization {
 namespace internal {
 
+// Whether a weight policy takes the offset of intrinsic mollification (a fifth argument).
+template <typename Weights, typename TM, typename VPM>
+constexpr bool takes_length_offset()
+{
+  return requires(const Weights& w, const TM& tm, const VPM& vpm, typename boost::graph_traits<TM>::vertex_descriptor v,
+                  std::vector<double>& out) { w.one_ring_weights(v, tm, vpm, out, 0.); };
+}
+
+// A border distribution of the edge lengths lengthened by the offset of intrinsic mollification,
+// so that a border edge of zero length does not put two border vertices at the same uv.
+template <typename Distribution>
+struct Lengthened_distribution
+{
+  Distribution distribution;
+  double offset = 0;
+  double step(double length) const
+  {
+    if constexpr(is_variant<Distribution>::value)
+      return std::visit([&](const auto& d) { return double(d.step(length + offset)); }, distribution);
+    else
+      return distribution.step(length + offset);
+  }
+};
+
 // The interior rows of a barycentric map, A X = B: row i holds sum_j w_ij on the diagonal and
-// -w_ij for each interior neighbour j; B(i) = sum over border neighbours of w_ij uv_j.
+// -w_ij for each interior neighbour j; B(i) = sum over border neighbours of w_ij uv_j. The
+// weights are those of the edge lengths lengthened by `length_offset` when the policy takes it.
 template <typename TM, typename VPM, typename Weights, typename IndexMap>
 Result assemble_barycentric_system(const TM& tm, const VPM& vpm, const Weights& weights,
                                    const std::vector<typename boost::graph_traits<TM>::vertex_descriptor>& interior,
                                    const IndexMap& index,
                                    const std::vector<std::array<double, 2>>& border_uv,
-                                   Sparse_matrix& A, Dense_matrix& B, std::size_t& negative)
+                                   Sparse_matrix& A, Dense_matrix& B, std::size_t& negative,
+                                   double length_offset = 0)
 {
   const Eigen::Index n = Eigen::Index(interior.size());
   B = Dense_matrix::Zero(n, 2);
@@ -53,7 +82,8 @@ Result assemble_barycentric_system(const TM& tm, const VPM& vpm, const Weights& 
   negative = 0;
   for(Eigen::Index i = 0; i < n; ++i) {
     const auto v = interior[std::size_t(i)];
-    weights.one_ring_weights(v, tm, vpm, w);
+    if constexpr(takes_length_offset<Weights, TM, VPM>()) weights.one_ring_weights(v, tm, vpm, w, length_offset);
+    else weights.one_ring_weights(v, tm, vpm, w);
     row.clear();
     double sum = 0, sum_abs = 0;
     std::size_t k = 0;
@@ -63,7 +93,7 @@ Result assemble_barycentric_system(const TM& tm, const VPM& vpm, const Weights& 
       if(!std::isfinite(wk))
         return Result(Status::Degenerate_face,
                       "a weight is not finite: a face is too close to degenerate for these "
-                      "weights");
+                      "weights (mollification_factor 0, or a weight policy without length_offset)");
       if(wk < 0) ++negative;
       sum += wk;
       sum_abs += std::abs(wk);
@@ -116,6 +146,15 @@ Result assemble_barycentric_system(const TM& tm, const VPM& vpm, const Weights& 
 /// with linear reproduction (Wachspress, discrete harmonic, mean value, shape-preserving) map a
 /// planar mesh with a `Projected_border` onto itself (course §3.3, Table 1).
 ///
+/// Faces of zero or nearly zero area (collinear corners, repeated positions, needles, caps) are
+/// handled by intrinsic mollification (Sharp & Crane 2020, §4.5): the weights are those of the
+/// edge lengths all lengthened by the smallest offset that gives every triangle its triangle
+/// inequalities with a margin (`mollification_factor`; `Result::mollification_offset` is the
+/// offset, 0 on most meshes), and so are the steps of the border distribution. Mean value
+/// weights then stay positive and finite, and the map onto a convex border stays a bijection
+/// whatever the 3D triangles. A weight policy that takes no `length_offset` (see
+/// `Weight_policy`) gets the lengths as they are, and a zero-area face is refused.
+///
 /// \tparam TriangleMesh a model of `Triangle_face_graph`
 /// \tparam UvMap a model of `Uv_map`: a vertex (or, for a `Seam_mesh`, a halfedge) property map
 ///   with a 2D point value type
@@ -143,6 +182,16 @@ Result assemble_barycentric_system(const TM& tm, const VPM& vpm, const Weights& 
 ///       result to check with exact predicates, see `check_uv_validity()`; the counts are in
 ///       the `Result`}
 ///     \cgalParamDefault{`Validity_check::full`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{mollification_factor}
+///     \cgalParamDescription{the margin of the triangle inequalities of the mollified edge
+///       lengths, relative to the mean edge length; 0 uses the lengths as they are and refuses
+///       zero-area faces}
+///     \cgalParamDefault{1e-4}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{stretch_bound}
+///     \cgalParamDescription{the bound of the quality verdict, `Result::quality`}
+///     \cgalParamDefault{100}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
 ///   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the vertex points} \cgalParamNEnd
@@ -178,8 +227,17 @@ Result barycentric_map(const TriangleMesh& tm, UvMap uv,
   Result r;
   r.method = std::string("barycentric map, ") + std::string(weights.name()) + " weights";
   internal::Phase_timer timer(r.outcome);
-  if(Outcome c = check_input_mesh(tm, Topology_requirement::Disk, np); !c)
-    return r.fail(c.status(), c.message());
+  // a weight policy that cannot take mollified lengths gets the faces as they are: zero-area
+  // ones are refused
+  constexpr bool mollifies = internal::takes_length_offset<Weights, TriangleMesh, VPM>();
+  Outcome c;
+  if constexpr(mollifies)
+    c = check_input_mesh(tm, Topology_requirement::Disk, np);
+  else
+    c = check_input_mesh(tm, Topology_requirement::Disk,
+                         internal::with_parameter<internal_np::mollification_factor_t>(np, 0.));
+  if(!c) return r.fail(c.status(), c.message());
+  r.mollification_offset = mollifies ? internal::mollification_offset(tm, vpm, internal::mollification_factor(np)) : 0.;
   timer.lap("input checks");
 
   if constexpr(Solver::requires_symmetric && !Weights::is_symmetric)
@@ -196,10 +254,14 @@ Result barycentric_map(const TriangleMesh& tm, UvMap uv,
     return r.fail(b.status(), b.message());
   const auto loop = border_loop_vertices(hb, tm);
   std::vector<std::array<double, 2>> border_uv;
+  using Distribution = std::remove_cvref_t<decltype(choose_parameter(
+    get_parameter(np, internal_np::border_distribution), Chord_length_distribution{}))>;
+  const internal::Lengthened_distribution<Distribution> distribution{
+    choose_parameter(get_parameter(np, internal_np::border_distribution), Chord_length_distribution{}),
+    r.mollification_offset};
   if(Result b = internal::map_border_loop(
        tm, vpm, gt, loop, choose_parameter(get_parameter(np, internal_np::border_shape), Circle_border{}),
-       choose_parameter(get_parameter(np, internal_np::border_distribution), Chord_length_distribution{}),
-       np, border_uv);
+       distribution, np, border_uv);
      !b)
     return r.fail(b.status(), b.message());
   timer.lap("border");
@@ -220,8 +282,8 @@ Result barycentric_map(const TriangleMesh& tm, UvMap uv,
   if(!interior.empty()) {
     Sparse_matrix A;
     Dense_matrix B;
-    if(Result a = internal::assemble_barycentric_system(tm, vpm, weights, interior, index,
-                                                         border_uv, A, B, r.negative_weights);
+    if(Result a = internal::assemble_barycentric_system(tm, vpm, weights, interior, index, border_uv, A, B,
+                                                         r.negative_weights, r.mollification_offset);
        !a)
       return r.fail(a.status(), a.message());
     r.nonzeros = std::size_t(A.nonZeros());
@@ -242,6 +304,7 @@ Result barycentric_map(const TriangleMesh& tm, UvMap uv,
   for(std::size_t i = 0; i < interior.size(); ++i)
     put(uv, interior[i], Uv_point(X(Eigen::Index(i), 0), X(Eigen::Index(i), 1)));
 
+  internal::record_quality(r, tm, uv, np);
   internal::record_validity(r, tm, uv, np);
   if(r.validity) timer.lap("validity");
   return internal::conclude_validity(r);

@@ -27,12 +27,13 @@ namespace internal {
 // reproduce linear functions).
 template <typename TM, typename VPM, typename VertexIndex, typename HalfedgeOffsets>
 Result add_authalic_rows(const TM& tm, const VPM& vpm, const VertexIndex& index,
-                         const HalfedgeOffsets& offsets, double scale, Block_system<TM>& S)
+                         const HalfedgeOffsets& offsets, double scale, Block_system<TM>& S,
+                         double length_offset = 0)
 {
   std::vector<double> w;
   for(const auto v : S.vertices) {
     if(CGAL::is_border(v, tm)) continue;
-    authalic_one_ring_weights(v, tm, vpm, w);
+    authalic_one_ring_weights(v, tm, vpm, w, length_offset);
     const int i = get(index, v);
     std::size_t k = 0;
     for(auto h : CGAL::halfedges_around_target(halfedge(v, tm), tm)) {
@@ -77,6 +78,10 @@ Result add_authalic_rows(const TM& tm, const VPM& vpm, const VertexIndex& index,
 ///   \cgalParamNBegin{pins} \cgalParamDefault{as for `lscm()`} \cgalParamNEnd
 ///   \cgalParamNBegin{solver} \cgalParamDefault{`Default_solver`} \cgalParamNEnd
 ///   \cgalParamNBegin{check_validity} \cgalParamDefault{`Validity_check::full`} \cgalParamNEnd
+///   \cgalParamNBegin{mollification_factor} \cgalParamDescription{the cotangents are those of the
+///     edge lengths mollified with it (see `check_input_mesh()`), finite on zero-area faces}
+///     \cgalParamDefault{1e-4} \cgalParamNEnd
+///   \cgalParamNBegin{stretch_bound} \cgalParamDefault{100 (`Result::quality`)} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \return a `Result`, with the statuses of `lscm()`, and `Status::Invalid_option` for a
@@ -95,12 +100,12 @@ Result discrete_conformal_map(const TriangleMesh& tm, UvMap uv,
   const bool pure = lambda == 1;
   return internal::free_border_solve(
     tm, uv, np, pure ? "discrete conformal map" : "intrinsic map (conformal + authalic)", pure,
-    [&](auto& S, const auto& index, const auto& offsets, const auto& vpm) {
-      if(!internal::add_dirichlet_energy(tm, vpm, index, offsets, lambda, S))
+    [&](auto& S, const auto& index, const auto& offsets, const auto& vpm, double length_offset) {
+      if(!internal::add_dirichlet_energy(tm, vpm, index, offsets, lambda, S, length_offset))
         return Result(Status::Degenerate_face, "a face has zero area");
       internal::add_border_area_term(tm, offsets, lambda, S);
       if(pure) return Result();
-      return internal::add_authalic_rows(tm, vpm, index, offsets, 1 - lambda, S);
+      return internal::add_authalic_rows(tm, vpm, index, offsets, 1 - lambda, S, length_offset);
     });
 }
 

@@ -8,6 +8,7 @@
 /// Least squares conformal maps (Lévy, Petitjean, Ray & Maillot 2002; course §4.3).
 
 #include <CGAL/Mesh_parameterization/free_border/internal/conformal_system.h>
+#include <CGAL/Mesh_parameterization/free_border/internal/flip_repair.h>
 
 namespace CGAL {
 namespace Mesh_parameterization {
@@ -71,14 +72,15 @@ bool add_lscm_energy(const TM& tm, const VertexIndex& index, const HalfedgeOffse
   return true;
 }
 
-// The LSCM energy of the 3D faces.
+// The LSCM energy of the 3D faces, their edge lengths lengthened by `length_offset`
+// (intrinsic mollification).
 template <typename TM, typename VPM, typename VertexIndex, typename HalfedgeOffsets>
 Result add_lscm_energy(const TM& tm, const VPM& vpm, const VertexIndex& index,
-                       const HalfedgeOffsets& offsets, Block_system<TM>& S)
+                       const HalfedgeOffsets& offsets, Block_system<TM>& S, double length_offset = 0)
 {
   const bool ok = add_lscm_energy(tm, index, offsets, S, [&](auto h0, double& x1, double& x2, double& y2) {
     return local_frame(to_array(get(vpm, source(h0, tm))), to_array(get(vpm, source(next(h0, tm), tm))),
-                       to_array(get(vpm, source(prev(h0, tm), tm))), x1, x2, y2);
+                       to_array(get(vpm, source(prev(h0, tm), tm))), length_offset, x1, x2, y2);
   });
   return ok ? Result() : Result(Status::Degenerate_face, "a face has zero area");
 }
@@ -97,7 +99,18 @@ Result add_lscm_energy(const TM& tm, const VPM& vpm, const VertexIndex& index,
 /// same energy, assembled differently).
 ///
 /// The map is not guaranteed to be injective: the `Result` says how many faces fold and
-/// overlap (`check_validity`).
+/// overlap (`check_validity`). With `repair_flips(true)`, a map that is not valid (not locally
+/// injective, or overlapping when the full check runs) is replaced by a relaxed one: from the flip-free start of `minimize_distortion()` (the
+/// mean-value map of the disk on a circle, or Tutte's), the projected Newton method minimizes
+/// the MIPS energy, the flip-free conformal energy, with the border barrier of
+/// `minimize_distortion()`, so that the repaired map is bijective (`Result::repaired_faces`
+/// counts the faces that were flipped or degenerate; `Status::Not_converged` when the relaxation
+/// stops at its 200 iterations; a mesh that is not a disk cannot be repaired and keeps
+/// `Status::Invalid_map`).
+///
+/// Faces of zero or nearly zero area are mollified (`mollification_factor`): each face's energy is
+/// that of the triangle of its edge lengths lengthened by `Result::mollification_offset`, so
+/// that it is finite and its uv triangle has a positive area in the minimum.
 ///
 /// \tparam TriangleMesh a model of `Triangle_face_graph`
 /// \tparam UvMap a model of `Uv_map`
@@ -112,8 +125,13 @@ Result add_lscm_energy(const TM& tm, const VPM& vpm, const VertexIndex& index,
 ///     \cgalParamDefault{the two ends of a diameter of the longest border loop (a double sweep
 ///       in linear time), at (0, 0) and (d, 0), d their 3D distance}
 ///   \cgalParamNEnd
-///   \cgalParamNBegin{solver} \cgalParamDefault{`Default_solver` (symmetric)} \cgalParamNEnd
+///   \cgalParamNBegin{solver} \cgalParamDefault{`Default_solver` (symmetric; also for the
+///     repair's Newton steps)} \cgalParamNEnd
 ///   \cgalParamNBegin{check_validity} \cgalParamDefault{`Validity_check::full`} \cgalParamNEnd
+///   \cgalParamNBegin{repair_flips} \cgalParamDescription{relax a map that is not valid into a
+///     bijective one, as above} \cgalParamDefault{`false`} \cgalParamNEnd
+///   \cgalParamNBegin{mollification_factor} \cgalParamDefault{1e-4 (see `check_input_mesh()`)} \cgalParamNEnd
+///   \cgalParamNBegin{stretch_bound} \cgalParamDefault{100 (`Result::quality`)} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \return a `Result`; on failure (the statuses of `check_input_mesh()` with
@@ -124,10 +142,19 @@ template <Triangle_face_graph TriangleMesh, typename UvMap,
   requires Uv_map<UvMap, TriangleMesh>
 Result lscm(const TriangleMesh& tm, UvMap uv, const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::free_border_solve(tm, uv, np, "least squares conformal map", true,
-                                     [&](auto& S, const auto& index, const auto& offsets, const auto& vpm) {
-                                       return internal::add_lscm_energy(tm, vpm, index, offsets, S);
-                                     });
+  Result r = internal::free_border_solve(tm, uv, np, "least squares conformal map", true,
+                                         [&](auto& S, const auto& index, const auto& offsets, const auto& vpm,
+                                             double length_offset) {
+                                           return internal::add_lscm_energy(tm, vpm, index, offsets, S, length_offset);
+                                         });
+  // with repair_flips, a folded map is relaxed towards the conformal shapes of the 3D faces
+  const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                      get_const_property_map(CGAL::vertex_point, tm));
+  internal::repair_flips(tm, uv, np, [&](auto h0, double& x1, double& x2, double& y2) {
+    return internal::local_frame(internal::to_array(get(vpm, source(h0, tm))), internal::to_array(get(vpm, target(h0, tm))),
+                                 internal::to_array(get(vpm, target(next(h0, tm), tm))), r.mollification_offset, x1, x2, y2);
+  }, r);
+  return r;
 }
 
 } // namespace Mesh_parameterization

@@ -11,11 +11,15 @@
 #include <CGAL/Mesh_parameterization/concepts.h>
 #include <CGAL/Mesh_parameterization/fixed_border/barycentric_map.h>
 #include <CGAL/Mesh_parameterization/free_border/distortion_energies.h>
+#include <CGAL/Mesh_parameterization/free_border/internal/collapse_barrier.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/distortion_problem.h>
+#include <CGAL/Mesh_parameterization/free_border/internal/flip_free_start.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/multiresolution.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/newton_minimizer.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/vertex_relaxation.h>
+#include <CGAL/Mesh_parameterization/internal/mollified_lengths.h>
 #include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
+#include <CGAL/Mesh_parameterization/metrics/quality_verdict.h>
 #include <CGAL/Mesh_parameterization/parameters.h>
 #include <CGAL/Mesh_parameterization/result.h>
 #include <CGAL/Mesh_parameterization/solvers/default_solver.h>
@@ -119,10 +123,17 @@ inline Distortion_stop to_public(Minimization_stop s)
 /// ...) or a user's model of `Distortion_energy`.
 ///
 /// It starts from a locally injective map, by default the mean-value map on a circle (which is
-/// bijective, Floater 2003), scaled to the area of the surface. An energy without a flip barrier
+/// bijective, Floater 2003), scaled to the area of the surface; should round-off leave a face
+/// flipped or degenerate in it, Tutte's uniform map onto the circle instead. Faces of zero or
+/// nearly zero area are mollified (`mollification_factor`): the energy of each face is measured
+/// against the triangle of its edge lengths lengthened by `Result::mollification_offset`, and so
+/// are the weights of the start, which stay positive. An energy without a flip barrier
 /// (`Green_lagrange_energy`, `Arap_energy`, see `Distortion_energy`) is minimized from the
 /// minimizer of the symmetric Dirichlet energy, found first (its iterations are counted and
-/// reported to the callback too). Every iterate stays locally
+/// reported to the callback too), with a barrier added on each singular value below 0.1 in the
+/// layout of the surface's area, \f$(0.1/\sigma - 1)^2\f$, zero above: such an energy is finite
+/// on a degenerate face, and its flip-free minimum could otherwise squash a face into a segment;
+/// the energies reported are the energy's alone. Every iterate stays locally
 /// injective: each line search starts below the first step at which some face would degenerate
 /// (a quadratic in the step per face), so no face flips, whatever the energy. With
 /// `prevent_border_overlaps` (the default) the border cannot overlap itself either (a barrier
@@ -175,13 +186,18 @@ inline Distortion_stop to_public(Minimization_stop s)
 ///     \cgalParamDescription{called as `callback(iteration, energy)` after each iteration, with
 ///       `uv` holding the iterate (with `multiresolution`, the levels' iterations are reported
 ///       and `uv` is only written at the end); the energy is that of `Distortion_result::energy`
-///       plus the border barrier: what is minimized, so it never increases}
+///       plus the border barrier and, for an energy without a flip barrier, the collapse
+///       barrier: what is minimized, so it never increases}
 ///     \cgalParamDefault{none} \cgalParamNEnd
 ///   \cgalParamNBegin{solver}
 ///     \cgalParamDescription{a symmetric model of `Sparse_solver_traits` for the Newton steps;
 ///       its `refactor()` is used when it has one}
 ///     \cgalParamDefault{`Default_solver`} \cgalParamNEnd
 ///   \cgalParamNBegin{check_validity} \cgalParamDefault{`Validity_check::full`} \cgalParamNEnd
+///   \cgalParamNBegin{mollification_factor} \cgalParamDescription{see `check_input_mesh()`; a mesh
+///     that needs mollification is refused with `multiresolution` (`Status::Degenerate_face`),
+///     whose coarse levels do not mollify} \cgalParamDefault{1e-4} \cgalParamNEnd
+///   \cgalParamNBegin{stretch_bound} \cgalParamDefault{100 (`Result::quality`)} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \return a `Distortion_result`. Reaching `maximum_iterations` gives `Status::Not_converged`
@@ -236,6 +252,11 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
                                         "it cannot be combined with start_from_uv");
   const Topology_requirement needs = start_from_uv ? Topology_requirement::Has_border : Topology_requirement::Disk;
   if(Outcome c = check_input_mesh(tm, needs, np); !c) return fail(c.status(), c.message());
+  const double mollification = internal::mollification_factor(np);
+  r.mollification_offset = internal::mollification_offset(tm, vpm, mollification);
+  if(multiresolution && r.mollification_offset > 0)
+    return fail(Status::Degenerate_face, "the mesh has zero-area or nearly degenerate faces, which only the "
+                                         "single-level optimizers mollify: run without multiresolution");
   timer.lap("input checks");
 
   // the arrays of the optimizers
@@ -263,10 +284,10 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   const bool prepares_newton = optimizer == Distortion_optimizer::newton && !multiresolution;
   internal::Newton_system<Solver> newton_system{{}, solver};
   auto compute_start = [&] {
-    if(!start_from_uv) start = barycentric_map(tm, uv, parameters::vertex_point_map(vpm).check_validity(false));
+    if(!start_from_uv) start = internal::barycentric_start(tm, uv, vpm, mollification, false);
   };
   auto set_up_problem = [&] {
-    has_problem = internal::make_distortion_problem(points, triangles, P);
+    has_problem = internal::make_distortion_problem(points, triangles, P, r.mollification_offset);
     if(has_problem && prepares_newton) newton_system.prepare(P, options.parallel);
   };
   if(options.parallel && !start_from_uv) {
@@ -283,30 +304,18 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   if(!start) return fail(start.status(), "the mean-value start failed: " + start.message());
   if(!has_problem) return fail(Status::Degenerate_face, "a face has zero area");
   timer.lap(start_from_uv ? "set-up" : "start (mean-value map) and set-up");
-  Eigen::VectorXd x(Eigen::Index(2 * P.vertices));
-  for(std::size_t i = 0; i < P.vertices; ++i) {
-    const auto q = get(uv, vertex_of[i]);
-    x[Eigen::Index(2 * i)] = CGAL::to_double(q.x());
-    x[Eigen::Index(2 * i + 1)] = CGAL::to_double(q.y());
-  }
   // counterclockwise faces, every one of them, scaled to the area of the surface
+  Eigen::VectorXd x;
   double uv_area = 0;
-  std::size_t positive = 0, negative = 0;
-  for(const auto& t : P.triangles) {
-    const internal::Face_uv q = internal::face_uv(x, t);
-    const double a = 0.5 * ((q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x());
-    uv_area += a;
-    positive += a > 0;
-    negative += a < 0;
+  std::size_t not_positive = internal::read_start(P, uv, vertex_of, x, uv_area);
+  if(not_positive > 0 && !start_from_uv) { // round-off in the mean-value map: Tutte's
+    if(Result tutte = internal::barycentric_start(tm, uv, vpm, mollification, true); !tutte)
+      return fail(tutte.status(), "the Tutte start failed: " + tutte.message());
+    not_positive = internal::read_start(P, uv, vertex_of, x, uv_area);
   }
-  if(uv_area < 0) {
-    for(std::size_t i = 0; i < P.vertices; ++i) x[Eigen::Index(2 * i + 1)] = -x[Eigen::Index(2 * i + 1)];
-    std::swap(positive, negative);
-    uv_area = -uv_area;
-  }
-  if(positive != P.triangles.size())
+  if(not_positive > 0)
     return fail(start_from_uv ? Status::Invalid_option : Status::Solver_failure,
-      "the start is not locally injective: " + std::to_string(P.triangles.size() - positive) +
+      "the start is not locally injective: " + std::to_string(not_positive) +
         " faces are flipped or degenerate in uv");
   x *= std::sqrt(P.area / uv_area);
   // the callback sees the iterate in uv (the optimizers keep x current when they call it); the
@@ -342,7 +351,10 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
     r.factorizations = warm.factorizations;
     timer.lap("minimization (symmetric Dirichlet start)");
   }
-  internal::Minimization_outcome out = minimize(energy);
+  // an energy finite on degenerate faces would let some of them collapse (collapse_barrier.h)
+  internal::Minimization_outcome out;
+  if constexpr(internal::has_flip_barrier<Energy>()) out = minimize(energy);
+  else out = minimize(internal::with_collapse_barrier(energy));
   timer.lap("minimization");
   r.iterations = out.iterations + warm_up_iterations;
   r.initial_energy = initial_energy;
@@ -359,6 +371,7 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
 
   for(std::size_t i = 0; i < P.vertices; ++i)
     put(uv, vertex_of[i], Uv_point(x[Eigen::Index(2 * i)], x[Eigen::Index(2 * i + 1)]));
+  internal::record_quality(r, tm, uv, np);
   internal::record_validity(r, tm, uv, np);
   if(r.validity) timer.lap("validity");
   if(out.stop == internal::Minimization_stop::stalled)

@@ -44,6 +44,10 @@ namespace Mesh_parameterization {
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{solver} \cgalParamDefault{`Default_solver` (symmetric)} \cgalParamNEnd
 ///   \cgalParamNBegin{check_validity} \cgalParamDefault{`Validity_check::full`} \cgalParamNEnd
+///   \cgalParamNBegin{mollification_factor} \cgalParamDescription{the cotangents are those of the
+///     edge lengths mollified with it (see `check_input_mesh()`), finite on zero-area faces}
+///     \cgalParamDefault{1e-4} \cgalParamNEnd
+///   \cgalParamNBegin{stretch_bound} \cgalParamDefault{100 (`Result::quality`)} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \return a `Result` with the number of `iterations`; the statuses of `check_input_mesh()` with
@@ -74,6 +78,8 @@ Result spectral_conformal_map(const TriangleMesh& tm, UvMap uv,
     return r.fail(Status::Invalid_option, "maximum_iterations and tolerance must be positive");
   if(Outcome c = check_input_mesh(tm, Topology_requirement::Has_border, np); !c)
     return r.fail(c.status(), c.message());
+  r.mollification_offset = internal::mollification_offset(tm, vpm, internal::mollification_factor(np));
+  const double length_offset = r.mollification_offset;
   if constexpr(requires { solver.set_symmetric(true); }) solver.set_symmetric(true);
   timer.lap("input checks");
 
@@ -81,7 +87,7 @@ Result spectral_conformal_map(const TriangleMesh& tm, UvMap uv,
   auto index = internal::vertex_map<int>(tm, -1);
   auto offsets = internal::halfedge_map<internal::Edge_offsets>(tm, internal::Edge_offsets{});
   internal::build_block_pattern(tm, index, offsets, S);
-  if(!internal::add_dirichlet_energy(tm, vpm, index, offsets, 1., S))
+  if(!internal::add_dirichlet_energy(tm, vpm, index, offsets, 1., S, length_offset))
     return r.fail(Status::Degenerate_face, "a face has zero area");
   internal::add_border_area_term(tm, offsets, 1., S);
   const Eigen::Index N = S.size();
@@ -91,7 +97,8 @@ Result spectral_conformal_map(const TriangleMesh& tm, UvMap uv,
   for(auto h : halfedges(tm)) {
     if(face(h, tm) != GTr::null_face()) continue;
     const auto p = internal::to_array(get(vpm, source(h, tm))), q = internal::to_array(get(vpm, target(h, tm)));
-    const double len = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+    const double len =
+      std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2])) + length_offset;
     for(int s : {get(index, source(h, tm)), get(index, target(h, tm))})
       for(int a = 0; a < 2; ++a) mass(2 * s + a) += 0.5 * len;
   }
@@ -158,7 +165,7 @@ Result spectral_conformal_map(const TriangleMesh& tm, UvMap uv,
     const int a = get(index, source(h, tm)), b = get(index, target(h, tm)), c = get(index, target(next(h, tm), tm));
     double x1, x2, y2;
     if(internal::local_frame(internal::to_array(get(vpm, source(h, tm))), internal::to_array(get(vpm, target(h, tm))),
-                             internal::to_array(get(vpm, target(next(h, tm), tm))), x1, x2, y2))
+                             internal::to_array(get(vpm, target(next(h, tm), tm))), length_offset, x1, x2, y2))
       area_3d += 0.5 * x1 * y2;
     area_uv += 0.5 * std::abs((x(2 * b) - x(2 * a)) * (x(2 * c + 1) - x(2 * a + 1)) -
                               (x(2 * b + 1) - x(2 * a + 1)) * (x(2 * c) - x(2 * a)));
@@ -166,6 +173,7 @@ Result spectral_conformal_map(const TriangleMesh& tm, UvMap uv,
   const double scale = area_uv > 0 ? std::sqrt(area_3d / area_uv) : 1.;
   for(std::size_t i = 0; i < S.vertices.size(); ++i)
     put(uv, S.vertices[i], Uv_point(scale * x(Eigen::Index(2 * i)), scale * x(Eigen::Index(2 * i + 1))));
+  internal::record_quality(r, tm, uv, np);
   internal::record_validity(r, tm, uv, np);
   if(r.validity) timer.lap("validity");
   return internal::conclude_validity(r);

@@ -33,3 +33,6 @@ CGAL_add_named_parameter(gradient_tolerance_t, gradient_tolerance, gradient_tole
 CGAL_add_named_parameter(prevent_border_overlaps_t, prevent_border_overlaps, prevent_border_overlaps)
 CGAL_add_named_parameter(optimizer_t, optimizer, optimizer)
 CGAL_add_named_parameter(multiresolution_t, multiresolution, multiresolution)
+CGAL_add_named_parameter(mollification_factor_t, mollification_factor, mollification_factor)
+CGAL_add_named_parameter(stretch_bound_t, stretch_bound, stretch_bound)
+CGAL_add_named_parameter(repair_flips_t, repair_flips, repair_flips)

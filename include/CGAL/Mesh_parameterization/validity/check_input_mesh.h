@@ -9,7 +9,9 @@
 
 #include <CGAL/Mesh_parameterization/border/border_loops.h>
 #include <CGAL/Mesh_parameterization/concepts.h>
+#include <CGAL/Mesh_parameterization/internal/mollified_lengths.h>
 #include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
+#include <CGAL/Mesh_parameterization/metrics/quality_verdict.h>
 #include <CGAL/Mesh_parameterization/result.h>
 
 #include <CGAL/boost/graph/iterator.h>
@@ -32,13 +34,32 @@ enum class Topology_requirement {
 
 /// \ingroup PkgMeshParameterizationValidity
 /// Checks that `tm` is a valid input for a method that needs `requirement`, in this order:
+/// `Status::Invalid_option` (a negative or non-finite `mollification_factor`, a `stretch_bound`
+/// that is not positive),
 /// `Status::Empty_mesh`, `Status::Not_triangle_mesh`, `Status::Non_finite_coordinates`,
 /// `Status::Non_manifold_vertex`, `Status::Degenerate_face` (the three corners are collinear,
-/// decided with `Collinear_3` of `geom_traits`), `Status::Several_components` (faces connected
-/// through edges), then for `Disk` `Status::No_border`, `Status::Several_borders`,
-/// `Status::Not_a_disk`, and for `Has_border` `Status::No_border`. Isolated vertices (with no
-/// face) are ignored. Runs in linear time; never modifies `tm`.
+/// decided with `Collinear_3` of `geom_traits`; only when `mollification_factor` is 0),
+/// `Status::Several_components` (faces connected through edges), then for `Disk`
+/// `Status::No_border`, `Status::Several_borders`, `Status::Not_a_disk`, and for `Has_border`
+/// `Status::No_border`. Isolated vertices (with no face) are ignored. Runs in linear time; never
+/// modifies `tm`.
+///
+/// Faces of zero area (collinear corners, repeated positions) are accepted by default: every
+/// method of the package mollifies the edge lengths (Sharp & Crane 2020, §4.5: all of them are
+/// lengthened by the smallest offset that gives every triangle its triangle inequalities with a
+/// margin of `mollification_factor` times the mean edge length), so that such faces have finite
+/// angles, cotangents and areas. With `mollification_factor(0)` the lengths are used as they are
+/// and a zero-area face is refused.
 /// \cgalNamedParamsBegin
+///   \cgalParamNBegin{mollification_factor}
+///     \cgalParamDescription{the margin of the triangle inequalities of the mollified lengths,
+///       relative to the mean edge length; 0 turns mollification off}
+///     \cgalParamDefault{1e-4}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{stretch_bound}
+///     \cgalParamDescription{the bound of the quality verdict of the methods (`Quality_verdict`)}
+///     \cgalParamDefault{100}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
 ///   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the vertex points} \cgalParamNEnd
 /// \cgalNamedParamsEnd
@@ -54,6 +75,9 @@ Outcome check_input_mesh(const TriangleMesh& tm, Topology_requirement requiremen
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
   const Kernel gt = choose_parameter<Kernel>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const double mollification = internal::mollification_factor(np);
+  if(!internal::valid_mollification_factor(mollification)) return internal::invalid_mollification_factor();
+  if(!(internal::stretch_bound(np) > 0)) return Outcome(Status::Invalid_option, "stretch_bound must be positive");
 
   std::size_t nf = 0;
   for(auto f : faces(tm)) {
@@ -94,13 +118,15 @@ Outcome check_input_mesh(const TriangleMesh& tm, Topology_requirement requiremen
   }
 
   auto collinear = gt.collinear_3_object();
-  for(auto f : faces(tm)) {
-    const auto h = halfedge(f, tm);
-    if(collinear(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm))))
-      return Outcome(Status::Degenerate_face,
-                    "a face has zero area (collinear corners); remove degenerate faces first "
-                    "(CGAL::Polygon_mesh_processing::remove_degenerate_faces)");
-  }
+  if(mollification == 0)
+    for(auto f : faces(tm)) {
+      const auto h = halfedge(f, tm);
+      if(collinear(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm))))
+        return Outcome(Status::Degenerate_face,
+                      "a face has zero area (collinear corners) and mollification_factor is 0; "
+                      "mollify the edge lengths (a positive mollification_factor) or remove "
+                      "degenerate faces first (CGAL::Polygon_mesh_processing::remove_degenerate_faces)");
+    }
 
   // connected components through edges: a breadth-first walk from the first face
   auto seen = internal::face_map<bool>(tm, false);

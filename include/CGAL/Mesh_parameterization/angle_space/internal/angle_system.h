@@ -17,6 +17,8 @@
 #include <CGAL/Mesh_parameterization/angle_space/angle_space_result.h>
 #include <CGAL/Mesh_parameterization/angle_space/angles_to_uv.h>
 #include <CGAL/Mesh_parameterization/border/border_loops.h>
+#include <CGAL/Mesh_parameterization/free_border/internal/flip_repair.h>
+#include <CGAL/Mesh_parameterization/internal/mollified_lengths.h>
 #include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
 #include <CGAL/Mesh_parameterization/internal/one_ring.h>
 #include <CGAL/Mesh_parameterization/validity/check_input_mesh.h>
@@ -89,9 +91,12 @@ struct Angle_state
 };
 
 // Corners, optimal angles (the 3D angles, scaled at each interior vertex so that they sum to
-// 2 pi), weights, the loop kept convex. The mesh has been checked (no degenerate face).
+// 2 pi), weights, the loop kept convex. The mesh has been checked; the 3D angles are those of
+// the edge lengths lengthened by `length_offset` (intrinsic mollification), so that a zero-area
+// face has angles in (0, pi) too.
 template <typename TM, typename VPM, typename NP>
-Result set_up_angle_problem(const TM& tm, const VPM& vpm, const NP& np, Angle_problem<TM>& P)
+Result set_up_angle_problem(const TM& tm, const VPM& vpm, const NP& np, Angle_problem<TM>& P,
+                            double length_offset = 0)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -125,7 +130,7 @@ Result set_up_angle_problem(const TM& tm, const VPM& vpm, const NP& np, Angle_pr
     const auto h = P.corner_halfedge[c];
     const int v = get(index, target(h, tm));
     P.corner_vertex[c] = v;
-    P.beta[c] = angle_at(point(target(h, tm)), point(source(h, tm)), point(target(next(h, tm), tm)));
+    P.beta[c] = angle_at(point(target(h, tm)), point(source(h, tm)), point(target(next(h, tm), tm)), length_offset);
     sum[std::size_t(v)] += P.beta[c];
   }
   for(std::size_t c = 0; c < P.corner_count(); ++c)
@@ -133,7 +138,8 @@ Result set_up_angle_problem(const TM& tm, const VPM& vpm, const NP& np, Angle_pr
   P.weight.resize(P.corner_count());
   for(std::size_t c = 0; c < P.corner_count(); ++c) {
     if(!(P.beta[c] > 0) || !(P.beta[c] < std::numbers::pi))
-      return Result(Status::Degenerate_face, "a face has an angle of 0 or pi in floating point");
+      return Result(Status::Degenerate_face, "a face has an angle of 0 or pi in floating point"
+                                             " (mollification_factor 0 or too small)");
     P.weight[c] = double(weight_of(P.beta[c]));
     if(!std::isfinite(P.weight[c]) || !(P.weight[c] > 0))
       return Result(Status::Invalid_option, "the angle weights must be positive and finite");
@@ -256,6 +262,7 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
       r.fail(Status::Invalid_option, "the tolerance must be positive and finite");
       return r;
     }
+    r.mollification_offset = mollification_offset(tm, vpm, mollification_factor(np));
     timer.lap("input checks");
   }
 
@@ -263,7 +270,7 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
   Angle_state S, D;
   {
     Phase_timer timer(r.outcome);
-    if(Result s = set_up_angle_problem(tm, vpm, np, P); !s) {
+    if(Result s = set_up_angle_problem(tm, vpm, np, P, r.mollification_offset); !s) {
       r.fail(s.status(), s.message());
       return r;
     }
@@ -370,6 +377,10 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
                                     std::to_string(r.iterations) + " iterations (tolerance " +
                                     std::to_string(tolerance) + "); the uv are those of the last angles");
   conclude_validity(r);
+  // with repair_flips, a folded map is relaxed towards the triangles of the solved angles
+  repair_flips(tm, uv, np, [&](auto h0, double& x1, double& x2, double& y2) {
+    return angle_triangle(tm, angles, h0, x1, x2, y2);
+  }, r);
   return r;
 }
 

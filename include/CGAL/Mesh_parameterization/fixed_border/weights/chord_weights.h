@@ -23,7 +23,8 @@ namespace Mesh_parameterization {
 /// spring constants proportional to the edge lengths, is the default exponent \f$ e = 1 \f$;
 /// \f$ e = -1 \f$ gives the inverse-length springs of other authors. Positive, so the map is a
 /// bijection onto a convex border; no linear reproduction. Symmetric.
-/// Model of `Weight_policy`.
+/// Model of `Weight_policy` that takes a `length_offset` (intrinsic
+/// mollification, see `barycentric_map()`).
 struct Chord_weights
 {
   static constexpr bool is_symmetric = true;
@@ -34,12 +35,12 @@ struct Chord_weights
   template <typename TriangleMesh, typename VertexPointMap>
   void one_ring_weights(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
                         const TriangleMesh& tm, const VertexPointMap& vpm,
-                        std::vector<double>& weights) const
+                        std::vector<double>& weights, double length_offset = 0) const
   {
     const auto& ring = internal::gather_one_ring(v, tm, vpm);
     weights.resize(ring.size());
     for(std::size_t k = 0; k < ring.size(); ++k)
-      weights[k] = std::pow((ring[k] - ring.center).norm(), exponent);
+      weights[k] = std::pow((ring[k] - ring.center).norm() + length_offset, exponent);
   }
 };
 

@@ -8,7 +8,7 @@
 /// Cotangent weights of the discrete Laplace operator.
 
 #include <CGAL/Mesh_parameterization/concepts.h>
-#include <CGAL/Mesh_parameterization/internal/one_ring.h>
+#include <CGAL/Mesh_parameterization/internal/mollified_lengths.h>
 
 #include <string_view>
 #include <vector>
@@ -22,7 +22,8 @@ namespace Mesh_parameterization {
 /// The map minimizes the Dirichlet energy of the piecewise-linear map. Linear reproduction;
 /// weights are negative where the two opposite angles sum to more than \f$\pi\f$, so the map may
 /// fold (the result counts negative weights); the matrix is always non-singular. Symmetric.
-/// Model of `Weight_policy`.
+/// Model of `Weight_policy` that takes a `length_offset` (intrinsic
+/// mollification, see `barycentric_map()`).
 struct Discrete_harmonic_weights
 {
   static constexpr bool is_symmetric = true;
@@ -31,14 +32,14 @@ struct Discrete_harmonic_weights
   template <typename TriangleMesh, typename VertexPointMap>
   void one_ring_weights(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
                         const TriangleMesh& tm, const VertexPointMap& vpm,
-                        std::vector<double>& weights) const
+                        std::vector<double>& weights, double length_offset = 0) const
   {
     const auto& ring = internal::gather_one_ring(v, tm, vpm);
     weights.resize(ring.size());
     for(std::size_t k = 0; k < ring.size(); ++k) {
       // the faces (n_k, v, n_{k+1}) and (n_{k-1}, v, n_k): angles at n_{k+1} and n_{k-1}
-      weights[k] = internal::cot_at(ring.next(k), ring.center, ring[k]) +
-                   internal::cot_at(ring.prev(k), ring.center, ring[k]);
+      weights[k] = internal::cot_at(ring.next(k), ring.center, ring[k], length_offset) +
+                   internal::cot_at(ring.prev(k), ring.center, ring[k], length_offset);
     }
   }
 };

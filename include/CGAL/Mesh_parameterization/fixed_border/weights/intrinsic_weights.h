@@ -20,12 +20,16 @@ namespace internal {
 // free-border intrinsic map, so that lambda means the same in both.
 template <typename TriangleMesh, typename VertexPointMap>
 void authalic_one_ring_weights(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
-                               const TriangleMesh& tm, const VertexPointMap& vpm, std::vector<double>& weights)
+                               const TriangleMesh& tm, const VertexPointMap& vpm, std::vector<double>& weights,
+                               double length_offset = 0)
 {
-  Wachspress_weights{}.one_ring_weights(v, tm, vpm, weights);
+  Wachspress_weights{}.one_ring_weights(v, tm, vpm, weights, length_offset);
   const auto& ring = gather_one_ring(v, tm, vpm);
   double mean_r2 = 0;
-  for(std::size_t k = 0; k < ring.size(); ++k) mean_r2 += (ring[k] - ring.center).squaredNorm();
+  for(std::size_t k = 0; k < ring.size(); ++k) {
+    const double r = (ring[k] - ring.center).norm() + length_offset;
+    mean_r2 += length_offset == 0 ? (ring[k] - ring.center).squaredNorm() : r * r;
+  }
   mean_r2 /= double(ring.size());
   for(double& w : weights) w *= mean_r2;
 }
@@ -42,7 +46,8 @@ void authalic_one_ring_weights(typename boost::graph_traits<TriangleMesh>::verte
 /// The two kinds of weights differ by the dimension of a squared length; so that `lambda` means
 /// the same on every mesh and at every scale, the authalic weights of a vertex are multiplied by
 /// the mean squared length of its edges (a factor per row, which leaves the pure authalic map
-/// unchanged). Not symmetric unless `lambda = 1`. Model of `Weight_policy`.
+/// unchanged). Not symmetric unless `lambda = 1`. Model of `Weight_policy` that takes a
+/// `length_offset` (intrinsic mollification, see `barycentric_map()`).
 struct Intrinsic_weights
 {
   double lambda = 0.5; ///< weight of the conformal energy, in [0, 1]
@@ -53,11 +58,11 @@ struct Intrinsic_weights
   template <typename TriangleMesh, typename VertexPointMap>
   void one_ring_weights(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
                         const TriangleMesh& tm, const VertexPointMap& vpm,
-                        std::vector<double>& weights) const
+                        std::vector<double>& weights, double length_offset = 0) const
   {
     thread_local std::vector<double> chi;
-    Discrete_harmonic_weights{}.one_ring_weights(v, tm, vpm, weights);
-    internal::authalic_one_ring_weights(v, tm, vpm, chi);
+    Discrete_harmonic_weights{}.one_ring_weights(v, tm, vpm, weights, length_offset);
+    internal::authalic_one_ring_weights(v, tm, vpm, chi, length_offset);
     for(std::size_t k = 0; k < weights.size(); ++k) weights[k] = lambda * weights[k] + (1 - lambda) * chi[k];
   }
 };

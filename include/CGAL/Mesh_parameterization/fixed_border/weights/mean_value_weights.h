@@ -8,7 +8,7 @@
 /// Floater's mean value coordinates.
 
 #include <CGAL/Mesh_parameterization/concepts.h>
-#include <CGAL/Mesh_parameterization/internal/one_ring.h>
+#include <CGAL/Mesh_parameterization/internal/mollified_lengths.h>
 
 #include <string_view>
 #include <vector>
@@ -21,7 +21,8 @@ namespace Mesh_parameterization {
 /// \f$ w_{ij} = (\tan(\alpha_{ij}/2) + \tan(\beta_{ji}/2)) / r_{ij} \f$, with the two angles at
 /// the vertex \f$ i \f$ on either side of the edge \f$ ij \f$. Always positive, so the map is a
 /// bijection onto a convex border, and linear reproduction: the package's default weights.
-/// Not symmetric. Model of `Weight_policy`.
+/// Not symmetric. Model of `Weight_policy` that takes a `length_offset` (intrinsic mollification,
+/// see `barycentric_map()`).
 struct Mean_value_weights
 {
   static constexpr bool is_symmetric = false;
@@ -30,7 +31,7 @@ struct Mean_value_weights
   template <typename TriangleMesh, typename VertexPointMap>
   void one_ring_weights(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
                         const TriangleMesh& tm, const VertexPointMap& vpm,
-                        std::vector<double>& weights) const
+                        std::vector<double>& weights, double length_offset = 0) const
   {
     const auto& ring = internal::gather_one_ring(v, tm, vpm);
     const std::size_t d = ring.size();
@@ -38,10 +39,10 @@ struct Mean_value_weights
     thread_local std::vector<double> tan_half;
     tan_half.resize(d);
     for(std::size_t k = 0; k < d; ++k)
-      tan_half[k] = internal::tan_half_angle_at(ring.center, ring[k], ring.next(k));
+      tan_half[k] = internal::tan_half_angle_at(ring.center, ring[k], ring.next(k), length_offset);
     weights.resize(d);
     for(std::size_t k = 0; k < d; ++k)
-      weights[k] = (tan_half[k] + tan_half[(k + d - 1) % d]) / (ring[k] - ring.center).norm();
+      weights[k] = (tan_half[k] + tan_half[(k + d - 1) % d]) / ((ring[k] - ring.center).norm() + length_offset);
   }
 };
 

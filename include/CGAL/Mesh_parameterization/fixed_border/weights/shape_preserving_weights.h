@@ -8,7 +8,7 @@
 /// Floater's shape-preserving weights.
 
 #include <CGAL/Mesh_parameterization/concepts.h>
-#include <CGAL/Mesh_parameterization/internal/one_ring.h>
+#include <CGAL/Mesh_parameterization/internal/mollified_lengths.h>
 
 #include <cmath>
 #include <numbers>
@@ -26,7 +26,8 @@ namespace Mesh_parameterization {
 /// coordinates of the vertex in the triangle \f$ (q_k, q_l, q_{l+1}) \f$ are averaged over all
 /// \f$ k \f$. Positive (bijection onto a convex border) and linear reproduction. Where a scaled
 /// angle is \f$\pi\f$ or more, the neighbours on its sides have no such triangle and are left out
-/// of the average. Not symmetric. Model of `Weight_policy`.
+/// of the average. Not symmetric. Model of `Weight_policy` that takes a `length_offset`
+/// (intrinsic mollification, see `barycentric_map()`).
 struct Shape_preserving_weights
 {
   static constexpr bool is_symmetric = false;
@@ -35,7 +36,7 @@ struct Shape_preserving_weights
   template <typename TriangleMesh, typename VertexPointMap>
   void one_ring_weights(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
                         const TriangleMesh& tm, const VertexPointMap& vpm,
-                        std::vector<double>& weights) const
+                        std::vector<double>& weights, double length_offset = 0) const
   {
     const auto& ring = internal::gather_one_ring(v, tm, vpm);
     const std::size_t d = ring.size();
@@ -45,11 +46,11 @@ struct Shape_preserving_weights
     qy.resize(d);
     phi[0] = 0;
     for(std::size_t k = 0; k < d; ++k)
-      phi[k + 1] = phi[k] + internal::angle_at(ring.center, ring[k], ring.next(k));
+      phi[k + 1] = phi[k] + internal::angle_at(ring.center, ring[k], ring.next(k), length_offset);
     const double scale = 2 * std::numbers::pi / phi[d];
     for(std::size_t k = 0; k <= d; ++k) phi[k] *= scale;
     for(std::size_t k = 0; k < d; ++k) {
-      const double r = (ring[k] - ring.center).norm();
+      const double r = (ring[k] - ring.center).norm() + length_offset;
       qx[k] = r * std::cos(phi[k]);
       qy[k] = r * std::sin(phi[k]);
     }

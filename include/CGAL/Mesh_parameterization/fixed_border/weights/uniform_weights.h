@@ -20,7 +20,7 @@ namespace Mesh_parameterization {
 /// Tutte's weights (Tutte 1963; course §3.3): every neighbour has weight 1, i.e. springs of equal
 /// stiffness. Positive, so the map is a bijection onto a convex border; no linear reproduction;
 /// ignores the geometry. Symmetric: solved as a symmetric positive definite system.
-/// Model of `Weight_policy`.
+/// Model of `Weight_policy` (its `length_offset` is ignored).
 struct Uniform_weights
 {
   static constexpr bool is_symmetric = true;
@@ -29,7 +29,7 @@ struct Uniform_weights
   template <typename TriangleMesh, typename VertexPointMap>
   void one_ring_weights(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
                         const TriangleMesh& tm, const VertexPointMap&,
-                        std::vector<double>& weights) const
+                        std::vector<double>& weights, double /*length_offset*/ = 0) const
   {
     weights.clear();
     for([[maybe_unused]] auto h : CGAL::halfedges_around_target(halfedge(v, tm), tm))

@@ -8,7 +8,7 @@
 /// Wachspress coordinates.
 
 #include <CGAL/Mesh_parameterization/concepts.h>
-#include <CGAL/Mesh_parameterization/internal/one_ring.h>
+#include <CGAL/Mesh_parameterization/internal/mollified_lengths.h>
 
 #include <string_view>
 #include <vector>
@@ -22,7 +22,8 @@ namespace Mesh_parameterization {
 /// neighbour \f$ j \f$ between the edge \f$ ji \f$ and the neighbour's other edges. Linear
 /// reproduction; weights may be negative (the map may fold) and their sum may vanish, making the
 /// system undefined (course Fig. 3.4): `barycentric_map` then returns
-/// `Status::Vanishing_weight_sum`. Not symmetric. Model of `Weight_policy`.
+/// `Status::Vanishing_weight_sum`. Not symmetric. Model of `Weight_policy` that takes a
+/// `length_offset` (intrinsic mollification, see `barycentric_map()`).
 struct Wachspress_weights
 {
   static constexpr bool is_symmetric = false;
@@ -31,14 +32,15 @@ struct Wachspress_weights
   template <typename TriangleMesh, typename VertexPointMap>
   void one_ring_weights(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
                         const TriangleMesh& tm, const VertexPointMap& vpm,
-                        std::vector<double>& weights) const
+                        std::vector<double>& weights, double length_offset = 0) const
   {
     const auto& ring = internal::gather_one_ring(v, tm, vpm);
     weights.resize(ring.size());
     for(std::size_t k = 0; k < ring.size(); ++k) {
-      const double r2 = (ring[k] - ring.center).squaredNorm();
-      weights[k] = (internal::cot_at(ring[k], ring.center, ring.next(k)) +
-                    internal::cot_at(ring[k], ring.center, ring.prev(k))) / r2;
+      const double r = (ring[k] - ring.center).norm() + length_offset;
+      const double r2 = length_offset == 0 ? (ring[k] - ring.center).squaredNorm() : r * r;
+      weights[k] = (internal::cot_at(ring[k], ring.center, ring.next(k), length_offset) +
+                    internal::cot_at(ring[k], ring.center, ring.prev(k), length_offset)) / r2;
     }
   }
 };

@@ -12,9 +12,11 @@
 // when the solver can factor that.
 
 #include <CGAL/Mesh_parameterization/border/border_loops.h>
+#include <CGAL/Mesh_parameterization/internal/mollified_lengths.h>
 #include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
 #include <CGAL/Mesh_parameterization/internal/one_ring.h>
 #include <CGAL/Mesh_parameterization/metrics/face_jacobian.h>
+#include <CGAL/Mesh_parameterization/metrics/quality_verdict.h>
 #include <CGAL/Mesh_parameterization/concepts.h>
 #include <CGAL/Mesh_parameterization/parameters.h>
 #include <CGAL/Mesh_parameterization/result.h>
@@ -356,10 +358,12 @@ void add_border_area_term(const TM& tm, const HalfedgeOffsets& offsets, double s
 }
 
 // Adds scale times the cotangent Laplacian to the u and to the v unknowns: the Dirichlet
-// energy 1/2 (u^T L u + v^T L v) = 1/2 int |grad u|^2 + |grad v|^2, with L_ij = -(cot a + cot b)/2.
+// energy 1/2 (u^T L u + v^T L v) = 1/2 int |grad u|^2 + |grad v|^2, with L_ij = -(cot a + cot b)/2,
+// the cotangents of the edge lengths lengthened by `length_offset` (intrinsic mollification).
 template <typename TM, typename VPM, typename VertexIndex, typename HalfedgeOffsets>
 bool add_dirichlet_energy(const TM& tm, const VPM& vpm, const VertexIndex& index,
-                          const HalfedgeOffsets& offsets, double scale, Block_system<TM>& S)
+                          const HalfedgeOffsets& offsets, double scale, Block_system<TM>& S,
+                          double length_offset = 0)
 {
   for(auto f : faces(tm)) {
     const auto h0 = halfedge(f, tm);
@@ -371,7 +375,8 @@ bool add_dirichlet_energy(const TM& tm, const VPM& vpm, const VertexIndex& index
     }
     for(int k = 0; k < 3; ++k) {
       // the edge hs[k], from p[k] to p[k+1], and the angle opposite it, at p[k+2]
-      const double w = 0.5 * scale * cot_at(p[std::size_t((k + 2) % 3)], p[std::size_t(k)], p[std::size_t((k + 1) % 3)]);
+      const double w =
+        0.5 * scale * cot_at(p[std::size_t((k + 2) % 3)], p[std::size_t(k)], p[std::size_t((k + 1) % 3)], length_offset);
       if(!std::isfinite(w)) return false; // -L_ij gets cot / 2 from each face
       const auto h = hs[std::size_t(k)];
       const int s = get(index, source(h, tm)), t = get(index, target(h, tm));
@@ -390,8 +395,8 @@ bool add_dirichlet_energy(const TM& tm, const VPM& vpm, const VertexIndex& index
 }
 
 // Solves the linear system of a free-border method over all the vertices with pins, on a mesh
-// already checked: pattern, `fill(S, index, offsets, vpm)` (which adds the energy and returns a
-// failed Result if it cannot), pins, one factorization, uv, validity. `conformal`: the energy
+// already checked: pattern, `fill(S, index, offsets, vpm, length_offset)` (which adds the energy
+// and returns a failed Result if it cannot; length_offset is r.mollification_offset), pins, one factorization, uv, validity. `conformal`: the energy
 // is symmetric with conformal 2x2 blocks (see Block_system), so that with a
 // `Hermitian_solver_traits` solver it is assembled and solved in Hermitian form; otherwise the
 // real 2n x 2n system, symmetric or not. The status, figures and timings go to `r` (a Result or
@@ -427,7 +432,7 @@ void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool conformal, F
   else build_block_pattern(tm, index, offsets, S);
   std::vector<std::pair<int, std::array<double, 2>>> pins;
   if(Result p = read_pins(tm, vpm, index, np, pins); !p) { r.fail(p.status(), p.message()); return; }
-  if(Result f = fill(S, index, offsets, vpm); !f) { r.fail(f.status(), f.message()); return; }
+  if(Result f = fill(S, index, offsets, vpm, r.mollification_offset); !f) { r.fail(f.status(), f.message()); return; }
   auto factorization_failed = [&] { r.fail(Status::Solver_failure, "the factorization failed (" + r.solver + ")"); };
   auto solve_failed = [&] {
     r.fail(Status::Solver_failure, "the solve failed or gave non-finite values (" + r.solver + ")");
@@ -467,12 +472,13 @@ void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool conformal, F
   timer.lap("solve");
   for(std::size_t i = 0; i < S.vertices.size(); ++i)
     put(uv, S.vertices[i], Uv_point(X(Eigen::Index(2 * i), 0), X(Eigen::Index(2 * i + 1), 0)));
+  record_quality(r, tm, uv, np);
   record_validity(r, tm, uv, np);
   if(r.validity) timer.lap("validity");
 }
 
 // The run of a free-border method whose uv minimize (or solve) one linear system: input
-// checks, then solve_pinned_system().
+// checks, the offset of intrinsic mollification, then solve_pinned_system().
 template <typename TM, typename UvMap, typename NP, typename Fill>
 Result free_border_solve(const TM& tm, UvMap uv, const NP& np, std::string method, bool conformal, Fill fill)
 {
@@ -482,6 +488,10 @@ Result free_border_solve(const TM& tm, UvMap uv, const NP& np, std::string metho
     Phase_timer timer(r.outcome);
     if(Outcome c = check_input_mesh(tm, Topology_requirement::Has_border, np); !c)
       return r.fail(c.status(), c.message());
+    r.mollification_offset = mollification_offset(
+      tm, CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                             get_const_property_map(CGAL::vertex_point, tm)),
+      mollification_factor(np));
     timer.lap("input checks");
   }
   solve_pinned_system(tm, uv, np, conformal, fill, r);

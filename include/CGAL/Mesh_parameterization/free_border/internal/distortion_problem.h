@@ -10,6 +10,7 @@
 // the vertex relaxation and the levels of the multiresolution hierarchy share it.
 
 #include <CGAL/Mesh_parameterization/free_border/internal/face_energy.h>
+#include <CGAL/Mesh_parameterization/internal/mollified_lengths.h>
 #include <CGAL/Mesh_parameterization/internal/parallel_chunks.h>
 
 #include <Eigen/Core>
@@ -39,20 +40,13 @@ struct Distortion_problem
   std::vector<int> vertex_face_offsets, vertex_faces; // the faces of vertex i (CSR)
 };
 
-// false when a triangle has zero 3D area or the border is not made of loops
-inline bool make_distortion_problem(const std::vector<std::array<double, 3>>& points,
-                                    const std::vector<std::array<int, 3>>& triangles, Distortion_problem& P)
+// The rest of a problem whose vertex count, triangles and frames are set: the area, the faces
+// of each vertex and the border loops; false when the border is not made of loops.
+inline bool finish_distortion_problem(Distortion_problem& P)
 {
-  P = Distortion_problem();
-  P.vertices = points.size();
-  P.triangles = triangles;
-  P.frames.resize(triangles.size());
-  for(std::size_t f = 0; f < triangles.size(); ++f) {
-    const auto& t = triangles[f];
-    if(!make_face_frame(points[std::size_t(t[0])], points[std::size_t(t[1])], points[std::size_t(t[2])], P.frames[f]))
-      return false;
-    P.area += P.frames[f].area;
-  }
+  const auto& triangles = P.triangles;
+  P.area = 0;
+  for(const Face_frame& F : P.frames) P.area += F.area;
   P.vertex_face_offsets.assign(P.vertices + 1, 0);
   for(const auto& t : triangles)
     for(int c : t) ++P.vertex_face_offsets[std::size_t(c) + 1];
@@ -90,6 +84,28 @@ inline bool make_distortion_problem(const std::vector<std::array<double, 3>>& po
     P.border_loops.push_back(std::move(loop));
   }
   return true;
+}
+
+// The problem of the mesh (points, triangles), each face's frame that of its edge lengths
+// lengthened by `length_offset` (intrinsic mollification; with 0, of the points); false when a
+// triangle has zero area or the border is not made of loops.
+inline bool make_distortion_problem(const std::vector<std::array<double, 3>>& points,
+                                    const std::vector<std::array<int, 3>>& triangles, Distortion_problem& P,
+                                    double length_offset = 0)
+{
+  P = Distortion_problem();
+  P.vertices = points.size();
+  P.triangles = triangles;
+  P.frames.resize(triangles.size());
+  for(std::size_t f = 0; f < triangles.size(); ++f) {
+    const auto& t = triangles[f];
+    double x1, x2, y2;
+    if(!local_frame(points[std::size_t(t[0])], points[std::size_t(t[1])], points[std::size_t(t[2])], length_offset,
+                    x1, x2, y2))
+      return false;
+    set_face_frame(x1, x2, y2, P.frames[f]);
+  }
+  return finish_distortion_problem(P);
 }
 
 inline Face_uv face_uv(const Eigen::VectorXd& x, const std::array<int, 3>& t)

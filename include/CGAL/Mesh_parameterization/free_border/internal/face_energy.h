@@ -36,17 +36,23 @@ struct Face_frame
   double area = 0;
 };
 
+// The frame of the reference triangle (0, 0), (x1, 0), (x2, y2), x1 > 0 and y2 > 0.
+inline void set_face_frame(double x1, double x2, double y2, Face_frame& F)
+{
+  // J = [q1 - q0, q2 - q0] P^-1 with P = [[x1, x2], [0, y2]]: g_1, g_2 are the rows of P^-1
+  F.g[1] = Eigen::Vector2d(1 / x1, -x2 / (x1 * y2));
+  F.g[2] = Eigen::Vector2d(0, 1 / y2);
+  F.g[0] = -F.g[1] - F.g[2];
+  F.area = 0.5 * x1 * y2;
+}
+
 // false for a face of zero 3D area
 inline bool make_face_frame(const std::array<double, 3>& p0, const std::array<double, 3>& p1,
                             const std::array<double, 3>& p2, Face_frame& F)
 {
   double x1, x2, y2;
   if(!local_frame(p0, p1, p2, x1, x2, y2)) return false;
-  // J = [q1 - q0, q2 - q0] P^-1 with P = [[x1, x2], [0, y2]]: g_1, g_2 are the rows of P^-1
-  F.g[1] = Eigen::Vector2d(1 / x1, -x2 / (x1 * y2));
-  F.g[2] = Eigen::Vector2d(0, 1 / y2);
-  F.g[0] = -F.g[1] - F.g[2];
-  F.area = 0.5 * x1 * y2;
+  set_face_frame(x1, x2, y2, F);
   return true;
 }
 
