@@ -41,11 +41,6 @@ target_compile_definitions(non_linear_benchmark PRIVATE
 
 # The projected Newton steps of minimize_distortion() against the exact curvature of the energy
 # along them (results.md); CGAL and Eigen only.
-add_executable(degenerate_study degenerate_study.cpp)
-target_link_libraries(degenerate_study PRIVATE CGAL::Mesh_parameterization)
-target_compile_definitions(degenerate_study PRIVATE
-  MP_SHARED_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
-
 add_executable(newton_curvature_study newton_curvature_study.cpp)
 target_link_libraries(newton_curvature_study PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(newton_curvature_study PRIVATE
@@ -130,4 +125,11 @@ target_compile_definitions(supernodal_study PRIVATE
 add_executable(kernel_rule_benchmark kernel_rule_benchmark.cpp)
 target_link_libraries(kernel_rule_benchmark PRIVATE CGAL::Mesh_parameterization mp_benchmark_suitesparse)
 target_compile_definitions(kernel_rule_benchmark PRIVATE
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
+
+# Meshes with degenerate triangles: every method with mollified lengths, the collapse barrier
+# and repair_flips on camel_69k (cut), camelhead, face.obj and mannequin-devil (results.md).
+add_executable(degenerate_study degenerate_study.cpp)
+target_link_libraries(degenerate_study PRIVATE CGAL::Mesh_parameterization)
+target_compile_definitions(degenerate_study PRIVATE
   MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")

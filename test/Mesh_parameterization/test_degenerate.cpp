@@ -13,6 +13,7 @@
 #include <CGAL/Mesh_parameterization/fixed_border.h>
 #include <CGAL/Mesh_parameterization/free_border.h>
 #include <CGAL/Mesh_parameterization/free_border/minimize_distortion.h>
+#include <CGAL/Mesh_parameterization/free_border/multiresolution.h>
 #include <CGAL/Mesh_parameterization/internal/mollified_lengths.h>
 #include <CGAL/Mesh_parameterization/metrics/quality_verdict.h>
 
@@ -209,7 +210,7 @@ BOOST_AUTO_TEST_CASE(zero_area_faces_are_refused_without_mollification)
   BOOST_TEST(MP::abf_plus_plus(m, uv, off).status() == MP::Status::Degenerate_face);
   BOOST_TEST(MP::abf(m, uv, off).status() == MP::Status::Degenerate_face);
   // multiresolution does not mollify its coarse levels
-  BOOST_TEST(MP::minimize_distortion(m, uv, MP::Mips_energy{}, MP::parameters::multiresolution(true)).status() ==
+  BOOST_TEST(MP::minimize_distortion(m, uv, MP::Mips_energy{}, MP::parameters::multiresolution(MP::Multiresolution{})).status() ==
              MP::Status::Degenerate_face);
   for(auto v : vertices(m)) BOOST_TEST(get(uv, v) == Point_2(0, 0));
   // a user's policy is fine where no face has zero area

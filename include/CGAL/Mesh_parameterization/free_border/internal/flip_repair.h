@@ -132,7 +132,7 @@ void repair_flips(const TM& tm, UvMap uv, const NP& np, const Target& target_tri
 
     Minimization_options options;
     options.maximum_iterations = flip_repair_iterations;
-    auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_solver{});
+    auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_symmetric_solver{});
     const Minimization_outcome out = newton_minimize(Mips_energy{}, P, x, options, solver);
     if(!x.allFinite() || !std::isfinite(out.energy)) return cannot("the relaxation gave non-finite uv");
     for(std::size_t i = 0; i < P.vertices; ++i)
