@@ -124,7 +124,8 @@ void check_no_collapse(const Mesh& m, Uv uv, std::size_t iterations = 200)
     BOOST_TEST_CONTEXT(r.method)
     {
       BOOST_TEST_MESSAGE(r.method << ": " << r.status() << ", " << r.iterations << " iterations, largest stretch "
-                                  << r.quality->largest_stretch);
+                                  << (r.quality ? r.quality->largest_stretch : -1.));
+      BOOST_TEST_REQUIRE(r.quality.has_value(), r.message());
       BOOST_TEST((r.status() == MP::Status::Success || r.status() == MP::Status::Not_converged), r.message());
       BOOST_TEST(r.is_bijective());
       BOOST_TEST(r.quality->faces_above_stretch_bound == 0u);
@@ -397,7 +398,8 @@ BOOST_AUTO_TEST_CASE(camel_cut_into_a_disk, *boost::unit_test::precondition(shar
   check_repaired(MP::abf_plus_plus(seam, uv, MP::parameters::repair_flips(true)));
   const auto few = MP::parameters::maximum_iterations(5);
   auto check_non_linear = [&](const MP::Distortion_result& r) {
-    BOOST_TEST_MESSAGE(r.method << ": " << r.status() << ", largest stretch " << r.quality->largest_stretch);
+    BOOST_TEST_MESSAGE(r.method << ": " << r.status() << ": " << r.message() << ", largest stretch "
+                                << (r.quality ? r.quality->largest_stretch : -1.));
     BOOST_TEST((r.status() == MP::Status::Success || r.status() == MP::Status::Not_converged), r.method);
     BOOST_TEST(r.is_bijective(), r.method);
   };

@@ -327,9 +327,9 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   }
   if(not_positive > 0)
     return fail(start_from_uv ? Status::Invalid_option : Status::Solver_failure,
-      "the start is not locally injective: " + std::to_string(not_positive) +
-        " faces are flipped or degenerate in uv");
-  x *= std::sqrt(P.area / uv_area);
+                start_from_uv ? "the start is not locally injective: " + std::to_string(not_positive) +
+                                  " faces are flipped or degenerate in uv (or too small for double precision)"
+                              : internal::start_failure_message(not_positive));
   // the callback sees the iterate in uv (the optimizers keep x current when they call it); the
   // coarse levels of the multiresolution have other vertex sets, so there it only gets energies
   options.callback = [&](std::size_t k, double e) {

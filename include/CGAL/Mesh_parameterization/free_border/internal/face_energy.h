@@ -60,10 +60,14 @@ using Face_uv = std::array<Eigen::Vector2d, 3>;
 
 inline Eigen::Matrix2d face_jacobian_matrix(const Face_frame& F, const Face_uv& q)
 {
-  // written out: Eigen's sum of three outer products was a call of its own, 3% of the assembly
+  // written out: Eigen's sum of three outer products was a call of its own, 3% of the assembly;
+  // from the edge vectors (g_0 = -g_1 - g_2), not the corners: a face far smaller than its
+  // distance to the origin (a strongly compressed start) keeps its shape instead of cancelling
   Eigen::Matrix2d J;
-  for(int a = 0; a < 2; ++a)
-    for(int c = 0; c < 2; ++c) J(a, c) = q[0][a] * F.g[0][c] + q[1][a] * F.g[1][c] + q[2][a] * F.g[2][c];
+  for(int a = 0; a < 2; ++a) {
+    const double d1 = q[1][a] - q[0][a], d2 = q[2][a] - q[0][a];
+    for(int c = 0; c < 2; ++c) J(a, c) = d1 * F.g[1][c] + d2 * F.g[2][c];
+  }
   return J;
 }
 
@@ -85,7 +89,10 @@ inline Rotation_svd rotation_svd(const Eigen::Matrix2d& J)
   const double g = 0.5 * (J(0, 0) - J(1, 1)), h = 0.5 * (J(1, 0) + J(0, 1));
   const double q = std::sqrt(e * e + f * f), r = std::sqrt(g * g + h * h); // q > r: det J = q^2 - r^2 > 0
   const double inverse_q = 1 / q, inverse_r = r > 0 ? 1 / r : 0.;
-  return {q + r, q - r, e * inverse_q, f * inverse_q, r > 0 ? g * inverse_r : 1., h * inverse_r};
+  // s2 = det J / s1 rather than q - r, which cancels to 0 or below on a sliver (s2 / s1 near the
+  // round-off) whose det J is still positive: the energies then stay finite wherever the face is
+  // counterclockwise
+  return {q + r, J.determinant() / (q + r), e * inverse_q, f * inverse_q, r > 0 ? g * inverse_r : 1., h * inverse_r};
 }
 
 // |T| f of a face; +infinity when its uv triangle is degenerate or flipped, so that no line
@@ -96,7 +103,7 @@ double face_energy(const Energy& energy, const Face_frame& F, const Face_uv& q)
   const Eigen::Matrix2d J = face_jacobian_matrix(F, q);
   if(!(J.determinant() > 0)) return std::numeric_limits<double>::infinity();
   const auto s = singular_values_2x2(J);
-  const double v = F.area * energy.value(s[0], s[1]);
+  const double v = F.area * energy.value(s[0], J.determinant() / s[0]); // s2 as in rotation_svd()
   return std::isfinite(v) ? v : std::numeric_limits<double>::infinity();
 }
 

@@ -38,8 +38,10 @@ Result barycentric_start(const TM& tm, UvMap uv, const VPM& vpm, double mollific
 }
 
 // Reads the uv of the vertices of P (vertex i is vertex_of[i]) into x, mirrored if most of the
-// uv area is clockwise; returns the number of faces that are not strictly counterclockwise
-// then, and their total signed area in `uv_area`.
+// uv area is clockwise and scaled to the area of P; returns the number of faces whose Jacobian
+// then has no positive determinant (flipped, degenerate, or too small for double precision: a
+// face whose corners are a few units in the last place apart, which the scaling may merge; the
+// energies are infinite on them), and the uv area before the scaling in `uv_area`.
 template <typename UvMap, typename Vertices>
 std::size_t read_start(const Distortion_problem& P, const UvMap& uv, const Vertices& vertex_of, Eigen::VectorXd& x,
                        double& uv_area)
@@ -51,20 +53,29 @@ std::size_t read_start(const Distortion_problem& P, const UvMap& uv, const Verti
     x[Eigen::Index(2 * i + 1)] = CGAL::to_double(q.y());
   }
   uv_area = 0;
-  std::size_t positive = 0, negative = 0;
   for(const auto& t : P.triangles) {
     const Face_uv q = face_uv(x, t);
-    const double a = 0.5 * ((q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x());
-    uv_area += a;
-    positive += a > 0;
-    negative += a < 0;
+    uv_area += 0.5 * ((q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x());
   }
   if(uv_area < 0) {
     for(std::size_t i = 0; i < P.vertices; ++i) x[Eigen::Index(2 * i + 1)] = -x[Eigen::Index(2 * i + 1)];
-    std::swap(positive, negative);
     uv_area = -uv_area;
   }
-  return P.triangles.size() - positive;
+  if(!(uv_area > 0) || !std::isfinite(uv_area)) return P.triangles.size();
+  x *= std::sqrt(P.area / uv_area);
+  std::size_t not_positive = 0;
+  for(std::size_t f = 0; f < P.triangles.size(); ++f)
+    not_positive += !(face_jacobian_matrix(P.frames[f], face_uv(x, P.triangles[f])).determinant() > 0);
+  return not_positive;
+}
+
+// Why neither the mean-value nor Tutte's map could start a flip-free optimizer.
+inline std::string start_failure_message(std::size_t bad)
+{
+  return "no flip-free start: " + std::to_string(bad) +
+         " faces are flipped, degenerate or too small for double precision in the mean-value and Tutte "
+         "maps onto a circle (a cut that leaves long parts of the mesh, which those maps compress "
+         "exponentially; cut further, e.g. distortion_driven_cut(), or give a start)";
 }
 
 // The whole start for a disk: the mean-value map, or Tutte's when some face is not
@@ -79,13 +90,9 @@ Result flip_free_start(const TM& tm, UvMap uv, const VPM& vpm, double mollificat
   for(const bool uniform : {false, true}) {
     if(Result s = barycentric_start(tm, uv, vpm, mollification_factor, uniform); !s) return s;
     bad = read_start(P, uv, vertex_of, x, uv_area);
-    if(bad == 0) {
-      x *= std::sqrt(P.area / uv_area);
-      return Result();
-    }
+    if(bad == 0) return Result();
   }
-  return Result(Status::Solver_failure, "no flip-free start: " + std::to_string(bad) +
-                                          " faces are flipped or degenerate in the mean-value and Tutte maps");
+  return Result(Status::Solver_failure, start_failure_message(bad));
 }
 
 } // namespace internal
