@@ -233,6 +233,7 @@ public:
 
   /// \name Figures
   /// @{
+
   /// name of the sparse solver that was used (empty if none ran)
   std::string solver;
   /// name of the method (e.g. `"barycentric map, mean value weights"`)

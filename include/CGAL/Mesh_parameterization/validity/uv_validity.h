@@ -47,8 +47,11 @@ enum class Validity_check {
 template <typename TriangleMesh>
 struct Uv_validity
 {
+  /// the vertex type of `TriangleMesh`
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  /// the halfedge type of `TriangleMesh`
   using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+  /// the face type of `TriangleMesh`
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
 
   /// the orientation a uv face must have not to be flipped: the requested one, else that of
@@ -558,6 +561,18 @@ Uv_validity<TriangleMesh> check_uv_validity(const TriangleMesh& tm, const UvMap&
   if(no_bad_face && result.border_intersections.empty() && internal::is_one_simple_cycle(border)) return result;
   internal::find_overlapping_faces(context, all_sides, max_overlaps, result);
   return result;
+}
+
+/// \ingroup PkgMeshParameterizationValidity
+/// `true` if the uv map has no flipped face, no degenerate face and no vertex around which it
+/// folds (`check_uv_validity()` with `Validity_check::local`).
+template <Triangle_face_graph TriangleMesh, typename UvMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+  requires Readable_uv_map<UvMap, TriangleMesh>
+bool is_locally_injective(const TriangleMesh& tm, const UvMap& uv,
+                          const NamedParameters& np = CGAL::parameters::default_values())
+{
+  return check_uv_validity(tm, uv, internal::with_parameter<internal_np::check_validity_t>(np, Validity_check::local)).is_locally_injective();
 }
 
 /// \ingroup PkgMeshParameterizationValidity
