@@ -362,7 +362,9 @@ BOOST_AUTO_TEST_CASE(no_face_collapses_on_camelhead, *boost::unit_test::precondi
 // camel_69k.off: closed, genus 1, 4 faces of nearly zero area and 868 slivers, cut into a disk
 // (cut_graph(), Seam_mesh). Every method gives finite uv and an honest status; the mean-value map
 // and the non-linear methods are bijective (these stopped after a few iterations: not
-// converged, honestly), and so are LSCM and ABF++ with repair_flips.
+// converged, honestly), and so are LSCM and ABF++ with repair_flips. The mean-value map of this
+// cut compresses parts of the camel to faces whose corners are a few units in the last place
+// apart: the non-linear methods and the repair start from Tutte's map then.
 BOOST_AUTO_TEST_CASE(camel_cut_into_a_disk, *boost::unit_test::precondition(shared_set_present{}))
 {
   using Seam_edges = Mesh::Property_map<Mesh::Edge_index, bool>;
@@ -388,6 +390,8 @@ BOOST_AUTO_TEST_CASE(camel_cut_into_a_disk, *boost::unit_test::precondition(shar
     BOOST_TEST(all_uv_finite(seam, uv), r.method);
   };
   check_honest(MP::lscm(seam, uv));
+  check_honest(MP::discrete_conformal_map(seam, uv));
+  check_honest(MP::spectral_conformal_map(seam, uv));
   check_honest(MP::abf_plus_plus(seam, uv));
   auto check_repaired = [&](const MP::Result& r) {
     BOOST_TEST_MESSAGE(r.method << ": " << r.status() << ": " << r.message());
