@@ -163,19 +163,25 @@ BOOST_AUTO_TEST_CASE(converges_on_the_open_disks)
   // linearly, slowly where that curvature is large (mannequin-devil.off, needles of 0.026
   // degrees: 33 steps; three_peaks.off: 12); the Newton steps near the solution bring both to
   // 10 or less.
+  // The ABF energy below is that of the 3D angles: both methods see the lengths as they are (no
+  // open disk here has a zero-area face). With the default mollification the needles' targets
+  // are the angles of the lengthened edges, and on mannequin-devil.off ABF++'s energy of the 3D
+  // angles is then above LSCM's (results.md, degenerate triangles).
+  const auto unmollified = MP::parameters::mollification_factor(0.);
   for(const std::string& file : files) {
     BOOST_TEST_CONTEXT(file)
     {
       Mesh m = read_mesh(file);
       BOOST_REQUIRE(num_faces(m) > 0u);
       Uv uv = fresh_uv(m), lscm_uv = fresh_uv(m, "v:lscm");
-      const MP::Angle_space_result r = MP::abf_plus_plus(m, uv, MP::parameters::check_validity(MP::Validity_check::local));
+      const MP::Angle_space_result r =
+        MP::abf_plus_plus(m, uv, unmollified.check_validity(MP::Validity_check::local));
       check_converged(r);
       BOOST_TEST(r.iterations <= 10u);
       BOOST_TEST(r.iterations >= 1u);
       BOOST_TEST(r.newton_steps <= r.iterations);
       if(r.iterations >= 4) BOOST_TEST(r.newton_steps >= 1u); // the last steps start below the switch
-      BOOST_REQUIRE(MP::lscm(m, lscm_uv, MP::parameters::check_validity(MP::Validity_check::none)));
+      BOOST_REQUIRE(MP::lscm(m, lscm_uv, unmollified.check_validity(MP::Validity_check::none)));
       const double abf = abf_energy(m, uv), lscm = abf_energy(m, lscm_uv);
       BOOST_TEST_MESSAGE(file << ": " << r.iterations << " iterations, ABF energy " << abf << " (LSCM " << lscm << ")");
       BOOST_TEST(abf <= lscm);
