@@ -505,7 +505,8 @@ BOOST_AUTO_TEST_CASE(evaluate_layouts_of_other_tools)
 }
 
 // The shared meshes of each class: an open disk, a multi-boundary mesh, a closed one and the
-// broken ones all get an exit code of their class, with outputs that parse when computed.
+// broken ones all get an exit code of their class, with outputs that parse when computed. Zero-
+// area faces are mapped (mollified edge lengths), not refused.
 BOOST_AUTO_TEST_CASE(shared_meshes_of_each_class)
 {
   if(!shared_meshes_available()) return;
@@ -520,7 +521,7 @@ BOOST_AUTO_TEST_CASE(shared_meshes_of_each_class)
                                 {"cow.off", "lscm", {3}},              {"bunny.off", "mvc", {3}},
                                 {"inverted_triangles.obj", "lscm", {3}}, {"cubes.off", "mvc", {3}},
                                 {"hourglass_ico.obj", "mvc", {3}},     {"triple_vierbein.obj", "mvc", {3}},
-                                {"zero_area_face.obj", "mvc", {3}},    {"degtri_sliding.off", "mvc", {3}},
+                                {"zero_area_face.obj", "mvc", {0}},    {"degtri_sliding.off", "mvc", {0}},
                                 {"blobby-shuffled.off", "lscm", {3}}, {"cow_common3d.obj", "mvc", {3}}};
   for(const Case& c : cases) {
     const std::filesystem::path dir = output_dir(std::string("shared_") + c.method + "_" + c.file);
