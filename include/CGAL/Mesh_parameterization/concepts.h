@@ -201,7 +201,9 @@ concept Weight_policy =
 /// function of the Jacobian), with its gradient \f$(f_{\sigma_1}, f_{\sigma_2})\f$ and Hessian
 /// \f$(f_{\sigma_1\sigma_1}, f_{\sigma_1\sigma_2}, f_{\sigma_2\sigma_2})\f$. The energy of a map is
 /// \f$\sum_T |T| f\f$; the optimizer derives the gradient with respect to the uv and a positive
-/// semidefinite Hessian from these. A model may also have `bool has_valid_parameters() const`,
+/// semidefinite Hessian from these. `name()` gives what `Result::method` reports, as in every
+/// concept of the package something convertible to `std::string_view` (a `std::string` for a name
+/// with parameters, a literal otherwise). A model may also have `bool has_valid_parameters() const`,
 /// checked before a run (`Status::Invalid_option` when false), and
 /// `static constexpr bool has_flip_barrier = true` when \f$f \to \infty\f$ as
 /// \f$\sigma_2 \to 0\f$; an energy without this barrier is minimized from the minimizer of
@@ -213,7 +215,7 @@ concept Distortion_energy = requires(const E& e, double s1, double s2) {
   { e.value(s1, s2) } -> std::convertible_to<double>;
   { e.gradient(s1, s2) } -> std::convertible_to<std::array<double, 2>>;
   { e.hessian(s1, s2) } -> std::convertible_to<std::array<double, 3>>;
-  { e.name() } -> std::convertible_to<std::string>;
+  { e.name() } -> std::convertible_to<std::string_view>;
 };
 
 } // namespace Mesh_parameterization

@@ -151,7 +151,7 @@ public:
   // are 0 and both systems are the same) and no Newton step has made it larger, else
   // Gauss-Newton's. The gradient does not depend on that choice, so it comes first; the system
   // is assembled by step(), once, and not at all after the last gradient (the one that meets the
-  // tolerance: 1 assembly in 7 on stanford-bunny.obj, 15-20 ms).
+  // tolerance; results.md measures the saving).
   double gradient(const Angle_problem<TM>& P, const Angle_state& S)
   {
     const double before = gradient_norm_; // 0 at the start
@@ -343,9 +343,8 @@ private:
   // False if they do not reach the relative residual min(1e-2, |grad L|) within 12 iterations:
   // factor anew. A step solved to 1e-2 far from the solution, and to |grad L| near it, gives
   // the same gradients to 2-3 digits as one solved to 1e-9 (an inexact Newton method, Eisenstat
-  // & Walker: the forcing term follows the gradient, which keeps Newton's quadratic rate). With
-  // Gauss-Newton steps only, on face.obj (34K faces) that was 2 solves per step instead of 7,
-  // and camelhead.off 0.57 s instead of 0.72 s.
+  // & Walker: the forcing term follows the gradient, which keeps Newton's quadratic rate), with
+  // far fewer solves per step (results.md).
   template <typename Matrix>
   bool solve_with_last_factor(const Matrix& M, Dense_matrix& x)
   {

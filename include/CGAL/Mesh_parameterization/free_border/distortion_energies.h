@@ -50,12 +50,16 @@ inline double power(double x, double e)
 /// Zero exactly for isometries; finite on degenerate faces (no barrier, see `Distortion_energy`).
 struct Green_lagrange_energy
 {
+  /// the name that results and reports give
   std::string name() const { return "Green-Lagrange"; }
+  /// the energy density of a map with singular values `s1` >= `s2`
   double value(double s1, double s2) const { return sq(s1 * s1 - 1) + sq(s2 * s2 - 1); }
+  /// the derivatives of `value()` in `s1` and `s2`
   std::array<double, 2> gradient(double s1, double s2) const
   {
     return {4 * s1 * (s1 * s1 - 1), 4 * s2 * (s2 * s2 - 1)};
   }
+  /// the second derivatives of `value()`: d2/ds1^2, d2/ds1 ds2, d2/ds2^2
   std::array<double, 3> hessian(double s1, double s2) const
   {
     return {12 * s1 * s1 - 4, 0., 12 * s2 * s2 - 4};
@@ -74,12 +78,16 @@ struct Mips_energy
 {
   /// infinite on degenerate faces (see `Distortion_energy`)
   static constexpr bool has_flip_barrier = true;
+  /// the name that results and reports give
   std::string name() const { return "MIPS"; }
+  /// the energy density of a map with singular values `s1` >= `s2`
   double value(double s1, double s2) const { return s1 / s2 + s2 / s1; }
+  /// the derivatives of `value()` in `s1` and `s2`
   std::array<double, 2> gradient(double s1, double s2) const
   {
     return {1 / s2 - s2 / (s1 * s1), 1 / s1 - s1 / (s2 * s2)};
   }
+  /// the second derivatives of `value()`: d2/ds1^2, d2/ds1 ds2, d2/ds2^2
   std::array<double, 3> hessian(double s1, double s2) const
   {
     return {2 * s2 / (s1 * s1 * s1), -1 / (s1 * s1) - 1 / (s2 * s2), 2 * s1 / (s2 * s2 * s2)};
@@ -106,6 +114,7 @@ struct Stretch_energy
   /// the order \f$p \ge 1\f$
   double p = 2;
 
+  /// the name that results and reports give
   std::string name() const
   {
     if(p == 2) return "L2 stretch";
@@ -113,18 +122,20 @@ struct Stretch_energy
   }
   /// `p > 0`
   bool has_valid_parameters() const { return p > 0 && std::isfinite(p); }
-  // p = 2 (the L2 stretch) written out: its Newton assembly 10% faster than through power() (91
-  // ns per face against 101 on the 74K disk of the benchmark, one thread; results.md)
+  /// the energy density of a map with singular values `s1` >= `s2` (p = 2, the L2 stretch, is
+  /// written out: its Newton assembly is faster than through `power()`, results.md)
   double value(double s1, double s2) const
   {
     if(p == 2) return 0.5 * (1 / (s1 * s1) + 1 / (s2 * s2)) + s1 * s2;
     return (internal::power(s1, -p) + internal::power(s2, -p)) / p + s1 * s2;
   }
+  /// the derivatives of `value()` in `s1` and `s2`
   std::array<double, 2> gradient(double s1, double s2) const
   {
     if(p == 2) return {s2 - 1 / (s1 * s1 * s1), s1 - 1 / (s2 * s2 * s2)};
     return {-internal::power(s1, -p - 1) + s2, -internal::power(s2, -p - 1) + s1};
   }
+  /// the second derivatives of `value()`: d2/ds1^2, d2/ds1 ds2, d2/ds2^2
   std::array<double, 3> hessian(double s1, double s2) const
   {
     if(p == 2) {
@@ -151,6 +162,7 @@ struct Linf_stretch_energy : Stretch_energy
 {
   /// the order \f$p\f$ (default 8)
   explicit Linf_stretch_energy(double order = 8) : Stretch_energy{order} {}
+  /// the name that results and reports give
   std::string name() const { return "Linf stretch (order " + internal::energy_parameter(p) + ")"; }
 };
 
@@ -169,17 +181,21 @@ struct Sorkine_symmetric_energy
   /// the order \f$p \ge 1\f$
   double p = 4;
 
+  /// the name that results and reports give
   std::string name() const { return "symmetric (Sorkine, order " + internal::energy_parameter(p) + ")"; }
   /// `p > 0`
   bool has_valid_parameters() const { return p > 0 && std::isfinite(p); }
+  /// the energy density of a map with singular values `s1` >= `s2`
   double value(double s1, double s2) const
   {
     return internal::power(s1, p) + internal::power(s2, p) + internal::power(s1, -p) + internal::power(s2, -p);
   }
+  /// the derivatives of `value()` in `s1` and `s2`
   std::array<double, 2> gradient(double s1, double s2) const
   {
     return {p * (internal::power(s1, p - 1) - internal::power(s1, -p - 1)), p * (internal::power(s2, p - 1) - internal::power(s2, -p - 1))};
   }
+  /// the second derivatives of `value()`: d2/ds1^2, d2/ds1 ds2, d2/ds2^2
   std::array<double, 3> hessian(double s1, double s2) const
   {
     return {p * ((p - 1) * internal::power(s1, p - 2) + (p + 1) * internal::power(s1, -p - 2)), 0.,
@@ -201,19 +217,23 @@ struct Combined_energy
   /// the exponent \f$\theta\f$ of the area term
   double theta = 1;
 
+  /// the name that results and reports give
   std::string name() const { return "combined (Degener, theta " + internal::energy_parameter(theta) + ")"; }
   /// `theta >= 0`
   bool has_valid_parameters() const { return theta >= 0 && std::isfinite(theta); }
+  /// the energy density of a map with singular values `s1` >= `s2`
   double value(double s1, double s2) const
   {
     const double d = s1 * s2;
     return (s1 / s2 + s2 / s1) * internal::power(d + 1 / d, theta);
   }
+  /// the derivatives of `value()` in `s1` and `s2`
   std::array<double, 2> gradient(double s1, double s2) const
   {
     const Parts t = parts(s1, s2);
     return {t.a1 * t.b + t.a * t.b1, t.a2 * t.b + t.a * t.b2};
   }
+  /// the second derivatives of `value()`: d2/ds1^2, d2/ds1 ds2, d2/ds2^2
   std::array<double, 3> hessian(double s1, double s2) const
   {
     const Parts t = parts(s1, s2);
@@ -262,12 +282,16 @@ struct Symmetric_dirichlet_energy
 {
   /// infinite on degenerate faces (see `Distortion_energy`)
   static constexpr bool has_flip_barrier = true;
+  /// the name that results and reports give
   std::string name() const { return "symmetric Dirichlet"; }
+  /// the energy density of a map with singular values `s1` >= `s2`
   double value(double s1, double s2) const { return s1 * s1 + s2 * s2 + 1 / (s1 * s1) + 1 / (s2 * s2); }
+  /// the derivatives of `value()` in `s1` and `s2`
   std::array<double, 2> gradient(double s1, double s2) const
   {
     return {2 * s1 - 2 / (s1 * s1 * s1), 2 * s2 - 2 / (s2 * s2 * s2)};
   }
+  /// the second derivatives of `value()`: d2/ds1^2, d2/ds1 ds2, d2/ds2^2
   std::array<double, 3> hessian(double s1, double s2) const
   {
     return {2 + 6 / (s1 * s1 * s1 * s1), 0., 2 + 6 / (s2 * s2 * s2 * s2)};
@@ -280,9 +304,13 @@ struct Symmetric_dirichlet_energy
 /// rotation. Zero exactly for isometries; finite on degenerate faces (no barrier).
 struct Arap_energy
 {
+  /// the name that results and reports give
   std::string name() const { return "ARAP"; }
+  /// the energy density of a map with singular values `s1` >= `s2`
   double value(double s1, double s2) const { return (s1 - 1) * (s1 - 1) + (s2 - 1) * (s2 - 1); }
+  /// the derivatives of `value()` in `s1` and `s2`
   std::array<double, 2> gradient(double s1, double s2) const { return {2 * (s1 - 1), 2 * (s2 - 1)}; }
+  /// the second derivatives of `value()`: d2/ds1^2, d2/ds1 ds2, d2/ds2^2
   std::array<double, 3> hessian(double, double) const { return {2., 0., 2.}; }
 };
 

@@ -288,8 +288,7 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
     triangles.push_back({get(index, source(h, tm)), get(index, source(next(h, tm), tm)), get(index, target(next(h, tm), tm))});
   }
   // The start, and meanwhile (with threads) the problem and the Newton matrices' pattern and
-  // analysis, which do not depend on it: the two take about as long on large meshes (the 74K-face
-  // disk of the benchmark: the start 81 to 200 ms, the rest 213 to 406; results.md).
+  // analysis, which do not depend on it: the two take about as long on large meshes (results.md).
   Result start;
   internal::Distortion_problem P;
   bool has_problem = false;

@@ -26,10 +26,13 @@ namespace Mesh_parameterization {
 /// mollification, see `barycentric_map()`).
 struct Discrete_harmonic_weights
 {
+  /// whether the weights are symmetric (w_ij = w_ji)
   static constexpr bool is_symmetric = true;
+  /// the name that results and reports give
   std::string_view name() const { return "discrete harmonic (cotangent)"; }
 
   template <typename TriangleMesh, typename VertexPointMap>
+  /// the weights of the neighbors of `v`, in the order of its one-ring
   void one_ring_weights(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
                         const TriangleMesh& tm, const VertexPointMap& vpm,
                         std::vector<double>& weights, double length_offset = 0) const

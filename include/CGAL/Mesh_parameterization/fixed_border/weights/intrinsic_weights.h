@@ -19,10 +19,12 @@ namespace internal {
 // which leaves the pure authalic map unchanged). Shared by Intrinsic_weights and by the
 // free-border intrinsic map, so that lambda means the same in both.
 template <typename TriangleMesh, typename VertexPointMap>
+/// the weights of the neighbors of `v`, in the order of its one-ring
 void authalic_one_ring_weights(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
                                const TriangleMesh& tm, const VertexPointMap& vpm, std::vector<double>& weights,
                                double length_offset = 0)
 {
+  /// the weights of the neighbors of `v`, in the order of its one-ring
   Wachspress_weights{}.one_ring_weights(v, tm, vpm, weights, length_offset);
   const auto& ring = gather_one_ring(v, tm, vpm);
   double mean_r2 = 0;
@@ -52,16 +54,21 @@ struct Intrinsic_weights
 {
   double lambda = 0.5; ///< weight of the conformal energy, in [0, 1]
 
+  /// whether the weights are symmetric (w_ij = w_ji)
   static constexpr bool is_symmetric = false;
+  /// the name that results and reports give
   std::string_view name() const { return "intrinsic (conformal + authalic)"; }
 
   template <typename TriangleMesh, typename VertexPointMap>
+  /// the weights of the neighbors of `v`, in the order of its one-ring
   void one_ring_weights(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
                         const TriangleMesh& tm, const VertexPointMap& vpm,
                         std::vector<double>& weights, double length_offset = 0) const
   {
     thread_local std::vector<double> chi;
+    /// the weights of the neighbors of `v`, in the order of its one-ring
     Discrete_harmonic_weights{}.one_ring_weights(v, tm, vpm, weights, length_offset);
+    /// the weights of the neighbors of `v`, in the order of its one-ring
     internal::authalic_one_ring_weights(v, tm, vpm, chi, length_offset);
     for(std::size_t k = 0; k < weights.size(); ++k) weights[k] = lambda * weights[k] + (1 - lambda) * chi[k];
   }

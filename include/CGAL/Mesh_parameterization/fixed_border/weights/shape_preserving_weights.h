@@ -30,10 +30,13 @@ namespace Mesh_parameterization {
 /// (intrinsic mollification, see `barycentric_map()`).
 struct Shape_preserving_weights
 {
+  /// whether the weights are symmetric (w_ij = w_ji)
   static constexpr bool is_symmetric = false;
+  /// the name that results and reports give
   std::string_view name() const { return "shape-preserving"; }
 
   template <typename TriangleMesh, typename VertexPointMap>
+  /// the weights of the neighbors of `v`, in the order of its one-ring
   void one_ring_weights(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
                         const TriangleMesh& tm, const VertexPointMap& vpm,
                         std::vector<double>& weights, double length_offset = 0) const

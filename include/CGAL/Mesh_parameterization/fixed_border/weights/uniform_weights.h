@@ -23,10 +23,13 @@ namespace Mesh_parameterization {
 /// Model of `Weight_policy` (its `length_offset` is ignored).
 struct Uniform_weights
 {
+  /// whether the weights are symmetric (w_ij = w_ji)
   static constexpr bool is_symmetric = true;
+  /// the name that results and reports give
   std::string_view name() const { return "uniform (Tutte)"; }
 
   template <typename TriangleMesh, typename VertexPointMap>
+  /// the weights of the neighbors of `v`, in the order of its one-ring
   void one_ring_weights(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
                         const TriangleMesh& tm, const VertexPointMap&,
                         std::vector<double>& weights, double /*length_offset*/ = 0) const

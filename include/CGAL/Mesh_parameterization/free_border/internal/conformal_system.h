@@ -64,10 +64,8 @@ struct Edge_offsets
 // pairs of doubles: uu of a halfedge towards a higher index is the real part of its entry, vu
 // the imaginary part (border edges only, as above); the entries the form makes redundant (vv,
 // uv, the upper triangle) get no offset and are dropped. Half the unknowns and a quarter of
-// the matrix entries of the real system: lscm() 1.1 to 1.7 times faster, its factorization 1.9
-// times at a million faces (results.md). Assembled in place, not converted from the real
-// matrix: on that disk the assembly takes 0.40 s instead of 0.74 s, the call's peak memory 1266
-// instead of 1338 MB.
+// the matrix entries of the real system, which makes lscm() faster (results.md). Assembled in
+// place, not converted from the real matrix, which saves time and peak memory.
 template <typename TM>
 struct Block_system
 {
@@ -75,7 +73,7 @@ struct Block_system
 
   std::vector<vertex_descriptor> vertices; // vertex of index i; its unknowns are 2i (u), 2i + 1 (v)
   // the 2n x 2n matrix, assembled in place in its compressed columns (no triplets and no copy:
-  // on the 1M-face disk a copy of its 7M entries is 84 MB of new memory to fault in)
+  // a copy would be as much new memory to fault in)
   Sparse_matrix matrix;
   // or the lower triangle of the n x n Hermitian form (build_hermitian_pattern())
   Complex_sparse_matrix hermitian;

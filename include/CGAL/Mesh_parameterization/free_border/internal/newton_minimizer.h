@@ -265,9 +265,8 @@ bool preconditioned_cg(const Sparse_matrix& H, const Eigen::VectorXd& g, Solver&
 
 // The Newton matrices' pattern and the solver that factors them. prepare() builds the pattern
 // and, when the solver can (`analyze()`, as Default_solver), has it analyzed: the ordering and
-// the symbolic factorization, which take longer than the numeric one on large meshes (the 74K-
-// face disk of the benchmark: 43 ms for the pattern, 173 for the ordering, 27 for the analysis
-// and 56 for the first touch of the factor, against 70 for a numeric factorization).
+// the symbolic factorization, which take longer than the numeric one on large meshes
+// (results.md).
 // minimize_distortion() prepares it while the mean-value start is computed.
 template <typename Solver>
 struct Newton_system
