@@ -114,6 +114,94 @@ inline Distortion_stop to_public(Minimization_stop s)
   return Distortion_stop::no_descent;
 }
 
+// The options of the optimizers, from the named parameters of minimize_distortion().
+template <typename NamedParameters>
+Minimization_options minimization_options(const NamedParameters& np, bool parallel)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  Minimization_options options;
+  options.maximum_iterations = std::size_t(choose_parameter(get_parameter(np, internal_np::maximum_iterations), 200));
+  options.energy_tolerance = double(choose_parameter(get_parameter(np, internal_np::tolerance), 1e-6));
+  options.gradient_tolerance = double(choose_parameter(get_parameter(np, internal_np::gradient_tolerance), 0.));
+  options.border_barrier = choose_parameter(get_parameter(np, internal_np::prevent_border_overlaps), true);
+  options.parallel = parallel;
+  return options;
+}
+
+// What the optimizers work on: the vertices that have a face (the unknowns 2i, 2i + 1 are the
+// uv of vertex_of[i]), their points, and the triangles by these indices.
+template <typename TriangleMesh>
+struct Optimizer_arrays
+{
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> vertex_of;
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+template <typename TriangleMesh, typename VertexPointMap>
+Optimizer_arrays<TriangleMesh> optimizer_arrays(const TriangleMesh& tm, const VertexPointMap& vpm)
+{
+  Optimizer_arrays<TriangleMesh> a;
+  auto index = vertex_map<int>(tm, -1);
+  for(auto v : vertices(tm)) {
+    if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge()) continue;
+    put(index, v, int(a.vertex_of.size()));
+    a.vertex_of.push_back(v);
+    a.points.push_back(to_array(get(vpm, v)));
+  }
+  a.triangles.reserve(num_faces(tm));
+  for(auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    a.triangles.push_back({get(index, source(h, tm)), get(index, source(next(h, tm), tm)), get(index, target(next(h, tm), tm))});
+  }
+  return a;
+}
+
+// what is wrong with the tolerances or the energy's parameters; empty if nothing
+template <typename Energy>
+std::string invalid_minimization_option(const Minimization_options& options, const Energy& energy)
+{
+  if(!(options.energy_tolerance >= 0) || !(options.gradient_tolerance >= 0) ||
+     !std::isfinite(options.energy_tolerance) || !std::isfinite(options.gradient_tolerance))
+    return "tolerance and gradient_tolerance must be finite and non-negative";
+  if constexpr(requires { energy.has_valid_parameters(); })
+    if(!energy.has_valid_parameters())
+      return "the parameters of the " + std::string(energy.name()) + " energy are out of range";
+  return {};
+}
+
+// the iterate x into the uv map
+template <typename UvMap, typename VertexRange>
+void write_iterate(UvMap uv, const VertexRange& vertex_of, const Eigen::VectorXd& x)
+{
+  using Uv_point = typename boost::property_traits<UvMap>::value_type;
+  for(std::size_t i = 0; i < vertex_of.size(); ++i)
+    put(uv, vertex_of[i], Uv_point(x[Eigen::Index(2 * i)], x[Eigen::Index(2 * i + 1)]));
+}
+
+// The figures of the minimization, and Status::Not_converged when it stopped short of its
+// tolerance.
+inline void record_minimization(Distortion_result& r, const Minimization_outcome& out, std::size_t warm_up_iterations,
+                                const Minimization_options& options)
+{
+  r.iterations = out.iterations + warm_up_iterations;
+  r.relative_decrease = out.relative_decrease;
+  r.gradient_norm = out.gradient_norm;
+  r.factorizations += out.factorizations;
+  r.stop = to_public(out.stop);
+  if(out.stop == Minimization_stop::stalled)
+    r.fail(Status::Not_converged, "stalled after " + std::to_string(out.iterations) +
+                                    " iterations: the steps are cut short by faces about to degenerate or by "
+                                    "border contacts (a start far from the result, e.g. a very concave border "
+                                    "on a circle; try another start)");
+  else if(out.stop == Minimization_stop::iterations)
+    r.fail(Status::Not_converged, "stopped after " + std::to_string(out.iterations) +
+                                    " iterations, the last one decreasing the energy by a fraction " +
+                                    std::to_string(out.relative_decrease) + " (tolerance " +
+                                    std::to_string(options.energy_tolerance) + ")");
+}
+
 } // namespace internal
 
 /// \ingroup PkgMeshParameterizationNonLinear
@@ -215,9 +303,6 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  using Uv_point = typename boost::property_traits<UvMap>::value_type;
-  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
   const Distortion_optimizer optimizer =
@@ -229,12 +314,7 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   if constexpr(has_hierarchy) multiresolution = true;
   else multiresolution = hierarchy;
   const bool start_from_uv = choose_parameter(get_parameter(np, internal_np::start_from_uv), false);
-  internal::Minimization_options options;
-  options.maximum_iterations = std::size_t(choose_parameter(get_parameter(np, internal_np::maximum_iterations), 200));
-  options.energy_tolerance = double(choose_parameter(get_parameter(np, internal_np::tolerance), 1e-6));
-  options.gradient_tolerance = double(choose_parameter(get_parameter(np, internal_np::gradient_tolerance), 0.));
-  options.border_barrier = choose_parameter(get_parameter(np, internal_np::prevent_border_overlaps), true);
-  options.parallel = internal::runs_in_parallel<ConcurrencyTag>();
+  internal::Minimization_options options = internal::minimization_options(np, internal::runs_in_parallel<ConcurrencyTag>());
   const auto callback = choose_parameter(get_parameter(np, internal_np::iteration_callback), [](std::size_t, double) {});
   auto solver = choose_parameter(get_parameter(np, internal_np::solver), Default_symmetric_solver{});
   using Solver = std::remove_cv_t<decltype(solver)>;
@@ -249,12 +329,8 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
     r.fail(s, std::move(m));
     return r;
   };
-  if(!(options.energy_tolerance >= 0) || !(options.gradient_tolerance >= 0) ||
-     !std::isfinite(options.energy_tolerance) || !std::isfinite(options.gradient_tolerance))
-    return fail(Status::Invalid_option, "tolerance and gradient_tolerance must be finite and non-negative");
-  if constexpr(requires { energy.has_valid_parameters(); })
-    if(!energy.has_valid_parameters())
-      return fail(Status::Invalid_option, "the parameters of the " + std::string(energy.name()) + " energy are out of range");
+  if(const std::string bad = internal::invalid_minimization_option(options, energy); !bad.empty())
+    return fail(Status::Invalid_option, bad);
   if constexpr(!has_hierarchy)
     if(multiresolution)
       return fail(Status::Invalid_option, "multiresolution(true): include <CGAL/Mesh_parameterization/free_border/"
@@ -271,22 +347,10 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
                                          "single-level optimizers mollify: run without multiresolution");
   timer.lap("input checks");
 
-  // the arrays of the optimizers
-  auto index = internal::vertex_map<int>(tm, -1);
-  std::vector<vertex_descriptor> vertex_of;
-  std::vector<std::array<double, 3>> points;
-  for(auto v : vertices(tm)) {
-    if(halfedge(v, tm) == boost::graph_traits<TriangleMesh>::null_halfedge()) continue;
-    put(index, v, int(vertex_of.size()));
-    vertex_of.push_back(v);
-    points.push_back(internal::to_array(get(vpm, v)));
-  }
-  std::vector<std::array<int, 3>> triangles;
-  triangles.reserve(num_faces(tm));
-  for(auto f : faces(tm)) {
-    const auto h = halfedge(f, tm);
-    triangles.push_back({get(index, source(h, tm)), get(index, source(next(h, tm), tm)), get(index, target(next(h, tm), tm))});
-  }
+  const internal::Optimizer_arrays<TriangleMesh> arrays = internal::optimizer_arrays(tm, vpm);
+  const auto& vertex_of = arrays.vertex_of;
+  const auto& points = arrays.points;
+  const auto& triangles = arrays.triangles;
   // The start, and meanwhile (with threads) the problem and the Newton matrices' pattern and
   // analysis, which do not depend on it: the two take about as long on large meshes (results.md).
   Result start;
@@ -332,9 +396,7 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   // the callback sees the iterate in uv (the optimizers keep x current when they call it); the
   // coarse levels of the multiresolution have other vertex sets, so there it only gets energies
   options.callback = [&](std::size_t k, double e) {
-    if(!multiresolution)
-      for(std::size_t i = 0; i < P.vertices; ++i)
-        put(uv, vertex_of[i], Uv_point(x[Eigen::Index(2 * i)], x[Eigen::Index(2 * i + 1)]));
+    if(!multiresolution) internal::write_iterate(uv, vertex_of, x);
     callback(k, e);
   };
 
@@ -367,34 +429,19 @@ Distortion_result minimize_distortion(const TriangleMesh& tm, UvMap uv, const En
   if constexpr(internal::has_flip_barrier<Energy>()) out = minimize(energy);
   else out = minimize(internal::with_collapse_barrier(energy));
   timer.lap("minimization");
-  r.iterations = out.iterations + warm_up_iterations;
   r.initial_energy = initial_energy;
   r.energy = internal::mean_energy(energy, P, x);
-  r.relative_decrease = out.relative_decrease;
-  r.gradient_norm = out.gradient_norm;
-  r.factorizations += out.factorizations;
-  r.stop = internal::to_public(out.stop);
   r.unknowns = 2 * P.vertices;
   // the name of the solver that ran (the copy the optimizer used), not of the unused original
   if(optimizer == Distortion_optimizer::newton) r.solver = out.solver.empty() ? std::string(solver.name()) : out.solver;
+  internal::record_minimization(r, out, warm_up_iterations, options);
   if(!x.allFinite() || !std::isfinite(out.energy))
     return fail(Status::Solver_failure, "the minimization gave non-finite uv");
 
-  for(std::size_t i = 0; i < P.vertices; ++i)
-    put(uv, vertex_of[i], Uv_point(x[Eigen::Index(2 * i)], x[Eigen::Index(2 * i + 1)]));
+  internal::write_iterate(uv, vertex_of, x);
   internal::record_quality(r, tm, uv, np);
   internal::record_validity(r, tm, uv, np);
   if(r.validity) timer.lap("validity");
-  if(out.stop == internal::Minimization_stop::stalled)
-    r.fail(Status::Not_converged, "stalled after " + std::to_string(out.iterations) +
-                                    " iterations: the steps are cut short by faces about to degenerate or by "
-                                    "border contacts (a start far from the result, e.g. a very concave border "
-                                    "on a circle; try another start)");
-  else if(out.stop == internal::Minimization_stop::iterations)
-    r.fail(Status::Not_converged, "stopped after " + std::to_string(out.iterations) +
-                                    " iterations, the last one decreasing the energy by a fraction " +
-                                    std::to_string(out.relative_decrease) + " (tolerance " +
-                                    std::to_string(options.energy_tolerance) + ")");
   internal::conclude_validity(r);
   return r;
 }
