@@ -8,6 +8,7 @@
 #include <CGAL/Mesh_parameterization/IO/render_textured_mesh.h>
 #include <CGAL/Mesh_parameterization/IO/write_checkerboard_png.h>
 #include <CGAL/Mesh_parameterization/IO/write_uv.h>
+#include <CGAL/Mesh_parameterization/IO/write_uv_svg.h>
 #include <CGAL/Mesh_parameterization/free_border/lscm.h>
 #include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
 #include <CGAL/Mesh_parameterization/validity/uv_validity.h>
@@ -40,10 +41,11 @@ int main(int argc, char** argv)
   for(auto f : faces(mesh)) shear[f] = distortion[f].conformal_distortion;
   const auto invalid = MP::invalid_uv_faces(mesh, MP::check_uv_validity(mesh, uv));
 
-  MP::IO::Uv_svg_options svg;
-  svg.title = "LSCM of " + file;
-  svg.value_name = "shear sigma1/sigma2";
-  const bool written = MP::IO::write_uv_svg("uv_map_layout.svg", mesh, uv, shear, invalid, svg) &&
+  const bool written = MP::IO::write_uv_svg("uv_map_layout.svg", mesh, uv,
+                                            MP::parameters::face_value_map(shear)
+                                              .marked_faces(invalid)
+                                              .svg_title("LSCM of " + file)
+                                              .value_name("shear sigma1/sigma2")) &&
                        MP::IO::write_textured_views_png("uv_map_views.png", mesh, uv, mesh.points(), invalid) &&
                        MP::IO::write_checkerboard_png("checkerboard.png") &&
                        MP::IO::write_obj_with_uv("uv_map.obj", mesh, uv, mesh.points());

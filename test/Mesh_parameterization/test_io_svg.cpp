@@ -1,6 +1,6 @@
 // The SVG picture of a uv layout (write_uv_svg.h), read back with an XML parser that throws on
 // malformed XML: faces and their colours, the legend, border and seam edges, the escaped title,
-// non-finite uv and values, and the old call of the unwrap example.
+// non-finite uv and values, the named parameters, and a write that fails when the file is closed.
 #include "test_utils.h"
 
 #include <CGAL/Mesh_parameterization/IO/write_uv_svg.h>
@@ -158,6 +158,15 @@ std::size_t border_halfedges(const Mesh& m)
   return std::size_t(std::count_if(halfedges(m).begin(), halfedges(m).end(), [&](auto h) { return is_border(h, m); }));
 }
 
+// the precondition of the cases that write to /dev/full (Linux), skipped by name elsewhere
+struct full_device_present
+{
+  boost::test_tools::assertion_result operator()(boost::unit_test::test_unit_id) const
+  {
+    return std::filesystem::exists("/dev/full");
+  }
+};
+
 const std::string red = MP::IO::internal::svg_marked_colour;
 const std::string seam_colour = MP::IO::internal::svg_seam_colour;
 const std::string border_colour = MP::IO::internal::svg_border_colour;
@@ -182,11 +191,12 @@ BOOST_AUTO_TEST_CASE(faces_colours_legend_and_border)
     if(f != top && marked.size() < 3) marked.push_back(f);
   marked.push_back(marked.front()); // listed twice, drawn and counted once
 
-  MP::IO::Uv_svg_options options;
-  options.value_name = "conformal distortion";
-  options.scale = MP::IO::Uv_svg_scale::linear;
   const std::string path = output_path("svg_faces.svg");
-  BOOST_REQUIRE(MP::IO::write_uv_svg(path, m, CGAL::make_property_map(uv), CGAL::make_property_map(values), marked, options));
+  BOOST_REQUIRE(MP::IO::write_uv_svg(path, m, CGAL::make_property_map(uv),
+                                     MP::parameters::face_value_map(CGAL::make_property_map(values))
+                                       .marked_faces(marked)
+                                       .value_name("conformal distortion")
+                                       .value_scale(MP::IO::Uv_svg_scale::linear)));
   const Picture p = read_picture(path);
 
   BOOST_TEST(p.polygons.size() == num_faces(m));
@@ -227,11 +237,11 @@ BOOST_AUTO_TEST_CASE(given_range_and_non_finite_values)
   values[2] = std::numeric_limits<double>::quiet_NaN();   // no value
   values[3] = 0.25;                                       // below the ideal
   values[4] = 1.;                                         // ideal
-  MP::IO::Uv_svg_options options;
-  options.high_value = 2.;
-  options.scale = MP::IO::Uv_svg_scale::linear;
   const std::string path = output_path("svg_range.svg");
-  BOOST_REQUIRE(MP::IO::write_uv_svg(path, m, CGAL::make_property_map(uv), CGAL::make_property_map(values), std::vector<face_descriptor>{}, options));
+  BOOST_REQUIRE(MP::IO::write_uv_svg(path, m, CGAL::make_property_map(uv),
+                                     MP::parameters::face_value_map(CGAL::make_property_map(values))
+                                       .high_value(2.)
+                                       .value_scale(MP::IO::Uv_svg_scale::linear)));
   const Picture p = read_picture(path);
   BOOST_REQUIRE(p.stops.size() >= 3u);
   BOOST_TEST(count_fill(p, p.stops.back()) == 2u);                // 7 and infinity
@@ -256,9 +266,9 @@ BOOST_AUTO_TEST_CASE(automatic_top_and_logarithmic_scale)
   std::vector<double> values(num_faces(m));
   for(std::size_t i = 0; i < values.size(); ++i) values[i] = 1. + double(i % 100) / 99.; // 1 to 2
   values[7] = 1e6; // one sliver
-  MP::IO::Uv_svg_options options;
   const std::string path = output_path("svg_quantile.svg");
-  BOOST_REQUIRE(MP::IO::write_uv_svg(path, m, CGAL::make_property_map(uv), CGAL::make_property_map(values), std::vector<face_descriptor>{}, options));
+  BOOST_REQUIRE(MP::IO::write_uv_svg(path, m, CGAL::make_property_map(uv),
+                                     MP::parameters::face_value_map(CGAL::make_property_map(values))));
   const Picture p = read_picture(path);
   BOOST_REQUIRE(p.stops.size() >= 2u);
   // the 98th percentile of the 200 values is the 196th smallest, 1 + 98/99 (one 1 + 7/99 was
@@ -272,9 +282,9 @@ BOOST_AUTO_TEST_CASE(automatic_top_and_logarithmic_scale)
   std::vector<double> decades(num_faces(m), 1.);
   decades[0] = 1000.;
   decades[1] = std::pow(1000., 32. / 63.); // the middle of the 64 levels
-  options.high_value = 1000.;
   const std::string log_path = output_path("svg_log.svg");
-  BOOST_REQUIRE(MP::IO::write_uv_svg(log_path, m, CGAL::make_property_map(uv), CGAL::make_property_map(decades), std::vector<face_descriptor>{}, options));
+  BOOST_REQUIRE(MP::IO::write_uv_svg(log_path, m, CGAL::make_property_map(uv),
+                                     MP::parameters::face_value_map(CGAL::make_property_map(decades)).high_value(1000.)));
   const Picture q = read_picture(log_path);
   BOOST_REQUIRE_EQUAL(q.stops.size(), 64u);
   BOOST_TEST(has_text_containing(q, "legend", "logarithmic scale"));
@@ -299,7 +309,7 @@ BOOST_AUTO_TEST_CASE(corner_map_with_a_seam)
   }
   std::vector<face_descriptor> marked{*faces(m).begin()};
   const std::string path = output_path("svg_seam.svg");
-  BOOST_REQUIRE(MP::IO::write_uv_svg(path, m, huv, marked));
+  BOOST_REQUIRE(MP::IO::write_uv_svg(path, m, huv, MP::parameters::marked_faces(marked)));
   const Picture p = read_picture(path);
   BOOST_TEST(p.polygons.size() == num_faces(m));
   BOOST_TEST(count_fill(p, red) == 1u);
@@ -316,21 +326,19 @@ BOOST_AUTO_TEST_CASE(corner_map_with_a_seam)
   for(auto h : halfedges(m))
     if(!is_border(h, m)) put(huv, h, Point_2(m.point(target(h, m)).x(), m.point(target(h, m)).y()));
   const std::string no_seam_path = output_path("svg_no_seam.svg");
-  BOOST_REQUIRE(MP::IO::write_uv_svg(no_seam_path, m, huv, marked));
+  BOOST_REQUIRE(MP::IO::write_uv_svg(no_seam_path, m, huv, MP::parameters::marked_faces(marked)));
   BOOST_TEST(read_picture(no_seam_path).line_strokes.count("seam-edges") == 0u);
 }
 
-// A title with the XML specials, a NaN uv, the old call with a size, and the interior edges
-// omitted above the face limit.
+// A title with the XML specials, a NaN uv, a smaller picture, and the interior edges omitted
+// above the face limit.
 BOOST_AUTO_TEST_CASE(title_non_finite_uv_and_options)
 {
   const Mesh m = make_planar_grid(4);
   std::vector<Point_2> uv = planar_uv(m);
   const std::string title = "mesh.off \xe2\x80\x94 a & b < c > d \"quoted\" 'single'";
-  MP::IO::Uv_svg_options options;
-  options.title = title;
   const std::string path = output_path("svg_title.svg");
-  BOOST_REQUIRE(MP::IO::write_uv_svg(path, m, CGAL::make_property_map(uv), std::vector<face_descriptor>{}, options));
+  BOOST_REQUIRE(MP::IO::write_uv_svg(path, m, CGAL::make_property_map(uv), MP::parameters::svg_title(title)));
   const Picture p = read_picture(path);
   BOOST_TEST(has_text_containing(p, "", title)); // the title line, outside every group
   BOOST_TEST(has_text_containing(p, "title", title));
@@ -345,8 +353,8 @@ BOOST_AUTO_TEST_CASE(title_non_finite_uv_and_options)
   BOOST_REQUIRE_EQUAL(faces_around, 6u);
   std::vector<double> values(num_faces(m), 1.2);
   const std::string nan_path = output_path("svg_nan.svg");
-  BOOST_REQUIRE(MP::IO::write_uv_svg(nan_path, m, CGAL::make_property_map(uv), CGAL::make_property_map(values),
-                                     std::vector<face_descriptor>{}, options));
+  BOOST_REQUIRE(MP::IO::write_uv_svg(nan_path, m, CGAL::make_property_map(uv),
+                                     MP::parameters::face_value_map(CGAL::make_property_map(values)).svg_title(title)));
   const Picture q = read_picture(nan_path);
   BOOST_TEST(q.polygons.size() == num_faces(m) - 6);
   BOOST_TEST(q.text.find("nan") == std::string::npos);
@@ -355,18 +363,18 @@ BOOST_AUTO_TEST_CASE(title_non_finite_uv_and_options)
   // every uv NaN: nothing drawn, still a valid file
   std::vector<Point_2> all_nan(uv.size(), Point_2(nan, nan));
   const std::string all_nan_path = output_path("svg_all_nan.svg");
-  BOOST_REQUIRE(MP::IO::write_uv_svg(all_nan_path, m, CGAL::make_property_map(all_nan), std::vector<face_descriptor>{}));
+  BOOST_REQUIRE(MP::IO::write_uv_svg(all_nan_path, m, CGAL::make_property_map(all_nan)));
   const Picture r = read_picture(all_nan_path);
   BOOST_TEST(r.polygons.empty());
   BOOST_TEST(r.text.find("nan") == std::string::npos);
 
-  // the call of the unwrap example, with the old size argument
+  // marked faces held by reference, and a smaller picture
   uv = planar_uv(m);
   std::vector<face_descriptor> flipped{*faces(m).begin()};
-  const std::string old_path = output_path("svg_old_call.svg");
-  BOOST_REQUIRE(MP::IO::write_uv_svg(old_path, m, CGAL::make_property_map(uv), flipped));
-  BOOST_REQUIRE(MP::IO::write_uv_svg(old_path, m, CGAL::make_property_map(uv), flipped, 256.));
-  const Picture s = read_picture(old_path);
+  const std::string small_path = output_path("svg_small.svg");
+  BOOST_REQUIRE(MP::IO::write_uv_svg(small_path, m, CGAL::make_property_map(uv),
+                                     MP::parameters::marked_faces(std::cref(flipped)).svg_size(256.)));
+  const Picture s = read_picture(small_path);
   BOOST_TEST(count_fill(s, red) == 1u);
   double xmax = 0;
   for(const Polygon& poly : s.polygons)
@@ -374,9 +382,9 @@ BOOST_AUTO_TEST_CASE(title_non_finite_uv_and_options)
   BOOST_TEST(xmax <= 256. + 20.); // the layout is 256 pixels wide, after a small margin
 
   // above the face limit the interior edges are not drawn: faces are stroked in their own colour
-  options.interior_edges_face_limit = 10;
   const std::string limit_path = output_path("svg_no_edges.svg");
-  BOOST_REQUIRE(MP::IO::write_uv_svg(limit_path, m, CGAL::make_property_map(uv), flipped, options));
+  BOOST_REQUIRE(MP::IO::write_uv_svg(limit_path, m, CGAL::make_property_map(uv),
+                                     MP::parameters::marked_faces(flipped).interior_edges_face_limit(10)));
   const Picture t = read_picture(limit_path);
   BOOST_TEST(t.face_group_stroke == "");
   BOOST_TEST(has_text_containing(t, "legend", "interior edges omitted"));
@@ -402,8 +410,55 @@ BOOST_AUTO_TEST_CASE(invalid_faces_of_a_validity_verdict)
     BOOST_TEST(std::count(bad.begin(), bad.end(), o.second) == 1);
   }
   const std::string path = output_path("svg_invalid.svg");
-  BOOST_REQUIRE(MP::IO::write_uv_svg(path, m, CGAL::make_property_map(uv), bad));
+  BOOST_REQUIRE(MP::IO::write_uv_svg(path, m, CGAL::make_property_map(uv), MP::parameters::marked_faces(bad)));
   BOOST_TEST(count_fill(read_picture(path), red) == bad.size());
+}
+
+// The options that the other cases leave at their defaults reach the picture.
+BOOST_AUTO_TEST_CASE(named_parameters_reach_the_picture)
+{
+  const Mesh m = make_planar_grid(4);
+  const std::vector<Point_2> uv = planar_uv(m);
+  std::vector<double> values(num_faces(m));
+  for(std::size_t i = 0; i < values.size(); ++i) values[i] = double(i); // 0 to 31
+  const std::vector<face_descriptor> marked{*faces(m).begin()};
+  const std::string path = output_path("svg_named_parameters.svg");
+  BOOST_REQUIRE(MP::IO::write_uv_svg(path, m, CGAL::make_property_map(uv),
+                                     MP::parameters::face_value_map(CGAL::make_property_map(values))
+                                       .marked_faces(marked)
+                                       .marked_name("at fault")
+                                       .ideal_value(0.)
+                                       .high_quantile(0.5)
+                                       .draw_interior_edges(false)));
+  const Picture p = read_picture(path);
+  BOOST_TEST(has_text_containing(p, "legend", "at fault: 1"));
+  BOOST_TEST(has_text_containing(p, "legend", "0 (ideal)"));
+  // the median of the 31 unmarked values 1..31 is 16: the top of the scale, and a linear one
+  // (the ideal value 0 cannot start a logarithmic scale)
+  BOOST_TEST(has_text_equal(p, "legend", "\xe2\x89\xa5 16"));
+  BOOST_TEST(has_text_containing(p, "legend", "linear scale, top 50th percentile"));
+  BOOST_TEST(p.face_group_stroke == "");                 // no interior edges
+  BOOST_TEST(!has_text_containing(p, "legend", "omitted")); // asked for, not a limit
+  BOOST_REQUIRE(p.stops.size() >= 2u);
+  BOOST_TEST(count_fill(p, p.stops.back()) == 16u);       // 16 to 31
+
+  // value_scale(logarithmic) with a positive ideal value, even over less than a decade
+  std::vector<double> ones(num_faces(m), 1.5);
+  const std::string log_path = output_path("svg_forced_log.svg");
+  BOOST_REQUIRE(MP::IO::write_uv_svg(log_path, m, CGAL::make_property_map(uv),
+                                     MP::parameters::face_value_map(CGAL::make_property_map(ones))
+                                       .high_value(2.)
+                                       .value_scale(MP::IO::Uv_svg_scale::logarithmic)));
+  BOOST_TEST(has_text_containing(read_picture(log_path), "legend", "logarithmic scale, top given"));
+}
+
+// A device that takes no byte (/dev/full) is a failure, though opening it succeeds: the small
+// file is only written when it is closed, which the writer checks.
+BOOST_AUTO_TEST_CASE(write_to_a_full_device_fails, *boost::unit_test::precondition(full_device_present{}))
+{
+  const Mesh m = make_planar_grid(2);
+  BOOST_TEST(!MP::IO::write_uv_svg("/dev/full", m, CGAL::make_property_map(planar_uv(m))));
+  BOOST_TEST(!MP::IO::write_uv_svg(output_path("no_such_folder/x.svg"), m, CGAL::make_property_map(planar_uv(m))));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -3,7 +3,9 @@
 // with Boost.PropertyTree, the SVG as XML, the PNG with libpng) and agree with the library (the
 // uv of the OBJ are the library's, the report's figures are the judges'); a multi-border, a
 // closed and broken meshes and bad command lines get their exit codes and messages; `evaluate`
-// judges the uv of an OBJ file written by the tool or by another tool.
+// judges the uv of an OBJ file written by the tool or by another tool; no output overwrites the
+// input or another output, a failed write leaves nothing behind, the report's status agrees
+// with the exit code, its keys are documented and --help fits 100 columns.
 #include "png_decode.h"
 #include "test_utils.h"
 
@@ -25,6 +27,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -57,24 +61,45 @@ std::filesystem::path output_dir(const std::string& name)
   return dir;
 }
 
-// Runs the tool with `args` (already quoted where needed), capturing stdout and stderr.
-Run unwrap(const std::string& args)
+// Runs the tool with `args` (already quoted where needed) after the shell commands `prefix`,
+// capturing stdout and stderr.
+Run run_tool(const std::string& prefix, const std::string& args)
 {
   static int counter = 0;
   const std::filesystem::path base = std::filesystem::path(MP_TEST_OUTPUT_DIR) / ("run_" + std::to_string(counter++));
   std::filesystem::create_directories(MP_TEST_OUTPUT_DIR);
-  const std::string command = std::string("\"") + MP_UNWRAP_TOOL + "\" " + args + " >\"" + base.string() +
-                              ".out\" 2>\"" + base.string() + ".err\" </dev/null";
+  const std::string command = prefix + "\"" + MP_UNWRAP_TOOL + "\" " + args + " >\"" + base.string() + ".out\" 2>\"" +
+                              base.string() + ".err\" </dev/null";
   const int status = std::system(command.c_str());
   Run r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(base.string() + ".out");
   r.err = slurp(base.string() + ".err");
-  BOOST_TEST_MESSAGE("unwrap " << args << " -> " << r.code << "; " << r.err);
+  BOOST_TEST_MESSAGE(prefix << "unwrap " << args << " -> " << r.code << "; " << r.err);
   return r;
 }
 
+Run unwrap(const std::string& args) { return run_tool("", args); }
+
 std::string shell_arg(const std::filesystem::path& p) { return "\"" + p.string() + "\""; }
+
+// The same, in an address space of 2 GB.
+Run unwrap_limited(const std::string& args) { return run_tool("ulimit -v 2000000; ", args); }
+
+// The same, from the folder `dir`, for relative paths.
+Run unwrap_in(const std::filesystem::path& dir, const std::string& args)
+{
+  return run_tool("cd " + shell_arg(dir) + " && ", args);
+}
+
+// the precondition of the cases that write to /dev/full (Linux), skipped by name elsewhere
+struct full_device_present
+{
+  boost::test_tools::assertion_result operator()(boost::unit_test::test_unit_id) const
+  {
+    return std::filesystem::exists("/dev/full");
+  }
+};
 
 std::vector<std::string> registered_methods()
 {
@@ -131,6 +156,40 @@ void check_outputs_parse(const std::filesystem::path& dir, const std::string& st
 
 double relative_difference(double a, double b) { return std::abs(a - b) / std::max({1.0, std::abs(a), std::abs(b)}); }
 
+// A mesh, a method (and more options), the exit codes its class may give.
+struct Mesh_case
+{
+  const char* file;
+  const char* method;
+  const char* options;
+  std::vector<int> codes;
+};
+
+// Each case gets an exit code of its class; when computed, its outputs parse and the report
+// agrees with the exit code; when refused, one line that starts with "unwrap: ".
+void check_mesh_classes(const std::vector<Mesh_case>& cases, std::string (*path)(const std::string&))
+{
+  for(std::size_t i = 0; i < cases.size(); ++i) {
+    const Mesh_case& c = cases[i];
+    const std::string stem = std::filesystem::path(c.file).stem().string();
+    const std::filesystem::path dir = output_dir("class_" + std::to_string(i) + "_" + c.method + "_" + stem);
+    const Run r = unwrap(std::string("--method ") + c.method + " " + c.options + " --output-dir " + shell_arg(dir) +
+                         " " + shell_arg(path(c.file)));
+    const std::string what = std::string(c.file) + " " + c.method + " " + c.options;
+    BOOST_TEST((std::find(c.codes.begin(), c.codes.end(), r.code) != c.codes.end()), what << " -> " << r.code << ": " << r.err);
+    if(r.code == 0 || r.code == 5) {
+      check_outputs_parse(dir, stem, read_mesh(path(c.file)).number_of_faces());
+      const pt::ptree report = read_json((dir / (stem + "_report.json")).string());
+      BOOST_TEST(report.get<int>("exit_code") == r.code, what);
+      BOOST_TEST(report.get<std::string>("status") == (r.code == 0 ? "success" : "invalid-map"), what);
+    } else {
+      BOOST_TEST(r.err.find("unwrap: ") == 0u, what);
+      BOOST_TEST(std::count(r.err.begin(), r.err.end(), '\n') == 1, what); // one line
+      BOOST_TEST(!std::filesystem::exists(dir / (stem + "_report.json")), what);
+    }
+  }
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_SUITE(unwrap_tool)
@@ -164,7 +223,8 @@ BOOST_AUTO_TEST_CASE(every_method_unwraps_an_open_disk)
     const pt::ptree report = read_json((dir / "nefertiti_report.json").string());
     BOOST_TEST(report.get<std::string>("method.name") == method);
     BOOST_TEST(report.get<bool>("validity.valid") == (r.code == 0), method);
-    BOOST_TEST(report.get<std::string>("status") == "success");
+    BOOST_TEST(report.get<std::string>("status") == (r.code == 0 ? "success" : "invalid-map"), method);
+    BOOST_TEST(report.get<int>("exit_code") == r.code, method);
     BOOST_TEST(report.get<double>("total_seconds") >= 0.);
   }
 }
@@ -315,7 +375,10 @@ BOOST_AUTO_TEST_CASE(angle_space_figures_and_convex_border)
   const Run one = unwrap("--method abf++ --iterations 1 --report " + shell_arg(dir / "one.json") + " " + input);
   BOOST_TEST(one.code == 0, one.err); // the one-step map is still valid
   BOOST_TEST(one.err.find("warning") != std::string::npos);
-  BOOST_TEST(read_json((dir / "one.json").string()).get<std::string>("status") == "not-converged");
+  const pt::ptree o = read_json((dir / "one.json").string());
+  BOOST_TEST(o.get<std::string>("status") == "not-converged");
+  BOOST_TEST(o.get<std::string>("method.status") == "not-converged");
+  BOOST_TEST(o.get<int>("exit_code") == 0);
 }
 
 // The distortion energies: their figures in the report, their options, and the classical
@@ -430,6 +493,8 @@ BOOST_AUTO_TEST_CASE(bad_command_lines_are_usage_errors)
                                  std::string("--method lscm --pin 0:0,0 ") + input,         // one pin
                                  std::string("--corners 0,1,2,99999 --border square ") + input,
                                  std::string("--lambda 2 --method dcp ") + input,
+                                 std::string("--lambda 0 --method dcp ") + input,           // the library refuses it
+                                 std::string("--help nope"),
                                  std::string("--method lscm --convex-border ") + input,     // not an lscm option
                                  std::string("--frobnicate ") + input,
                                  std::string(""),
@@ -486,14 +551,21 @@ BOOST_AUTO_TEST_CASE(evaluate_judges_an_obj_layout)
   const pt::ptree s = read_json((dir / "swapped.json").string());
   BOOST_TEST(s.get<std::size_t>("validity.flipped_faces") > 0u);
   BOOST_TEST(!s.get<bool>("validity.valid"));
-  BOOST_TEST(unwrap("--allow-invalid --method evaluate " + shell_arg(dir / "swapped.obj")).code == 0);
+  BOOST_TEST(s.get<std::string>("status") == "invalid-map"); // never a success
+  BOOST_TEST(s.get<int>("exit_code") == 5);
+  BOOST_TEST(s.get<std::string>("message").find("flipped face") != std::string::npos);
+  const Run allowed = unwrap("--allow-invalid --method evaluate --report " + shell_arg(dir / "allowed.json") + " " +
+                             shell_arg(dir / "swapped.obj"));
+  BOOST_TEST(allowed.code == 0);
+  const pt::ptree al = read_json((dir / "allowed.json").string());
+  BOOST_TEST(al.get<std::string>("status") == "invalid-map"); // still not valid, but allowed
+  BOOST_TEST(al.get<int>("exit_code") == 0);
   // a file without texture coordinates cannot be evaluated
   BOOST_TEST(unwrap("--method evaluate " + shell_arg(data_file("cat_head.obj"))).code == 2);
 }
 
-BOOST_AUTO_TEST_CASE(evaluate_layouts_of_other_tools)
+BOOST_AUTO_TEST_CASE(evaluate_layouts_of_other_tools, *boost::unit_test::precondition(shared_set_present{}))
 {
-  if(!shared_meshes_available()) return;
   // boundary-first-flattening's own uv, with seams (punctured torus: vt > v)
   for(const char* name : {"maze.obj", "punctured-torus.obj"}) {
     const std::filesystem::path dir = output_dir(std::string("other_") + name);
@@ -506,36 +578,292 @@ BOOST_AUTO_TEST_CASE(evaluate_layouts_of_other_tools)
 
 // The shared meshes of each class: an open disk, a multi-boundary mesh, a closed one and the
 // broken ones all get an exit code of their class, with outputs that parse when computed.
-BOOST_AUTO_TEST_CASE(shared_meshes_of_each_class)
+BOOST_AUTO_TEST_CASE(shared_meshes_of_each_class, *boost::unit_test::precondition(shared_set_present{}))
 {
-  if(!shared_meshes_available()) return;
-  struct Case
-  {
-    const char* file;
-    const char* method;
-    std::vector<int> codes;
+  check_mesh_classes({{"camelhead.off", "lscm", "", {0, 5}},     {"mannequin-devil.off", "mvc", "", {0}},
+                      {"lion.off", "dcp", "", {0, 5}},           {"lion.off", "harmonic", "", {3}},
+                      {"cow.off", "lscm", "", {3}},              {"bunny.off", "mvc", "", {3}},
+                      {"inverted_triangles.obj", "lscm", "", {3}}, {"cubes.off", "mvc", "", {3}},
+                      {"hourglass_ico.obj", "mvc", "", {3}},     {"triple_vierbein.obj", "mvc", "", {3}},
+                      {"zero_area_face.obj", "mvc", "", {3}},    {"degtri_sliding.off", "mvc", "", {3}},
+                      {"blobby-shuffled.off", "lscm", "", {3}}, {"cow_common3d.obj", "mvc", "", {3}}},
+                     shared_file);
+}
+
+// The same classes on the meshes of data/, so that a lone clone checks each of them: closed
+// (cow), genus 1 (torus), several borders (head, lion, the elephant's 106 holes and genus 3),
+// genus 2 (eight), and the broken ones.
+BOOST_AUTO_TEST_CASE(bundled_meshes_of_each_class)
+{
+  check_mesh_classes({{"cow.off", "lscm", "", {3}},                 {"cow.off", "mvc", "--cut tree", {0, 5}},
+                      {"torus.obj", "mvc", "", {3}},                {"torus.obj", "mvc", "--cut tree", {0, 5}},
+                      {"eight.off", "lscm", "", {3}},               {"eight.off", "lscm", "--cut tree", {0, 5}},
+                      {"head_3_borders.off", "harmonic", "", {3}},  {"head_3_borders.off", "dcp", "", {0, 5}},
+                      {"lion.off", "harmonic", "", {3}},            {"lion.off", "lscm", "", {0, 5}},
+                      {"elephant-with-holes.off", "mvc", "", {3}},  {"blob.off", "mvc", "", {0}},
+                      {"cube_quad.off", "mvc", "", {3}},            {"cubes.off", "mvc", "", {3}},
+                      {"hourglass_ico.obj", "mvc", "", {3}},        {"triple_vierbein.obj", "mvc", "", {3}},
+                      {"zero_area_face.obj", "mvc", "", {3}},       {"degtri_sliding.off", "mvc", "", {3}},
+                      {"blobby-shuffled.off", "lscm", "", {3}},     {"moebius.off", "lscm", "", {3}},
+                      {"moebius.off", "mvc", "--cut tree", {3}}},
+                     data_file);
+}
+
+// --help fits 100 columns with one line per method; --help METHOD says what the method needs
+// and which options it reads, in 100 columns too.
+BOOST_AUTO_TEST_CASE(help_fits_100_columns_with_a_line_per_method)
+{
+  auto lines_of = [](const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream is(text);
+    for(std::string line; std::getline(is, line);) lines.push_back(line);
+    return lines;
   };
-  const std::vector<Case> cases{{"camelhead.off", "lscm", {0, 5}},     {"mannequin-devil.off", "mvc", {0}},
-                                {"lion.off", "dcp", {0, 5}},           {"lion.off", "harmonic", {3}},
-                                {"cow.off", "lscm", {3}},              {"bunny.off", "mvc", {3}},
-                                {"inverted_triangles.obj", "lscm", {3}}, {"cubes.off", "mvc", {3}},
-                                {"hourglass_ico.obj", "mvc", {3}},     {"triple_vierbein.obj", "mvc", {3}},
-                                {"zero_area_face.obj", "mvc", {3}},    {"degtri_sliding.off", "mvc", {3}},
-                                {"blobby-shuffled.off", "lscm", {3}}, {"cow_common3d.obj", "mvc", {3}}};
-  for(const Case& c : cases) {
-    const std::filesystem::path dir = output_dir(std::string("shared_") + c.method + "_" + c.file);
-    const Run r = unwrap(std::string("--method ") + c.method + " --output-dir " + shell_arg(dir) + " " +
-                         shell_arg(shared_file(c.file)));
-    BOOST_TEST((std::find(c.codes.begin(), c.codes.end(), r.code) != c.codes.end()),
-               c.file << " " << c.method << " -> " << r.code << ": " << r.err);
-    if(r.code == 0 || r.code == 5) {
-      check_outputs_parse(dir, std::filesystem::path(c.file).stem().string(),
-                          read_mesh(shared_file(c.file)).number_of_faces());
-    } else {
-      BOOST_TEST(r.err.find("unwrap: ") == 0u, c.file);
-      BOOST_TEST(std::count(r.err.begin(), r.err.end(), '\n') == 1, c.file); // one line
+  const Run help = unwrap("--help");
+  BOOST_REQUIRE_EQUAL(help.code, 0);
+  for(const std::string& line : lines_of(help.out)) BOOST_TEST(line.size() <= 100u, line);
+  const auto lines = lines_of(help.out);
+  for(const std::string& name : registered_methods()) {
+    const auto line = std::find_if(lines.begin(), lines.end(),
+                                   [&](const std::string& l) { return l.rfind("  " + name + " ", 0) == 0; });
+    BOOST_TEST_REQUIRE((line != lines.end()), name);
+    BOOST_TEST((std::next(line) == lines.end() || std::next(line)->rfind(std::string(22, ' '), 0) != 0),
+               name << ": its summary takes more than one line");
+    const Run method = unwrap("--help " + name);
+    BOOST_TEST(method.code == 0, name);
+    BOOST_TEST(method.out.find("unwrap --method " + name) == 0u, name);
+    BOOST_TEST(method.out.find("Needs:") != std::string::npos, name);
+    for(const std::string& line : lines_of(method.out)) BOOST_TEST(line.size() <= 100u, name << ": " << line);
+  }
+  // each method's own options, and not the others
+  const Run lscm = unwrap("--help=lscm");
+  BOOST_TEST(lscm.out.find("--pin i:u,v") != std::string::npos);
+  BOOST_TEST(lscm.out.find("--border S") == std::string::npos);
+  const Run mvc = unwrap("--help mvc");
+  BOOST_TEST(mvc.out.find("--border S") != std::string::npos);
+  BOOST_TEST(mvc.out.find("--pin") == std::string::npos);
+  // the general help still lists the exit codes and what is written
+  BOOST_TEST(help.out.find("invalid-map") != std::string::npos);
+  BOOST_TEST(help.out.find("--help METHOD") != std::string::npos);
+}
+
+// chord: spring constants proportional to the edge lengths (exponent 1, the course's choice),
+// as --help chord says, not their inverse.
+BOOST_AUTO_TEST_CASE(chord_weights_are_the_edge_lengths_as_the_help_says)
+{
+  const Run help = unwrap("--help chord");
+  BOOST_TEST(help.out.find("edge lengths") != std::string::npos);
+  BOOST_TEST(help.out.find("inverse") == std::string::npos);
+  const std::string input = data_file("nefertiti.off");
+  const Mesh mesh = read_mesh(input);
+  const std::filesystem::path dir = output_dir("chord");
+  BOOST_REQUIRE_EQUAL(unwrap("-q --method chord --raw-uv -o " + shell_arg(dir / "chord.obj") + " " + shell_arg(input)).code, 0);
+  auto [back, corner] = read_back((dir / "chord.obj").string());
+  for(const double exponent : {1., -1.}) {
+    auto uv = get(CGAL::dynamic_vertex_property_t<Point_2>(), mesh);
+    BOOST_REQUIRE(MP::barycentric_map(mesh, uv, MP::parameters::weights(MP::Chord_weights{exponent})));
+    double worst = 0;
+    for(auto h : halfedges(back))
+      if(!back.is_border(h)) {
+        const Point_2 q = get(uv, Mesh::Vertex_index(std::size_t(target(h, back))));
+        worst = std::max({worst, std::abs(get(corner, h).x() - q.x()), std::abs(get(corner, h).y() - q.y())});
+      }
+    if(exponent == 1.) BOOST_TEST(worst == 0.);
+    else BOOST_TEST(worst > 1e-6); // the inverse lengths give another map
+  }
+}
+
+// No output may be the input or another output, whatever the names, links or -d defaults: the
+// run is refused (exit 1, naming both) before anything is read or written.
+BOOST_AUTO_TEST_CASE(outputs_never_overwrite_the_input_or_each_other)
+{
+  const std::filesystem::path dir = output_dir("same_file");
+  std::filesystem::copy_file(data_file("nefertiti.off"), dir / "in.off");
+  const std::string original = slurp((dir / "in.off").string());
+  BOOST_REQUIRE_EQUAL(unwrap("-q --method lscm -o " + shell_arg(dir / "in.obj") + " " + shell_arg(dir / "in.off")).code, 0);
+  const std::string obj_before = slurp((dir / "in.obj").string());
+  std::filesystem::create_symlink(dir / "in.off", dir / "link.off");
+  std::filesystem::create_hard_link(dir / "in.off", dir / "hard.off");
+  std::filesystem::create_directories(dir / "sub");
+  const std::string in = shell_arg(dir / "in.off");
+  auto at = [&](const char* name) { return shell_arg(dir / name); };
+  const std::vector<std::pair<std::string, std::string>> cases{
+    {"-o " + at("in.off") + " " + in, "the input"},
+    {"--report " + at("in.off") + " " + in, "the report"},
+    {"--svg " + at("in.off") + " " + in, "the SVG"},
+    {"--png " + at("in.off") + " " + in, "the PNG"},
+    {"-o " + at("sub/../in.off") + " " + in, "the OBJ"},           // the same path, spelled otherwise
+    {"-o " + at("link.off") + " " + in, "the OBJ"},                // a symbolic link to the input
+    {"--report " + at("hard.off") + " " + in, "the report"},       // a hard link to the input
+    {"-o " + at("x.mtl") + " " + in, "the MTL of the OBJ"},        // the OBJ would be its own MTL
+    {"-o " + at("x.obj") + " --png " + at("checkerboard.png") + " " + in, "the texture of the OBJ"},
+    {"-o " + at("x.obj") + " --svg " + at("x.mtl") + " " + in, "the SVG"},
+    {"--svg " + at("a.svg") + " --report " + at("a.svg") + " " + in, "the report"},
+    {"-d " + shell_arg(dir) + " --svg " + at("in_report.json") + " " + in, "the SVG"}, // a -d default
+    {"--method evaluate -o " + at("in.obj") + " " + at("in.obj"), "the input"}};
+  for(const auto& [args, named] : cases) {
+    const Run r = unwrap("-q " + args);
+    BOOST_TEST(r.code == 1, args << ": " << r.err);
+    BOOST_TEST(r.err.find("same file") != std::string::npos, args);
+    BOOST_TEST(r.err.find(named) != std::string::npos, args << ": " << r.err);
+  }
+  BOOST_TEST(slurp((dir / "in.off").string()) == original);
+  BOOST_TEST(slurp((dir / "in.obj").string()) == obj_before);
+  for(const char* name : {"x.obj", "x.mtl", "a.svg", "checkerboard.png", "in_uv.svg", "in_views.png"})
+    BOOST_TEST(!std::filesystem::exists(dir / name), name);
+  // relative paths, and a -d default
+  BOOST_TEST(unwrap_in(dir, "-q -d . --svg in_report.json in.off").code == 1);
+  BOOST_TEST(unwrap_in(dir, "-q -o ./sub/x.obj --svg sub/x.mtl in.off").code == 1);
+  BOOST_TEST(!std::filesystem::exists(dir / "in_report.json"));
+  // several outputs may go to a device
+  BOOST_TEST(unwrap("-q --svg /dev/null --png /dev/null --report /dev/null " + in).code == 0);
+}
+
+// A write that fails (a full device) exits 6, and leaves no output of the run behind: the files
+// already written go to temporaries that are removed, and an existing output stays as it was.
+BOOST_AUTO_TEST_CASE(a_failed_write_leaves_nothing_behind, *boost::unit_test::precondition(full_device_present{}))
+{
+  const std::filesystem::path dir = output_dir("full");
+  const std::string input = shell_arg(data_file("nefertiti.off"));
+  for(const char* output : {"--report", "--svg", "--png"}) {
+    const Run r = unwrap(std::string("-q ") + output + " /dev/full " + input);
+    BOOST_TEST(r.code == 6, output << ": " << r.err);
+    BOOST_TEST(r.err.find("/dev/full") != std::string::npos, output);
+  }
+  std::ofstream(dir / "x.obj") << "old\n";
+  const Run r = unwrap("-q -o " + shell_arg(dir / "x.obj") + " --svg " + shell_arg(dir / "x.svg") +
+                       " --report /dev/full " + input);
+  BOOST_TEST(r.code == 6, r.err);
+  BOOST_TEST(slurp((dir / "x.obj").string()) == "old\n"); // not replaced
+  std::vector<std::string> left;
+  for(const auto& e : std::filesystem::directory_iterator(dir)) left.push_back(e.path().filename().string());
+  BOOST_TEST(left == std::vector<std::string>{"x.obj"}, "left: " << left.size()); // no MTL, texture, SVG, temporary
+  // an output that is a folder
+  std::filesystem::create_directories(dir / "folder.svg");
+  const Run folder = unwrap("-q --svg " + shell_arg(dir / "folder.svg") + " " + input);
+  BOOST_TEST(folder.code == 6);
+  BOOST_TEST(folder.err.find("folder") != std::string::npos);
+}
+
+// Coordinates that read as finite but overflow or underflow once squared are a mesh the methods
+// cannot take (3), not a usage error; so is a cut that cannot be made. A header that announces
+// more elements than memory holds makes a file unreadable (2), not an internal error.
+BOOST_AUTO_TEST_CASE(geometry_and_memory_problems_get_their_exit_codes)
+{
+  const std::filesystem::path dir = output_dir("geometry");
+  const std::string tri = "4 2 0\n0 0 0\nS 0 0\n0 S 0\nS S 0\n3 0 1 2\n3 1 3 2\n";
+  for(const char* scale : {"1e308", "1e200", "1e-310", "1e-160"}) {
+    std::string text = "OFF\n" + tri;
+    for(std::size_t k; (k = text.find('S')) != std::string::npos;) text.replace(k, 1, scale);
+    const std::filesystem::path file = dir / (std::string("scale_") + scale + ".off");
+    std::ofstream(file) << text;
+    for(const char* method : {"mvc", "lscm", "abf++"}) {
+      const Run r = unwrap(std::string("-q --method ") + method + " " + shell_arg(file));
+      BOOST_TEST(r.code == 3, scale << " " << method << ": " << r.err);
+      BOOST_TEST(r.err.find("double precision") != std::string::npos, scale << " " << method);
     }
   }
+  // a cut of a one-sided surface cannot be made
+  const Run moebius = unwrap("-q --cut tree " + shell_arg(data_file("moebius.off")));
+  BOOST_TEST(moebius.code == 3, moebius.err);
+
+  std::ofstream(dir / "huge.off") << "OFF\n2000000000 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  std::ofstream(dir / "huge.ply") << "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\n"
+                                     "property float y\nproperty float z\nelement face 1\n"
+                                     "property list uchar int vertex_indices\nend_header\n0 0 0\n";
+  for(const char* name : {"huge.off", "huge.ply"}) {
+    // a bounded address space, so that the allocation fails here as it would on a small machine
+    const Run r = unwrap_limited(std::string("-q ") + shell_arg(dir / name));
+    BOOST_TEST(r.code == 2, name << ": " << r.err);
+    BOOST_TEST(r.err.find("internal error") == std::string::npos, name);
+  }
+}
+
+// The report: its schema version, its status and exit code that agree, the library's phases
+// in snake_case, every key documented in tools/unwrap/report_schema.md.
+BOOST_AUTO_TEST_CASE(report_keys_are_stable_and_documented)
+{
+  const std::filesystem::path dir = output_dir("schema");
+  const std::string doc = slurp(std::string(MP_TEST_DATA_DIR) + "/../tools/unwrap/report_schema.md");
+  BOOST_REQUIRE(!doc.empty());
+  const std::regex snake("[a-z0-9]+(_[a-z0-9]+)*");
+  const std::vector<std::string> runs{"--method lscm -o " + shell_arg(dir / "lscm.obj") + " --svg " + shell_arg(dir / "lscm.svg") +
+                                        " --png " + shell_arg(dir / "lscm.png"),
+                                      "--method mvc --border polygon --polygon 0,0,1,0,0,1",
+                                      "--method abf++ --convex-border --pin 0:0,0 --pin 9:1,0", "--method stretch --order 3",
+                                      "--method intrinsic --lambda 0.5 --cut gu", "--method spectral-conformal --cut seamster"};
+  for(std::size_t i = 0; i < runs.size(); ++i) {
+    const std::string json = (dir / ("run" + std::to_string(i) + ".json")).string();
+    const std::string mesh = i >= 4 ? data_file("double-torus-example.off") : data_file("nefertiti.off");
+    const Run r = unwrap("-q " + runs[i] + " --report " + shell_arg(json) + " " + shell_arg(mesh));
+    BOOST_TEST_REQUIRE((r.code == 0 || r.code == 5), runs[i] << ": " << r.err);
+    const pt::ptree report = read_json(json);
+    BOOST_TEST(report.get<int>("schema_version") == 1);
+    BOOST_TEST(report.begin()->first == "schema_version");
+    BOOST_TEST(report.get<int>("exit_code") == r.code, runs[i]);
+    BOOST_TEST(report.get<std::string>("status") == (r.code == 0 ? "success" : "invalid-map"), runs[i]);
+    BOOST_TEST(!report.get_child("method.seconds").empty(), runs[i]);
+    for(const auto& [phase, value] : report.get_child("method.seconds")) {
+      BOOST_TEST(std::regex_match(phase, snake), runs[i] << ": " << phase);
+      BOOST_TEST(value.get_value<double>() >= 0., phase);
+    }
+    for(const char* phase : {"read", "cut", "method", "validity", "metrics", "write"})
+      BOOST_TEST(report.get<double>(std::string("seconds.") + phase) >= 0., phase);
+    // every key, with the open-ended names replaced by their placeholder, is in the schema
+    std::vector<std::string> keys;
+    std::function<void(const pt::ptree&, const std::string&)> walk = [&](const pt::ptree& t, const std::string& path) {
+      for(const auto& [key, child] : t) {
+        if(key.empty()) return; // an array: a leaf of the schema
+        std::string name = path.empty() ? key : path + "." + key;
+        if(path == "method.seconds") name = "method.seconds.<phase>";
+        if(path == "distortion" && child.count("histogram")) name = "distortion.<summary>";
+        keys.push_back(name);
+        walk(child, name);
+      }
+    };
+    walk(report, "");
+    for(const std::string& key : keys) BOOST_TEST(doc.find("| `" + key + "` |") != std::string::npos, key);
+  }
+  BOOST_TEST(read_json((dir / "run0.json").string()).get<double>("method.seconds.factorization") >= 0.);
+}
+
+// A computed map that the judges find folded is never a success: status invalid-map in the
+// report, exit 5 (0 with --allow-invalid, the status unchanged), the outputs written all the
+// same, and the method's own status kept beside it (here ABF++ diverging on a cut cow).
+BOOST_AUTO_TEST_CASE(a_folded_map_is_never_a_success)
+{
+  const std::filesystem::path dir = output_dir("folded");
+  // negative cotangent weights fold the harmonic map of three_peaks
+  const Run r = unwrap("-q --method harmonic -d " + shell_arg(dir) + " " + shell_arg(data_file("three_peaks.off")));
+  BOOST_TEST(r.code == 5, r.err);
+  BOOST_TEST(r.err.find("flipped face") != std::string::npos);
+  check_outputs_parse(dir, "three_peaks", read_mesh(data_file("three_peaks.off")).number_of_faces());
+  const pt::ptree report = read_json((dir / "three_peaks_report.json").string());
+  BOOST_TEST(report.get<std::string>("status") == "invalid-map");
+  BOOST_TEST(report.get<int>("exit_code") == 5);
+  BOOST_TEST(report.get<std::string>("method.status") == "success"); // the solve itself went well
+  BOOST_TEST(!report.get<bool>("validity.valid"));
+  BOOST_TEST(report.get<std::size_t>("validity.flipped_faces") > 0u);
+  BOOST_TEST(report.get<std::size_t>("method.negative_weights") > 0u);
+  // the faces at fault are red in the SVG
+  const std::string svg = slurp((dir / "three_peaks_uv.svg").string());
+  BOOST_TEST(svg.find("fill=\"#e41a1c\"") != std::string::npos);
+
+  const Run allowed = unwrap("-q --allow-invalid --method harmonic --report " + shell_arg(dir / "allowed.json") + " " +
+                             shell_arg(data_file("three_peaks.off")));
+  BOOST_TEST(allowed.code == 0);
+  const pt::ptree a = read_json((dir / "allowed.json").string());
+  BOOST_TEST(a.get<std::string>("status") == "invalid-map");
+  BOOST_TEST(a.get<int>("exit_code") == 0);
+
+  const Run abf = unwrap("-q --cut tree --method abf++ --report " + shell_arg(dir / "abf.json") + " " +
+                         shell_arg(data_file("cow.off")));
+  BOOST_TEST_REQUIRE((abf.code == 0 || abf.code == 5), abf.err);
+  const pt::ptree b = read_json((dir / "abf.json").string());
+  BOOST_TEST(b.get<int>("exit_code") == abf.code);
+  BOOST_TEST(b.get<std::string>("status") == (abf.code == 0 ? b.get<std::string>("method.status") : "invalid-map"));
+  if(b.get<std::string>("method.status") == "not-converged" && abf.code == 5)
+    BOOST_TEST(b.get<std::string>("message").find("did not converge") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -1,6 +1,8 @@
 # The unwrap command-line tool (the main job of README.md). One translation unit per family of
-# methods: each registers its methods with the tool, and they compile in parallel.
-add_executable(unwrap main.cpp methods_fixed_border.cpp methods_free_border.cpp methods_angle_space.cpp
+# methods, each registering its methods with the tool, and one per step of a run (tool.h lists
+# them): they compile in parallel.
+add_executable(unwrap main.cpp command_line.cpp output_files.cpp outputs.cpp report.cpp
+               methods_fixed_border.cpp methods_free_border.cpp methods_angle_space.cpp
                methods_non_linear.cpp cut.cpp)
 target_link_libraries(unwrap PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(unwrap PRIVATE MP_TOOL_VERSION="${PROJECT_VERSION}")

@@ -44,8 +44,10 @@ Method_result run_angle_space(Method method, const std::string& name, const Mesh
 
 const Register_method abf_plus_plus{{
   .name = "abf++",
-  .summary = "ABF++, Sheffer et al. 2005: the planar angles closest to the 3D ones (Gauss-Newton), "
-             "then their LSCM; --convex-border for a convex border (course ch. 5)",
+  .summary = "ABF++, Sheffer et al. 2005: the angles closest to the 3D ones (course ch. 5)",
+  .details = "Gauss-Newton, then Newton near the solution, on the angles, with the angle block and the "
+             "triangle constraints eliminated; then the uv of those angles by their LSCM. --convex-border "
+             "keeps the longest border loop convex (Zayer et al. 2003).",
   .needs = Needs::border,
   .options = {"pin", "iterations", "tolerance", "convex-border"},
   .order = 200,
@@ -55,8 +57,9 @@ const Register_method abf_plus_plus{{
 
 const Register_method abf{{
   .name = "abf",
-  .summary = "angle based flattening, Sheffer & de Sturler 2001: Newton on the whole Lagrangian; "
-             "slow, for meshes of a few thousand faces (course ch. 5)",
+  .summary = "angle based flattening, Sheffer & de Sturler 2001 (course ch. 5)",
+  .details = "Newton on the whole Lagrangian of the angle problem: slow, for meshes of a few thousand faces "
+             "(abf++ solves the same problem faster); then the uv of the angles by their LSCM.",
   .needs = Needs::border,
   .options = {"pin", "iterations", "tolerance", "convex-border"},
   .order = 201,

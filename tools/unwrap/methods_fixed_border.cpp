@@ -55,50 +55,62 @@ MP::Result run_with(const Mesh& mesh, Vertex_uv_map uv, const Method_options& o,
   return run_barycentric(mesh, uv, o, p, Weights{});
 }
 
-const Register_method tutte{{.name = "tutte",
-                             .summary = "Tutte's barycentric map, uniform weights (course 3.2)",
-                             .options = border_options,
-                             .order = 10,
-                             .run = run_with<MP::Uniform_weights>}};
-const Register_method chord{{.name = "chord",
-                             .summary = "barycentric map, chord (spring) weights, inverse edge lengths (course 3.2)",
-                             .options = border_options,
-                             .order = 11,
-                             .run = run_with<MP::Chord_weights>}};
-const Register_method wachspress{{.name = "wachspress",
-                                  .summary = "barycentric map, Wachspress weights (course 3.3)",
-                                  .options = border_options,
-                                  .order = 12,
-                                  .run = run_with<MP::Wachspress_weights>}};
-const Register_method harmonic{{.name = "harmonic",
-                                .summary = "discrete harmonic map, cotangent weights (course 3.3)",
-                                .options = border_options,
-                                .order = 13,
-                                .run = run_with<MP::Discrete_harmonic_weights>}};
-const Register_method mvc{{.name = "mvc",
-                           .summary = "mean value coordinates, Floater 2003: positive weights, always a "
-                                      "bijection (course 3.3)",
-                           .options = border_options,
-                           .order = 14,
-                           .run = run_with<MP::Mean_value_weights>}};
-const Register_method shape_preserving{{.name = "shape-preserving",
-                                        .summary = "shape-preserving weights, Floater 1997 (course 3.2)",
-                                        .options = border_options,
-                                        .order = 15,
-                                        .run = run_with<MP::Shape_preserving_weights>}};
-const Register_method intrinsic{
-  {.name = "intrinsic",
-   .summary = "Desbrun et al.'s intrinsic map on a fixed border: --lambda 1 conformal (harmonic), 0 authalic "
-              "(course 3.3, 4.3)",
-   .options = [] {
-     auto o = border_options;
-     o.push_back("lambda");
-     return o;
-   }(),
-   .order = 16,
-   .run = [](const Mesh& mesh, Vertex_uv_map uv, const Method_options& o, const Progress& p) {
-     return run_barycentric(mesh, uv, o, p, MP::Intrinsic_weights{o.lambda});
-   }}};
+// The registration of a weight family, run on the border of the command line.
+Method fixed_border_method(std::string name, std::string summary, std::string details, int order,
+                           decltype(Method::run) run)
+{
+  return {.name = std::move(name),
+          .summary = std::move(summary),
+          .details = std::move(details) + " The border goes onto --border, spaced by --distribution.",
+          .options = border_options,
+          .order = order,
+          .run = std::move(run)};
+}
+
+const Register_method tutte{fixed_border_method(
+  "tutte", "Tutte's barycentric map, uniform weights (course 3.3)",
+  "Every neighbour has weight 1 (Tutte 1963): positive, so the map is a bijection onto a convex border, but "
+  "the weights ignore the geometry and do not reproduce a flat mesh.",
+  10, run_with<MP::Uniform_weights>)};
+const Register_method chord{fixed_border_method(
+  "chord", "barycentric map, chord (spring) weights: the edge lengths (course 3.3)",
+  "The spring constant of an edge is its 3D length (Greiner & Hormann 1997; exponent 1, the course's "
+  "choice). Positive, so the map is a bijection onto a convex border; no linear reproduction.",
+  11, run_with<MP::Chord_weights>)};
+const Register_method wachspress{fixed_border_method(
+  "wachspress", "barycentric map, Wachspress weights (course 3.3)",
+  "Wachspress coordinates (Wachspress 1975, Desbrun et al. 2002): linear reproduction, but weights may be "
+  "negative (the map may fold; the report counts them) and the weights of a vertex may sum to zero "
+  "(course Fig. 3.4), which is refused.",
+  12, run_with<MP::Wachspress_weights>)};
+const Register_method harmonic{fixed_border_method(
+  "harmonic", "discrete harmonic map, cotangent weights (course 3.3)",
+  "Cotangent weights (Pinkall & Polthier 1993, Eck et al. 1995): the map minimizes the Dirichlet energy. "
+  "Linear reproduction; a weight is negative where the two angles opposite its edge sum to more than pi, "
+  "so the map may fold (the report counts negative weights).",
+  13, run_with<MP::Discrete_harmonic_weights>)};
+const Register_method mvc{fixed_border_method(
+  "mvc", "mean value coordinates, Floater 2003: always a bijection (course 3.3)",
+  "Mean value weights: always positive, so the map onto a convex border is a bijection, with linear "
+  "reproduction; the default method.",
+  14, run_with<MP::Mean_value_weights>)};
+const Register_method shape_preserving{fixed_border_method(
+  "shape-preserving", "shape-preserving weights, Floater 1997 (course 3.3)",
+  "Each one-ring flattened by a geodesic polar map, and the barycentric coordinates of the vertex in the "
+  "triangles of its neighbours averaged: positive (a bijection onto a convex border) with linear "
+  "reproduction.",
+  15, run_with<MP::Shape_preserving_weights>)};
+const Register_method intrinsic{[] {
+  Method m = fixed_border_method(
+    "intrinsic", "Desbrun et al.'s intrinsic map on a fixed border, --lambda (course 3.3, 4.3)",
+    "The gradient of lambda E_A + (1 - lambda) E_chi (Desbrun, Meyer & Alliez 2002): --lambda 1 is the "
+    "discrete conformal (harmonic) map, 0 the discrete authalic one.",
+    16, [](const Mesh& mesh, Vertex_uv_map uv, const Method_options& o, const Progress& p) {
+      return run_barycentric(mesh, uv, o, p, MP::Intrinsic_weights{o.lambda});
+    });
+  m.options.push_back("lambda");
+  return m;
+}()};
 
 } // namespace
 } // namespace unwrap

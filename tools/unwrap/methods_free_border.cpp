@@ -15,6 +15,9 @@ namespace {
 const Register_method lscm{{
   .name = "lscm",
   .summary = "least squares conformal map, Levy et al. 2002; two pins (course 4.3)",
+  .details = "The conformal energy of the piecewise-linear map minimized with two vertices pinned (by default "
+             "the ends of a diameter of the longest border loop); one sparse Cholesky factorization of the "
+             "complex Hermitian system. The free border may overlap itself: the judge says so.",
   .needs = Needs::border,
   .options = {"pin"},
   .order = 100,
@@ -26,8 +29,10 @@ const Register_method lscm{{
 
 const Register_method dcp{{
   .name = "dcp",
-  .summary = "discrete conformal map with a free border, Desbrun et al. 2002; --lambda < 1 adds "
-             "the authalic energy (course 4.3)",
+  .summary = "discrete conformal map with a free border, Desbrun et al. 2002 (course 4.3)",
+  .details = "The discrete conformal energy with a free border and two pins; --lambda below 1 (but above 0: a "
+             "free border needs a conformal part) mixes in the discrete authalic energy. With lambda 1 the "
+             "map is the LSCM one.",
   .needs = Needs::border,
   .options = {"pin", "lambda"},
   .order = 101,
@@ -40,6 +45,8 @@ const Register_method dcp{{
 const Register_method spectral{{
   .name = "spectral-conformal",
   .summary = "spectral conformal map, Mullen et al. 2008: no pins, a generalized eigenvector",
+  .details = "The conformal energy minimized under a unit-norm constraint instead of pins: the Fiedler "
+             "vector of a generalized eigenproblem, found by inverse iteration (--iterations, --tolerance).",
   .needs = Needs::border,
   .options = {"iterations", "tolerance"},
   .order = 102,

@@ -38,6 +38,11 @@ Method_result run_energy(const Energy& energy, const Mesh& mesh, Vertex_uv_map u
                        {{"stopped_by", std::string(MP::to_string(r.stop))}});
 }
 
+const std::string newton_details =
+  "It is minimized from the mean-value map on a circle by a projected Newton method that never flips a "
+  "face and, unless --no-border-barrier, never lets the border overlap itself; --optimizer relaxation "
+  "moves one vertex at a time instead (course Fig. 4.6), --multiresolution starts on a simplified mesh.";
+
 const std::vector<std::string> common = {"iterations", "tolerance", "optimizer", "multiresolution", "no-border-barrier"};
 std::vector<std::string> with(std::vector<std::string> extra)
 {
@@ -47,8 +52,8 @@ std::vector<std::string> with(std::vector<std::string> extra)
 
 const Register_method mips{{
   .name = "mips",
-  .summary = "MIPS, Hormann & Greiner 2000: sigma1/sigma2 + sigma2/sigma1, flip-free Newton from "
-             "the mean-value map (course 4.2.2)",
+  .summary = "MIPS, Hormann & Greiner 2000: sigma1/sigma2 + sigma2/sigma1 (course 4.2.2)",
+  .details = "The conformal energy sigma1/sigma2 + sigma2/sigma1 of every face, area-weighted. " + newton_details,
   .needs = Needs::disk,
   .options = with({}),
   .order = 300,
@@ -58,8 +63,9 @@ const Register_method mips{{
 
 const Register_method l2_stretch{{
   .name = "stretch",
-  .summary = "Sander et al. 2001 stretch, scale-normalized; --order 2 (default) is L2 stretch, larger "
-             "orders approach Linf (course 4.2.3)",
+  .summary = "Sander et al. 2001 stretch, scale-normalized, --order (course 4.2.3)",
+  .details = "Sander's stretch of order --order, normalized for scale: 2 (the default) is the L2 stretch, "
+             "larger orders approach the Linf stretch. " + newton_details,
   .needs = Needs::disk,
   .options = with({"order"}),
   .order = 301,
@@ -69,8 +75,9 @@ const Register_method l2_stretch{{
 
 const Register_method sorkine{{
   .name = "sorkine",
-  .summary = "Sorkine et al. 2002 symmetric energy max(sigma1, 1/sigma2), smoothed to order "
-             "--order (default 4) (course 4.2.4)",
+  .summary = "Sorkine et al. 2002 symmetric energy max(sigma1, 1/sigma2) (course 4.2.4)",
+  .details = "The symmetric stretch max(sigma1, 1/sigma2) of Sorkine et al., smoothed to order --order "
+             "(default 4). " + newton_details,
   .needs = Needs::disk,
   .options = with({"order"}),
   .order = 302,
@@ -80,8 +87,9 @@ const Register_method sorkine{{
 
 const Register_method combined{{
   .name = "combined",
-  .summary = "Degener et al. 2003 combined energy E_angle * E_area^theta, --theta (default 1) "
-             "(course 4.2.5)",
+  .summary = "Degener et al. 2003 combined energy E_angle * E_area^theta (course 4.2.5)",
+  .details = "The angle energy (MIPS) times the area energy to the power --theta (default 1), which trades "
+             "area for angles: 0 is MIPS. " + newton_details,
   .needs = Needs::disk,
   .options = with({"theta"}),
   .order = 303,
@@ -91,7 +99,8 @@ const Register_method combined{{
 
 const Register_method green_lagrange{{
   .name = "green-lagrange",
-  .summary = "Maillot et al. 1993: |J^T J - Id|^2, flip-free Newton (course 4.2.1)",
+  .summary = "Green-Lagrange energy |J^T J - Id|^2, Maillot et al. 1993 (course 4.2.1)",
+  .details = "The squared Frobenius norm of the Green-Lagrange strain J^T J - Id of every face. " + newton_details,
   .needs = Needs::disk,
   .options = with({}),
   .order = 304,
@@ -101,7 +110,9 @@ const Register_method green_lagrange{{
 
 const Register_method symmetric_dirichlet{{
   .name = "symmetric-dirichlet",
-  .summary = "symmetric Dirichlet energy (Smith & Schaefer 2015), flip-free Newton",
+  .summary = "symmetric Dirichlet energy, Smith & Schaefer 2015",
+  .details = "sigma1^2 + sigma1^-2 + sigma2^2 + sigma2^-2 of every face: infinite for a degenerate face, "
+             "so that a flip is never a way down. " + newton_details,
   .needs = Needs::disk,
   .options = with({}),
   .order = 305,
@@ -111,7 +122,10 @@ const Register_method symmetric_dirichlet{{
 
 const Register_method arap{{
   .name = "arap",
-  .summary = "as-rigid-as-possible energy (Liu et al. 2008), flip-free Newton",
+  .summary = "as-rigid-as-possible energy, Liu et al. 2008",
+  .details = "(sigma1 - 1)^2 + (sigma2 - 1)^2 of every face: the squared distance of its Jacobian to the "
+             "nearest rotation. " +
+             newton_details,
   .needs = Needs::disk,
   .options = with({}),
   .order = 306,

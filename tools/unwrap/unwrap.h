@@ -3,9 +3,10 @@
 //
 // The pieces of the unwrap tool that its translation units share: the mesh type, the options
 // of the command line, the progress line and the registry of methods. A method registers
-// itself once, in the file of its family (methods_*.cpp), with its name, a one-line summary,
-// the options it reads and the function that runs it; --help, --list-methods, the dispatch in
-// main.cpp and the tool's tests all read the registry, so a new method needs no edit elsewhere.
+// itself once, in the file of its family (methods_*.cpp), with its name, a one-line summary, a
+// paragraph of details, the options it reads and the function that runs it; --help,
+// --help NAME, --list-methods, the dispatch in main.cpp and the tool's tests all read the
+// registry, so a new method needs no edit elsewhere.
 
 #ifndef CGAL_MESH_PARAMETERIZATION_TOOLS_UNWRAP_H
 #define CGAL_MESH_PARAMETERIZATION_TOOLS_UNWRAP_H
@@ -92,7 +93,8 @@ struct Method_result
 struct Method
 {
   std::string name;    // short and stable: the value of --method
-  std::string summary; // one line for --help
+  std::string summary; // what it is, after whom, in at most 78 characters: its line in --help
+  std::string details; // a paragraph for --help NAME: what it computes, what to expect of it
   Needs needs = Needs::disk;
   std::vector<std::string> options; // the Method_options it reads, as option names ("border", ...)
   int order = 0;                    // position in --help (families stay together)

@@ -83,6 +83,14 @@
 ///   `Distortion_optimizer::newton`
 /// - `multiresolution`: whether `minimize_distortion()` first optimizes a simplified mesh and
 ///   then puts the removed vertices back level by level (course Fig. 4.7); default `false`
+/// - the options of `IO::write_uv_svg()`: `face_value_map` (a readable face property map of
+///   numbers, the colour of each face; default none), `marked_faces` (a range of faces drawn in
+///   red; default none), `svg_size` (the longer side of the layout in pixels; default 1024),
+///   `svg_title` (default none), `value_name` (default "value"), `ideal_value` (the light low end
+///   of the colour scale; default 1), `high_value` (its dark high end; default the
+///   `high_quantile`, 0.98 by default, of the values), `value_scale` (an `IO::Uv_svg_scale`;
+///   default automatic), `marked_name` (what the marked faces are, in the legend),
+///   `draw_interior_edges` (default `true`) and `interior_edges_face_limit` (default 200000)
 /// - `vertex_point_map`: the vertex → 3D point map; default `get(CGAL::vertex_point, tm)`
 /// - `geom_traits`: a CGAL kernel whose predicates decide orientation and collinearity; default
 ///   the kernel of the points of the vertex point map

@@ -105,7 +105,7 @@ inline std::vector<unsigned char> zlib_stream(const std::vector<unsigned char>& 
 /// Writes the `width` × `height` image `rgb` to the PNG file `filename`. `rgb` holds 8-bit red,
 /// green, blue triples, row by row, the top row first: pixel `(x, y)` starts at
 /// `rgb[3 * (y * width + x)]`. Returns `false` if the sizes are not positive, if `rgb` does not
-/// hold `3 * width * height` values, or if the file cannot be written.
+/// hold `3 * width * height` values, or if the file cannot be written (checked once it is closed).
 inline bool write_png(const std::string& filename, int width, int height,
                       const std::vector<unsigned char>& rgb)
 {
@@ -131,7 +131,9 @@ inline bool write_png(const std::string& filename, int width, int height,
   }
   internal::write_chunk(os, "IDAT", internal::zlib_stream(raw));
   internal::write_chunk(os, "IEND", {});
-  return bool(os);
+  // a small image sits in the stream's buffer until the file is closed: a full disk shows there
+  os.close();
+  return !os.fail();
 }
 
 } // namespace IO

@@ -43,40 +43,6 @@ enum class Uv_svg_scale {
   automatic
 };
 
-/// \ingroup PkgMeshParameterizationIO
-/// How `write_uv_svg()` draws a uv layout.
-struct Uv_svg_options
-{
-  /// length in pixels of the longer side of the layout; the title and the legend add to it
-  double size = 1024;
-  /// a line written above the layout, for instance "mesh.off — lscm — 0 flipped, 0 overlapping
-  /// pairs"; none if empty
-  std::string title;
-  /// the quantity the faces are coloured by, written above the colour bar
-  std::string value_name = "value";
-  /// the value of an undistorted face, the light low end of the scale: 1 for the conformal or
-  /// the area distortion, 0 for the angle error. Smaller values get the colour of the low end.
-  double ideal_value = 1;
-  /// the value of the dark high end of the scale; larger values get its colour. By default the
-  /// `high_quantile` of the finite values of the unmarked faces, which differs from map to map:
-  /// to compare two maps, give both pictures the same high end
-  std::optional<double> high_value;
-  /// the fraction of the unmarked faces, counted (not weighted by area), whose value is at most
-  /// the default `high_value`: below 1 so that a few slivers with huge values do not wash the
-  /// picture out
-  double high_quantile = 0.98;
-  /// how the values are spread between the two ends of the scale
-  Uv_svg_scale scale = Uv_svg_scale::automatic;
-  /// what the marked faces are, written in the legend
-  std::string marked_name = "flipped, degenerate or overlapping";
-  /// whether to draw the interior edges, thin and grey
-  bool draw_interior_edges = true;
-  /// above this many drawn faces the interior edges are not drawn, whatever
-  /// `draw_interior_edges` says: they would hide the colours (the file stays as large, the
-  /// edges being the strokes of the faces)
-  std::size_t interior_edges_face_limit = 200000;
-};
-
 namespace internal {
 
 template <typename Map, typename G>
@@ -242,181 +208,281 @@ struct Svg_writer
   Svg_writer& operator<<(double x) { svg_number(s, x); return *this; }
 };
 
-} // namespace internal
 
-namespace internal {
+// What the named parameters of write_uv_svg() ask for, resolved once, with their defaults.
+struct Svg_settings
+{
+  double size = 1024;
+  std::string title;
+  std::string value_name = "value";
+  double ideal_value = 1;
+  std::optional<double> high_value;
+  double high_quantile = 0.98;
+  Uv_svg_scale scale = Uv_svg_scale::automatic;
+  std::string marked_name = "flipped, degenerate or overlapping";
+  bool draw_interior_edges = true;
+  std::size_t interior_edges_face_limit = 200000;
+};
 
-// write_uv_svg() with or without values: value_of(f) is the value of face f when has_values.
+template <typename NP>
+Svg_settings svg_settings(const NP& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  Svg_settings s;
+  s.size = double(choose_parameter(get_parameter(np, internal_np::svg_size), s.size));
+  if(!(s.size > 0) || !std::isfinite(s.size)) s.size = Svg_settings{}.size;
+  s.title = choose_parameter(get_parameter(np, internal_np::svg_title), s.title);
+  s.value_name = choose_parameter(get_parameter(np, internal_np::value_name), s.value_name);
+  s.ideal_value = double(choose_parameter(get_parameter(np, internal_np::ideal_value), s.ideal_value));
+  if constexpr(Mesh_parameterization::internal::has_parameter<NP, internal_np::high_value_t>())
+    s.high_value = double(get_parameter(np, internal_np::high_value));
+  s.high_quantile = double(choose_parameter(get_parameter(np, internal_np::high_quantile), s.high_quantile));
+  s.scale = choose_parameter(get_parameter(np, internal_np::value_scale), s.scale);
+  s.marked_name = choose_parameter(get_parameter(np, internal_np::marked_name), s.marked_name);
+  s.draw_interior_edges = bool(choose_parameter(get_parameter(np, internal_np::draw_interior_edges), true));
+  s.interior_edges_face_limit = std::size_t(
+    choose_parameter(get_parameter(np, internal_np::interior_edges_face_limit), s.interior_edges_face_limit));
+  return s;
+}
+
+using Svg_uv = std::array<double, 2>;
+
+inline bool svg_finite(const Svg_uv& q) { return std::isfinite(q[0]) && std::isfinite(q[1]); }
+
+// The faces as the picture sees them: those drawn (every corner finite) with their value, and
+// the counts and extremes that the scale, the frame and the legend are made of.
+template <typename Face>
+struct Svg_faces
+{
+  struct Drawn { Face f; double value; bool marked; };
+  std::vector<Drawn> drawn;
+  std::vector<double> unmarked_values; // the finite values of the unmarked drawn faces
+  std::vector<double> face_sizes;      // square roots of the uv areas of the drawn faces
+  std::size_t not_drawn = 0, marked = 0, no_value = 0;
+  bool below_ideal = false;            // an unmarked face has a value below the ideal one
+  double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
+};
+
+// The first step: which faces are drawn, with which value, marked or not.
 template <typename TM, typename UvMap, typename ValueOf, typename FaceRange>
-bool write_uv_svg_impl(const std::string& filename, const TM& tm, const UvMap& uv, bool has_values,
-                       const ValueOf& value_of, const FaceRange& marked, const Uv_svg_options& options)
+auto svg_collect_faces(const TM& tm, const UvMap& uv, bool has_values, const ValueOf& value_of,
+                       const FaceRange& marked, double ideal_value)
 {
   namespace MPI = Mesh_parameterization::internal;
   using GTr = boost::graph_traits<TM>;
   using face_descriptor = typename GTr::face_descriptor;
-  using Uv = std::array<double, 2>;
-  std::ofstream file(filename);
-  if(!file) return false;
-
   auto is_marked = MPI::face_map<bool>(tm, false);
   for(face_descriptor f : marked)
     if(f != GTr::null_face()) put(is_marked, f, true);
-  auto corner = [&](auto h) { return MPI::corner_uv(tm, uv, h); };
-  auto finite = [](const Uv& q) { return std::isfinite(q[0]) && std::isfinite(q[1]); };
 
-  // The faces whose corners are all finite are drawn; their box frames the layout.
-  struct Drawn { face_descriptor f; double value; bool marked; };
-  std::vector<Drawn> drawn;
-  drawn.reserve(std::size_t(num_faces(tm)));
-  std::vector<double> unmarked_values, face_sizes;
-  std::size_t not_drawn = 0, marked_count = 0, no_value_count = 0;
-  bool below_ideal = false;
-  const double inf = std::numeric_limits<double>::infinity();
-  double xmin = inf, ymin = inf, xmax = -inf, ymax = -inf;
+  Svg_faces<face_descriptor> out;
+  out.drawn.reserve(std::size_t(num_faces(tm)));
   for(face_descriptor f : faces(tm)) {
     const bool m = get(is_marked, f);
-    marked_count += m;
-    std::array<double, 4> box{inf, inf, -inf, -inf};
+    out.marked += m;
+    double box[4] = {out.xmin, out.ymin, out.xmax, out.ymax};
     double area2 = 0; // twice the signed uv area, by the shoelace formula
-    Uv first{0, 0}, last{0, 0};
+    Svg_uv first{0, 0}, last{0, 0};
     bool ok = true, start = true;
     for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
-      const Uv q = corner(h);
-      if(!finite(q)) { ok = false; break; }
-      box = {std::min(box[0], q[0]), std::min(box[1], q[1]), std::max(box[2], q[0]), std::max(box[3], q[1])};
+      const Svg_uv q = MPI::corner_uv(tm, uv, h);
+      if(!svg_finite(q)) { ok = false; break; }
+      box[0] = std::min(box[0], q[0]), box[1] = std::min(box[1], q[1]);
+      box[2] = std::max(box[2], q[0]), box[3] = std::max(box[3], q[1]);
       if(start) first = q, start = false;
       else area2 += last[0] * q[1] - last[1] * q[0];
       last = q;
     }
-    if(!ok) { ++not_drawn; continue; }
+    if(!ok) { ++out.not_drawn; continue; }
     area2 += last[0] * first[1] - last[1] * first[0];
-    xmin = std::min(xmin, box[0]), ymin = std::min(ymin, box[1]);
-    xmax = std::max(xmax, box[2]), ymax = std::max(ymax, box[3]);
-    face_sizes.push_back(std::sqrt(std::abs(area2)));
+    out.xmin = box[0], out.ymin = box[1], out.xmax = box[2], out.ymax = box[3];
+    out.face_sizes.push_back(std::sqrt(std::abs(area2)));
     const double value = has_values ? double(value_of(f)) : 0.;
-    drawn.push_back({f, value, m});
+    out.drawn.push_back({f, value, m});
     if(!has_values || m) continue;
-    if(std::isnan(value)) ++no_value_count;
-    else if(std::isfinite(value)) unmarked_values.push_back(value);
-    if(value < options.ideal_value) below_ideal = true;
+    if(std::isnan(value)) ++out.no_value;
+    else if(std::isfinite(value)) out.unmarked_values.push_back(value);
+    if(value < ideal_value) out.below_ideal = true;
   }
+  return out;
+}
 
-  // The scale: from the ideal value to the given or robust high end.
-  const double low = std::isfinite(options.ideal_value) ? options.ideal_value : 0.;
-  const bool high_given = options.high_value.has_value();
-  double high = high_given ? *options.high_value : svg_quantile(unmarked_values, options.high_quantile);
+// The colour scale: from the ideal value to the given or robust high end.
+inline Svg_value_scale svg_choose_scale(const Svg_settings& s, std::vector<double>& unmarked_values)
+{
+  const double low = std::isfinite(s.ideal_value) ? s.ideal_value : 0.;
+  double high = s.high_value ? *s.high_value : svg_quantile(unmarked_values, s.high_quantile);
   if(!(high > low) || !std::isfinite(high)) high = low + (low != 0 ? 0.1 * std::abs(low) : 1.);
-  const bool logarithmic = low > 0 && (options.scale == Uv_svg_scale::logarithmic ||
-                                       (options.scale == Uv_svg_scale::automatic && high >= 10 * low));
-  const Svg_value_scale value_scale{low, high, logarithmic};
+  const bool logarithmic = low > 0 && (s.scale == Uv_svg_scale::logarithmic ||
+                                       (s.scale == Uv_svg_scale::automatic && high >= 10 * low));
+  return {low, high, logarithmic};
+}
 
-  // Faces grouped by colour: a shared fill attribute keeps the file small, and the marked faces,
-  // drawn last, are never hidden under the faces that overlap them.
-  constexpr std::size_t levels = 64;
-  const std::size_t no_value_group = levels, marked_group = levels + 1;
-  std::vector<std::vector<face_descriptor>> groups(levels + 2);
-  for(const Drawn& d : drawn) {
+// Faces grouped by colour: a shared fill attribute keeps the file small, and the marked faces,
+// drawn last, are never hidden under the faces that overlap them.
+constexpr std::size_t svg_levels = 64;
+constexpr std::size_t svg_no_value_group = svg_levels, svg_marked_group = svg_levels + 1;
+
+template <typename Face>
+std::vector<std::vector<Face>> svg_colour_groups(const Svg_faces<Face>& faces, bool has_values,
+                                                 const Svg_value_scale& scale)
+{
+  std::vector<std::vector<Face>> groups(svg_levels + 2);
+  for(const auto& d : faces.drawn) {
     std::size_t g = 0;
-    if(d.marked) g = marked_group;
-    else if(has_values && std::isnan(d.value)) g = no_value_group;
-    else if(has_values) {
-      g = std::size_t(std::lround(value_scale.position(d.value) * double(levels - 1)));
-    }
+    if(d.marked) g = svg_marked_group;
+    else if(has_values && std::isnan(d.value)) g = svg_no_value_group;
+    else if(has_values) g = std::size_t(std::lround(scale.position(d.value) * double(svg_levels - 1)));
     groups[g].push_back(d.f);
   }
-  auto group_colour = [&](std::size_t g) -> std::string {
-    if(g == marked_group) return svg_marked_colour;
-    if(g == no_value_group) return svg_no_value_colour;
-    return has_values ? svg_hex(svg_scale_colour(double(g) / double(levels - 1))) : svg_plain_colour;
-  };
+  return groups;
+}
 
-  // Geometry of the picture: title, layout (y up in uv, down in SVG), legend to its right.
-  const double size = (options.size > 0 && std::isfinite(options.size)) ? options.size : 1024.;
-  const double font = std::max(10., size / 64), margin = font;
-  const double top = (options.title.empty() ? 0. : 2.5 * font) + margin;
-  if(drawn.empty()) xmin = ymin = 0, xmax = ymax = 1;
+inline std::string svg_group_colour(std::size_t g, bool has_values)
+{
+  if(g == svg_marked_group) return svg_marked_colour;
+  if(g == svg_no_value_group) return svg_no_value_colour;
+  return has_values ? svg_hex(svg_scale_colour(double(g) / double(svg_levels - 1))) : svg_plain_colour;
+}
+
+// Where the layout goes in the picture: the title above, the uv scaled to pixels with the v
+// axis up (SVG's y goes down), the legend to its right.
+struct Svg_frame
+{
+  double font, margin, top;   // text size, margin, height of what is above the layout
+  double xmin, ymax, scale;   // uv to pixels
+  double layout_w, layout_h;  // size of the layout in pixels
+  double thick;               // width of the border lines
+  double x(const Svg_uv& q) const { return margin + (q[0] - xmin) * scale; }
+  double y(const Svg_uv& q) const { return top + (ymax - q[1]) * scale; }
+};
+
+template <typename Face>
+Svg_frame svg_frame(const Svg_settings& s, const Svg_faces<Face>& faces)
+{
+  double xmin = faces.xmin, ymin = faces.ymin, xmax = faces.xmax, ymax = faces.ymax;
+  if(faces.drawn.empty()) xmin = ymin = 0, xmax = ymax = 1;
+  const double font = std::max(10., s.size / 64);
   const double extent = std::max(xmax - xmin, ymax - ymin);
-  const double scale = (extent > 0 && std::isfinite(extent)) ? size / extent : 1.;
-  const double layout_w = (xmax - xmin) * scale, layout_h = (ymax - ymin) * scale;
-  auto X = [&](const Uv& q) { return margin + (q[0] - xmin) * scale; };
-  auto Y = [&](const Uv& q) { return top + (ymax - q[1]) * scale; };
-  const double legend_x = margin + layout_w + 2 * margin, bar_w = 1.5 * font;
-  const double bar_h = has_values ? std::max(10 * font, 0.4 * size) : 0.;
+  const double scale = (extent > 0 && std::isfinite(extent)) ? s.size / extent : 1.;
+  return {font, font, (s.title.empty() ? 0. : 2.5 * font) + font, xmin, ymax, scale,
+          (xmax - xmin) * scale, (ymax - ymin) * scale, std::max(0.75, s.size / 600)};
+}
 
-  // Interior edges are the strokes of the faces, as wide as a small part of a typical face so
-  // that a fine mesh does not turn grey. Without them, each face is stroked in its own colour
-  // instead, to cover the hairlines that anti-aliasing leaves between adjacent faces.
-  const bool interior_edges = options.draw_interior_edges && drawn.size() <= options.interior_edges_face_limit;
-  const double typical_face = face_sizes.empty() ? 0. : svg_quantile(face_sizes, 0.5) * scale;
-  const double thin = std::clamp(0.06 * typical_face, 0.1, 0.6), thick = std::max(0.75, size / 600);
+// Interior edges are the strokes of the faces, as wide as a small part of a typical face so
+// that a fine mesh does not turn grey.
+template <typename Face>
+double svg_interior_edge_width(Svg_faces<Face>& faces, const Svg_frame& frame)
+{
+  const double typical_face = faces.face_sizes.empty() ? 0. : svg_quantile(faces.face_sizes, 0.5) * frame.scale;
+  return std::clamp(0.06 * typical_face, 0.1, 0.6);
+}
 
-  // The border and seam sides, before writing, to size the legend.
-  std::vector<std::array<Uv, 2>> border, seams;
+using Svg_side = std::array<Svg_uv, 2>;
+struct Svg_sides { std::vector<Svg_side> border, seams; };
+
+// The border sides (a face on one side only) and the seam sides (a face on each side, with
+// different uv: only a corner map has them, and each side of a seam is drawn).
+template <typename TM, typename UvMap>
+Svg_sides svg_border_and_seams(const TM& tm, const UvMap& uv)
+{
+  using GTr = boost::graph_traits<TM>;
+  auto corner = [&](auto h) { return Mesh_parameterization::internal::corner_uv(tm, uv, h); };
+  Svg_sides sides;
   for(auto h : halfedges(tm)) {
     const auto o = opposite(h, tm);
     if(face(h, tm) == GTr::null_face()) { // drawn as the side of the face across
       if(face(o, tm) == GTr::null_face()) continue;
-      const Uv a = corner(prev(o, tm)), b = corner(o);
-      if(finite(a) && finite(b)) border.push_back({a, b});
-    } else if constexpr(Corner_uv_map<UvMap, TM>) { // a seam is drawn once on each side
+      const Svg_uv a = corner(prev(o, tm)), b = corner(o);
+      if(svg_finite(a) && svg_finite(b)) sides.border.push_back({a, b});
+    } else if constexpr(Corner_uv_map<UvMap, TM>) {
       if(face(o, tm) == GTr::null_face()) continue;
-      const Uv a = corner(prev(h, tm)), b = corner(h);
-      if((a != corner(o) || b != corner(prev(o, tm))) && finite(a) && finite(b)) seams.push_back({a, b});
+      const Svg_uv a = corner(prev(h, tm)), b = corner(h);
+      if((a != corner(o) || b != corner(prev(o, tm))) && svg_finite(a) && svg_finite(b)) sides.seams.push_back({a, b});
     }
   }
-  // The legend's lines of text (not escaped yet), to size it before writing it.
-  const std::string high_label = svg_label(high), low_label = svg_label(low) + " (ideal)";
-  const std::string scale_note = std::string(logarithmic ? "logarithmic" : "linear") + " scale, top " +
-                                 (high_given ? std::string("given") : svg_label(100 * options.high_quantile) + "th percentile");
-  // seams a little wider than the border, to tell them apart where the two sides of a seam touch
-  const double seam_width = 1.5 * thick;
-  struct Swatch { const char* colour; double edge_width; std::string label; }; // edge_width 0: faces
-  std::vector<Swatch> swatches{{svg_marked_colour, 0., options.marked_name + ": " + std::to_string(marked_count)}};
-  if(no_value_count > 0) swatches.push_back({svg_no_value_colour, 0., "no value: " + std::to_string(no_value_count)});
-  swatches.push_back({svg_border_colour, thick, "border: " + std::to_string(border.size()) + " edges"});
-  if(!seams.empty()) swatches.push_back({svg_seam_colour, seam_width, "seam: " + std::to_string(seams.size() / 2) + " edges"});
-  std::vector<std::string> notes; // small grey lines under the swatches
-  if(not_drawn > 0) notes.push_back(std::to_string(not_drawn) + " faces with non-finite uv not drawn");
-  if(options.draw_interior_edges && !interior_edges)
-    notes.push_back("interior edges omitted above " + std::to_string(options.interior_edges_face_limit) + " faces");
-  double legend_w = 8 * font;
-  if(has_values) {
-    legend_w = std::max({legend_w, 1.08 * svg_text_width(options.value_name, font),
-                         bar_w + font + svg_text_width("> " + high_label, font),
-                         bar_w + font + svg_text_width("< " + low_label, font),
-                         0.85 * svg_text_width(scale_note, font)});
-  }
-  for(const auto& w : swatches) legend_w = std::max(legend_w, bar_w + 0.6 * font + svg_text_width(w.label, font));
-  for(const auto& n : notes) legend_w = std::max(legend_w, 0.85 * svg_text_width(n, font));
-  const double legend_h = (has_values ? 1.6 * font + bar_h + 2.2 * font : 0.) +
-                          1.6 * font * double(swatches.size() + notes.size());
-  const double width = std::max(legend_x + legend_w, margin + 1.25 * svg_text_width(options.title, font)) + margin;
-  const double height = top + std::max(layout_h, legend_h) + margin;
+  return sides;
+}
 
-  Svg_writer out{file, {}};
+// The legend's content (text not escaped yet) and its size, known before anything is written
+// so that the picture is wide enough for it.
+struct Svg_swatch { const char* colour; double edge_width; std::string label; }; // edge_width 0: faces
+
+struct Svg_legend
+{
+  bool has_values, below_ideal;
+  std::string value_name, high_label, low_label, scale_note;
+  std::vector<Svg_swatch> swatches;
+  std::vector<std::string> notes; // small grey lines under the swatches
+  double x, bar_w, bar_h, width, height;
+};
+
+template <typename Face>
+Svg_legend svg_legend(const Svg_settings& s, const Svg_faces<Face>& faces, const Svg_value_scale& scale,
+                      const Svg_sides& sides, bool has_values, bool interior_edges, const Svg_frame& frame)
+{
+  const double font = frame.font;
+  Svg_legend l{has_values, faces.below_ideal, s.value_name, svg_label(scale.high), svg_label(scale.low) + " (ideal)",
+               std::string(scale.logarithmic ? "logarithmic" : "linear") + " scale, top " +
+                 (s.high_value ? std::string("given") : svg_label(100 * s.high_quantile) + "th percentile"),
+               {}, {}, frame.margin + frame.layout_w + 2 * frame.margin, 1.5 * font,
+               has_values ? std::max(10 * font, 0.4 * s.size) : 0., 8 * font, 0.};
+  l.swatches.push_back({svg_marked_colour, 0., s.marked_name + ": " + std::to_string(faces.marked)});
+  if(faces.no_value > 0) l.swatches.push_back({svg_no_value_colour, 0., "no value: " + std::to_string(faces.no_value)});
+  l.swatches.push_back({svg_border_colour, frame.thick, "border: " + std::to_string(sides.border.size()) + " edges"});
+  // seams a little wider than the border, to tell them apart where the two sides of a seam touch
+  if(!sides.seams.empty())
+    l.swatches.push_back({svg_seam_colour, 1.5 * frame.thick, "seam: " + std::to_string(sides.seams.size() / 2) + " edges"});
+  if(faces.not_drawn > 0) l.notes.push_back(std::to_string(faces.not_drawn) + " faces with non-finite uv not drawn");
+  if(s.draw_interior_edges && !interior_edges)
+    l.notes.push_back("interior edges omitted above " + std::to_string(s.interior_edges_face_limit) + " faces");
+  if(has_values)
+    l.width = std::max({l.width, 1.08 * svg_text_width(l.value_name, font),
+                        l.bar_w + font + svg_text_width("> " + l.high_label, font),
+                        l.bar_w + font + svg_text_width("< " + l.low_label, font),
+                        0.85 * svg_text_width(l.scale_note, font)});
+  for(const auto& w : l.swatches) l.width = std::max(l.width, l.bar_w + 0.6 * font + svg_text_width(w.label, font));
+  for(const auto& n : l.notes) l.width = std::max(l.width, 0.85 * svg_text_width(n, font));
+  l.height = (has_values ? 1.6 * font + l.bar_h + 2.2 * font : 0.) + 1.6 * font * double(l.swatches.size() + l.notes.size());
+  return l;
+}
+
+inline void svg_write_header(Svg_writer& out, const Svg_settings& s, const Svg_legend& legend, const Svg_frame& frame)
+{
+  const double font = frame.font, margin = frame.margin;
+  const double width = std::max(legend.x + legend.width, margin + 1.25 * svg_text_width(s.title, font)) + margin;
+  const double height = frame.top + std::max(frame.layout_h, legend.height) + margin;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\""
       << width << "\" height=\"" << height << "\" viewBox=\"0 0 " << width << ' ' << height << "\">\n";
-  if(!options.title.empty()) out << "<title>" << svg_escape(options.title) << "</title>\n";
+  if(!s.title.empty()) out << "<title>" << svg_escape(s.title) << "</title>\n";
   out << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
-  if(!options.title.empty())
+  if(!s.title.empty())
     out << "<text x=\"" << margin << "\" y=\"" << margin + 1.2 * font << "\" font-family=\"sans-serif\" font-size=\""
-        << 1.2 * font << "\" font-weight=\"bold\">" << svg_escape(options.title) << "</text>\n";
+        << 1.2 * font << "\" font-weight=\"bold\">" << svg_escape(s.title) << "</text>\n";
+}
 
-  out << "<g id=\"faces\" stroke-linejoin=\"round\" stroke-width=\"" << (interior_edges ? thin : 0.5) << '"';
+// The faces, group by group. Without interior edges each face is stroked in its own colour,
+// to cover the hairlines that anti-aliasing leaves between adjacent faces.
+template <typename TM, typename UvMap, typename Face>
+void svg_write_faces(Svg_writer& out, const TM& tm, const UvMap& uv, const std::vector<std::vector<Face>>& groups,
+                     bool has_values, const Svg_frame& frame, bool interior_edges, double interior_width)
+{
+  out << "<g id=\"faces\" stroke-linejoin=\"round\" stroke-width=\"" << (interior_edges ? interior_width : 0.5) << '"';
   if(interior_edges) out << " stroke=\"" << svg_interior_colour << '"';
   out << ">\n";
   for(std::size_t g = 0; g < groups.size(); ++g) {
     if(groups[g].empty()) continue;
-    const std::string c = group_colour(g);
+    const std::string c = svg_group_colour(g, has_values);
     out << "<g fill=\"" << c << '"';
     if(!interior_edges) out << " stroke=\"" << c << '"';
     out << ">\n";
-    for(face_descriptor f : groups[g]) {
+    for(Face f : groups[g]) {
       out << "<polygon points=\"";
       bool first = true;
       for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
-        const Uv q = corner(h);
-        out << (first ? "" : " ") << X(q) << ',' << Y(q);
+        const Svg_uv q = Mesh_parameterization::internal::corner_uv(tm, uv, h);
+        out << (first ? "" : " ") << frame.x(q) << ',' << frame.y(q);
         first = false;
       }
       out << "\"/>\n";
@@ -425,85 +491,122 @@ bool write_uv_svg_impl(const std::string& filename, const TM& tm, const UvMap& u
     out << "</g>\n";
   }
   out << "</g>\n";
+}
 
-  auto write_sides = [&](const char* id, const char* colour, double stroke_width,
-                         const std::vector<std::array<Uv, 2>>& sides) {
-    if(sides.empty()) return;
-    out << "<g id=\"" << id << "\" stroke=\"" << colour << "\" stroke-width=\"" << stroke_width
-        << "\" stroke-linecap=\"round\">\n";
-    for(const auto& s : sides) {
-      out << "<line x1=\"" << X(s[0]) << "\" y1=\"" << Y(s[0]) << "\" x2=\"" << X(s[1]) << "\" y2=\"" << Y(s[1]) << "\"/>\n";
-      out.flush_if_large();
-    }
-    out << "</g>\n";
-  };
-  write_sides("seam-edges", svg_seam_colour, seam_width, seams);
-  write_sides("border-edges", svg_border_colour, thick, border);
-
-  // The legend: the colour bar with its ticks, then one swatch per kind of face and edge.
-  out << "<g id=\"legend\" font-family=\"sans-serif\" font-size=\"" << font << "\">\n";
-  double y = top;
-  const double bar_x = legend_x;
-  auto text = [&](double x, double ty, const std::string& t, const char* extra = "") {
-    out << "<text x=\"" << x << "\" y=\"" << ty << '"' << extra << '>' << t << "</text>\n";
-  };
-  if(has_values) {
-    text(bar_x, y + font, svg_escape(options.value_name), " font-weight=\"bold\"");
-    y += 1.6 * font;
-    out << "<defs><linearGradient id=\"value-scale\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">\n";
-    for(std::size_t g = 0; g < levels; ++g)
-      out << "<stop offset=\"" << double(g) / double(levels - 1) << "\" stop-color=\"" << group_colour(g) << "\"/>\n";
-    out << "</linearGradient></defs>\n<rect x=\"" << bar_x << "\" y=\"" << y << "\" width=\"" << bar_w
-        << "\" height=\"" << bar_h << "\" fill=\"url(#value-scale)\" stroke=\"#000000\" stroke-width=\"0.5\"/>\n";
-    auto tick = [&](double v, const std::string& label) {
-      const double ty = y + bar_h * (1 - value_scale.position(v));
-      out << "<line x1=\"" << bar_x + bar_w << "\" y1=\"" << ty << "\" x2=\"" << bar_x + bar_w + 0.4 * font
-          << "\" y2=\"" << ty << "\" stroke=\"#000000\" stroke-width=\"0.5\"/>\n";
-      text(bar_x + bar_w + 0.6 * font, ty + 0.35 * font, label);
-    };
-    tick(high, "&#8805; " + high_label);
-    for(double v : value_scale.ticks()) tick(v, svg_label(v));
-    tick(low, (below_ideal ? "&#8804; " : "") + low_label);
-    y += bar_h;
-    text(bar_x, y + 1.4 * font, scale_note, " font-size=\"0.85em\" fill=\"#555555\"");
-    y += 2.2 * font;
+inline void svg_write_sides(Svg_writer& out, const char* id, const char* colour, double stroke_width,
+                            const std::vector<Svg_side>& sides, const Svg_frame& frame)
+{
+  if(sides.empty()) return;
+  out << "<g id=\"" << id << "\" stroke=\"" << colour << "\" stroke-width=\"" << stroke_width
+      << "\" stroke-linecap=\"round\">\n";
+  for(const Svg_side& s : sides) {
+    out << "<line x1=\"" << frame.x(s[0]) << "\" y1=\"" << frame.y(s[0]) << "\" x2=\"" << frame.x(s[1])
+        << "\" y2=\"" << frame.y(s[1]) << "\"/>\n";
+    out.flush_if_large();
   }
-  for(const auto& [colour, edge_width, label] : swatches) { // faces get a square, edges a line
+  out << "</g>\n";
+}
+
+inline void svg_write_text(Svg_writer& out, double x, double y, const std::string& t, const char* extra = "")
+{
+  out << "<text x=\"" << x << "\" y=\"" << y << '"' << extra << '>' << t << "</text>\n";
+}
+
+// The colour bar of the legend, with its ticks; returns the height it takes.
+inline double svg_write_colour_bar(Svg_writer& out, const Svg_legend& l, const Svg_value_scale& scale, double y,
+                                   double font)
+{
+  const double x = l.x;
+  svg_write_text(out, x, y + font, svg_escape(l.value_name), " font-weight=\"bold\"");
+  const double bar_y = y + 1.6 * font;
+  out << "<defs><linearGradient id=\"value-scale\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">\n";
+  for(std::size_t g = 0; g < svg_levels; ++g)
+    out << "<stop offset=\"" << double(g) / double(svg_levels - 1) << "\" stop-color=\"" << svg_group_colour(g, true)
+        << "\"/>\n";
+  out << "</linearGradient></defs>\n<rect x=\"" << x << "\" y=\"" << bar_y << "\" width=\"" << l.bar_w
+      << "\" height=\"" << l.bar_h << "\" fill=\"url(#value-scale)\" stroke=\"#000000\" stroke-width=\"0.5\"/>\n";
+  auto tick = [&](double v, const std::string& label) {
+    const double ty = bar_y + l.bar_h * (1 - scale.position(v));
+    out << "<line x1=\"" << x + l.bar_w << "\" y1=\"" << ty << "\" x2=\"" << x + l.bar_w + 0.4 * font << "\" y2=\""
+        << ty << "\" stroke=\"#000000\" stroke-width=\"0.5\"/>\n";
+    svg_write_text(out, x + l.bar_w + 0.6 * font, ty + 0.35 * font, label);
+  };
+  tick(scale.high, "&#8805; " + l.high_label);
+  for(double v : scale.ticks()) tick(v, svg_label(v));
+  tick(scale.low, (l.below_ideal ? "&#8804; " : "") + l.low_label);
+  svg_write_text(out, x, bar_y + l.bar_h + 1.4 * font, l.scale_note, " font-size=\"0.85em\" fill=\"#555555\"");
+  return 1.6 * font + l.bar_h + 2.2 * font;
+}
+
+// The legend: the colour bar, then one swatch per kind of face and edge, then the notes.
+inline void svg_write_legend(Svg_writer& out, const Svg_legend& l, const Svg_value_scale& scale, const Svg_frame& frame)
+{
+  const double font = frame.font;
+  out << "<g id=\"legend\" font-family=\"sans-serif\" font-size=\"" << font << "\">\n";
+  double y = frame.top;
+  if(l.has_values) y += svg_write_colour_bar(out, l, scale, y, font);
+  for(const auto& [colour, edge_width, label] : l.swatches) { // faces get a square, edges a line
     if(edge_width > 0)
-      out << "<line x1=\"" << bar_x << "\" y1=\"" << y + 0.5 * font << "\" x2=\"" << bar_x + bar_w << "\" y2=\""
+      out << "<line x1=\"" << l.x << "\" y1=\"" << y + 0.5 * font << "\" x2=\"" << l.x + l.bar_w << "\" y2=\""
           << y + 0.5 * font << "\" stroke=\"" << colour << "\" stroke-width=\"" << edge_width << "\"/>\n";
     else
-      out << "<rect x=\"" << bar_x << "\" y=\"" << y << "\" width=\"" << bar_w << "\" height=\"" << font
-          << "\" fill=\"" << colour << "\"/>\n";
-    text(bar_x + bar_w + 0.6 * font, y + 0.85 * font, svg_escape(label));
+      out << "<rect x=\"" << l.x << "\" y=\"" << y << "\" width=\"" << l.bar_w << "\" height=\"" << font << "\" fill=\""
+          << colour << "\"/>\n";
+    svg_write_text(out, l.x + l.bar_w + 0.6 * font, y + 0.85 * font, svg_escape(label));
     y += 1.6 * font;
   }
-  for(const std::string& n : notes) {
-    text(bar_x, y + 0.85 * font, n, " font-size=\"0.85em\" fill=\"#555555\"");
+  for(const std::string& n : l.notes) {
+    svg_write_text(out, l.x, y + 0.85 * font, n, " font-size=\"0.85em\" fill=\"#555555\"");
     y += 1.6 * font;
   }
-  out << "</g>\n</svg>\n";
+  out << "</g>\n";
+}
+
+// write_uv_svg() with or without values (value_of(f) is the value of face f when has_values):
+// the steps above, then the file closed and checked, so that a full disk is not a success.
+template <typename TM, typename UvMap, typename ValueOf, typename FaceRange>
+bool write_uv_svg_impl(const std::string& filename, const TM& tm, const UvMap& uv, bool has_values,
+                       const ValueOf& value_of, const FaceRange& marked, const Svg_settings& s)
+{
+  std::ofstream file(filename);
+  if(!file) return false;
+  auto faces = svg_collect_faces(tm, uv, has_values, value_of, marked, s.ideal_value);
+  const Svg_value_scale scale = svg_choose_scale(s, faces.unmarked_values);
+  const auto groups = svg_colour_groups(faces, has_values, scale);
+  const Svg_frame frame = svg_frame(s, faces);
+  const bool interior_edges = s.draw_interior_edges && faces.drawn.size() <= s.interior_edges_face_limit;
+  const Svg_sides sides = svg_border_and_seams(tm, uv);
+  const Svg_legend legend = svg_legend(s, faces, scale, sides, has_values, interior_edges, frame);
+
+  Svg_writer out{file, {}};
+  svg_write_header(out, s, legend, frame);
+  svg_write_faces(out, tm, uv, groups, has_values, frame, interior_edges, svg_interior_edge_width(faces, frame));
+  svg_write_sides(out, "seam-edges", svg_seam_colour, 1.5 * frame.thick, sides.seams, frame);
+  svg_write_sides(out, "border-edges", svg_border_colour, frame.thick, sides.border, frame);
+  svg_write_legend(out, legend, scale, frame);
+  out << "</svg>\n";
   file << out.s;
-  return bool(file);
+  file.close();
+  return !file.fail();
 }
 
 } // namespace internal
 
 /// \ingroup PkgMeshParameterizationIO
 /// Writes to `filename` an SVG picture of the uv layout of `tm`, to judge it at a glance:
-/// - every face filled by its value `get(values, f)` (for instance a distortion of
-///   `Face_distortion`) on a colour scale that goes from light, at `options.ideal_value`, to
-///   dark, at `options.high_value` (by default a high quantile of the values, not their
-///   maximum, so that a few slivers do not wash the picture out); a legend beside the layout
-///   shows the scale with its ticks and `options.value_name`. Faces whose value is NaN are grey;
-/// - the faces of `marked` (for instance `invalid_uv_faces()` of a `check_uv_validity()`) filled in red, drawn after the
-///   others so that the faces they overlap do not hide them; the scale has no red;
+/// - every face filled by its value (named parameter `face_value_map`, for instance a
+///   distortion of `Face_distortion`) on a colour scale that goes from light, at `ideal_value`,
+///   to dark, at `high_value` (by default a high quantile of the values, not their maximum, so
+///   that a few slivers do not wash the picture out); a legend beside the layout shows the
+///   scale with its ticks and `value_name`. Faces whose value is NaN are grey. Without values,
+///   every face is filled in one light colour;
+/// - the faces of `marked_faces` (for instance `invalid_uv_faces()` of a `check_uv_validity()`)
+///   filled in red, drawn after the others so that the faces they overlap do not hide them; the
+///   scale has no red;
 /// - the border edges (with no face on one side) in black, the seam edges (with a face on each
 ///   side but different uv on the two sides, which only a `Corner_uv_map` can give; the uv are
-///   compared as doubles) in magenta on each side, and the interior edges thin and grey, unless
-///   `options.draw_interior_edges` is `false` or more than `options.interior_edges_face_limit`
-///   faces are drawn;
-/// - `options.title` above the layout.
+///   compared as doubles) in magenta on each side, and the interior edges thin and grey;
+/// - `svg_title` above the layout.
 ///
 /// The v axis points up. Faces with a non-finite uv corner are not drawn (the legend counts
 /// them). Coordinates are written with two decimals, in pixels. To colour the faces by one value
@@ -512,44 +615,104 @@ bool write_uv_svg_impl(const std::string& filename, const TM& tm, const UvMap& u
 /// \code
 /// auto sigma = boost::make_transform_value_property_map(
 ///   [](const MP::Face_distortion& d) { return d.conformal_distortion; }, distortion_map);
+/// MP::IO::write_uv_svg("layout.svg", mesh, uv, MP::parameters::face_value_map(sigma)
+///                                                .value_name("shear").marked_faces(invalid));
 /// \endcode
 ///
+/// \tparam TriangleMesh a model of `Triangle_face_graph`
 /// \tparam UvMap a model of `Readable_uv_map`: keyed by vertex or by face corner
-/// \tparam FaceValueMap a readable property map from the faces of `tm` to a type convertible to `double`
-/// \tparam FaceRange a range of faces of `tm`
-/// \return `false` if the file cannot be written
-template <Triangle_face_graph TriangleMesh, typename UvMap, typename FaceValueMap, typename FaceRange>
-  requires Readable_uv_map<UvMap, TriangleMesh> &&
-           internal::Svg_face_value_map<FaceValueMap, TriangleMesh> &&
-           internal::Svg_face_range<FaceRange, TriangleMesh>
+/// \param filename the file to write
+/// \param tm the mesh
+/// \param uv its uv map
+/// \param np optional named parameters among those listed below
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{face_value_map}
+///     \cgalParamDescription{the value of each face, which gives its colour}
+///     \cgalParamType{a readable property map from the faces of `tm` to a type convertible to `double`}
+///     \cgalParamDefault{none: no colour scale, every face in one light colour}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{marked_faces}
+///     \cgalParamDescription{the faces to fill in red; a face listed twice is drawn once}
+///     \cgalParamType{a range of faces of `tm` (`std::cref(range)` to avoid a copy)}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{svg_size}
+///     \cgalParamDescription{length in pixels of the longer side of the layout; the title and
+///       the legend add to it}
+///     \cgalParamType{`double`} \cgalParamDefault{1024}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{svg_title}
+///     \cgalParamDescription{a line written above the layout and as the SVG title, for instance
+///       "mesh.off — lscm — 0 flipped, 0 overlapping pairs"}
+///     \cgalParamType{`std::string`} \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{value_name}
+///     \cgalParamDescription{the quantity the faces are coloured by, written above the colour bar}
+///     \cgalParamType{`std::string`} \cgalParamDefault{"value"}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{ideal_value}
+///     \cgalParamDescription{the value of an undistorted face, the light low end of the scale:
+///       1 for the conformal or the area distortion, 0 for the angle error; smaller values get
+///       the colour of the low end}
+///     \cgalParamType{`double`} \cgalParamDefault{1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{high_value}
+///     \cgalParamDescription{the value of the dark high end of the scale; larger values get its
+///       colour. The default differs from map to map: to compare two maps, give both pictures
+///       the same high end}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{the `high_quantile` of the finite values of the unmarked faces}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{high_quantile}
+///     \cgalParamDescription{the fraction of the unmarked faces, counted (not weighted by area),
+///       whose value is at most the default `high_value`}
+///     \cgalParamType{`double`} \cgalParamDefault{0.98}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{value_scale}
+///     \cgalParamDescription{how the values are spread between the two ends of the scale}
+///     \cgalParamType{`Uv_svg_scale`} \cgalParamDefault{`Uv_svg_scale::automatic`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{marked_name}
+///     \cgalParamDescription{what the marked faces are, written in the legend}
+///     \cgalParamType{`std::string`} \cgalParamDefault{"flipped, degenerate or overlapping"}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{draw_interior_edges}
+///     \cgalParamDescription{whether to draw the interior edges, thin and grey}
+///     \cgalParamType{`bool`} \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{interior_edges_face_limit}
+///     \cgalParamDescription{above this many drawn faces the interior edges are not drawn,
+///       whatever `draw_interior_edges` says: they would hide the colours}
+///     \cgalParamType{`std::size_t`} \cgalParamDefault{200000}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \return `false` if the file cannot be written, including when closing it fails (a full disk)
+template <Triangle_face_graph TriangleMesh, typename UvMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+  requires Readable_uv_map<UvMap, TriangleMesh>
 bool write_uv_svg(const std::string& filename, const TriangleMesh& tm, const UvMap& uv,
-                  const FaceValueMap& values, const FaceRange& marked, const Uv_svg_options& options = {})
+                  const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::write_uv_svg_impl(filename, tm, uv, true, [&](auto f) { return double(get(values, f)); },
-                                     marked, options);
-}
-
-/// \ingroup PkgMeshParameterizationIO
-/// Writes the SVG picture of `write_uv_svg()` with no values: every face filled in one light
-/// colour, the faces of `marked` in red.
-template <Triangle_face_graph TriangleMesh, typename UvMap, typename FaceRange>
-  requires Readable_uv_map<UvMap, TriangleMesh> && internal::Svg_face_range<FaceRange, TriangleMesh>
-bool write_uv_svg(const std::string& filename, const TriangleMesh& tm, const UvMap& uv,
-                  const FaceRange& marked, const Uv_svg_options& options = {})
-{
-  return internal::write_uv_svg_impl(filename, tm, uv, false, [](auto) { return 0.; }, marked, options);
-}
-
-/// \ingroup PkgMeshParameterizationIO
-/// The same, with the longer side of the layout `size` pixels long.
-template <Triangle_face_graph TriangleMesh, typename UvMap, typename FaceRange>
-  requires Readable_uv_map<UvMap, TriangleMesh> && internal::Svg_face_range<FaceRange, TriangleMesh>
-bool write_uv_svg(const std::string& filename, const TriangleMesh& tm, const UvMap& uv,
-                  const FaceRange& marked, double size)
-{
-  Uv_svg_options options;
-  options.size = size;
-  return write_uv_svg(filename, tm, uv, marked, options);
+  namespace MPI = Mesh_parameterization::internal;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  const internal::Svg_settings settings = internal::svg_settings(np);
+  auto draw = [&](const auto& marked) {
+    static_assert(internal::Svg_face_range<std::remove_cvref_t<decltype(marked)>, TriangleMesh>,
+                  "marked_faces must be a range of faces of the mesh");
+    if constexpr(MPI::has_parameter<NamedParameters, internal_np::face_value_map_t>()) {
+      const auto values = CGAL::parameters::get_parameter(np, internal_np::face_value_map);
+      static_assert(internal::Svg_face_value_map<decltype(values), TriangleMesh>,
+                    "face_value_map must map the faces of the mesh to numbers");
+      return internal::write_uv_svg_impl(filename, tm, uv, true, [&](face_descriptor f) { return double(get(values, f)); },
+                                         marked, settings);
+    } else {
+      return internal::write_uv_svg_impl(filename, tm, uv, false, [](face_descriptor) { return 0.; }, marked, settings);
+    }
+  };
+  if constexpr(MPI::has_parameter<NamedParameters, internal_np::marked_faces_t>())
+    return draw(CGAL::parameters::get_parameter_reference(np, internal_np::marked_faces));
+  else
+    return draw(std::vector<face_descriptor>{});
 }
 
 } // namespace IO

@@ -1,0 +1,404 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The command line of the unwrap tool: the options, --help (100 columns, a line per method),
+// --help METHOD (what a method needs and reads), --version, and the checks that make a bad
+// command line a usage error (exit 1) before anything is read.
+
+#include "tool.h"
+
+#include <CGAL/version.h>
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <sstream>
+
+#ifndef MP_TOOL_VERSION
+#define MP_TOOL_VERSION "unknown"
+#endif
+
+namespace unwrap {
+
+std::string option_list(const std::vector<std::string>& names)
+{
+  std::string s;
+  for(const auto& n : names) s += (s.empty() ? "--" : ", --") + n;
+  return s.empty() ? "none" : s;
+}
+
+namespace {
+
+constexpr std::size_t help_width = 100; // columns of --help, tested
+constexpr std::size_t help_indent = 27; // where the text of an entry starts
+
+// ---------------------------------------------------------------- help
+
+// Writes `lead` then `text` wrapped to help_width columns, the text starting at column
+// `indent` on every line (on the next line when `lead` is too long).
+void print_entry(std::ostream& os, const std::string& lead, const std::string& text, std::size_t indent = help_indent)
+{
+  std::string line = lead;
+  const bool blank_lead = lead.find_first_not_of(' ') == std::string::npos;
+  if(!blank_lead && line.size() + 1 > indent) {
+    os << line << '\n';
+    line.clear();
+  }
+  line.resize(indent, ' ');
+  std::istringstream words(text);
+  bool first = true;
+  for(std::string w; words >> w;) {
+    if(!first && line.size() + 1 + w.size() > help_width) {
+      os << line << '\n';
+      line.assign(indent, ' ');
+      first = true;
+    }
+    line += (first ? "" : " ") + w;
+    first = false;
+  }
+  os << line << '\n';
+}
+
+// A paragraph wrapped to help_width columns.
+void print_paragraph(std::ostream& os, const std::string& text, std::size_t indent = 0)
+{
+  print_entry(os, std::string(indent, ' '), text, indent);
+}
+
+struct Option_help
+{
+  std::string name;  // as in Method::options, empty for the options every method reads
+  std::string usage; // as typed
+  std::string text;
+};
+
+const std::vector<Option_help>& method_option_help()
+{
+  static const std::vector<Option_help> h{
+    {"border", "--border S", "circle (default), square, polygon, projected: the shape of the fixed border"},
+    {"polygon", "--polygon x,y,...", "corners of the convex polygon of --border polygon"},
+    {"distribution", "--distribution D", "chord (default), uniform, centripetal: border vertex spacing"},
+    {"corners", "--corners i,j,...", "vertices (0-based, file order) at the corners of a square or polygon"},
+    {"pin", "--pin i:u,v", "pin vertex i at (u, v); repeat, at least twice (default: two far apart border vertices)"},
+    {"lambda", "--lambda X", "conformal weight of the intrinsic family, in [0, 1]"},
+    {"iterations", "--iterations N", "maximum number of iterations of an iterative method"},
+    {"tolerance", "--tolerance X", "convergence tolerance of an iterative method"},
+    {"convex-border", "--convex-border", "keep the longest border loop of an angle-space map convex"},
+    {"optimizer", "--optimizer O",
+     "newton (default) or relaxation (vertex by vertex, course Fig. 4.6) for the distortion energies"},
+    {"multiresolution", "--multiresolution", "optimize a simplified mesh first, then refine (course Fig. 4.7)"},
+    {"order", "--order P", "order of the stretch and Sorkine energies (P > 0)"},
+    {"theta", "--theta X", "exponent of the area term of the combined energy (X >= 0)"},
+    {"no-border-barrier", "--no-border-barrier",
+     "let a distortion energy's border overlap itself (the report says whether it does)"}};
+  return h;
+}
+
+std::string needs_text(Needs needs)
+{
+  switch(needs) {
+    case Needs::disk: return "a disk (one border loop, genus 0); --cut makes one of any manifold mesh";
+    case Needs::border: return "a connected mesh with a border, several border loops included; --cut for a closed one";
+    case Needs::uv: return "an OBJ file with texture coordinates (f v/vt)";
+  }
+  return "";
+}
+
+void print_methods(std::ostream& os)
+{
+  os << "Methods (--method NAME, default mvc; unwrap --help NAME for what it needs and reads):\n";
+  for(const Method& m : method_registry()) print_entry(os, "  " + m.name, m.summary, 22);
+}
+
+void print_outputs(std::ostream& os)
+{
+  os << "\nOutputs (nothing is written unless asked; never over the input or another output):\n";
+  print_entry(os, "  -o, --output FILE.obj", "textured mesh: OBJ with v, vt, f v/vt, its MTL and the checkerboard.png "
+                                             "it maps, next to it");
+  print_entry(os, "      --svg FILE.svg", "the uv layout, faces coloured by --color-by, flipped and overlapping "
+                                          "faces red, borders black, seams magenta");
+  print_entry(os, "      --png FILE.png", "the mesh textured with the checkerboard, from two views");
+  print_entry(os, "      --report FILE.json", "the JSON report (input, method, times, metrics, verdict); - for stdout");
+  print_entry(os, "  -d, --output-dir DIR", "all four, named after the mesh (NAME.obj, NAME_uv.svg, NAME_views.png, "
+                                            "NAME_report.json)");
+  std::string colours;
+  for(const auto& n : color_by_names()) colours += n + (n == "stretch" ? " (default), " : ", ");
+  print_entry(os, "      --color-by Q", colours + "or none");
+  print_entry(os, "      --raw-uv", "write the method's uv in the OBJ as they are (default: fitted into the unit "
+                                    "square, keeping the shape)");
+}
+
+void print_cutting(std::ostream& os)
+{
+  os << "\nCutting (for the methods that compute a map):\n";
+  print_entry(os, "      --cut tree", "cut a closed mesh, a mesh with handles or with several borders into a disk "
+                                      "first (a shortest-path tree-cotree cut graph, pruned); the seams split "
+                                      "the vt of the OBJ, not its vertices");
+  print_entry(os, "      --cut gu", "the tree cut, then lengthened towards the worst stretch of the mean value "
+                                    "map while that lowers it (Gu et al. 2002)");
+  print_entry(os, "      --cut seamster", "the tree cut, then joined to the most curved vertices (Sheffer & Hart 2002)");
+}
+
+void print_exit_codes(std::ostream& os)
+{
+  os << "\nExit codes, and the status of the report (written only with exit 0 or 5):\n";
+  print_entry(os, "  0", "success: status success, or not-converged (a warning says so), or invalid-map with "
+                         "--allow-invalid", 5);
+  print_entry(os, "  1", "usage: a bad command line or option value, or an output that is the input or another "
+                         "output", 5);
+  print_entry(os, "  2", "the input cannot be read (or memory runs out reading it)", 5);
+  print_entry(os, "  3", "the mesh is not one the method takes (topology, or coordinates too large or too small "
+                         "for double precision), or the cut cannot be made", 5);
+  print_entry(os, "  4", "the solver failed, or memory ran out computing", 5);
+  print_entry(os, "  5", "status invalid-map: the map is computed but not valid (flips, folds, overlaps); the "
+                         "outputs are still written", 5);
+  print_entry(os, "  6", "an output cannot be written: none is left half-written, no existing file is touched", 5);
+}
+
+void print_help(std::ostream& os)
+{
+  os << "usage: unwrap [options] MESH\n"
+        "       unwrap --help METHOD\n\n";
+  print_paragraph(os, "Computes a uv map of the triangle mesh MESH (OFF, OBJ, PLY or STL), judges it with exact "
+                      "predicates (flips, folds, overlaps) and distortion metrics, and writes what is asked.");
+  os << '\n';
+  print_methods(os);
+  print_outputs(os);
+  print_cutting(os);
+  os << "\nMethod options (each method reads some of them and refuses the others; see --help METHOD):\n";
+  for(const Option_help& o : method_option_help()) print_entry(os, "      " + o.usage, o.text);
+  os << "\nOther:\n";
+  print_entry(os, "      --allow-invalid", "exit 0 even when the map has flips, folds or overlaps");
+  print_entry(os, "  -q, --quiet", "no progress line and no summary on stderr (errors still are)");
+  print_entry(os, "      --list-methods", "print the method names, one per line");
+  print_entry(os, "  -h, --help [METHOD]", "this text, or what METHOD needs and reads");
+  print_entry(os, "      --version", "the version of the tool and of its libraries");
+  print_exit_codes(os);
+}
+
+void print_method_help(std::ostream& os, const Method& m)
+{
+  os << "unwrap --method " << m.name << '\n';
+  print_paragraph(os, m.summary + ".", 2);
+  if(!m.details.empty()) {
+    os << '\n';
+    print_paragraph(os, m.details, 2);
+  }
+  os << "\nNeeds:\n";
+  print_paragraph(os, needs_text(m.needs) + ".", 2);
+  os << "\nOptions of this method:\n";
+  if(m.options.empty()) os << "  none\n";
+  for(const Option_help& o : method_option_help())
+    if(std::find(m.options.begin(), m.options.end(), o.name) != m.options.end())
+      print_entry(os, "      " + o.usage, o.text);
+  os << "\nThe outputs" << (m.needs == Needs::uv ? "" : ", --cut") << " and the other options of unwrap --help "
+     << "apply too.\n";
+}
+
+void print_version(std::ostream& os)
+{
+  os << "unwrap (CGAL Mesh Parameterization) " << MP_TOOL_VERSION << "\n  CGAL " << CGAL_VERSION_STR << ", Eigen "
+     << EIGEN_WORLD_VERSION << '.' << EIGEN_MAJOR_VERSION << '.' << EIGEN_MINOR_VERSION
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_CHOLMOD
+     << ", CHOLMOD"
+#endif
+#ifdef CGAL_MESH_PARAMETERIZATION_HAS_UMFPACK
+     << ", UMFPACK"
+#endif
+     << '\n';
+}
+
+// --help, --help METHOD, --help=METHOD: a word after --help is a method name, unless it is a
+// file (`unwrap --help mesh.off` is the general help)
+[[noreturn]] void help_and_exit(int argc, char** argv, int& i, bool has_inline, const std::string& inline_value)
+{
+  std::string topic = has_inline ? inline_value : "";
+  if(!has_inline && i + 1 < argc && argv[i + 1][0] != '-' && !std::filesystem::exists(argv[i + 1])) topic = argv[i + 1];
+  if(topic.empty()) print_help(std::cout);
+  else if(const Method* m = find_method(topic)) print_method_help(std::cout, *m);
+  else fail(exit_usage, "--help: unknown method '" + topic + "' (--list-methods lists them)");
+  std::cout.flush();
+  std::exit(std::cout ? exit_success : exit_cannot_write);
+}
+
+// ---------------------------------------------------------------- values
+
+double parse_double(const std::string& option, const std::string& text)
+{
+  char* end = nullptr;
+  const double d = std::strtod(text.c_str(), &end);
+  if(text.empty() || *end != '\0' || !std::isfinite(d))
+    fail(exit_usage, option + " needs a finite number, not '" + text + "'");
+  return d;
+}
+
+std::vector<std::string> split(const std::string& text, char sep)
+{
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream is(text);
+  while(std::getline(is, part, sep)) parts.push_back(part);
+  if(!text.empty() && text.back() == sep) parts.push_back("");
+  return parts;
+}
+
+// `value` must be one of `allowed`
+void check_choice(const std::string& option, const std::string& value, const std::vector<std::string>& allowed)
+{
+  if(std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return;
+  std::string list;
+  for(std::size_t k = 0; k < allowed.size(); ++k)
+    list += (k == 0 ? "" : k + 1 == allowed.size() ? " or " : ", ") + allowed[k];
+  fail(exit_usage, option + " must be " + list + ", not '" + value + "'");
+}
+
+using Value = std::function<std::string()>;
+
+// ---------------------------------------------------------------- options
+
+// The options of the run itself; false if `a` is not one of them.
+bool read_run_option(const std::string& a, const Value& value, Command_line& cl)
+{
+  if(a == "-m" || a == "--method") cl.method = value();
+  else if(a == "-o" || a == "--output") cl.output = value();
+  else if(a == "--svg") cl.svg = value();
+  else if(a == "--png") cl.png = value();
+  else if(a == "--report") cl.report = value();
+  else if(a == "-d" || a == "--output-dir") cl.output_dir = value();
+  else if(a == "--color-by") cl.color_by = value();
+  else if(a == "--cut") {
+    cl.cut = value();
+    check_choice("--cut", cl.cut, {"none", "tree", "gu", "seamster"});
+  } else if(a == "--raw-uv") cl.raw_uv = true;
+  else if(a == "--allow-invalid") cl.allow_invalid = true;
+  else if(a == "-q" || a == "--quiet") cl.quiet = true;
+  else return false;
+  return true;
+}
+
+void read_pin(const std::string& v, Command_line& cl)
+{
+  const std::size_t colon = v.find(':');
+  const auto uv = colon == std::string::npos ? std::vector<std::string>{} : split(v.substr(colon + 1), ',');
+  if(uv.size() != 2) fail(exit_usage, "--pin needs i:u,v (a vertex index and its uv), not '" + v + "'");
+  cl.pin_indices.emplace_back(v.substr(0, colon),
+                              std::array<double, 2>{parse_double("--pin", uv[0]), parse_double("--pin", uv[1])});
+}
+
+// The options of the border shape and the pins; false if `a` is not one of them.
+bool read_placement_option(const std::string& a, const Value& value, Command_line& cl)
+{
+  Method_options& o = cl.options;
+  if(a == "--border") {
+    o.border = value();
+    check_choice("--border", o.border, {"circle", "square", "polygon", "projected"});
+  } else if(a == "--polygon") {
+    const auto parts = split(value(), ',');
+    if(parts.size() < 6 || parts.size() % 2 != 0) fail(exit_usage, "--polygon needs x,y pairs of at least three corners");
+    for(std::size_t k = 0; k < parts.size(); k += 2)
+      o.polygon.push_back({parse_double("--polygon", parts[k]), parse_double("--polygon", parts[k + 1])});
+  } else if(a == "--distribution") {
+    o.distribution = value();
+    check_choice("--distribution", o.distribution, {"chord", "uniform", "centripetal"});
+  } else if(a == "--corners") cl.corner_indices = split(value(), ',');
+  else if(a == "--pin") read_pin(value(), cl);
+  else return false;
+  cl.method_options_given.insert(a.substr(2));
+  return true;
+}
+
+// The options of the solvers and the energies; false if `a` is not one of them.
+bool read_solver_option(const std::string& a, const Value& value, Command_line& cl)
+{
+  Method_options& o = cl.options;
+  if(a == "--lambda") {
+    o.lambda = parse_double(a, value());
+    if(!(o.lambda >= 0 && o.lambda <= 1)) fail(exit_usage, "--lambda must be in [0, 1]");
+  } else if(a == "--iterations") {
+    const double n = parse_double(a, value());
+    if(!(n >= 1) || n != std::floor(n) || n > 1e9) fail(exit_usage, "--iterations must be a positive integer");
+    o.iterations = int(n);
+  } else if(a == "--tolerance") {
+    o.tolerance = parse_double(a, value());
+    if(!(*o.tolerance > 0)) fail(exit_usage, "--tolerance must be positive");
+  } else if(a == "--convex-border") o.convex_border = true;
+  else if(a == "--optimizer") {
+    o.optimizer = value();
+    check_choice("--optimizer", o.optimizer, {"newton", "relaxation"});
+  } else if(a == "--multiresolution") o.multiresolution = true;
+  else if(a == "--order") {
+    o.order = parse_double(a, value());
+    if(!(*o.order > 0)) fail(exit_usage, "--order must be positive");
+  } else if(a == "--theta") {
+    o.theta = parse_double(a, value());
+    if(!(*o.theta >= 0)) fail(exit_usage, "--theta must be non-negative");
+  } else if(a == "--no-border-barrier") o.border_barrier = false;
+  else return false;
+  cl.method_options_given.insert(a.substr(2));
+  return true;
+}
+
+// What the options say together, once they are all read.
+void check_command_line(const Command_line& cl)
+{
+  const Method* m = find_method(cl.method);
+  if(!m) fail(exit_usage, "unknown method '" + cl.method + "'; the methods are listed by --help");
+  for(const auto& given : cl.method_options_given)
+    if(std::find(m->options.begin(), m->options.end(), given) == m->options.end())
+      fail(exit_usage, "--" + given + " does not apply to method " + m->name + " (its options: " +
+                         option_list(m->options) + ")");
+  if(cl.options.border == "polygon" && cl.options.polygon.empty())
+    fail(exit_usage, "--border polygon needs --polygon x,y,x,y,...");
+  if(!cl.options.polygon.empty() && cl.options.border != "polygon") fail(exit_usage, "--polygon is for --border polygon");
+  if(cl.color_by != "none" &&
+     std::find(color_by_names().begin(), color_by_names().end(), cl.color_by) == color_by_names().end())
+    fail(exit_usage, "unknown --color-by '" + cl.color_by + "' (see --help)");
+  if(cl.pin_indices.size() == 1) fail(exit_usage, "one --pin is not enough: give at least two");
+  if(cl.cut != "none" && m->needs == Needs::uv) fail(exit_usage, "--cut is for the methods that compute a map");
+  if(cl.cut != "none" && (!cl.pin_indices.empty() || !cl.corner_indices.empty()))
+    fail(exit_usage, "--pin and --corners name vertices of the input; they cannot be used with --cut");
+}
+
+} // namespace
+
+Command_line parse_command_line(int argc, char** argv)
+{
+  Command_line cl;
+  std::vector<std::string> positional;
+  for(int i = 1; i < argc; ++i) {
+    std::string a = argv[i], inline_value;
+    const bool has_inline = a.rfind("--", 0) == 0 && a.find('=') != std::string::npos; // --option=value
+    if(has_inline) {
+      inline_value = a.substr(a.find('=') + 1);
+      a = a.substr(0, a.find('='));
+    }
+    const Value value = [&]() -> std::string {
+      if(has_inline) return inline_value;
+      if(i + 1 >= argc) fail(exit_usage, a + " needs a value");
+      return argv[++i];
+    };
+    if(a == "-h" || a == "--help") help_and_exit(argc, argv, i, has_inline, inline_value);
+    if(a == "--version" || a == "--list-methods") {
+      if(a == "--version") print_version(std::cout);
+      else
+        for(const Method& m : method_registry()) std::cout << m.name << '\n';
+      std::cout.flush();
+      std::exit(std::cout ? exit_success : exit_cannot_write);
+    }
+    if(read_run_option(a, value, cl) || read_placement_option(a, value, cl) || read_solver_option(a, value, cl))
+      continue;
+    if(a.size() > 1 && a[0] == '-') fail(exit_usage, "unknown option " + a);
+    positional.push_back(a);
+  }
+  if(positional.size() != 1)
+    fail(exit_usage, positional.empty() ? "no input mesh given" : "more than one input mesh given");
+  cl.input = positional.front();
+  check_command_line(cl);
+  return cl;
+}
+
+} // namespace unwrap

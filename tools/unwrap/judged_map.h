@@ -1,0 +1,78 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// What the read, compute and judge steps of the unwrap tool (main.cpp) hand to the writers of
+// the outputs (outputs.cpp) and of the report (report.cpp): the input mesh and its figures, the
+// uv of every face corner, how they were computed, and the verdict of the judges.
+
+#ifndef CGAL_MESH_PARAMETERIZATION_TOOLS_UNWRAP_JUDGED_MAP_H
+#define CGAL_MESH_PARAMETERIZATION_TOOLS_UNWRAP_JUDGED_MAP_H
+
+#include "json.h"
+#include "tool.h"
+
+#include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
+#include <CGAL/Mesh_parameterization/validity/uv_validity.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace unwrap {
+
+using Corner_uv_map = Mesh::Property_map<Mesh::Halfedge_index, Point_2>;
+using Face_distortion_map = Mesh::Property_map<Mesh::Face_index, MP::Face_distortion>;
+
+/// The figures of the input mesh for the report and the error hints.
+struct Input_stats
+{
+  std::size_t vertices = 0, isolated_vertices = 0, faces = 0, edges = 0, border_loops = 0, components = 0;
+  std::size_t non_triangle_faces = 0;
+  long euler_characteristic = 0, genus = 0;
+};
+
+/// A run of the tool once the map is judged.
+struct Judged_map
+{
+  Mesh mesh;                 // as read; never changed but for property maps
+  Corner_uv_map corner_uv;   // the uv of every face corner, read or computed
+  Input_stats stats;
+  MP::Result result;         // of the method (its status: success or not-converged)
+  Json method_figures = Json::object();
+  Json cut = Json::object(); // the figures of --cut, empty without it
+  MP::Uv_validity<Mesh> validity;  // the exact check, in full (overlaps included)
+  MP::Distortion_metrics metrics;
+  Face_distortion_map face_distortion;
+  std::vector<Mesh::Face_index> marked; // the faces at fault, red in the pictures
+  std::vector<std::pair<std::string, double>> seconds; // the tool's phases, in order
+
+  bool valid() const { return validity.is_bijective(); }
+};
+
+/// The status the report gives and the exit code that goes with it, which always agree:
+/// invalid-map (exit 5, 0 with --allow-invalid) when the judges find the map not valid, else
+/// the method's status, success or not-converged (exit 0).
+struct Verdict
+{
+  MP::Status status;
+  std::string message;
+  int exit_code;
+};
+
+Verdict verdict_of(const Judged_map& run, bool allow_invalid);
+
+/// faces in at least one overlapping pair
+std::size_t overlapping_faces(const MP::Uv_validity<Mesh>& v);
+
+/// Writes the OBJ (with its MTL and texture), the SVG and the PNG that were asked for, each to
+/// its staged name (outputs.cpp); returns the "outputs" object of the report.
+Json write_outputs(Judged_map& run, const Command_line& cl, const Method& method, const Output_paths& paths,
+                   Output_files& files);
+
+/// The JSON report (report.cpp).
+Json report_json(const Judged_map& run, const Command_line& cl, const Method& method, const Verdict& verdict,
+                 const Json& outputs);
+
+} // namespace unwrap
+
+#endif
