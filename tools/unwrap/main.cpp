@@ -16,6 +16,7 @@
 
 #include <CGAL/Mesh_parameterization/IO/read_mesh.h>
 #include <CGAL/Mesh_parameterization/border/border_loops.h>
+#include <CGAL/Mesh_parameterization/solvers/suitesparse_tuning.h>
 
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 
@@ -418,6 +419,7 @@ Verdict verdict_of(const Judged_map& run, bool allow_invalid)
 
 int main(int argc, char** argv)
 {
+  CGAL::Mesh_parameterization::tune_suitesparse_for_this_process(); // an application may: see its doc
   try {
     return unwrap::run(argc, argv);
   } catch(const unwrap::Failure& f) {
