@@ -69,6 +69,15 @@ public:
     out_.emplace_back(phase, std::chrono::duration<double>(now - start_).count());
     start_ = now;
   }
+  // the time since the last lap, as `first` (`first_seconds` of it) then `second` (the rest)
+  void split(const std::string& first, double first_seconds, const std::string& second)
+  {
+    const auto now = std::chrono::steady_clock::now();
+    const double all = std::chrono::duration<double>(now - start_).count();
+    out_.emplace_back(first, std::min(first_seconds, all));
+    out_.emplace_back(second, std::max(0., all - first_seconds));
+    start_ = now;
+  }
 
 private:
   std::vector<std::pair<std::string, double>>& out_;
@@ -255,25 +264,50 @@ Json cut_json(const std::string& how, const Cut_mesh& cut)
   return j;
 }
 
-// Runs the method on `unwrapped` (the input, or the input cut into a disk) into its vertex uv.
-Vertex_uv_map run_method(const Command_line& cl, const Method& method, Mesh& unwrapped, Judged_map& run,
-                         const Progress& progress)
+} // namespace
+
+// The map of a mesh of one connected component: cut into a disk with `how` unless it is "none",
+// then `method`; the uv of every corner of `mesh` go to `corner_uv`. The time of the cut is the
+// phase "cut" of the result. Meshes of several components go to unwrap_components()
+// (components.cpp) instead, which has the same signature: compute_map() calls one or the other.
+Method_result unwrap_connected_mesh(Mesh& mesh, const std::string& how, const Method& method,
+                                    const Method_options& options, const Progress& progress, Corner_uv_map corner_uv,
+                                    Cut_mesh& cut)
 {
+  const bool cutting = how != "none";
+  double cut_seconds = 0;
+  if(cutting) {
+    progress.phase("cutting into a disk");
+    const auto start = std::chrono::steady_clock::now();
+    const MP::Outcome c = cut_into_disk(mesh, how, cut);
+    progress.done();
+    if(!c) return Method_result(MP::Result(c));
+    cut_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  Mesh& unwrapped = cutting ? cut.mesh : mesh;
   Vertex_uv_map uv = unwrapped.add_property_map<Vertex, Point_2>("v:uv", Point_2(0, 0)).first;
-  Method_result r = method.run(unwrapped, uv, cl.options, progress);
+  Method_result r = method.run(unwrapped, uv, options, progress);
   progress.done();
-  run.result = std::move(r.result);
-  for(const auto& f : r.figures) run.method_figures.add(f.first, f.second);
-  for(const auto& w : r.words) run.method_figures.add(w.first, w.second);
-  if(run.result.status() == MP::Status::Not_converged) // the last iterate is judged and written
-    std::cerr << "unwrap: warning: " << cl.input << ": " << run.result.message() << '\n';
-  else if(!run.result)
-    fail_with_status(run.result.status(), run.result.message(), !cl.method_options_given.empty(), run, cl.input);
-  return uv;
+  if(cutting) r.result.outcome.timings.insert(r.result.outcome.timings.begin(), {"cut", cut_seconds});
+  for(auto h : halfedges(unwrapped))
+    if(!unwrapped.is_border(h)) put(corner_uv, cutting ? cut.original[std::size_t(h)] : h, get(uv, target(h, unwrapped)));
+  unwrapped.remove_property_map(uv);
+  return r;
 }
 
-// Computes the uv of every corner of run.mesh: with --cut, on the mesh split along the seams
-// (a disk), whose uv go back to the corners of the input, where a seam splits them.
+namespace {
+
+// Moves the phases named `name` out of `timings`; returns their total.
+double take_phase(std::vector<std::pair<std::string, double>>& timings, const std::string& name)
+{
+  double total = 0;
+  std::erase_if(timings, [&](const auto& t) { return t.first == name && (total += t.second, true); });
+  return total;
+}
+
+// Computes the uv of every corner of run.mesh (evaluate read them already). The one call site
+// of the per-mesh computation: a mesh of several components is unwrapped component by
+// component (`run.stats.components > 1 ? unwrap_components(...) : unwrap_connected_mesh(...)`).
 void compute_map(const Command_line& cl, const Method& method, Judged_map& run, const Progress& progress,
                  Phase_clock& clock)
 {
@@ -286,22 +320,19 @@ void compute_map(const Command_line& cl, const Method& method, Judged_map& run, 
     return;
   }
   Cut_mesh cut;
-  const bool cutting = cl.cut != "none";
-  if(cutting) {
-    progress.phase("cutting into a disk");
-    const MP::Outcome c = cut_into_disk(run.mesh, cl.cut, cut);
-    progress.done();
-    if(!c) fail_with_status(c.status(), c.message(), false, run, cl.input);
-    run.cut = cut_json(cl.cut, cut);
-  }
-  clock.lap("cut");
-  Mesh& unwrapped = cutting ? cut.mesh : run.mesh;
-  Vertex_uv_map uv = run_method(cl, method, unwrapped, run, progress);
-  for(auto h : halfedges(unwrapped))
-    if(!unwrapped.is_border(h))
-      put(run.corner_uv, cutting ? cut.original[std::size_t(h)] : h, get(uv, target(h, unwrapped)));
-  if(!cutting) run.mesh.remove_property_map(uv);
-  clock.lap("method");
+  Method_result r = unwrap_connected_mesh(run.mesh, cl.cut, method, cl.options, progress, run.corner_uv, cut);
+  run.result = std::move(r.result);
+  const double cut_seconds = take_phase(run.result.outcome.timings, "cut");
+  clock.split("cut", cut_seconds, "method");
+  if(!cut.cut) // the cut's failure is the mesh's, whatever the options
+    fail_with_status(cut.cut.status(), cut.cut.message(), false, run, cl.input);
+  if(cl.cut != "none") run.cut = cut_json(cl.cut, cut);
+  for(const auto& f : r.figures) run.method_figures.add(f.first, f.second);
+  for(const auto& w : r.words) run.method_figures.add(w.first, w.second);
+  if(run.result.status() == MP::Status::Not_converged) // the last iterate is judged and written
+    std::cerr << "unwrap: warning: " << cl.input << ": " << run.result.message() << '\n';
+  else if(!run.result)
+    fail_with_status(run.result.status(), run.result.message(), !cl.method_options_given.empty(), run, cl.input);
 }
 
 // ---------------------------------------------------------------- judge

@@ -139,6 +139,16 @@ struct Cut_mesh
 /// distortion_driven_cut()) or "seamster" (then seamster_cut()); on failure the status of the cut.
 MP::Outcome cut_into_disk(const Mesh& mesh, const std::string& how, Cut_mesh& out);
 
+/// Unwraps a mesh of one connected component (main.cpp): cut into a disk with `how` unless it is
+/// "none" (cut_into_disk(), into `cut`; its time is the phase "cut" of the result), then
+/// `method`; writes the uv of every corner of `mesh` to `corner_uv`. Returns the failure of the
+/// cut (`cut.cut` says so) or the method's result. `mesh` gets a property map for the time of
+/// the call. The tool's compute step calls it, or the function of the same signature for
+/// meshes of several components.
+Method_result unwrap_connected_mesh(Mesh& mesh, const std::string& how, const Method& method,
+                                    const Method_options& options, const Progress& progress,
+                                    Mesh::Property_map<Mesh::Halfedge_index, Point_2> corner_uv, Cut_mesh& cut);
+
 } // namespace unwrap
 
 #endif
