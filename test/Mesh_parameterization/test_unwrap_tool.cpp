@@ -682,6 +682,8 @@ BOOST_AUTO_TEST_CASE(outputs_never_overwrite_the_input_or_each_other)
   const std::string original = slurp((dir / "in.off").string());
   BOOST_REQUIRE_EQUAL(unwrap("-q --method lscm -o " + shell_arg(dir / "in.obj") + " " + shell_arg(dir / "in.off")).code, 0);
   const std::string obj_before = slurp((dir / "in.obj").string());
+  const std::string texture_before = slurp((dir / "checkerboard.png").string()); // the texture of in.obj
+  BOOST_REQUIRE(!texture_before.empty());
   std::filesystem::create_symlink(dir / "in.off", dir / "link.off");
   std::filesystem::create_hard_link(dir / "in.off", dir / "hard.off");
   std::filesystem::create_directories(dir / "sub");
@@ -709,7 +711,8 @@ BOOST_AUTO_TEST_CASE(outputs_never_overwrite_the_input_or_each_other)
   }
   BOOST_TEST(slurp((dir / "in.off").string()) == original);
   BOOST_TEST(slurp((dir / "in.obj").string()) == obj_before);
-  for(const char* name : {"x.obj", "x.mtl", "a.svg", "checkerboard.png", "in_uv.svg", "in_views.png"})
+  BOOST_TEST(slurp((dir / "checkerboard.png").string()) == texture_before);
+  for(const char* name : {"x.obj", "x.mtl", "a.svg", "in_uv.svg", "in_views.png"})
     BOOST_TEST(!std::filesystem::exists(dir / name), name);
   // relative paths, and a -d default
   BOOST_TEST(unwrap_in(dir, "-q -d . --svg in_report.json in.off").code == 1);
