@@ -126,7 +126,7 @@ std::pair<Mesh, Corner_map> read_back(const std::string& obj)
 {
   Mesh m;
   Corner_map uv = m.add_property_map<Mesh::Halfedge_index, Point_2>("h:uv").first;
-  const MP::Result r = MP::IO::read_obj_with_uv(obj, m, uv);
+  const MP::Outcome r = MP::IO::read_obj_with_uv(obj, m, uv);
   BOOST_TEST_REQUIRE(bool(r), r.message());
   return {std::move(m), uv};
 }

@@ -140,9 +140,6 @@ void check_coordinate_range(const Mesh& mesh, const std::string& file)
   }
 }
 
-[[maybe_unused]] MP::Outcome outcome_of(const MP::Result& r) { return r.outcome; }
-[[maybe_unused]] MP::Outcome outcome_of(const MP::Outcome& o) { return o; }
-
 // Reads the input into run.mesh (and the uv of its corners for evaluate). A file whose header
 // announces more elements than memory holds is unreadable, not an internal error.
 void read_input(const Command_line& cl, const Method& method, Judged_map& run)
@@ -151,9 +148,9 @@ void read_input(const Command_line& cl, const Method& method, Judged_map& run)
   try {
     if(method.needs == Needs::uv) {
       run.corner_uv = run.mesh.add_property_map<Mesh::Halfedge_index, Point_2>("h:uv").first;
-      r = outcome_of(MP::IO::read_obj_with_uv(cl.input, run.mesh, run.corner_uv));
+      r = MP::IO::read_obj_with_uv(cl.input, run.mesh, run.corner_uv);
     } else {
-      r = outcome_of(MP::IO::read_mesh(cl.input, run.mesh)); // clears the mesh and its property maps first
+      r = MP::IO::read_mesh(cl.input, run.mesh); // clears the mesh and its property maps first
       run.corner_uv = run.mesh.add_property_map<Mesh::Halfedge_index, Point_2>("h:uv").first;
     }
   } catch(const std::bad_alloc&) {
