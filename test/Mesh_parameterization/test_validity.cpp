@@ -125,7 +125,7 @@ BOOST_AUTO_TEST_CASE(one_flipped_face)
   BOOST_TEST(!val.is_bijective());
   // it lies over its neighbour (1, 3, 2)
   BOOST_TEST(val.overlaps.size() == 1u);
-  BOOST_TEST(!MP::check_uv_validity(m, uv).is_locally_injective());
+  BOOST_TEST(!MP::is_locally_injective(m, uv));
 }
 
 BOOST_AUTO_TEST_CASE(collinear_uv_corners_are_degenerate)
