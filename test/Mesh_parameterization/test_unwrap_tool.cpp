@@ -827,7 +827,13 @@ BOOST_AUTO_TEST_CASE(report_keys_are_stable_and_documented)
     walk(report, "");
     for(const std::string& key : keys) BOOST_TEST(doc.find("| `" + key + "` |") != std::string::npos, key);
   }
-  BOOST_TEST(read_json((dir / "run0.json").string()).get<double>("method.seconds.factorization") >= 0.);
+  // the library's "input checks" under its snake_case key, and the cut's time not among the method's
+  const pt::ptree lscm = read_json((dir / "run0.json").string());
+  BOOST_TEST(lscm.get<double>("method.seconds.factorization") >= 0.);
+  BOOST_TEST(lscm.get<double>("method.seconds.input_checks") >= 0.);
+  const pt::ptree cut = read_json((dir / "run4.json").string());
+  BOOST_TEST(cut.get<double>("seconds.cut") > 0.);
+  BOOST_TEST(cut.get_child("method.seconds").count("cut") == 0u);
 }
 
 // A computed map that the judges find folded is never a success: status invalid-map in the
