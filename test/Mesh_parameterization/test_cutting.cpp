@@ -289,14 +289,29 @@ BOOST_AUTO_TEST_CASE(bad_input)
   Mesh empty;
   auto cut_empty = empty.add_property_map<Mesh::Edge_index, bool>("e:cut", false).first;
   BOOST_TEST(MP::cut_graph(empty, cut_empty).status() == MP::Status::Empty_mesh);
-  for(const auto& [file, status] : std::vector<std::pair<std::string, MP::Status>>{
-        {"cube_quad.off", MP::Status::Not_triangle_mesh}, {"degtri_sliding.off", MP::Status::Degenerate_face}}) {
-    Mesh mesh = read_mesh(data_file(file));
-    BOOST_TEST_REQUIRE(!is_empty(mesh), file);
+  {
+    Mesh mesh = read_mesh(data_file("cube_quad.off"));
+    BOOST_TEST_REQUIRE(!is_empty(mesh));
     auto seams = mesh.add_property_map<Mesh::Edge_index, bool>("e:cut", false).first;
-    BOOST_TEST(MP::cut_graph(mesh, seams).status() == status, file);
-    BOOST_TEST(MP::seamster_cut(mesh, seams).status() == status, file);
-    BOOST_TEST(MP::distortion_driven_cut(mesh, seams).status() == status, file);
+    BOOST_TEST(MP::cut_graph(mesh, seams).status() == MP::Status::Not_triangle_mesh);
+    BOOST_TEST(MP::seamster_cut(mesh, seams).status() == MP::Status::Not_triangle_mesh);
+    BOOST_TEST(MP::distortion_driven_cut(mesh, seams).status() == MP::Status::Not_triangle_mesh);
+  }
+  // zero-area faces are not bad input (the maps mollify the edge lengths): a disk with four of
+  // them is left a disk by each cut
+  {
+    Mesh mesh = read_mesh(data_file("degtri_sliding.off"));
+    BOOST_TEST_REQUIRE(!is_empty(mesh));
+    auto seams = mesh.add_property_map<Mesh::Edge_index, bool>("e:cut", false).first;
+    const MP::Cut_result tree = MP::cut_graph(mesh, seams);
+    BOOST_TEST(bool(tree), tree.message());
+    BOOST_TEST(check_cut(mesh, seams).ok());
+    const MP::Cut_result seamster = MP::seamster_cut(mesh, seams);
+    BOOST_TEST(bool(seamster), seamster.message());
+    BOOST_TEST(check_cut(mesh, seams).ok());
+    const MP::Cut_result gu = MP::distortion_driven_cut(mesh, seams);
+    BOOST_TEST(bool(gu), gu.message());
+    BOOST_TEST(check_cut(mesh, seams).ok());
   }
   // no seams on a closed mesh: not a disk
   Mesh cow = read_mesh(data_file("cow.off"));
