@@ -102,8 +102,8 @@ inline Number parse_real(const char*& p, const char* end, double& x)
 }
 
 // Parses a decimal unsigned integer (no sign) that starts at `p`; false if there is none or it is
-// larger than `max`. (A loop of our own: std::from_chars for integers handles every base and is
-// several times slower on the short indices of mesh files.)
+// larger than `max`. (A loop of our own for the short decimal indices of mesh files, where
+// std::from_chars for integers cost most of an OBJ's parse: results.md, the readers' section.)
 inline bool parse_unsigned(const char*& p, const char* end, std::uint64_t& n,
                            std::uint64_t max = std::numeric_limits<std::uint64_t>::max())
 {
