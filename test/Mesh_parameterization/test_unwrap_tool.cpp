@@ -952,4 +952,79 @@ BOOST_AUTO_TEST_CASE(charts_mode_writes_the_segmentation)
   BOOST_TEST(unwrap("--help").out.find("--charts") != std::string::npos);
 }
 
+// --atlas: a packed atlas of a closed mesh. The OBJ keeps the input's vertices in their order and
+// has every vt in the unit square; read back, the library's judge finds it bijective; the
+// report's charts partition the faces and every key of its "atlas" is in the schema.
+BOOST_AUTO_TEST_CASE(atlas_of_a_closed_mesh)
+{
+  const std::filesystem::path dir = output_dir("atlas");
+  const std::string obj = (dir / "cow.obj").string(), json = (dir / "cow.json").string(),
+                    svg = (dir / "cow.svg").string();
+  const Run r = unwrap("-q --atlas -o " + shell_arg(obj) + " --svg " + shell_arg(svg) + " --report " + shell_arg(json) +
+                       " " + shell_arg(data_file("cow.off")));
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  const pt::ptree report = read_json(json);
+  BOOST_TEST(report.get<std::string>("status") == "success");
+  BOOST_TEST(report.get<std::string>("atlas.chart_method") == "abf++");
+  const std::size_t n = report.get<std::size_t>("atlas.number_of_charts");
+  BOOST_TEST(n >= 2u); // a closed surface is no disk
+  std::size_t faces = 0, charts = 0;
+  for(const auto& [key, c] : report.get_child("atlas.per_chart")) {
+    ++charts;
+    faces += c.get<std::size_t>("faces");
+    BOOST_TEST(c.get<bool>("bijective"));
+  }
+  BOOST_TEST(charts == n);
+  const Mesh cow = read_mesh(data_file("cow.off"));
+  BOOST_TEST(faces == num_faces(cow));
+  const double utilization = report.get<double>("atlas.packing.utilization");
+  BOOST_TEST(utilization > 0.);
+  BOOST_TEST(utilization <= 1.);
+
+  const auto [back, uv] = read_back(obj);
+  BOOST_TEST_REQUIRE(back.number_of_vertices() == cow.number_of_vertices());
+  std::size_t moved = 0, outside = 0;
+  for(auto v : cow.vertices())
+    moved += CGAL::squared_distance(cow.point(v), back.point(Mesh::Vertex_index(std::size_t(v)))) > 1e-12;
+  for(auto h : back.halfedges())
+    if(!back.is_border(h)) {
+      const Point_2& p = get(uv, h);
+      outside += !(p.x() >= 0 && p.x() <= 1 && p.y() >= 0 && p.y() <= 1);
+    }
+  BOOST_TEST(moved == 0u);
+  BOOST_TEST(outside == 0u);
+  BOOST_TEST(MP::check_uv_validity(back, uv).is_bijective());
+
+  const std::string doc = slurp(std::string(MP_TEST_DATA_DIR) + "/../tools/unwrap/report_schema.md");
+  std::function<void(const pt::ptree&, const std::string&)> walk = [&](const pt::ptree& t, const std::string& path) {
+    for(const auto& [key, child] : t) {
+      if(key.empty()) {
+        for(const auto& [k, v] : child) BOOST_TEST(doc.find("| `" + path + "[]." + k + "` |") != std::string::npos, k);
+        return;
+      }
+      const std::string name = path + "." + key;
+      BOOST_TEST(doc.find("| `" + name + "` |") != std::string::npos, name);
+      walk(child, name);
+    }
+  };
+  walk(report.get_child("atlas"), "atlas");
+
+  // the other packer and chart method, on a mesh of genus 2
+  const std::string eight = (dir / "eight.json").string();
+  const Run t = unwrap("-q --atlas --packing tetris --method lscm --charts vsa --report " + shell_arg(eight) + " " +
+                       shell_arg(data_file("eight.off")));
+  BOOST_TEST_REQUIRE(t.code == 0, t.err);
+  const pt::ptree te = read_json(eight);
+  BOOST_TEST(te.get<std::string>("atlas.packing.strategy") == "tetris");
+  BOOST_TEST(te.get<std::string>("atlas.strategy") == "vsa");
+  BOOST_TEST(te.get<std::string>("status") == "success");
+
+  // options that do not go with --atlas, or without it
+  for(const std::string bad : {"--atlas --method mvc", "--atlas --cut tree", "--packing tetris", "--atlas --resolution 4",
+                               "--atlas --gutter -1", "--atlas --raw-uv", "--atlas --packing shelf"}) {
+    const Run b = unwrap("-q " + bad + " " + shell_arg(data_file("cow.off")));
+    BOOST_TEST(b.code == 1, bad << ": " << b.err);
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -153,6 +153,20 @@ void print_charts(std::ostream& os)
                                       "bounded by sharp features) or default (vsa for now)");
 }
 
+void print_atlas(std::ostream& os)
+{
+  os << "\nAtlas (any mesh: closed, any genus, several components):\n";
+  print_entry(os, "      --atlas", "cut the mesh into charts (--charts, default dcharts), map each with --method "
+                                   "abf++ (default; lscm where its map is not bijective) or lscm, split the "
+                                   "charts whose map is not bijective or whose L2 stretch is above 1.1, scale "
+                                   "them to one texel density and pack them into the unit square; -o writes "
+                                   "the vt of every chart corner");
+  print_entry(os, "      --packing P", "raster (default: each chart rasterized and placed at the first free "
+                                       "place, rotations tried) or tetris (Levy et al. 2002)");
+  print_entry(os, "      --resolution N", "texels along a side of the atlas, 8 to 16384 (default 1024)");
+  print_entry(os, "      --gutter G", "texels kept free between charts (default 2)");
+}
+
 void print_exit_codes(std::ostream& os)
 {
   os << "\nExit codes, and the status of the report (written only with exit 0 or 5):\n";
@@ -180,6 +194,7 @@ void print_help(std::ostream& os)
   print_outputs(os);
   print_cutting(os);
   print_charts(os);
+  print_atlas(os);
   os << "\nMethod options (each method reads some of them and refuses the others; see --help METHOD):\n";
   for(const Option_help& o : method_option_help()) print_entry(os, "      " + o.usage, o.text);
   os << "\nOther:\n";
@@ -280,6 +295,20 @@ bool read_run_option(const std::string& a, const Value& value, Command_line& cl)
   } else if(a == "--charts") {
     cl.charts = value();
     check_choice("--charts", cl.charts, {"vsa", "dcharts", "features", "default"});
+  } else if(a == "--atlas") cl.atlas = true;
+  else if(a == "--packing") {
+    cl.packing = value();
+    check_choice("--packing", cl.packing, {"raster", "tetris"});
+    cl.packing_given = true;
+  } else if(a == "--resolution") {
+    cl.packing_given = true;
+    const double r = parse_double(a, value());
+    if(r != std::floor(r) || r < 8 || r > 16384) fail(exit_usage, "--resolution needs a whole number of texels from 8 to 16384");
+    cl.resolution = int(r);
+  } else if(a == "--gutter") {
+    cl.packing_given = true;
+    cl.gutter = parse_double(a, value());
+    if(cl.gutter < 0) fail(exit_usage, "--gutter needs a number of texels, 0 or more");
   }
   else if(a == "-o" || a == "--output") cl.output = value();
   else if(a == "--svg") cl.svg = value();
@@ -375,7 +404,17 @@ void check_command_line(const Command_line& cl)
      std::find(color_by_names().begin(), color_by_names().end(), cl.color_by) == color_by_names().end())
     fail(exit_usage, "unknown --color-by '" + cl.color_by + "' (see --help)");
   if(cl.pin_indices.size() == 1) fail(exit_usage, "one --pin is not enough: give at least two");
-  if(!cl.charts.empty()) {
+  if(cl.atlas) {
+    if(cl.method_given && cl.method != "abf++" && cl.method != "lscm")
+      fail(exit_usage, "--atlas maps its charts with --method abf++ (the default) or lscm, not " + cl.method);
+    if(!cl.method_options_given.empty() || cl.cut != "none")
+      fail(exit_usage, "--atlas cuts the mesh into charts itself: --cut and the method options do not apply");
+    if(!cl.pin_indices.empty() || !cl.corner_indices.empty())
+      fail(exit_usage, "--pin and --corners do not apply to --atlas, which maps each chart with its own pins");
+    if(cl.raw_uv) fail(exit_usage, "--raw-uv does not apply to --atlas, whose uv are in the unit square already");
+  } else if(cl.packing_given)
+    fail(exit_usage, "--packing, --resolution and --gutter are options of --atlas");
+  if(!cl.charts.empty() && !cl.atlas) {
     if(cl.method_given || !cl.method_options_given.empty() || cl.cut != "none")
       fail(exit_usage, "--charts segments the mesh and computes no map: --method, --cut and the method options do "
                        "not apply");
@@ -423,6 +462,10 @@ Command_line parse_command_line(int argc, char** argv)
     fail(exit_usage, positional.empty() ? "no input mesh given" : "more than one input mesh given");
   cl.input = positional.front();
   check_command_line(cl);
+  if(cl.atlas) {
+    if(!cl.method_given) cl.method = "abf++";
+    cl.raw_uv = true; // the packed uv are the texture's already
+  }
   return cl;
 }
 

@@ -12,6 +12,7 @@
 #include "tool.h"
 
 #include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
+#include <CGAL/Mesh_parameterization/atlas/atlas_result.h>
 #include <CGAL/Mesh_parameterization/segmentation/segmentation_result.h>
 #include <CGAL/Mesh_parameterization/validity/uv_validity.h>
 
@@ -41,6 +42,7 @@ struct Judged_map
   MP::Result result;         // of the method (its status: success or not-converged)
   Json method_figures = Json::object();
   Json cut = Json::object(); // the figures of --cut, empty without it
+  Json atlas = Json::object(); // the figures of --atlas, empty without it
   MP::Uv_validity<Mesh> validity;  // the exact check, in full (overlaps included)
   MP::Distortion_metrics metrics;
   Face_distortion_map face_distortion;
@@ -81,6 +83,11 @@ void write_report_stdout(const Json& report);
 /// --charts: segments run.mesh (read) into charts, writes the PNG coloured by chart and the report
 /// that were asked for (charts.cpp); returns the exit code. The read phase is in run.seconds.
 int unwrap_charts(const Command_line& cl, const Output_paths& paths, Judged_map& run, const Progress& progress);
+
+/// --atlas: computes the atlas of run.mesh into run.corner_uv and its figures into run.atlas
+/// (atlas.cpp); returns the library's result, which the caller turns into an exit code when it
+/// failed.
+MP::Atlas_result unwrap_atlas(const Command_line& cl, Judged_map& run, const Progress& progress);
 
 /// The JSON report of --charts (report.cpp): the input, the segmentation and its charts.
 Json charts_report_json(const Judged_map& run, const Command_line& cl, const MP::Segmentation_result& r,

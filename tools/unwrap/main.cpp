@@ -336,6 +336,20 @@ void compute_map(const Command_line& cl, const Method& method, Judged_map& run, 
     fail_with_status(run.result.status(), run.result.message(), !cl.method_options_given.empty(), run, cl.input);
 }
 
+// --atlas: the charts, their maps and the packing, in the phases "atlas" (the library's) and
+// the tool's judge after it
+void compute_atlas_map(const Command_line& cl, Judged_map& run, const Progress& progress, Phase_clock& clock)
+{
+  const MP::Atlas_result r = unwrap_atlas(cl, run, progress);
+  if(r.status() != MP::Status::Success && r.status() != MP::Status::Invalid_map)
+    fail_with_status(r.status(), r.message(), false, run, cl.input);
+  run.result = MP::Result(MP::Outcome(MP::Status::Success, r.message()));
+  run.result.method = "atlas: " + std::to_string(r.number_of_charts) + " charts (" + r.segmentation.strategy +
+                      "), each mapped by " + cl.method + ", packed by " + r.packing.strategy;
+  run.result.outcome.timings = r.outcome.timings;
+  clock.split("cut", 0, "method");
+}
+
 // ---------------------------------------------------------------- judge
 
 void judge_map(Judged_map& run, const Progress& progress, Phase_clock& clock)
@@ -382,7 +396,7 @@ namespace {
 
 void print_summary(const Judged_map& run, const Command_line& cl, const Method& method, const Output_paths& paths)
 {
-  std::cerr << "unwrap: " << cl.input << " (" << run.stats.faces << " faces): " << method.name;
+  std::cerr << "unwrap: " << cl.input << " (" << run.stats.faces << " faces): " << (cl.atlas ? run.result.method : method.name);
   if(method.needs != Needs::uv) std::cerr << ", " << run.result.total_time() << " s";
   std::cerr << "; " << (run.valid() ? "valid (bijective)" : "NOT valid") << ", L2 stretch " << run.metrics.l2_stretch.rms
             << ", mean shear " << run.metrics.conformal_distortion.mean << '\n';
@@ -418,7 +432,8 @@ int run(int argc, char** argv)
     create_output_dir(cl.output_dir);
     return unwrap_charts(cl, paths, run, progress);
   }
-  compute_map(cl, method, run, progress, clock);
+  if(cl.atlas) compute_atlas_map(cl, run, progress, clock);
+  else compute_map(cl, method, run, progress, clock);
   judge_map(run, progress, clock);
 
   progress.phase("writing the outputs");

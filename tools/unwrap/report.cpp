@@ -216,6 +216,7 @@ Json report_json(const Judged_map& run, const Command_line& cl, const Method& me
   j.add("input", input_json(run, cl));
   j.add("method", method_json(run, cl, method));
   j.add("cut", run.cut);
+  j.add("atlas", run.atlas);
   add_seconds(j, run.seconds);
   j.add("validity", validity_json(run.validity));
   j.add("distortion", metrics_json(run.metrics));

@@ -57,7 +57,13 @@ struct Command_line
   std::string color_by = "stretch";
   bool color_by_given = false; // --color-by on the command line (it colours the SVG of a map)
   std::string cut = "none";
-  std::string charts;  // --charts: segment into charts instead of computing a map (empty: not asked)
+  std::string charts;  // --charts: segment into charts instead of computing a map (empty: not asked);
+                       // with --atlas, the segmentation of the atlas
+  bool atlas = false;  // --atlas: a packed atlas of charts instead of one map
+  std::string packing = "raster"; // --packing, for --atlas
+  int resolution = 1024;          // --resolution, for --atlas
+  double gutter = 2;              // --gutter, for --atlas
+  bool packing_given = false;     // --packing, --resolution or --gutter on the command line
   bool method_given = false;
   bool raw_uv = false, allow_invalid = false, quiet = false;
 };

@@ -123,6 +123,11 @@
 ///   faces), `compactness_weight` (`d_charts()`: the exponent β of the compactness term of the
 ///   growing cost; default 0.7) and `feature_angle` (`feature_charts()`: the angle between the
 ///   normals of two faces, in radians, from which their edge is sharp; default π/4)
+/// - the options of `compute_atlas()`: `chart_method` (a `Chart_method`, how each chart is mapped;
+///   default `Chart_method::abf_plus_plus`) and `maximum_chart_stretch` (the \f$L^2\f$ stretch
+///   above which a chart is split, at least 1; default 1.1); `compute_atlas()` reads the options
+///   of `segment_into_charts()` (its default strategy is `Segmentation_strategy::d_charts`) and
+///   of `pack_charts()` too
 /// - `face_index_map`: numbers the faces 0..F-1; default `get_initialized_face_index_map(tm, np)`
 /// - `vertex_point_map`: the vertex → 3D point map; default `get(CGAL::vertex_point, tm)`
 /// - `geom_traits`: a CGAL kernel whose predicates decide orientation and collinearity: on the

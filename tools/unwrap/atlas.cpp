@@ -1,0 +1,66 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// unwrap --atlas: a texture atlas of any mesh (compute_atlas()): charts, a map of each, packing
+// into the unit square. The uv of every corner go to run.corner_uv, judged afterwards by the
+// tool like any map; the figures of the atlas go to run.atlas (the report's "atlas").
+
+#include "judged_map.h"
+
+#include <CGAL/Mesh_parameterization/atlas.h>
+
+namespace unwrap {
+
+MP::Atlas_result unwrap_atlas(const Command_line& cl, Judged_map& run, const Progress& progress)
+{
+  progress.phase("computing the atlas");
+  auto chart = run.mesh.add_property_map<Mesh::Face_index, std::size_t>("f:atlas_chart", 0).first;
+  const MP::Segmentation_strategy strategy = cl.charts == "vsa"        ? MP::Segmentation_strategy::vsa
+                                             : cl.charts == "features" ? MP::Segmentation_strategy::features
+                                                                       : MP::Segmentation_strategy::d_charts;
+  const auto np = MP::parameters::segmentation_strategy(strategy)
+                    .chart_method(cl.method == "lscm" ? MP::Chart_method::lscm : MP::Chart_method::abf_plus_plus)
+                    .packing_strategy(cl.packing == "tetris" ? MP::Packing_strategy::tetris : MP::Packing_strategy::raster)
+                    .atlas_resolution(cl.resolution)
+                    .gutter(cl.gutter)
+                    // the tool judges the whole atlas itself, as every map
+                    .check_validity(MP::Validity_check::none);
+  MP::Atlas_result r = MP::compute_atlas<CGAL::Parallel_tag>(run.mesh, chart, run.corner_uv, np);
+  progress.done();
+  run.mesh.remove_property_map(chart);
+  if(r.status() != MP::Status::Success && r.status() != MP::Status::Invalid_map) return r;
+
+  Json per_chart = Json::array();
+  for(const MP::Atlas_chart& c : r.charts)
+    per_chart.push(Json::object()
+                     .add("faces", c.faces)
+                     .add("area", c.area)
+                     .add("l2_stretch", c.l2_stretch)
+                     .add("method", c.method)
+                     .add("bijective", c.bijective)
+                     .add("segmentation_chart", c.segmentation_chart)
+                     .add("splits", c.splits));
+  run.atlas = Json::object()
+                .add("strategy", std::string(MP::to_string(strategy)))
+                .add("chart_method", cl.method)
+                .add("segmentation_charts", r.segmentation.number_of_charts)
+                .add("number_of_charts", r.number_of_charts)
+                .add("splits_for_validity", r.splits_for_validity)
+                .add("splits_for_stretch", r.splits_for_stretch)
+                .add("fallback_charts", r.fallback_charts)
+                .add("repaired_charts", r.repaired_charts)
+                .add("invalid_charts", r.invalid_charts)
+                .add("charts_above_stretch_bound", r.charts_above_stretch_bound)
+                .add("l2_stretch", r.l2_stretch)
+                .add("seam_length", r.seam_length)
+                .add("packing", Json::object()
+                                  .add("strategy", r.packing.strategy)
+                                  .add("resolution", cl.resolution)
+                                  .add("gutter", cl.gutter)
+                                  .add("utilization", r.packing.utilization)
+                                  .add("rotated_charts", r.packing.rotated_charts))
+                .add("per_chart", per_chart);
+  return r;
+}
+
+} // namespace unwrap
