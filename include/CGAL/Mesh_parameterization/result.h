@@ -49,10 +49,12 @@ enum class Status {
                           ///< before reaching its tolerance; the uv of the last iterate are written
   Non_positive_angle,     ///< an angle-space method reached an angle outside (0, π): the faces
                           ///< would flip, so no uv are written
-  Invalid_map             ///< the uv map was computed and written, but the validity check that was
+  Invalid_map,            ///< the uv map was computed and written, but the validity check that was
                           ///< asked for (named parameter `check_validity`) found it is not valid:
                           ///< flipped or degenerate faces, folds, or, with the full check, border
                           ///< self-intersections or overlapping faces; the message gives the counts
+  Not_a_sphere            ///< a spherical map needs a closed surface of genus 0, and the mesh has a
+                          ///< border or handles (the message says which)
 };
 
 /// \ingroup PkgMeshParameterizationResult
@@ -83,6 +85,7 @@ inline std::string_view to_string(Status s)
     case Status::Not_converged: return "not-converged";
     case Status::Non_positive_angle: return "non-positive-angle";
     case Status::Invalid_map: return "invalid-map";
+    case Status::Not_a_sphere: return "not-a-sphere";
   }
   return "unknown";
 }

@@ -29,7 +29,8 @@ namespace Mesh_parameterization {
 enum class Topology_requirement {
   Any,           ///< any connected mesh
   Has_border,    ///< a connected mesh with at least one border loop (free-border methods)
-  Disk           ///< a topological disk: connected, one border loop, genus 0 (fixed border)
+  Disk,          ///< a topological disk: connected, one border loop, genus 0 (fixed border)
+  Closed_genus_0 ///< a topological sphere: connected, no border, genus 0 (spherical maps)
 };
 
 /// \ingroup PkgMeshParameterizationValidity
@@ -40,8 +41,9 @@ enum class Topology_requirement {
 /// `Status::Non_manifold_vertex`, `Status::Degenerate_face` (the three corners are collinear,
 /// decided with `Collinear_3` of `geom_traits`; only when `mollification_factor` is 0),
 /// `Status::Several_components` (faces connected through edges), then for `Disk`
-/// `Status::No_border`, `Status::Several_borders`, `Status::Not_a_disk`, and for `Has_border`
-/// `Status::No_border`. Isolated vertices (with no face) are ignored. Runs in linear time; never
+/// `Status::No_border`, `Status::Several_borders`, `Status::Not_a_disk`, for `Has_border`
+/// `Status::No_border`, and for `Closed_genus_0` `Status::Not_a_sphere` (a border, or a genus
+/// above 0). Isolated vertices (with no face) are ignored. Runs in linear time; never
 /// modifies `tm`.
 ///
 /// Faces of zero area (collinear corners, repeated positions) are accepted by default: every
@@ -152,6 +154,24 @@ Outcome check_input_mesh(const TriangleMesh& tm, Topology_requirement requiremen
   if(requirement == Topology_requirement::Any) return Outcome();
 
   const auto loops = border_loops(tm);
+  for(auto h : halfedges(tm))
+    if(face(h, tm) != GTr::null_face() || face(opposite(h, tm), tm) != GTr::null_face()) ++ne2;
+  if(requirement == Topology_requirement::Closed_genus_0) {
+    if(!loops.empty())
+      return Outcome(Status::Not_a_sphere,
+                    "the mesh has " + std::to_string(loops.size()) +
+                      " border loop(s): a spherical map needs a closed surface of genus 0; fill "
+                      "the holes first (CGAL::Polygon_mesh_processing::triangulate_hole), or use "
+                      "a planar method");
+    // Euler characteristic of a sphere: V - E + F = 2
+    const long chi = long(nv) - long(ne2 / 2) + long(nf);
+    if(chi != 2)
+      return Outcome(Status::Not_a_sphere,
+                    "the mesh is closed but has genus " + std::to_string((2 - chi) / 2) +
+                      ": a spherical map needs genus 0; cut it into a disk for a planar map "
+                      "(cut_graph()) or segment it into charts");
+    return Outcome();
+  }
   if(loops.empty())
     return Outcome(Status::No_border,
                   "the mesh is closed: this method needs a border; cut it into a disk first");
@@ -161,8 +181,6 @@ Outcome check_input_mesh(const TriangleMesh& tm, Topology_requirement requiremen
                   "the mesh has " + std::to_string(loops.size()) +
                     " border loops: a fixed-border map needs a disk; fill the holes or cut "
                     "them to one border first");
-  for(auto h : halfedges(tm))
-    if(face(h, tm) != GTr::null_face() || face(opposite(h, tm), tm) != GTr::null_face()) ++ne2;
   // Euler characteristic of a disk: V - E + F = 1
   const long chi = long(nv) - long(ne2 / 2) + long(nf);
   if(chi != 1)
