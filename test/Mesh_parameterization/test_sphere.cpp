@@ -1,0 +1,316 @@
+// Spherical maps of closed genus-0 meshes (course §8.1): the exact spherical judge on made maps,
+// the conformality of the stereographic map on a round sphere, the Möbius normalization, both
+// methods on the repository's cow and on the shared closed genus-0 meshes, and the status of the
+// meshes that are not spheres.
+#include "test_utils.h"
+
+#include <CGAL/Mesh_parameterization/sphere.h>
+#include <CGAL/Mesh_parameterization/fixed_border/weights/uniform_weights.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace MP = CGAL::Mesh_parameterization;
+
+namespace {
+
+using namespace mp_test;
+using Sphere_map = Mesh::Property_map<vertex_descriptor, Point_3>;
+
+// A subdivided icosahedron, its vertices projected on the unit sphere: 20 * 4^levels faces.
+Mesh icosphere(int levels)
+{
+  const double t = (1 + std::sqrt(5.)) / 2;
+  std::vector<std::array<double, 3>> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                                          {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                       {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                       {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                       {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for(int l = 0; l < levels; ++l) {
+    std::map<std::pair<int, int>, int> middle;
+    auto mid = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      if(auto it = middle.find(key); it != middle.end()) return it->second;
+      p.push_back({(p[std::size_t(a)][0] + p[std::size_t(b)][0]) / 2, (p[std::size_t(a)][1] + p[std::size_t(b)][1]) / 2,
+                   (p[std::size_t(a)][2] + p[std::size_t(b)][2]) / 2});
+      return middle[key] = int(p.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> g;
+    for(const auto& c : f) {
+      const int a = mid(c[0], c[1]), b = mid(c[1], c[2]), d = mid(c[2], c[0]);
+      g.push_back({c[0], a, d});
+      g.push_back({c[1], b, a});
+      g.push_back({c[2], d, b});
+      g.push_back({a, b, d});
+    }
+    f = g;
+  }
+  Mesh mesh;
+  std::vector<vertex_descriptor> v;
+  for(const auto& q : p) {
+    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+    v.push_back(mesh.add_vertex(Point_3(q[0] / n, q[1] / n, q[2] / n)));
+  }
+  for(const auto& c : f) mesh.add_face(v[std::size_t(c[0])], v[std::size_t(c[1])], v[std::size_t(c[2])]);
+  return mesh;
+}
+
+Sphere_map fresh_sphere_map(Mesh& m)
+{
+  auto s = m.add_property_map<vertex_descriptor, Point_3>("v:sphere", Point_3(0, 0, 0)).first;
+  for(auto v : vertices(m)) put(s, v, Point_3(0, 0, 0));
+  return s;
+}
+
+double dot(const Point_3& a, const Point_3& b) { return a.x() * b.x() + a.y() * b.y() + a.z() * b.z(); }
+
+// How far the map is from a rotation: the largest change of the dot product of a vertex with
+// two fixed ones, whose images a rotation keeps.
+double distance_to_a_rotation(const Mesh& m, const Sphere_map& s)
+{
+  double err = 0;
+  for(auto v : vertices(m))
+    for(auto w : {*vertices(m).begin(), *std::next(vertices(m).begin(), 5)})
+      err = std::max(err, std::abs(dot(m.point(v), m.point(w)) - dot(get(s, v), get(s, w))));
+  return err;
+}
+
+// The area centroid of the faces on the sphere, as mobius_centering() documents it, written
+// again here: each face weighs its 3D area and sits at the projection of the mean of its images.
+double area_centroid_norm(const Mesh& m, const Sphere_map& s)
+{
+  std::array<double, 3> mu{0, 0, 0};
+  double total = 0;
+  for(auto f : faces(m)) {
+    std::vector<vertex_descriptor> c;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, m), m)) c.push_back(v);
+    const double area = std::sqrt(CGAL::squared_area(m.point(c[0]), m.point(c[1]), m.point(c[2])));
+    const auto q = CGAL::ORIGIN + ((get(s, c[0]) - CGAL::ORIGIN) + (get(s, c[1]) - CGAL::ORIGIN) + (get(s, c[2]) - CGAL::ORIGIN));
+    const double n = std::sqrt(dot(q, q));
+    mu[0] += area * q.x() / n, mu[1] += area * q.y() / n, mu[2] += area * q.z() / n;
+    total += area;
+  }
+  return std::sqrt(mu[0] * mu[0] + mu[1] * mu[1] + mu[2] * mu[2]) / total;
+}
+
+// A method's result agrees with its verdict: a success is bijective and centred, a map found
+// not bijective is Invalid_map, a bijective map stopped early is Not_converged.
+boost::test_tools::assertion_result agrees_with_verdict(const MP::Spherical_result& r)
+{
+  boost::test_tools::assertion_result ok(
+    (r.status() == MP::Status::Success && r.is_bijective()) ||
+    (r.status() == MP::Status::Not_converged && r.is_bijective()) ||
+    (r.status() == MP::Status::Invalid_map && (!r.is_bijective() || r.collapsed)));
+  if(!ok) ok.message() << r.outcome << " (bijective " << r.is_bijective() << ")";
+  return ok;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(sphere)
+
+BOOST_AUTO_TEST_CASE(judge_accepts_the_round_sphere_and_finds_hand_made_flips)
+{
+  Mesh m = icosphere(2);
+  Sphere_map s = fresh_sphere_map(m);
+  for(auto v : vertices(m)) put(s, v, m.point(v));
+  const auto ok = MP::check_spherical_validity(m, s);
+  BOOST_TEST(ok.is_bijective());
+  BOOST_TEST(ok.orientation == CGAL::POSITIVE);
+  BOOST_TEST(ok.positive_faces == num_faces(m));
+  BOOST_TEST(std::abs(ok.spherical_area - 4 * CGAL_PI) < 1e-9);
+  BOOST_TEST(ok.largest_radius_error < 1e-15);
+
+  // a vertex pushed across its ring: its faces turn the other way
+  const vertex_descriptor v = *vertices(m).begin();
+  std::array<double, 3> c{0, 0, 0};
+  for(auto w : CGAL::vertices_around_target(halfedge(v, m), m)) c[0] += m.point(w).x(), c[1] += m.point(w).y(), c[2] += m.point(w).z();
+  const double n = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+  const Point_3 centre(c[0] / n, c[1] / n, c[2] / n), p = m.point(v);
+  put(s, v, Point_3(centre.x() + 4 * (centre.x() - p.x()), centre.y() + 4 * (centre.y() - p.y()), centre.z() + 4 * (centre.z() - p.z())));
+  const auto flipped = MP::check_spherical_validity(m, s);
+  BOOST_TEST(!flipped.is_bijective());
+  BOOST_TEST(flipped.flipped_faces.size() >= 3u);
+  BOOST_TEST(flipped.flipped_area > 0);
+  BOOST_TEST(flipped.degenerate_faces.empty());
+
+  // a vertex on its neighbour: the two faces of their edge have collinear corners
+  const vertex_descriptor w = source(halfedge(v, m), m);
+  put(s, v, m.point(w));
+  const auto degenerate = MP::check_spherical_validity(m, s);
+  BOOST_TEST(!degenerate.is_bijective());
+  BOOST_TEST(degenerate.degenerate_faces.size() == 2u);
+
+  // the mirror image of the sphere is a bijection that turns every face the other way: the
+  // majority is then NEGATIVE, and no face is flipped
+  for(auto u : vertices(m)) put(s, u, Point_3(-m.point(u).x(), m.point(u).y(), m.point(u).z()));
+  const auto mirror = MP::check_spherical_validity(m, s);
+  BOOST_TEST(mirror.orientation == CGAL::NEGATIVE);
+  BOOST_TEST(mirror.is_bijective());
+
+  // twice around: every point sent to the point of twice its longitude covers the sphere twice
+  for(auto u : vertices(m)) {
+    const Point_3 q = m.point(u);
+    const double r = std::hypot(q.x(), q.y()), phi = 2 * std::atan2(q.y(), q.x());
+    put(s, u, Point_3(r * std::cos(phi), r * std::sin(phi), q.z()));
+  }
+  const auto twice = MP::check_spherical_validity(m, s);
+  BOOST_TEST(!twice.is_bijective());
+}
+
+// Measured: mean conformal distortion 1.068 (max 1.97) on 5120 faces and 1.035 (max 2.02) on
+// 20480 faces, the map 0.034 and 0.017 from a rotation: the discretization error halves when
+// the edges do; the largest values are at the faces around the pole.
+BOOST_AUTO_TEST_CASE(stereographic_map_of_the_round_sphere_is_conformal)
+{
+  double previous_error = 0;
+  for(int levels : {4, 5}) {
+    Mesh m = icosphere(levels);
+    Sphere_map s = fresh_sphere_map(m);
+    const MP::Spherical_result r = MP::stereographic_spherical_map(m, s);
+    BOOST_TEST_REQUIRE(r.status() == MP::Status::Success, r.outcome);
+    BOOST_TEST(r.is_bijective());
+    BOOST_TEST(r.covering_degree == 1);
+    BOOST_TEST(r.negative_weights == 0u);
+    const double error = r.distortion.mean_conformal_distortion - 1;
+    BOOST_TEST_MESSAGE(num_faces(m) << " faces: conformal distortion mean " << r.distortion.mean_conformal_distortion
+                                    << ", max " << r.distortion.max_conformal_distortion << ", "
+                                    << distance_to_a_rotation(m, s) << " from a rotation");
+    BOOST_TEST(error < (levels == 4 ? 0.08 : 0.04));
+    BOOST_TEST(r.distortion.max_conformal_distortion < 2.5);
+    BOOST_TEST(distance_to_a_rotation(m, s) < (levels == 4 ? 0.045 : 0.025));
+    if(levels == 5) BOOST_TEST(error < 0.6 * previous_error);
+    previous_error = error;
+  }
+}
+
+BOOST_AUTO_TEST_CASE(mobius_normalization_puts_the_area_centroid_at_the_centre)
+{
+  Mesh m = icosphere(3);
+  Sphere_map s = fresh_sphere_map(m);
+  // the round sphere boosted: the Möbius transformation that sends c to the centre
+  const Eigen::Vector3d c(0.3, -0.2, 0.5);
+  for(auto v : vertices(m)) {
+    const Eigen::Vector3d x(m.point(v).x(), m.point(v).y(), m.point(v).z());
+    const Eigen::Vector3d y = MP::internal::mobius_to_centre(c, x);
+    put(s, v, Point_3(y[0], y[1], y[2]));
+  }
+  BOOST_TEST(area_centroid_norm(m, s) > 0.3);
+  BOOST_TEST(MP::check_spherical_validity(m, s).is_bijective());
+  const MP::Mobius_centering_result r = MP::mobius_centering(m, s);
+  BOOST_TEST(r.converged);
+  BOOST_TEST(r.initial_centroid_norm > 0.3);
+  BOOST_TEST(r.centroid_norm <= 1e-9);
+  BOOST_TEST(area_centroid_norm(m, s) <= 1e-9);
+  BOOST_TEST(MP::check_spherical_validity(m, s).is_bijective());
+  // the centred map of a symmetric mesh is unique up to a rotation: the boost is undone
+  BOOST_TEST(distance_to_a_rotation(m, s) < 1e-6);
+
+  // the stereographic map with and without the normalization
+  const MP::Spherical_result centred = MP::stereographic_spherical_map(m, s);
+  BOOST_TEST(centred.status() == MP::Status::Success);
+  BOOST_TEST(area_centroid_norm(m, s) <= 1e-9);
+  BOOST_TEST(centred.mobius_iterations > 0u);
+  const MP::Spherical_result raw = MP::stereographic_spherical_map(m, s, MP::parameters::mobius_normalization(false));
+  BOOST_TEST(raw.mobius_iterations == 0u);
+  BOOST_TEST(area_centroid_norm(m, s) > 1e-4);
+  // no step allowed: the map is written and bijective, but not centred
+  const MP::Spherical_result stopped = MP::stereographic_spherical_map(m, s, MP::parameters::maximum_iterations(0));
+  BOOST_TEST(stopped.status() == MP::Status::Not_converged);
+  BOOST_TEST(stopped.is_bijective());
+  BOOST_TEST(stopped.centroid_norm > 1e-4);
+}
+
+BOOST_AUTO_TEST_CASE(gauss_seidel_map_of_the_round_sphere_is_bijective)
+{
+  Mesh m = icosphere(3);
+  Sphere_map s = fresh_sphere_map(m);
+  const MP::Spherical_result r = MP::spherical_map(m, s, MP::parameters::sphere_method(MP::Sphere_method::gauss_seidel));
+  BOOST_TEST(r.status() == MP::Status::Success, r.outcome);
+  BOOST_TEST(r.is_bijective());
+  BOOST_TEST(!r.collapsed);
+  BOOST_TEST(r.iterations > 0u);
+  // stopped after a few sweeps: bijective, but the vertices still move
+  const MP::Spherical_result early = MP::gauss_seidel_spherical_map(m, s, MP::parameters::maximum_iterations(3));
+  BOOST_TEST(early.status() == MP::Status::Not_converged, early.outcome);
+  BOOST_TEST(early.is_bijective());
+  BOOST_TEST(early.iterations == 3u);
+}
+
+// data/cow.off: cotangent weights are negative across its obtuse angles and the default
+// stereographic map folds (60 faces, measured); with uniform weights it is bijective; the
+// relaxation folds the legs and horns and is stopped as a collapse (after 2040 sweeps).
+BOOST_AUTO_TEST_CASE(each_method_on_the_cow_is_bijective_or_says_why)
+{
+  Mesh m = read_mesh(data_file("cow.off"));
+  BOOST_TEST_REQUIRE(num_faces(m) == 5804u);
+  Sphere_map s = fresh_sphere_map(m);
+  const MP::Spherical_result cotangent = MP::spherical_map(m, s);
+  BOOST_TEST(agrees_with_verdict(cotangent));
+  BOOST_TEST(cotangent.status() == MP::Status::Invalid_map);
+  BOOST_TEST(cotangent.flipped_faces > 0u);
+  BOOST_TEST(cotangent.negative_weights > 0u);
+  BOOST_TEST(MP::check_spherical_validity(m, s).flipped_faces.size() == cotangent.flipped_faces);
+
+  const MP::Spherical_result uniform = MP::spherical_map(m, s, MP::parameters::weights(MP::Uniform_weights{}));
+  BOOST_TEST(uniform.status() == MP::Status::Success, uniform.outcome);
+  BOOST_TEST(uniform.is_bijective());
+  BOOST_TEST(MP::check_spherical_validity(m, s).is_bijective());
+  BOOST_TEST(area_centroid_norm(m, s) <= 1e-9);
+
+  const MP::Spherical_result relaxed = MP::spherical_map(m, s, MP::parameters::sphere_method(MP::Sphere_method::gauss_seidel));
+  BOOST_TEST(agrees_with_verdict(relaxed));
+  BOOST_TEST(relaxed.status() == MP::Status::Invalid_map);
+  BOOST_TEST(relaxed.collapsed);
+  BOOST_TEST(relaxed.message().find("collapsed") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(shared_closed_meshes_get_a_bijective_or_a_documented_map,
+                     *boost::unit_test::precondition(shared_set_present{}))
+{
+  for(const std::string name : {"bunny.off", "spot.obj", "bear.off"}) {
+    Mesh m = read_mesh(shared_file(name));
+    BOOST_TEST_REQUIRE(num_faces(m) > 0u, name);
+    Sphere_map s = fresh_sphere_map(m);
+    const MP::Spherical_result r = MP::spherical_map(m, s);
+    BOOST_TEST(agrees_with_verdict(r), name);
+    BOOST_TEST(r.status() == MP::Status::Success, name << ": " << r.outcome);
+    BOOST_TEST(area_centroid_norm(m, s) <= 1e-9, name);
+    BOOST_TEST_MESSAGE(name << ": stereographic, conformal distortion mean " << r.distortion.mean_conformal_distortion
+                            << ", area distortion mean " << r.distortion.mean_area_distortion);
+    const MP::Spherical_result g = MP::gauss_seidel_spherical_map(m, s, MP::parameters::maximum_iterations(3000));
+    BOOST_TEST(agrees_with_verdict(g), name);
+    BOOST_TEST_MESSAGE(name << ": Gauss-Seidel " << g.outcome << ", " << g.iterations << " sweeps");
+  }
+}
+
+BOOST_AUTO_TEST_CASE(meshes_that_are_not_spheres_get_not_a_sphere)
+{
+  for(const std::string name : {"torus.obj", "hemisphere.obj"}) {
+    Mesh m = read_mesh(data_file(name));
+    BOOST_TEST_REQUIRE(num_faces(m) > 0u, name);
+    Sphere_map s = fresh_sphere_map(m);
+    for(MP::Sphere_method method : {MP::Sphere_method::stereographic, MP::Sphere_method::gauss_seidel}) {
+      const MP::Spherical_result r = MP::spherical_map(m, s, MP::parameters::sphere_method(method));
+      BOOST_TEST(r.status() == MP::Status::Not_a_sphere, name << ": " << r.outcome);
+      BOOST_TEST(r.message().find(name == "torus.obj" ? "genus 1" : "border") != std::string::npos, r.message());
+      BOOST_TEST(!r.is_bijective());
+    }
+    bool untouched = true;
+    for(auto v : vertices(m)) untouched = untouched && get(s, v) == Point_3(0, 0, 0);
+    BOOST_TEST(untouched, name << ": the sphere map was written");
+  }
+  BOOST_TEST(MP::to_string(MP::Status::Not_a_sphere) == "not-a-sphere");
+  Mesh empty;
+  Sphere_map s = fresh_sphere_map(empty);
+  BOOST_TEST(MP::spherical_map(empty, s).status() == MP::Status::Empty_mesh);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
