@@ -123,6 +123,10 @@
 ///   faces), `compactness_weight` (`d_charts()`: the exponent β of the compactness term of the
 ///   growing cost; default 0.7) and `feature_angle` (`feature_charts()`: the angle between the
 ///   normals of two faces, in radians, from which their edge is sharp; default π/4)
+/// - the options of `spherical_map()`: `sphere_method` (a `Sphere_method`; default
+///   `Sphere_method::stereographic`) and `mobius_normalization` (a `bool`: whether
+///   `stereographic_spherical_map()` moves its map by the Möbius transformation that puts the
+///   area-weighted centroid of the faces at the centre, `mobius_centering()`; default `true`)
 /// - `face_index_map`: numbers the faces 0..F-1; default `get_initialized_face_index_map(tm, np)`
 /// - `vertex_point_map`: the vertex → 3D point map; default `get(CGAL::vertex_point, tm)`
 /// - `geom_traits`: a CGAL kernel whose predicates decide orientation and collinearity: on the

@@ -61,7 +61,8 @@ struct Spherical_distortion
 /// What a spherical map did: its `outcome` (status, message, time of each phase) and the figures
 /// of the run and of the map. Converts to `true` exactly when the status is `Status::Success`.
 /// The statuses: the input checks of `check_input_mesh()` for `Topology_requirement::Closed_genus_0`
-/// (the map is not written); `Status::Solver_failure` (the planar step failed, not written);
+/// (the map is not written); those of each method's own steps (`Status::Solver_failure`,
+/// `Status::Degenerate_face`, `Status::Vanishing_weight_sum`: not written);
 /// `Status::Invalid_map` (the map is written, but the spherical judge found flipped or degenerate
 /// faces or a covering of degree other than one; with `collapsed` when the method detected a
 /// collapse); `Status::Not_converged` (the map is written and bijective, but an iteration stopped
