@@ -12,6 +12,7 @@
 #   supernodal_study       : the package's symmetric systems, Eigen simplicial LDL^T vs CHOLMOD supernodal
 #   newton_curvature_study : the quadratic model of minimize_distortion()'s Newton steps against the
 #                            energy's curvature along them
+#   sphere_benchmark       : spherical_map() by each method on the shared closed genus-0 meshes
 # All but judges_benchmark, cutting_benchmark, angle_space_benchmark, non_linear_benchmark and
 # newton_curvature_study need SuiteSparse (CHOLMOD, UMFPACK) for
 # their bare solves, independently of how the library itself was configured.
@@ -30,6 +31,12 @@ target_compile_definitions(cutting_benchmark PRIVATE
 add_executable(angle_space_benchmark angle_space_benchmark.cpp)
 target_link_libraries(angle_space_benchmark PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(angle_space_benchmark PRIVATE
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
+
+# The spherical maps on the shared closed genus-0 meshes; CGAL and Eigen only.
+add_executable(sphere_benchmark sphere_benchmark.cpp)
+target_link_libraries(sphere_benchmark PRIVATE CGAL::Mesh_parameterization)
+target_compile_definitions(sphere_benchmark PRIVATE
   MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
 
 # The non-linear free-border methods (minimize_distortion) on the shared open disks; CGAL and Eigen
