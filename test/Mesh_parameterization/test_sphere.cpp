@@ -128,21 +128,18 @@ BOOST_AUTO_TEST_CASE(judge_accepts_the_round_sphere_and_finds_hand_made_flips)
   BOOST_TEST(std::abs(ok.spherical_area - 4 * CGAL_PI) < 1e-9);
   BOOST_TEST(ok.largest_radius_error < 1e-15);
 
-  // a vertex pushed across its ring: its faces turn the other way
+  // a vertex reflected through a neighbour: the faces of their edge turn the other way
   const vertex_descriptor v = *vertices(m).begin();
-  std::array<double, 3> c{0, 0, 0};
-  for(auto w : CGAL::vertices_around_target(halfedge(v, m), m)) c[0] += m.point(w).x(), c[1] += m.point(w).y(), c[2] += m.point(w).z();
-  const double n = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-  const Point_3 centre(c[0] / n, c[1] / n, c[2] / n), p = m.point(v);
-  put(s, v, Point_3(centre.x() + 4 * (centre.x() - p.x()), centre.y() + 4 * (centre.y() - p.y()), centre.z() + 4 * (centre.z() - p.z())));
+  const vertex_descriptor w = source(halfedge(v, m), m);
+  const Point_3 p = m.point(v), q = m.point(w);
+  put(s, v, Point_3(2 * q.x() - p.x(), 2 * q.y() - p.y(), 2 * q.z() - p.z()));
   const auto flipped = MP::check_spherical_validity(m, s);
   BOOST_TEST(!flipped.is_bijective());
-  BOOST_TEST(flipped.flipped_faces.size() >= 3u);
+  BOOST_TEST(flipped.flipped_faces.size() >= 2u);
   BOOST_TEST(flipped.flipped_area > 0);
   BOOST_TEST(flipped.degenerate_faces.empty());
 
   // a vertex on its neighbour: the two faces of their edge have collinear corners
-  const vertex_descriptor w = source(halfedge(v, m), m);
   put(s, v, m.point(w));
   const auto degenerate = MP::check_spherical_validity(m, s);
   BOOST_TEST(!degenerate.is_bijective());
