@@ -128,6 +128,10 @@
 ///   above which a chart is split, at least 1; default 1.1); `compute_atlas()` reads the options
 ///   of `segment_into_charts()` (its default strategy is `Segmentation_strategy::d_charts`) and
 ///   of `pack_charts()` too
+/// - the options of `spherical_map()`: `sphere_method` (a `Sphere_method`; default
+///   `Sphere_method::stereographic`) and `mobius_normalization` (a `bool`: whether
+///   `stereographic_spherical_map()` moves its map by the Möbius transformation that puts the
+///   area-weighted centroid of the faces at the centre, `mobius_centering()`; default `true`)
 /// - `face_index_map`: numbers the faces 0..F-1; default `get_initialized_face_index_map(tm, np)`
 /// - `vertex_point_map`: the vertex → 3D point map; default `get(CGAL::vertex_point, tm)`
 /// - `geom_traits`: a CGAL kernel whose predicates decide orientation and collinearity: on the
