@@ -123,6 +123,12 @@
 ///   faces), `compactness_weight` (`d_charts()`: the exponent β of the compactness term of the
 ///   growing cost; default 0.7) and `feature_angle` (`feature_charts()`: the angle between the
 ///   normals of two faces, in radians, from which their edge is sharp; default π/4)
+/// - the options of `pack_charts()`: `packing_strategy` (a `Packing_strategy`; default
+///   `Packing_strategy::raster`), `atlas_resolution` (the texels of a side of the atlas, a whole
+///   number in [8, 16384]; default 1024), `gutter` (the least distance between two charts, in
+///   texels; default 2), `allow_rotations` (whether charts may be turned; default `true`) and
+///   `square_atlas` (`false`: the atlas is only as high as the charts need, the uv in
+///   \f$[0,1] \times [0, h/w]\f$; default `true`)
 /// - `face_index_map`: numbers the faces 0..F-1; default `get_initialized_face_index_map(tm, np)`
 /// - `vertex_point_map`: the vertex → 3D point map; default `get(CGAL::vertex_point, tm)`
 /// - `geom_traits`: a CGAL kernel whose predicates decide orientation and collinearity: on the
