@@ -47,8 +47,8 @@ struct Packed_chart
 
 // The rotations (cos, sin) at which a chart is tried: those that make its minimum-area box
 // axis-aligned, longer side along x: the quarter turns of it for the raster packer, it and its
-// half turn for Tetris. (Trying the quarter turns of the input frame as well gave no better
-// packing, see benchmark/Mesh_parameterization/results.md.)
+// half turn for Tetris. The box frame packs at least as well as the input frame on charts of
+// real meshes, whose input frame is arbitrary.
 inline std::vector<std::array<double, 2>> chart_rotations(Packing_strategy strategy, bool allow_rotations, double box_angle)
 {
   if(!allow_rotations) return {{1., 0.}};

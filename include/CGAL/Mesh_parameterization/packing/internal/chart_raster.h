@@ -114,6 +114,14 @@ inline Texel_bitmap rasterize_triangles(const std::vector<Packing_point>& points
     const double y_high = std::max({p[0][1], p[1][1], p[2][1]}) + safety;
     const std::size_t j0 = std::size_t(std::max(0.0, std::floor(y_low)));
     const std::size_t j1 = std::min(height - 1, std::size_t(std::max(0.0, std::floor(y_high))));
+    if(j1 <= j0 + 1) {
+      // a small triangle, the common case: the columns of its box in its one or two rows, a
+      // superset of the texels it meets, at most one more at either end
+      const std::size_t i0 = clamp_x(std::floor(std::min({p[0][0], p[1][0], p[2][0]}) - safety));
+      const std::size_t i1 = clamp_x(std::floor(std::max({p[0][0], p[1][0], p[2][0]}) + safety));
+      for(std::size_t j = j0; j <= j1; ++j) set_bits(bitmap.row(j), i0, i1);
+      continue;
+    }
     for(std::size_t j = j0; j <= j1; ++j) {
       // the x-range of the triangle within the slab [j - safety, j + 1 + safety]
       const double s0 = double(j) - safety, s1 = double(j) + 1 + safety;
