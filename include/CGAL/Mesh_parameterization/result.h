@@ -49,10 +49,14 @@ enum class Status {
                           ///< before reaching its tolerance; the uv of the last iterate are written
   Non_positive_angle,     ///< an angle-space method reached an angle outside (0, π): the faces
                           ///< would flip, so no uv are written
-  Invalid_map             ///< the uv map was computed and written, but the validity check that was
+  Invalid_map,            ///< the uv map was computed and written, but the validity check that was
                           ///< asked for (named parameter `check_validity`) found it is not valid:
                           ///< flipped or degenerate faces, folds, or, with the full check, border
                           ///< self-intersections or overlapping faces; the message gives the counts
+  Constraints_fold        ///< as `Invalid_map`, for a map computed under positional constraints
+                          ///< (named parameter `constraints`): the connectivity cannot meet them
+                          ///< without folding; the message names the constraints nearest the
+                          ///< faces at fault, and the uv are written
 };
 
 /// \ingroup PkgMeshParameterizationResult
@@ -83,6 +87,7 @@ inline std::string_view to_string(Status s)
     case Status::Not_converged: return "not-converged";
     case Status::Non_positive_angle: return "non-positive-angle";
     case Status::Invalid_map: return "invalid-map";
+    case Status::Constraints_fold: return "constraints-fold";
   }
   return "unknown";
 }

@@ -200,6 +200,9 @@ Result assemble_barycentric_system(const TM& tm, const VPM& vpm, const Weights& 
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
 ///   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the vertex points} \cgalParamNEnd
+///   \cgalParamNBegin{constraints} \cgalParamDescription{not taken: a fixed-border map refuses
+///     positional constraints with `Status::Invalid_option` (`lscm()` and
+///     `discrete_conformal_map()` take them)} \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \return a `Result`: on failure its status says why (the input checks of `check_input_mesh()`
 ///   for a disk, the statuses of `map_border()`, `Status::Vanishing_weight_sum`,
@@ -235,6 +238,8 @@ Result barycentric_map(const TriangleMesh& tm, UvMap uv,
 
   Result r;
   r.method = std::string("barycentric map, ") + std::string(weights.name()) + " weights";
+  if constexpr(internal::has_parameter<NamedParameters, internal_np::constraints_t>())
+    return r.fail(Status::Invalid_option, r.method + " does not take constraints (lscm() and discrete_conformal_map() do)");
   internal::Phase_timer timer(r.outcome);
   // a weight policy that cannot take mollified lengths gets the faces as they are: zero-area
   // ones are refused

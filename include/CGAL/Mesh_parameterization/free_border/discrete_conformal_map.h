@@ -76,6 +76,12 @@ Result add_authalic_rows(const TM& tm, const VPM& vpm, const VertexIndex& index,
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{conformal_weight} \cgalParamDescription{\f$\lambda \in (0, 1]\f$} \cgalParamDefault{1} \cgalParamNEnd
 ///   \cgalParamNBegin{pins} \cgalParamDefault{as for `lscm()`} \cgalParamNEnd
+///   \cgalParamNBegin{constraints}
+///     \cgalParamDescription{a range of `Uv_constraint<TriangleMesh>`, as for `lscm()`: soft
+///       terms are added to \f$E_C\f$ (to the rows of the intrinsic system when
+///       \f$\lambda < 1\f$), hard points are met by Lagrange multipliers}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{solver} \cgalParamDefault{`Default_solver`} \cgalParamNEnd
 ///   \cgalParamNBegin{check_validity} \cgalParamDefault{`Validity_check::full`} \cgalParamNEnd
 ///   \cgalParamNBegin{mollification_factor} \cgalParamDescription{the cotangents are those of the
@@ -84,7 +90,7 @@ Result add_authalic_rows(const TM& tm, const VPM& vpm, const VertexIndex& index,
 ///   \cgalParamNBegin{stretch_bound} \cgalParamDefault{100 (`Result::quality`)} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
 /// \cgalNamedParamsEnd
-/// \return a `Result`, with the statuses of `lscm()`, and `Status::Invalid_option` for a
+/// \return a `Result`, with the statuses of `lscm()` (`Status::Constraints_fold` included), and `Status::Invalid_option` for a
 ///   `conformal_weight` outside \f$(0, 1]\f$.
 template <Triangle_face_graph TriangleMesh, typename UvMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>

@@ -108,6 +108,23 @@ Result add_lscm_energy(const TM& tm, const VPM& vpm, const VertexIndex& index,
 /// stops at its 200 iterations; a mesh that is not a disk cannot be repaired and keeps
 /// `Status::Invalid_map`).
 ///
+/// Positional constraints (named parameter `constraints`, course §6.2): a soft constraint adds
+/// \f$w\,|\sum_i b_i\,uv_i - \mathrm{target}|^2\f$ to the energy (Lévy 2001), which stays
+/// symmetric positive semidefinite and real-weighted on \f$z = u + iv\f$, so that the Hermitian
+/// path solves it as it is. A hard constraint on a vertex is a pin; a hard point inside a face is
+/// met by a Lagrange multiplier (Desbrun et al. 2002), through the Schur complement of the one
+/// factorization: one solve of \f$k + 1\f$ right-hand sides for \f$k\f$ such points, then a
+/// dense \f$k \times k\f$ system, so that hard points are cheap when they are few. The default
+/// pins are taken only when no pin is given and the constraints do not fix the similarity: when
+/// two constraints (or a pin and a constraint) are at distinct places with distinct targets, no
+/// default pin is added, and the targets set the position, orientation and size of the map. Soft
+/// constraints alone then compete with the energy for the size: with small weights, the map
+/// shrinks towards its targets' centre. A constraint set that the connectivity cannot meet
+/// without folding gives `Status::Constraints_fold` (the message names the constraints nearest
+/// the faces at fault); `constraint_residuals()` gives the distance of each constraint from its
+/// target. Constraints and `repair_flips(true)` are refused together (the repair keeps none of
+/// the map).
+///
 /// Faces of zero or nearly zero area are mollified (`mollification_factor`): each face's energy is
 /// that of the triangle of its edge lengths lengthened by `Result::mollification_offset`, so
 /// that it is finite and its uv triangle has a positive area in the minimum.
@@ -125,6 +142,11 @@ Result add_lscm_energy(const TM& tm, const VPM& vpm, const VertexIndex& index,
 ///     \cgalParamDefault{the two ends of a diameter of the longest border loop (a double sweep
 ///       in linear time), at (0, 0) and (d, 0), d their 3D distance}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{constraints}
+///     \cgalParamDescription{a range of `Uv_constraint<TriangleMesh>`: vertices and points inside
+///       faces sent to given uv, hard or soft (see below)}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{solver} \cgalParamDefault{`Default_solver` (symmetric; also for the
 ///     repair's Newton steps)} \cgalParamNEnd
 ///   \cgalParamNBegin{check_validity} \cgalParamDefault{`Validity_check::full`} \cgalParamNEnd
@@ -135,13 +157,17 @@ Result add_lscm_energy(const TM& tm, const VPM& vpm, const VertexIndex& index,
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
 /// \cgalNamedParamsEnd
 /// \return a `Result`; on failure (the statuses of `check_input_mesh()` with
-///   `Topology_requirement::Has_border`, `Status::Invalid_option` for bad pins,
-///   `Status::Solver_failure`) `uv` is not written.
+///   `Topology_requirement::Has_border`, `Status::Invalid_option` for bad pins or constraints,
+///   `Status::Solver_failure`) `uv` is not written; `Status::Invalid_map` (or
+///   `Status::Constraints_fold` under constraints) when it is written but not valid.
 template <Triangle_face_graph TriangleMesh, typename UvMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
   requires Uv_map<UvMap, TriangleMesh>
 Result lscm(const TriangleMesh& tm, UvMap uv, const NamedParameters& np = CGAL::parameters::default_values())
 {
+  if constexpr(internal::has_parameter<NamedParameters, internal_np::constraints_t>())
+    if(bool(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::repair_flips), false)))
+      return Result(Status::Invalid_option, "repair_flips would not keep the constraints: give one or the other");
   Result r = internal::free_border_solve(tm, uv, np, "least squares conformal map", true,
                                          [&](auto& S, const auto& index, const auto& offsets, const auto& vpm,
                                              double length_offset) {

@@ -12,6 +12,7 @@
 // when the solver can factor that.
 
 #include <CGAL/Mesh_parameterization/border/border_loops.h>
+#include <CGAL/Mesh_parameterization/constraints/internal/constrained_system.h>
 #include <CGAL/Mesh_parameterization/internal/mollified_lengths.h>
 #include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
 #include <CGAL/Mesh_parameterization/internal/one_ring.h>
@@ -240,10 +241,14 @@ default_pins(const TM& tm, const VPM& vpm)
   return {{loop[a], {0., 0.}}, {loop[b], {std::sqrt(d), 0.}}};
 }
 
-// Checks the user's pins (or takes the default ones) into `pins`, as (index, uv).
+// Checks the user's pins (or takes the default ones) into `pins`, as (index, uv), with the hard
+// vertex constraints among `constraints`. The default pins are taken when no pin is given and
+// the constraints do not fix the similarity (constraints_fix_similarity()), but for one on a
+// vertex that a constraint pins; when they fix it, fewer than two pins are fine.
 template <typename TM, typename VPM, typename VertexIndex, typename NP>
 Result read_pins(const TM& tm, const VPM& vpm, const VertexIndex& index, const NP& np,
-                 std::vector<std::pair<int, std::array<double, 2>>>& pins)
+                 std::vector<std::pair<int, std::array<double, 2>>>& pins,
+                 const std::vector<Constraint_row<TM>>& constraints = {})
 {
   pins.clear();
   if constexpr(has_parameter<NP, internal_np::pins_t>()) {
@@ -257,12 +262,22 @@ Result read_pins(const TM& tm, const VPM& vpm, const VertexIndex& index, const N
       pins.emplace_back(get(index, v), q);
     }
   }
-  if(pins.empty()) // none given, or an empty range: the default ones
-    for(const auto& pin : default_pins(tm, vpm)) pins.emplace_back(get(index, pin.first), pin.second);
+  const bool pins_given = !pins.empty();
+  const bool fixed = !constraints.empty() && constraints_fix_similarity(constraints, pins);
+  for(const auto& c : constraints)
+    if(c.is_pin()) pins.emplace_back(c.vertex[0], c.target);
+  if(!pins_given && !fixed) // none given, or an empty range: the default ones
+    for(const auto& pin : default_pins(tm, vpm)) {
+      const int i = get(index, pin.first);
+      if(std::none_of(pins.begin(), pins.end(), [i](const auto& p) { return p.first == i; }))
+        pins.emplace_back(i, pin.second);
+    }
   std::sort(pins.begin(), pins.end());
   for(std::size_t k = 1; k < pins.size(); ++k)
     if(pins[k].first == pins[k - 1].first)
-      return Result(Status::Invalid_option, "a vertex is pinned twice");
+      return Result(Status::Invalid_option, constraints.empty() ? "a vertex is pinned twice"
+                                                                : "a vertex is pinned twice (by pins or hard constraints)");
+  if(fixed) return Result();
   if(pins.size() < 2)
     return Result(Status::Invalid_option, "a free border needs at least two pins");
   bool distinct = false;
@@ -399,8 +414,12 @@ bool add_dirichlet_energy(const TM& tm, const VPM& vpm, const VertexIndex& index
 // `Hermitian_solver_traits` solver it is assembled and solved in Hermitian form; otherwise the
 // real 2n x 2n system, symmetric or not. The status, figures and timings go to `r` (a Result or
 // a class derived from it).
+// `takes_constraints`: whether the method reads the named parameter `constraints` (soft terms
+// added after `fill`, hard points in faces by the Schur complement, a folded map under
+// constraints concluded as Status::Constraints_fold); a method that does not refuses it.
 template <typename TM, typename UvMap, typename NP, typename Fill>
-void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool conformal, Fill fill, Result& r)
+void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool conformal, Fill fill, Result& r,
+                         bool takes_constraints = false)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -428,9 +447,24 @@ void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool conformal, F
   auto offsets = halfedge_map<Edge_offsets>(tm, Edge_offsets{});
   if(hermitian) build_hermitian_pattern(tm, index, offsets, S);
   else build_block_pattern(tm, index, offsets, S);
+  std::vector<Constraint_row<TM>> constraints;
+  if constexpr(has_parameter<NP, internal_np::constraints_t>()) {
+    if(!takes_constraints) {
+      r.fail(Status::Invalid_option, (r.method.empty() ? std::string("this method") : r.method) +
+                                       " does not take constraints (lscm() and discrete_conformal_map() do)");
+      return;
+    }
+    if(Result c = read_constraints(tm, index, np, constraints); !c) { r.fail(c.status(), c.message()); return; }
+  }
   std::vector<std::pair<int, std::array<double, 2>>> pins;
-  if(Result p = read_pins(tm, vpm, index, np, pins); !p) { r.fail(p.status(), p.message()); return; }
+  if(Result p = read_pins(tm, vpm, index, np, pins, constraints); !p) { r.fail(p.status(), p.message()); return; }
   if(Result f = fill(S, index, offsets, vpm, r.mollification_offset); !f) { r.fail(f.status(), f.message()); return; }
+  if(!constraints.empty()) {
+    // the hard points' term weighs as much as a mean diagonal entry of the energy
+    double diagonal = 0;
+    for(const auto& d : S.diagonal) diagonal += std::abs(S.values[d[0]]);
+    add_constraint_terms(tm, offsets, constraints, diagonal / double(std::max<std::size_t>(S.diagonal.size(), 1)), S);
+  }
   auto factorization_failed = [&] { r.fail(Status::Solver_failure, "the factorization failed (" + r.solver + ")"); };
   auto solve_failed = [&] {
     r.fail(Status::Solver_failure, "the solve failed or gave non-finite values (" + r.solver + ")");
@@ -450,7 +484,14 @@ void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool conformal, F
       r.solver = std::string(solver.name()) + " (complex Hermitian)";
       if(!factored) return factorization_failed();
       timer.lap("factorization");
-      if(!solver.solve_hermitian(W, Z)) return solve_failed();
+      Hard_rows<typename Solver::Complex_dense_matrix::Scalar> C;
+      if(Result h = hard_rows(constraints, pins, S.vertices.size(), C); !h) { r.fail(h.status(), h.message()); return; }
+      if(C.entries.empty()) {
+        if(!solver.solve_hermitian(W, Z)) return solve_failed();
+      } else if(Result h = solve_with_hard_rows(C, W, [&](const auto& B, auto& X) { return solver.solve_hermitian(B, X); }, Z); !h) {
+        r.fail(h.status(), h.message() + " (" + r.solver + ")");
+        return;
+      }
       X.resize(2 * H.rows(), 1);
       for(Eigen::Index i = 0; i < H.rows(); ++i) X(2 * i, 0) = Z(i, 0).real(), X(2 * i + 1, 0) = Z(i, 0).imag();
     }
@@ -465,18 +506,30 @@ void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool conformal, F
     r.solver = std::string(solver.name());
     if(!factored) return factorization_failed();
     timer.lap("factorization");
-    if(!solver.solve(S.rhs, X)) return solve_failed();
+    Hard_rows<double> C;
+    if(Result h = hard_rows(constraints, pins, S.vertices.size(), C); !h) { r.fail(h.status(), h.message()); return; }
+    if(C.entries.empty()) {
+      if(!solver.solve(S.rhs, X)) return solve_failed();
+    } else if(Result h = solve_with_hard_rows(C, S.rhs, [&](const auto& B, auto& Y) { return solver.solve(B, Y); }, X); !h) {
+      r.fail(h.status(), h.message() + " (" + r.solver + ")");
+      return;
+    }
   }
   timer.lap("solve");
   for(std::size_t i = 0; i < S.vertices.size(); ++i)
     put(uv, S.vertices[i], Uv_point(X(Eigen::Index(2 * i), 0), X(Eigen::Index(2 * i + 1), 0)));
   record_quality(r, tm, uv, np);
   record_validity(r, tm, uv, np);
+  if(!constraints.empty()) {
+    conclude_validity(r);
+    conclude_constraints(r, tm, uv, np, constraints, S.vertices);
+  }
   if(r.validity) timer.lap("validity");
 }
 
 // The run of a free-border method whose uv minimize (or solve) one linear system: input
-// checks, the offset of intrinsic mollification, then solve_pinned_system().
+// checks, the offset of intrinsic mollification, then solve_pinned_system(); the methods that
+// run it (lscm(), discrete_conformal_map()) take constraints.
 template <typename TM, typename UvMap, typename NP, typename Fill>
 Result free_border_solve(const TM& tm, UvMap uv, const NP& np, std::string method, bool conformal, Fill fill)
 {
@@ -492,7 +545,7 @@ Result free_border_solve(const TM& tm, UvMap uv, const NP& np, std::string metho
       mollification_factor(np));
     timer.lap("input checks");
   }
-  solve_pinned_system(tm, uv, np, conformal, fill, r);
+  solve_pinned_system(tm, uv, np, conformal, fill, r, true);
   return conclude_validity(r);
 }
 
