@@ -6,18 +6,23 @@
 #   io_benchmark           : read_mesh() and write_obj_with_uv() vs CGAL's readers and an iostream writer
 #   cgal_smp_unwrap        : CGAL SMP's whole process (read, map, write), for whole_process.sh
 #   cutting_benchmark      : cut_graph() and distortion_driven_cut() on the shared meshes
+#   constraints_benchmark  : lscm() with 10 hard and 10 soft positional constraints against plain
 #   angle_space_benchmark  : abf_plus_plus() and abf() (with lscm() for comparison) on the shared meshes
 #   non_linear_benchmark   : minimize_distortion() (MIPS, symmetric Dirichlet, L2 stretch; Newton and
 #                            the classical vertex relaxation) on the shared open disks
 #   supernodal_study       : the package's symmetric systems, Eigen simplicial LDL^T vs CHOLMOD supernodal
 #   newton_curvature_study : the quadratic model of minimize_distortion()'s Newton steps against the
 #                            energy's curvature along them
-# All but judges_benchmark, cutting_benchmark, angle_space_benchmark, non_linear_benchmark and
-# newton_curvature_study need SuiteSparse (CHOLMOD, UMFPACK) for
+# All but judges_benchmark, cutting_benchmark, constraints_benchmark, angle_space_benchmark,
+# non_linear_benchmark and newton_curvature_study need SuiteSparse (CHOLMOD, UMFPACK) for
 # their bare solves, independently of how the library itself was configured.
 
 set(MESH_PARAMETERIZATION_SHARED_MESHES "${PROJECT_SOURCE_DIR}/../shared/data/meshes"
     CACHE PATH "Folder of the shared test meshes (shared/data/meshes)")
+
+# The extra cost of positional constraints in lscm() (hard and soft) on a 100K-face disk.
+add_executable(constraints_benchmark constraints_benchmark.cpp)
+target_link_libraries(constraints_benchmark PRIVATE CGAL::Mesh_parameterization)
 
 # Cutting into a disk (cut_graph, distortion_driven_cut) on the shared meshes; CGAL and Eigen only.
 add_executable(cutting_benchmark cutting_benchmark.cpp)

@@ -10,9 +10,11 @@
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <CGAL/boost/graph/IO/OFF.h>
 
+#include <CGAL/Mesh_parameterization/angle_space.h>
 #include <CGAL/Mesh_parameterization/constraints/uv_constraints.h>
 #include <CGAL/Mesh_parameterization/fixed_border.h>
 #include <CGAL/Mesh_parameterization/free_border.h>
+#include <CGAL/Mesh_parameterization/free_border/minimize_distortion.h>
 
 #include <algorithm>
 #include <array>
@@ -225,9 +227,13 @@ BOOST_AUTO_TEST_CASE(invalid_constraints_are_refused)
   r = MP::lscm(n.m, uv, MP::parameters::constraints(twice).repair_flips(true));
   BOOST_TEST(r.status() == MP::Status::Invalid_option);
   BOOST_TEST(r.message().find("repair_flips") != std::string::npos, r.message());
-  r = MP::barycentric_map(n.m, uv, MP::parameters::constraints(twice));
-  BOOST_TEST(r.status() == MP::Status::Invalid_option);
-  BOOST_TEST(r.message().find("does not take constraints") != std::string::npos, r.message());
+  const auto np = MP::parameters::constraints(twice);
+  for(const MP::Result& other : {MP::barycentric_map(n.m, uv, np), MP::spectral_conformal_map(n.m, uv, np),
+                                 MP::Result(MP::abf_plus_plus(n.m, uv, np)), MP::Result(MP::abf(n.m, uv, np)),
+                                 MP::Result(MP::minimize_distortion(n.m, uv, np))}) {
+    BOOST_TEST(other.status() == MP::Status::Invalid_option);
+    BOOST_TEST(other.message().find("does not take constraints") != std::string::npos, other.message());
+  }
 }
 
 BOOST_AUTO_TEST_CASE(one_soft_constraint_keeps_the_default_pins)

@@ -238,8 +238,7 @@ Result barycentric_map(const TriangleMesh& tm, UvMap uv,
 
   Result r;
   r.method = std::string("barycentric map, ") + std::string(weights.name()) + " weights";
-  if constexpr(internal::has_parameter<NamedParameters, internal_np::constraints_t>())
-    return r.fail(Status::Invalid_option, r.method + " does not take constraints (lscm() and discrete_conformal_map() do)");
+  if(std::string m; internal::refuses_constraints<NamedParameters>(r.method, m)) return r.fail(Status::Invalid_option, m);
   internal::Phase_timer timer(r.outcome);
   // a weight policy that cannot take mollified lengths gets the faces as they are: zero-area
   // ones are refused

@@ -234,6 +234,7 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
     r.fail(s, std::move(m));
     return r;
   };
+  if(std::string m; internal::refuses_constraints<NamedParameters>(r.method, m)) return fail(Status::Invalid_option, m);
   if(const std::string bad = internal::invalid_minimization_option(options, energy); !bad.empty())
     return fail(Status::Invalid_option, bad);
   if constexpr(!has_hierarchy)

@@ -73,6 +73,7 @@ Result spectral_conformal_map(const TriangleMesh& tm, UvMap uv,
 
   Result r;
   r.method = "spectral conformal map";
+  if(std::string m; internal::refuses_constraints<NamedParameters>(r.method, m)) return r.fail(Status::Invalid_option, m);
   internal::Phase_timer timer(r.outcome);
   if(!(max_iterations > 0) || !(tolerance > 0))
     return r.fail(Status::Invalid_option, "maximum_iterations and tolerance must be positive");

@@ -9,6 +9,7 @@
 #include <CGAL/Dynamic_property_map.h>
 
 #include <array>
+#include <string>
 
 #include <type_traits>
 
@@ -23,6 +24,17 @@ constexpr bool has_parameter()
   using T = typename CGAL::internal_np::Lookup_named_param_def<Tag, NP,
                                                               CGAL::internal_np::Param_not_found>::type;
   return !std::is_same_v<T, CGAL::internal_np::Param_not_found>;
+}
+
+// Whether the method named `method` must refuse the named parameter `constraints` of NP, which
+// only lscm() and discrete_conformal_map() read: then `message` says so.
+template <typename NP>
+bool refuses_constraints(const std::string& method, std::string& message)
+{
+  if constexpr(!has_parameter<NP, CGAL::internal_np::constraints_t>()) return false;
+  message = (method.empty() ? std::string("this method") : method) +
+            " does not take constraints (lscm() and discrete_conformal_map() do)";
+  return true;
 }
 
 // np with the named parameter Tag set to value, overriding a value np may already have

@@ -246,6 +246,10 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
   using CGAL::parameters::get_parameter;
   Angle_space_result r;
   r.method = std::move(name);
+  if(std::string m; refuses_constraints<NP>(r.method, m)) {
+    r.fail(Status::Invalid_option, m);
+    return r;
+  }
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
   const std::size_t maximum_iterations = choose_parameter(get_parameter(np, internal_np::maximum_iterations), 50);

@@ -449,9 +449,8 @@ void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool conformal, F
   else build_block_pattern(tm, index, offsets, S);
   std::vector<Constraint_row<TM>> constraints;
   if constexpr(has_parameter<NP, internal_np::constraints_t>()) {
-    if(!takes_constraints) {
-      r.fail(Status::Invalid_option, (r.method.empty() ? std::string("this method") : r.method) +
-                                       " does not take constraints (lscm() and discrete_conformal_map() do)");
+    if(std::string m; !takes_constraints && refuses_constraints<NP>(r.method, m)) {
+      r.fail(Status::Invalid_option, m);
       return;
     }
     if(Result c = read_constraints(tm, index, np, constraints); !c) { r.fail(c.status(), c.message()); return; }
