@@ -84,6 +84,9 @@ const std::vector<Option_help>& method_option_help()
     {"distribution", "--distribution D", "chord (default), uniform, centripetal: border vertex spacing"},
     {"corners", "--corners i,j,...", "vertices (0-based, file order) at the corners of a square or polygon"},
     {"pin", "--pin i:u,v", "pin vertex i at (u, v); repeat, at least twice (default: two far apart border vertices)"},
+    {"constraints", "--constraints FILE",
+     "positional constraints, a line each: 'v INDEX U V [soft W]' or 'p FACE B0 B1 B2 U V [soft W]' (0-based, "
+     "in raw uv; '#' comments); hard unless soft"},
     {"lambda", "--lambda X", "conformal weight of the intrinsic family, in [0, 1]"},
     {"iterations", "--iterations N", "maximum number of iterations of an iterative method"},
     {"tolerance", "--tolerance X", "convergence tolerance of an iterative method"},
@@ -323,6 +326,7 @@ bool read_placement_option(const std::string& a, const Value& value, Command_lin
     check_choice("--distribution", o.distribution, {"chord", "uniform", "centripetal"});
   } else if(a == "--corners") cl.corner_indices = split(value(), ',');
   else if(a == "--pin") read_pin(value(), cl);
+  else if(a == "--constraints") cl.constraints_file = value();
   else return false;
   cl.method_options_given.insert(a.substr(2));
   return true;
@@ -384,8 +388,8 @@ void check_command_line(const Command_line& cl)
                        "need a map");
   }
   if(cl.cut != "none" && m->needs == Needs::uv) fail(exit_usage, "--cut is for the methods that compute a map");
-  if(cl.cut != "none" && (!cl.pin_indices.empty() || !cl.corner_indices.empty()))
-    fail(exit_usage, "--pin and --corners name vertices of the input; they cannot be used with --cut");
+  if(cl.cut != "none" && (!cl.pin_indices.empty() || !cl.corner_indices.empty() || !cl.constraints_file.empty()))
+    fail(exit_usage, "--pin, --corners and --constraints name vertices of the input; they cannot be used with --cut");
 }
 
 } // namespace

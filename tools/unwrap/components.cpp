@@ -121,10 +121,10 @@ Method_result unwrap_components(const Mesh& mesh, const std::string& how, const 
                                 const Method_options& options, const Progress& progress,
                                 Mesh::Property_map<Halfedge, Point_2> corner_uv, Cut_mesh& cuts)
 {
-  if(!options.pins.empty() || !options.corners.empty())
+  if(!options.pins.empty() || !options.corners.empty() || !options.constraints.empty())
     return Method_result(MP::Result(MP::Status::Invalid_option,
-                                    "--pin and --corners name vertices of the input; they cannot be used on a "
-                                    "mesh of several components, which are unwrapped one by one"));
+                                    "--pin, --corners and --constraints name vertices of the input; they cannot be "
+                                    "used on a mesh of several components, which are unwrapped one by one"));
   auto component = get(CGAL::dynamic_face_property_t<std::size_t>(), mesh);
   const std::size_t n = CGAL::Polygon_mesh_processing::connected_components(mesh, component);
   Method_result whole{MP::Result()};

@@ -177,12 +177,13 @@ Vertex vertex_of_index(const Mesh& mesh, const std::string& option, const std::s
   return Vertex(static_cast<Mesh::size_type>(i));
 }
 
-// --corners and --pin name vertices by their index in the file: known once it is read
+// --corners, --pin and --constraints name vertices by their index in the file: known once it is read
 void resolve_vertex_options(Command_line& cl, const Mesh& mesh)
 {
   for(const auto& c : cl.corner_indices) cl.options.corners.push_back(vertex_of_index(mesh, "--corners", c));
   for(const auto& p : cl.pin_indices)
     cl.options.pins.emplace_back(vertex_of_index(mesh, "--pin", p.first), Point_2(p.second[0], p.second[1]));
+  if(!cl.constraints_file.empty()) read_constraints_file(cl.constraints_file, mesh, cl.options);
 }
 
 // ---------------------------------------------------------------- compute
@@ -203,7 +204,8 @@ int exit_code_of(MP::Status s, bool options_given)
   switch(s) {
     case MP::Status::Success:
     case MP::Status::Not_converged: return exit_success;
-    case MP::Status::Invalid_map: return exit_invalid_result;
+    case MP::Status::Invalid_map:
+    case MP::Status::Constraints_fold: return exit_invalid_result;
     case MP::Status::Unreadable_input: return exit_unreadable;
     case MP::Status::Non_convex_polygon: return exit_usage; // the polygon of --polygon
     case MP::Status::Invalid_option: return options_given ? exit_usage : exit_unsupported;

@@ -17,14 +17,20 @@ const Register_method lscm{{
   .summary = "least squares conformal map, Levy et al. 2002; two pins (course 4.3)",
   .details = "The conformal energy of the piecewise-linear map minimized with two vertices pinned (by default "
              "the ends of a diameter of the longest border loop); one sparse Cholesky factorization of the "
-             "complex Hermitian system. The free border may overlap itself: the judge says so.",
+             "complex Hermitian system. The free border may overlap itself: the judge says so. --constraints FILE "
+             "sends vertices and points inside faces to given uv, exactly or (soft) in the least-squares "
+             "sense; the report gives each one's residual.",
   .needs = Needs::border,
-  .options = {"pin"},
+  .options = {"pin", "constraints"},
   .order = 100,
   .run = [](const Mesh& mesh, Vertex_uv_map uv, const Method_options& o, const Progress& p) {
     p.phase("solving the LSCM system");
-    // an empty range of pins means the default ones (the ends of a border diameter)
-    return MP::lscm(mesh, uv, MP::parameters::pins(o.pins).check_validity(MP::Validity_check::none));
+    // an empty range of pins means the default ones (the ends of a border diameter), and an
+    // empty range of constraints none
+    Method_result r = MP::lscm(
+      mesh, uv, MP::parameters::pins(o.pins).constraints(o.constraints).check_validity(MP::Validity_check::none));
+    add_constraint_figures(mesh, uv, o, r);
+    return r;
   }}};
 
 const Register_method dcp{{
@@ -34,12 +40,16 @@ const Register_method dcp{{
              "free border needs a conformal part) mixes in the discrete authalic energy. With lambda 1 the "
              "map is the LSCM one.",
   .needs = Needs::border,
-  .options = {"pin", "lambda"},
+  .options = {"pin", "lambda", "constraints"},
   .order = 101,
   .run = [](const Mesh& mesh, Vertex_uv_map uv, const Method_options& o, const Progress& p) {
     p.phase("solving the discrete conformal system");
-    return MP::discrete_conformal_map(
-      mesh, uv, MP::parameters::pins(o.pins).conformal_weight(o.lambda).check_validity(MP::Validity_check::none));
+    Method_result r = MP::discrete_conformal_map(
+      mesh, uv,
+      MP::parameters::pins(o.pins).constraints(o.constraints).conformal_weight(o.lambda).check_validity(
+        MP::Validity_check::none));
+    add_constraint_figures(mesh, uv, o, r);
+    return r;
   }}};
 
 const Register_method spectral{{

@@ -53,6 +53,7 @@ struct Command_line
   std::set<std::string> method_options_given;
   std::vector<std::string> corner_indices; // resolved once the mesh is read
   std::vector<std::pair<std::string, std::array<double, 2>>> pin_indices;
+  std::string constraints_file; // --constraints, read once the mesh is
   std::string output, svg, png, report, output_dir;
   std::string color_by = "stretch";
   bool color_by_given = false; // --color-by on the command line (it colours the SVG of a map)

@@ -14,6 +14,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <CGAL/Mesh_parameterization/constraints/uv_constraints.h>
 #include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
 #include <CGAL/Mesh_parameterization/result.h>
 
@@ -54,7 +55,18 @@ struct Method_options
   std::optional<double> order;          // --order P: of the stretch and Sorkine energies
   std::optional<double> theta;          // --theta X: of the combined energy
   bool border_barrier = true;           // --no-border-barrier turns it off
+  std::vector<MP::Uv_constraint<Mesh>> constraints; // --constraints FILE (read_constraints_file())
 };
+
+/// Reads the file of --constraints into `o.constraints` (constraints.cpp, which gives the
+/// format); fails with exit_usage, naming the line, on a line that is not right or names a
+/// vertex or face the mesh does not have.
+void read_constraints_file(const std::string& path, const Mesh& mesh, Method_options& o);
+
+struct Method_result;
+/// Adds each constraint's residual (the uv distance from where it landed to its target) and
+/// the largest hard and soft ones to the figures of `r`, when a map was written.
+void add_constraint_figures(const Mesh& mesh, Vertex_uv_map uv, const Method_options& o, Method_result& r);
 
 /// The progress line on stderr: shown only when stderr is a terminal and --quiet is not given,
 /// so that logs and pipes stay clean.

@@ -242,6 +242,7 @@ Result hard_rows(const std::vector<Constraint_row<TM>>& rows, const std::vector<
                  std::size_t n, Hard_rows<Scalar>& out)
 {
   constexpr bool complex = !std::is_same_v<Scalar, double>;
+  if(std::none_of(rows.begin(), rows.end(), [](const auto& r) { return r.hard && !r.is_pin(); })) return Result();
   std::vector<char> is_pinned(n, 0);
   std::vector<std::array<double, 2>> fixed(n, {0., 0.});
   double scale = 1;
