@@ -1,10 +1,13 @@
 // The extra cost of positional constraints in lscm(): the plain call against the same call with
 // 10 hard constraints (5 vertices, 5 points inside faces), 10 soft ones (the same places) and
 // all 20, on one open disk (default /tmp/disk103k.off). The targets are where the points land in
-// the plain map, nudged by 0.1% of the layout size, so that the constrained maps stay valid.
+// the plain map, nudged by 0.01% of the layout size, a small fraction of a face there (a point
+// pulled by a sizeable part of a face folds the faces around it), so that the maps stay valid.
 // The four calls alternate, REPS rounds (default 5); the best wall time of each is printed with
-// the largest residual of its hard and soft constraints and the status.
-//   ./constraints_benchmark [MESH [REPS]]
+// the largest residual of its hard and soft constraints and the status. With ONLY (0 plain, 1 hard,
+// 2 soft, 3 both, -1 none), only that call runs, once, after the plain one that sets the targets:
+// for instruction counts (valgrind --tool=callgrind), the difference with ONLY = -1.
+//   ./constraints_benchmark [MESH [REPS [ONLY]]]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Mesh_parameterization/IO/read_mesh.h>
@@ -31,6 +34,7 @@ int main(int argc, char** argv)
 {
   const std::string file = argc > 1 ? argv[1] : "/tmp/disk103k.off";
   const int reps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
+  const int only = argc > 3 ? std::atoi(argv[3]) : 4; // 4: all of them
   Mesh mesh;
   if(MP::Outcome o = MP::IO::read_mesh(file, mesh); !o) {
     std::fprintf(stderr, "cannot read %s: %s\n", file.c_str(), o.message().c_str());
@@ -52,7 +56,7 @@ int main(int argc, char** argv)
   }
   for(std::size_t k = 0; k < hard.size(); ++k) {
     const auto q = MP::constraint_landing(mesh, uv, hard[k]);
-    hard[k].target = {q[0] + 1e-3 * size * std::cos(double(k)), q[1] + 1e-3 * size * std::sin(double(k))};
+    hard[k].target = {q[0] + 1e-4 * size * std::cos(double(k)), q[1] + 1e-4 * size * std::sin(double(k))};
   }
   for(const auto& c : hard) soft.push_back(c.soft(1.));
   // for both: the soft ones at other places, a little apart from the hard ones
@@ -60,7 +64,7 @@ int main(int argc, char** argv)
     if(c.on_vertex()) c.vertex = Mesh::Vertex_index(std::uint32_t(c.vertex) + 1);
     else c.face = Mesh::Face_index(std::uint32_t(c.face) + 1);
     const auto q = MP::constraint_landing(mesh, uv, c);
-    c.target = {q[0] + 1e-3 * size, q[1]};
+    c.target = {q[0] + 1e-4 * size, q[1]};
     both.push_back(c);
   }
   both.insert(both.end(), hard.begin(), hard.end());
@@ -70,6 +74,13 @@ int main(int argc, char** argv)
   double best[4];
   std::fill(best, best + 4, std::numeric_limits<double>::infinity());
   MP::Result last[4];
+  if(only < 4) {
+    if(only >= 0) {
+      const MP::Result r = sets[only] ? MP::lscm(mesh, uv, MP::parameters::constraints(*sets[only])) : MP::lscm(mesh, uv);
+      std::printf("%s: %s\n", names[only], std::string(MP::to_string(r.status())).c_str());
+    }
+    return 0;
+  }
   for(int rep = 0; rep < reps; ++rep)
     for(int k = 0; k < 4; ++k) {
       const auto t0 = std::chrono::steady_clock::now();

@@ -16,10 +16,19 @@
 #include <CGAL/Mesh_parameterization/free_border.h>
 #include <CGAL/Mesh_parameterization/free_border/minimize_distortion.h>
 
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iterator>
+#include <sstream>
 #include <limits>
 #include <string>
 #include <utility>
@@ -280,6 +289,88 @@ BOOST_AUTO_TEST_CASE(constraints_on_a_polyhedron)
   const MP::Result bad = MP::lscm(p, uv, MP::parameters::constraints(foreign));
   BOOST_TEST(bad.status() == MP::Status::Invalid_option);
   BOOST_TEST(bad.message().find("not a vertex of the mesh") != std::string::npos, bad.message());
+}
+
+// unwrap --constraints FILE: the tool's lscm and dcp meet the file's hard constraints and
+// report each residual; a bad line is refused with its number; other methods refuse the option.
+BOOST_AUTO_TEST_CASE(unwrap_tool_constraints)
+{
+  Nefertiti n;
+  const std::filesystem::path dir = std::filesystem::path(MP_TEST_OUTPUT_DIR) / "constraints_tool";
+  std::filesystem::create_directories(dir);
+  auto run = [&](const std::string& args, std::string& err) {
+    const std::string command = std::string("\"") + MP_UNWRAP_TOOL + "\" -q " + args + " 2>\"" +
+                                (dir / "err.txt").string() + "\" >/dev/null </dev/null";
+    const int status = std::system(command.c_str());
+    std::ifstream in(dir / "err.txt");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    err = ss.str();
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return "\"" + (dir / name).string() + "\"";
+  };
+  const std::string input = "\"" + data_file("nefertiti.off") + "\"";
+  // the targets of four_points(), by index in the file
+  std::vector<Constraint> c = shifted(n.m, n.uv0, n.four_points(), 0.005);
+  c[3] = c[3].soft(10.);
+  std::ostringstream text;
+  text.precision(17);
+  text << "# two vertices, a point in a face, a soft one\n"
+       << "v 40 " << c[0].target[0] << ' ' << c[0].target[1] << "\n"
+       << "v 200 " << c[1].target[0] << ' ' << c[1].target[1] << "  # trailing comment\n\n"
+       << "p 100 0.2 0.3 0.5 " << c[2].target[0] << ' ' << c[2].target[1] << "\n"
+       << "p 420 0.6 0.1 0.3 " << c[3].target[0] << ' ' << c[3].target[1] << " soft 10\n";
+  const std::string good = write("good.txt", text.str());
+  for(const char* method : {"lscm", "dcp"}) {
+    std::string err;
+    const std::filesystem::path report = dir / (std::string(method) + ".json");
+    const int code = run(std::string("--method ") + method + " --constraints " + good + " --report \"" + report.string() +
+                           "\" " + input,
+                         err);
+    BOOST_TEST_INFO(method);
+    BOOST_REQUIRE_MESSAGE(code == 0, err);
+    boost::property_tree::ptree r;
+    boost::property_tree::read_json(report.string(), r);
+    // the library with the same constraints gives the same residuals
+    Uv uv = fresh_uv(n.m);
+    BOOST_REQUIRE(std::string(method) == "lscm" ? MP::lscm(n.m, uv, MP::parameters::constraints(c))
+                                                : MP::discrete_conformal_map(n.m, uv, MP::parameters::constraints(c)));
+    const std::vector<double> res = MP::constraint_residuals(n.m, uv, c);
+    const double size = layout_size(n.m, uv);
+    for(std::size_t k = 0; k < c.size(); ++k) {
+      const double reported = r.get<double>("method.figures.constraint_" + std::to_string(k) + "_residual");
+      BOOST_TEST(std::abs(reported - res[k]) <= 1e-9 * size);
+    }
+    BOOST_TEST(r.get<double>("method.figures.largest_hard_constraint_residual") <= 1e-9 * size);
+    BOOST_TEST(r.get<double>("method.figures.largest_soft_constraint_residual") > 0);
+  }
+  // bad lines, each refused with its line number
+  const std::vector<std::pair<std::string, std::string>> bad = {
+    {"v 1 0 0\nv 299 0 0\n", ":2: vertex 299 does not exist"},
+    {"# c\np 562 0.2 0.3 0.5 0 0\n", ":2: face 562 does not exist"},
+    {"v 1 0 0\n\np 3 0.2 0.3 0.4 0 0\n", ":3: the barycentric coordinates do not sum to 1"},
+    {"p 3 -0.2 0.7 0.5 0 0\n", ":1: a barycentric coordinate is negative"},
+    {"v 1 0 x\n", ":1: 'x' is not a finite number"},
+    {"v 1 0 inf\n", ":1: 'inf' is not a finite number"},
+    {"v 1 0 0 soft 0\n", ":1: the weight of a soft constraint must be positive"},
+    {"v 1 0 0 hard\n", ":1: expected 'v INDEX U V [soft W]'"},
+    {"q 1 0 0\n", ":1: a line starts with v"},
+    {"v -1 0 0\n", ":1: vertex index '-1' is not a non-negative integer"},
+  };
+  for(std::size_t k = 0; k < bad.size(); ++k) {
+    std::string err;
+    const int code = run("--method lscm --constraints " + write("bad" + std::to_string(k) + ".txt", bad[k].first) + " " + input, err);
+    BOOST_TEST(code == 1, err);
+    BOOST_TEST(err.find(bad[k].second) != std::string::npos, err);
+  }
+  std::string err;
+  BOOST_TEST(run("--method mvc --constraints " + good + " " + input, err) == 1);
+  BOOST_TEST(err.find("--constraints does not apply to method mvc") != std::string::npos, err);
+  BOOST_TEST(run("--method abf++ --constraints " + good + " " + input, err) == 1);
+  BOOST_TEST(run("--method lscm --cut tree --constraints " + good + " " + input, err) == 1);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
