@@ -53,8 +53,12 @@ enum class Status {
                           ///< asked for (named parameter `check_validity`) found it is not valid:
                           ///< flipped or degenerate faces, folds, or, with the full check, border
                           ///< self-intersections or overlapping faces; the message gives the counts
-  Not_a_sphere            ///< a spherical map needs a closed surface of genus 0, and the mesh has a
+  Not_a_sphere,           ///< a spherical map needs a closed surface of genus 0, and the mesh has a
                           ///< border or handles (the message says which)
+  Constraints_fold        ///< as `Invalid_map`, for a map computed under positional constraints
+                          ///< (named parameter `constraints`): the connectivity cannot meet them
+                          ///< without folding; the message names the constraints nearest the
+                          ///< faces at fault, and the uv are written
 };
 
 /// \ingroup PkgMeshParameterizationResult
@@ -86,6 +90,7 @@ inline std::string_view to_string(Status s)
     case Status::Non_positive_angle: return "non-positive-angle";
     case Status::Invalid_map: return "invalid-map";
     case Status::Not_a_sphere: return "not-a-sphere";
+    case Status::Constraints_fold: return "constraints-fold";
   }
   return "unknown";
 }
