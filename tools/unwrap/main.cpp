@@ -430,7 +430,7 @@ int run(int argc, char** argv)
   read_input(cl, method, run);
   resolve_vertex_options(cl, run.mesh);
   clock.lap("read");
-  if(!cl.charts.empty()) {
+  if(!cl.charts.empty() && !cl.atlas) {
     create_output_dir(cl.output_dir);
     return unwrap_charts(cl, paths, run, progress);
   }

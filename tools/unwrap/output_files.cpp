@@ -22,9 +22,10 @@ Output_paths output_paths(const Command_line& cl)
   if(!cl.output_dir.empty()) {
     const fs::path dir(cl.output_dir);
     const std::string stem = fs::path(cl.input).stem().string();
-    if(p.obj.empty() && cl.charts.empty()) p.obj = (dir / (stem + ".obj")).string(); // --charts: no map
-    if(p.svg.empty() && cl.charts.empty()) p.svg = (dir / (stem + "_uv.svg")).string();
-    if(p.png.empty()) p.png = (dir / (stem + (cl.charts.empty() ? "_views.png" : "_charts.png"))).string();
+    const bool segmentation_only = !cl.charts.empty() && !cl.atlas;
+    if(p.obj.empty() && !segmentation_only) p.obj = (dir / (stem + ".obj")).string(); // --charts: no map
+    if(p.svg.empty() && !segmentation_only) p.svg = (dir / (stem + "_uv.svg")).string();
+    if(p.png.empty()) p.png = (dir / (stem + (segmentation_only ? "_charts.png" : "_views.png"))).string();
     if(p.report.empty()) p.report = (dir / (stem + "_report.json")).string();
   }
   if(!p.obj.empty()) {

@@ -205,7 +205,7 @@ std::vector<Finished_chart> map_all_pieces(std::vector<Chart_piece> pending, Cha
 /// \cgalNamedParamsEnd
 /// \return an `Atlas_result`. On failure of the input checks or of the segmentation
 ///   (`segment_into_charts()`'s statuses), nothing is written; `Status::Invalid_option` for a
-///   bad `maximum_chart_stretch`; when the packing fails (`pack_charts()`'s statuses) the charts
+///   bad `maximum_chart_stretch` or a packing option `pack_charts()` refuses (checked first); when the packing fails (`pack_charts()`'s statuses) the charts
 ///   and each chart's uv in its own frame are written.
 template <typename ConcurrencyTag = CGAL::Sequential_tag, Triangle_face_graph TriangleMesh,
           Face_chart_map<TriangleMesh> FaceChartMap, typename CornerUvMap,
@@ -233,6 +233,9 @@ Atlas_result compute_atlas(const TriangleMesh& tm, FaceChartMap face_chart_map, 
   if(!(rules.maximum_stretch >= 1))
     return refuse(Status::Invalid_option,
                   "maximum_chart_stretch must be at least 1 (the L2 stretch of an isometry) or infinite");
+
+  if(const Outcome checked = internal::check_packing_options(np); !checked)
+    return refuse(checked.status(), checked.message());
 
   // 1. the segmentation
   auto segment = internal::face_map<std::size_t>(tm, 0);

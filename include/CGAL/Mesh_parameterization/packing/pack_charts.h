@@ -66,6 +66,22 @@ inline std::string texels_text(double x)
   return t;
 }
 
+// The options of pack_charts() that can be refused before anything is computed (compute_atlas()
+// checks them first too, so that a bad option does not wait for every chart to be mapped).
+template <typename NP>
+Outcome check_packing_options(const NP& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const double resolution = double(choose_parameter(get_parameter(np, internal_np::atlas_resolution), 1024));
+  const double gutter = double(choose_parameter(get_parameter(np, internal_np::gutter), 2.0));
+  if(!(resolution >= 8 && resolution <= 16384) || resolution != std::floor(resolution))
+    return Outcome(Status::Invalid_option, "atlas_resolution must be a whole number of texels in [8, 16384]");
+  if(!std::isfinite(gutter) || gutter < 0)
+    return Outcome(Status::Invalid_option, "gutter must be a finite, non-negative number of texels");
+  return Outcome();
+}
+
 } // namespace internal
 
 /// \ingroup PkgMeshParameterizationPacking
@@ -171,12 +187,8 @@ Packing_result pack_charts(const TriangleMesh& tm, const FaceChartMap& chart, Co
   Packing_result result;
   result.strategy = std::string(to_string(strategy));
   internal::Phase_timer timer(result.outcome);
-  if(!(resolution_option >= 8 && resolution_option <= 16384) || resolution_option != std::floor(resolution_option)) {
-    result.outcome.fail(Status::Invalid_option, "atlas_resolution must be a whole number of texels in [8, 16384]");
-    return result;
-  }
-  if(!std::isfinite(gutter) || gutter < 0) {
-    result.outcome.fail(Status::Invalid_option, "gutter must be a finite, non-negative number of texels");
+  if(const Outcome checked = internal::check_packing_options(np); !checked) {
+    result.outcome = checked;
     return result;
   }
   const std::size_t resolution = std::size_t(resolution_option);

@@ -84,6 +84,7 @@ public:
 
   /// \name The run
   /// @{
+
   /// number of sweeps of an iterative method (0 for the stereographic map)
   std::size_t iterations = 0;
   /// number of steps of the Möbius normalization (0 when it did not run)
