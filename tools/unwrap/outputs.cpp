@@ -92,7 +92,8 @@ std::string plural(std::size_t n, const std::string& one)
 void write_layout_svg(Judged_map& run, const Command_line& cl, const Method& method, const std::string& path,
                       Output_files& files)
 {
-  const std::string title = std::filesystem::path(cl.input).stem().string() + " - " + method.name + " - " +
+  const std::string title = std::filesystem::path(cl.input).stem().string() + " - " +
+                            (cl.atlas ? "atlas, charts by " + method.name : method.name) + " - " +
                             (run.valid() ? std::string("valid")
                                          : plural(run.validity.flipped_faces.size(), "flipped face") + ", " +
                                              plural(run.validity.overlaps.size(), "overlapping pair"));
