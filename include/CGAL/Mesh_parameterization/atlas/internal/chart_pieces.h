@@ -73,7 +73,8 @@ bool copy_into_pieces(const G& g, const VPM& vpm, std::size_t n, const LabelOf& 
       }
       return Vertex(get(copy_of, v));
     };
-    p.corner.assign(std::size_t(3 * faces_of[c].size() + 3 * faces_of[c].size() / 2 + 8), no_corner);
+    // at most three edges a face, two halfedges an edge
+    p.corner.assign(6 * faces_of[c].size(), no_corner);
     for(auto f : faces_of[c]) {
       const auto h0 = halfedge(f, g), h1 = next(h0, g), h2 = next(h1, g);
       const std::array<Vertex, 3> v{copy(target(h0, g)), copy(target(h1, g)), copy(target(h2, g))};
@@ -82,7 +83,6 @@ bool copy_into_pieces(const G& g, const VPM& vpm, std::size_t n, const LabelOf& 
       const std::array<std::size_t, 3> corner{corner_of(h0), corner_of(h1), corner_of(h2)};
       for(auto h : CGAL::halfedges_around_face(p.mesh.halfedge(pf), p.mesh)) {
         const std::size_t k = p.mesh.target(h) == v[0] ? 0 : p.mesh.target(h) == v[1] ? 1 : 2;
-        if(std::size_t(h) >= p.corner.size()) p.corner.resize(2 * std::size_t(h) + 2, no_corner);
         p.corner[std::size_t(h)] = corner[k];
       }
     }

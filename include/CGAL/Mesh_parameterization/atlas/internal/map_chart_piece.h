@@ -72,26 +72,30 @@ inline Piece_outcome map_chart_piece(Chart_piece& piece, Chart_method method, co
   Piece_outcome out;
   Piece_mesh& m = piece.mesh;
   auto uv = m.add_property_map<Piece_mesh::Vertex_index, Piece_kernel::Point_2>("v:atlas_uv", Piece_kernel::Point_2(0, 0)).first;
-  const auto check = CGAL::parameters::check_validity(Validity_check::full);
   bool bijective = false;
   if(method == Chart_method::abf_plus_plus) {
-    const Angle_space_result r = abf_plus_plus(m, uv, check);
+    const Angle_space_result r = abf_plus_plus(m, uv, CGAL::parameters::check_validity(Validity_check::full));
     bijective = r.is_bijective();
     out.figures.method = "abf++";
     out.fallback = !bijective;
   }
-  if(!bijective) {
-    const Result r = lscm(m, uv, check);
-    bijective = r.is_bijective();
-    out.figures.method = "lscm";
-  }
   const std::size_t faces = m.number_of_faces();
+  const bool may_split = faces >= 2 && piece.splits < rules.maximum_splits;
+  if(!bijective) {
+    // a chart that cannot be split is repaired by the same call (the repair runs only on a map
+    // that is not valid), so that its LSCM system is not solved twice
+    const Result r = lscm(m, uv, CGAL::parameters::check_validity(Validity_check::full).repair_flips(!may_split));
+    bijective = r.is_bijective();
+    out.repaired = r.repaired_faces > 0;
+    out.figures.method = out.repaired ? "lscm, repaired" : "lscm";
+  }
   const auto finish = [&] {
     m.remove_property_map(uv);
     return std::move(out);
   };
-  if(!bijective && faces >= 2 && piece.splits < rules.maximum_splits && split_piece(piece, out)) return finish();
-  if(!bijective) {
+  if(!bijective && may_split) {
+    if(split_piece(piece, out)) return finish();
+    // no split was found (rare): repair after all
     const Result r = lscm(m, uv, CGAL::parameters::check_validity(Validity_check::full).repair_flips(true));
     bijective = r.is_bijective();
     out.repaired = r.repaired_faces > 0;
