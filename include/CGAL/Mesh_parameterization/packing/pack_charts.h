@@ -45,17 +45,28 @@ struct Packed_chart
   double box_angle = 0; // see minimum_area_box_angle()
 };
 
-// The rotations (cos, sin) at which a chart is tried: those that make its minimum-area box
-// axis-aligned, longer side along x: the quarter turns of it for the raster packer, it and its
-// half turn for Tetris. The box frame packs at least as well as the input frame on charts of
-// real meshes, whose input frame is arbitrary.
-inline std::vector<std::array<double, 2>> chart_rotations(Packing_strategy strategy, bool allow_rotations, double box_angle)
+// The rotations (cos, sin) of a chart that are rasterized, each then tried at the quarter turns
+// of `chart_turns()`: the one that makes its minimum-area box axis-aligned with its longer side
+// along x (the box frame packs at least as well as the input frame on charts of real meshes,
+// whose input frame is arbitrary) and, for the raster packer, that one turned by an eighth of a
+// turn, so that a chart is tried at eight orientations (more holes fit a chart; see
+// benchmark/.../results.md). The identity only without rotations.
+inline std::vector<std::array<double, 2>> chart_frames(Packing_strategy strategy, bool allow_rotations, double box_angle)
 {
   if(!allow_rotations) return {{1., 0.}};
   const double c = std::cos(box_angle), s = std::sin(box_angle);
-  if(strategy == Packing_strategy::tetris) return {{c, s}, {-c, -s}};
-  // quarter turns are exact on (cos, sin): (c, s) -> (-s, c)
-  return {{c, s}, {-s, c}, {-c, -s}, {s, -c}};
+  if(strategy == Packing_strategy::tetris) return {{c, s}};
+  const double h = std::sqrt(0.5);
+  return {{c, s}, {h * (c - s), h * (c + s)}};
+}
+
+// The quarter turns at which each frame of a chart is tried: all four for the raster packer,
+// none and a half turn for Tetris.
+inline std::vector<int> chart_turns(Packing_strategy strategy, bool allow_rotations)
+{
+  if(!allow_rotations) return {0};
+  if(strategy == Packing_strategy::tetris) return {0, 2};
+  return {0, 1, 2, 3};
 }
 
 inline std::string texels_text(double x)
@@ -99,8 +110,10 @@ Outcome check_packing_options(const NP& np)
 /// quarters of the atlas, by growing or shrinking it until one fits and one does not, then by
 /// bisection to a fraction of a percent. Two strategies place the charts (`packing_strategy`):
 /// - `Packing_strategy::raster` (the default): charts by decreasing uv area, each tried at the
-///   four quarter turns of the frame of its minimum-area bounding box (rotating calipers on its
-///   convex hull), and put at the lowest free position of an occupancy bitmap (row by row, as
+///   eight orientations: the four quarter turns of the frame of its minimum-area bounding box
+///   (rotating calipers on its convex hull) and of that frame turned by an eighth of a turn (one
+///   rasterization per frame: a quarter turn of a chart turns its raster), and put at the lowest
+///   free position of an occupancy bitmap (row by row, as
 ///   xatlas's brute-force packer), at the orientation whose top is lowest: charts fill the holes
 ///   between others;
 /// - `Packing_strategy::tetris`, the packer of Lévy et al. 2002 (§4): each chart turned so that its
@@ -255,14 +268,15 @@ Packing_result pack_charts(const TriangleMesh& tm, const FaceChartMap& chart, Co
   timer.lap("read charts");
 
   // the order of placement: largest area first (raster), tallest box first (Tetris)
-  std::vector<std::vector<std::array<double, 2>>> rotations(charts.size());
+  const std::vector<int> turns = internal::chart_turns(strategy, allow_rotations);
+  std::vector<std::vector<std::array<double, 2>>> frames(charts.size());
   std::vector<double> priority(charts.size());
   for(std::size_t c = 0; c < charts.size(); ++c) {
-    rotations[c] = internal::chart_rotations(strategy, allow_rotations, charts[c].box_angle);
+    frames[c] = internal::chart_frames(strategy, allow_rotations, charts[c].box_angle);
     if(strategy == Packing_strategy::raster) {
       priority[c] = charts[c].area;
     } else {
-      const auto [cs, sn] = rotations[c].front();
+      const auto [cs, sn] = frames[c].front();
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
       for(const auto& p : charts[c].uv) {
         const double y = sn * p[0] + cs * p[1];
@@ -292,8 +306,9 @@ Packing_result pack_charts(const TriangleMesh& tm, const FaceChartMap& chart, Co
     ++result.attempts;
     for(std::size_t c = 0; c < charts.size(); ++c) {
       oriented[c].clear();
-      for(const auto& [cs, sn] : rotations[c])
-        oriented[c].push_back(internal::orient_chart(charts[c].uv, cs, sn, s, margin, safety, radius));
+      for(const auto& [cs, sn] : frames[c])
+        for(internal::Oriented_chart& o : internal::orient_chart(charts[c].uv, cs, sn, turns, s, margin, safety, radius))
+          oriented[c].push_back(std::move(o));
     }
     std::size_t used_height = 0;
     const bool fits = strategy == Packing_strategy::raster
@@ -310,8 +325,9 @@ Packing_result pack_charts(const TriangleMesh& tm, const FaceChartMap& chart, Co
       best.chosen.resize(charts.size());
       for(std::size_t c = 0; c < charts.size(); ++c) {
         const internal::Oriented_chart& o = oriented[c][placements[c].orientation];
-        best.chosen[c].cos = o.cos, best.chosen[c].sin = o.sin;
-        best.chosen[c].min_x = o.min_x, best.chosen[c].min_y = o.min_y;
+        internal::Oriented_chart& chosen = best.chosen[c];
+        chosen.cos = o.cos, chosen.sin = o.sin, chosen.min_x = o.min_x, chosen.min_y = o.min_y;
+        chosen.quarter_turns = o.quarter_turns, chosen.box_width = o.box_width, chosen.box_height = o.box_height;
       }
     }
     return true;
@@ -344,7 +360,7 @@ Packing_result pack_charts(const TriangleMesh& tm, const FaceChartMap& chart, Co
   for(std::size_t c = 0; c < charts.size(); ++c) {
     const internal::Oriented_chart& o = best.chosen[c];
     const internal::Chart_placement& p = best.placements[c];
-    if(o.cos != 1 || o.sin != 0) ++result.rotated_charts;
+    if(o.is_rotated()) ++result.rotated_charts;
     for(std::size_t k = 0; k < charts[c].corners.size(); ++k) {
       const Packing_point q = o.local(charts[c].uv[k], best.scale, margin);
       put(uv, charts[c].corners[k], Uv_point((q[0] + double(p.x)) / R, (q[1] + double(p.y)) / R));

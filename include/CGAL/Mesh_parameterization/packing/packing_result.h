@@ -24,7 +24,7 @@ enum class Packing_strategy {
   tetris, ///< the Tetris packer of Lévy et al. 2002 (§4): each chart turned so that its
           ///< minimum-area bounding box is axis-aligned, longer side horizontal, tallest charts
           ///< first, each put on the horizon of what is packed where it wastes least area below
-  raster  ///< each chart rasterized with its gutter and tried at four (or eight) orientations,
+  raster  ///< each chart rasterized with its gutter and tried at eight orientations,
           ///< placed at the lowest free position of an occupancy bitmap (as xatlas's brute force)
 };
 

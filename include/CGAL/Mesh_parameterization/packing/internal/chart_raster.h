@@ -60,8 +60,7 @@ struct Texel_bitmap
   std::vector<std::uint64_t> bits;
 
   Texel_bitmap() = default;
-  Texel_bitmap(std::size_t w, std::size_t h, std::size_t spare_words = 0)
-    : width(w), height(h), words_per_row((w + 63) / 64 + spare_words), bits(words_per_row * h, 0)
+  Texel_bitmap(std::size_t w, std::size_t h) : width(w), height(h), words_per_row((w + 63) / 64), bits(words_per_row * h, 0)
   {}
   std::uint64_t* row(std::size_t y) { return bits.data() + y * words_per_row; }
   const std::uint64_t* row(std::size_t y) const { return bits.data() + y * words_per_row; }
@@ -161,18 +160,46 @@ inline Texel_bitmap dilate(const Texel_bitmap& b, std::size_t r)
   return out;
 }
 
-// A chart turned by the rotation (c, s), scaled by `scale` and rasterized: its local frame puts
-// the lower left corner of its bounding box at (margin, margin); `texels` are those it touches and
-// `grown` those within the gutter radius r of them (frame shifted by r, see `dilate()`). The
-// rows of `grown` are described for the raster packer: the first and last texel of each, and
-// whether it is one run.
+// The bitmap turned by k quarter turns counterclockwise (k in 0..3) within its own box: texel
+// (x, y) goes to (h - 1 - y, x) for one turn, (w - 1 - x, h - 1 - y) for two, (y, w - 1 - x)
+// for three, w x h being the size of `b`.
+inline Texel_bitmap quarter_turned(const Texel_bitmap& b, int k)
+{
+  if(k == 0) return b;
+  const std::size_t w = b.width, h = b.height;
+  Texel_bitmap out(k == 2 ? w : h, k == 2 ? h : w);
+  for(std::size_t y = 0; y < h; ++y)
+    b.for_each_run(y, [&](std::size_t f, std::size_t l) {
+      if(k == 2) {
+        set_bits(out.row(h - 1 - y), w - 1 - l, w - 1 - f);
+        return;
+      }
+      for(std::size_t x = f; x <= l; ++x) {
+        const std::size_t i = k == 1 ? h - 1 - y : y, j = k == 1 ? x : w - 1 - x;
+        out.row(j)[i >> 6] |= std::uint64_t(1) << (i & 63);
+      }
+    });
+  return out;
+}
+
+// A chart turned by the rotation (c, s), scaled by `scale` and rasterized, then turned by a number
+// of quarter turns within its box of texels: the local frame of the unturned chart puts the lower
+// left corner of its bounding box at (margin, margin), and a quarter turn maps the box of its
+// texels onto itself turned, so that the raster of a turned chart is the turned raster, exactly
+// (one rasterization serves the four orientations). `texels` are the texels the chart touches
+// and `grown` those within the gutter radius r of them (frame shifted by r, see `dilate()`),
+// whose rows are described for the raster packer by their runs.
 struct Oriented_chart
 {
-  double cos = 1, sin = 0;     // the rotation
-  double min_x = 0, min_y = 0; // lower left corner of the turned and scaled chart
+  double cos = 1, sin = 0;     // the rotation of the unturned chart
+  double min_x = 0, min_y = 0; // lower left corner of the unturned chart, rotated and scaled
+  int quarter_turns = 0;
+  double box_width = 0, box_height = 0; // the size in texels of the unturned chart's raster
   Texel_bitmap texels, grown;
-  std::vector<std::uint32_t> first, last;
-  std::vector<char> solid;
+  // the runs of set texels of row y of `grown` are runs[run_begin[y]] to runs[run_begin[y + 1] - 1],
+  // each its first and last texel
+  std::vector<std::uint32_t> run_begin;
+  std::vector<std::array<std::uint32_t, 2>> runs;
   // a few rows of `grown` that are one run, widest first: a row of the atlas whose longest free
   // run is shorter than such a row's cannot be under it
   std::vector<std::uint32_t> filter_rows;
@@ -186,45 +213,79 @@ struct Oriented_chart
   // the final uv, so that the final uv lie in the texels of the raster
   Packing_point local(const Packing_point& p, double scale, double margin) const
   {
-    return {(scale * (cos * p[0] - sin * p[1]) - min_x) + margin, (scale * (sin * p[0] + cos * p[1]) - min_y) + margin};
+    const double x = (scale * (cos * p[0] - sin * p[1]) - min_x) + margin;
+    const double y = (scale * (sin * p[0] + cos * p[1]) - min_y) + margin;
+    switch(quarter_turns) {
+      case 1: return {box_height - y, x};
+      case 2: return {box_width - x, box_height - y};
+      case 3: return {y, box_width - x};
+      default: return {x, y};
+    }
+  }
+  // whether the whole rotation, (cos, sin) then the quarter turns, is not the identity
+  bool is_rotated() const
+  {
+    double c = cos, s = sin;
+    for(int k = 0; k < quarter_turns; ++k) c = std::exchange(s, c) * -1; // (c, s) -> (-s, c)
+    return c != 1 || s != 0;
   }
 };
 
-inline Oriented_chart orient_chart(const std::vector<Packing_point>& points, double c, double s, double scale,
-                                   double margin, double safety, std::size_t r)
+// The rows of `o.grown` described for the raster packer (see `Oriented_chart`).
+inline void describe_rows(Oriented_chart& o)
 {
-  Oriented_chart out;
-  out.cos = c;
-  out.sin = s;
-  out.min_x = out.min_y = std::numeric_limits<double>::infinity();
-  for(const auto& p : points) {
-    out.min_x = std::min(out.min_x, scale * (c * p[0] - s * p[1]));
-    out.min_y = std::min(out.min_y, scale * (s * p[0] + c * p[1]));
-  }
-  std::vector<Packing_point> local(points.size());
-  for(std::size_t i = 0; i < points.size(); ++i) local[i] = out.local(points[i], scale, margin);
-  out.texels = rasterize_triangles(local, safety);
-  out.grown = dilate(out.texels, r);
-  const std::size_t h = out.grown.height;
-  out.first.assign(h, 0);
-  out.last.assign(h, 0);
-  out.solid.assign(h, 0);
+  const std::size_t h = o.grown.height;
+  o.run_begin.assign(h + 1, 0);
+  o.runs.clear();
   std::vector<std::pair<std::uint32_t, std::uint32_t>> solid_rows; // (length, row)
   for(std::size_t y = 0; y < h; ++y) {
-    std::size_t runs = 0;
-    out.grown.for_each_run(y, [&](std::size_t f, std::size_t l) {
-      if(runs++ == 0) out.first[y] = std::uint32_t(f);
-      out.last[y] = std::uint32_t(l);
-    });
-    out.solid[y] = runs == 1;
-    if(runs == 1) solid_rows.emplace_back(out.last[y] - out.first[y] + 1, std::uint32_t(y));
+    o.run_begin[y] = std::uint32_t(o.runs.size());
+    o.grown.for_each_run(y, [&](std::size_t f, std::size_t l) { o.runs.push_back({std::uint32_t(f), std::uint32_t(l)}); });
+    if(o.runs.size() == o.run_begin[y] + 1) {
+      const auto [f, l] = o.runs.back();
+      solid_rows.emplace_back(l - f + 1, std::uint32_t(y));
+    }
   }
+  o.run_begin[h] = std::uint32_t(o.runs.size());
   std::sort(solid_rows.begin(), solid_rows.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  for(std::size_t i = 0; i < solid_rows.size() && i < 8; ++i) out.filter_rows.push_back(solid_rows[i].second);
-  out.probe_order.reserve(h);
-  for(std::size_t y = 0; y < h; y += 32) out.probe_order.push_back(std::uint32_t(y));
+  for(std::size_t i = 0; i < solid_rows.size() && i < 8; ++i) o.filter_rows.push_back(solid_rows[i].second);
+  o.probe_order.reserve(h);
+  for(std::size_t y = 0; y < h; y += 32) o.probe_order.push_back(std::uint32_t(y));
   for(std::size_t step = 32; step > 1; step /= 2)
-    for(std::size_t y = step / 2; y < h; y += step) out.probe_order.push_back(std::uint32_t(y));
+    for(std::size_t y = step / 2; y < h; y += step) o.probe_order.push_back(std::uint32_t(y));
+}
+
+// The chart `points` turned by (c, s), scaled and rasterized once, at each of the quarter turns
+// `turns` (each in 0..3), with its gutter of radius r.
+inline std::vector<Oriented_chart> orient_chart(const std::vector<Packing_point>& points, double c, double s,
+                                                const std::vector<int>& turns, double scale, double margin,
+                                                double safety, std::size_t r)
+{
+  Oriented_chart base;
+  base.cos = c;
+  base.sin = s;
+  base.min_x = base.min_y = std::numeric_limits<double>::infinity();
+  for(const auto& p : points) {
+    base.min_x = std::min(base.min_x, scale * (c * p[0] - s * p[1]));
+    base.min_y = std::min(base.min_y, scale * (s * p[0] + c * p[1]));
+  }
+  std::vector<Packing_point> local(points.size());
+  for(std::size_t i = 0; i < points.size(); ++i) local[i] = base.local(points[i], scale, margin);
+  const Texel_bitmap texels = rasterize_triangles(local, safety);
+  base.box_width = double(texels.width);
+  base.box_height = double(texels.height);
+  std::vector<Oriented_chart> out;
+  out.reserve(turns.size());
+  for(const int k : turns) {
+    Oriented_chart o;
+    o.cos = base.cos, o.sin = base.sin, o.min_x = base.min_x, o.min_y = base.min_y;
+    o.box_width = base.box_width, o.box_height = base.box_height;
+    o.quarter_turns = k;
+    o.texels = quarter_turned(texels, k);
+    o.grown = dilate(o.texels, r);
+    describe_rows(o);
+    out.push_back(std::move(o));
+  }
   return out;
 }
 

@@ -35,42 +35,35 @@ class Atlas_occupancy
 {
 public:
   Atlas_occupancy(std::size_t resolution, std::size_t r)
-    : r_(r), bitmap_(resolution + 2 * r, resolution + 2 * r, 2), longest_free_(resolution + 2 * r, resolution + 2 * r)
+    : r_(r), bitmap_(resolution + 2 * r, resolution + 2 * r), longest_free_(resolution + 2 * r, resolution + 2 * r)
   {}
 
   // Whether the grown chart may fit at padded row y: the atlas rows under its filter rows have
   // free runs as long as these.
   bool rows_may_fit(const Oriented_chart& c, std::size_t y) const
   {
-    for(const std::size_t k : c.filter_rows)
-      if(longest_free_[y + k] < std::size_t(c.last[k] - c.first[k] + 1)) return false;
+    for(const std::size_t k : c.filter_rows) {
+      const auto [f, l] = c.runs[c.run_begin[k]];
+      if(longest_free_[y + k] < std::size_t(l - f + 1)) return false;
+    }
     return true;
   }
 
   // x if the grown chart fits at padded (x, y); else a larger x before which it cannot fit on
-  // this row (past the last occupied texel under a row that is one run, else x + 1). The row
-  // `hint`, which stopped the last try, is tried first, then the rows in the chart's probe order.
+  // this row: past the last occupied texel under the first run of the chart found to meet one
+  // (at any x in between, that run would still cover that texel). The row `hint`, which stopped
+  // the last try, is tried first, then the rows in the chart's probe order.
   std::size_t next_candidate(const Oriented_chart& c, std::size_t x, std::size_t y, std::size_t& hint) const
   {
-    const Texel_bitmap& g = c.grown;
-    const std::size_t q = x >> 6, b = x & 63;
-    for(std::size_t i = 0; i <= g.height; ++i) {
+    for(std::size_t i = 0; i <= c.grown.height; ++i) {
       const std::size_t k = i == 0 ? hint : c.probe_order[i - 1];
       const std::uint64_t* a = bitmap_.row(y + k);
-      if(c.solid[k]) {
-        const std::size_t o = last_set_bit(a, x + c.first[k], x + c.last[k]);
+      for(std::size_t r = c.run_begin[k]; r < c.run_begin[k + 1]; ++r) {
+        const auto [f, l] = c.runs[r];
+        const std::size_t o = last_set_bit(a, x + f, x + l);
         if(o != no_bit) {
           hint = k;
-          return o + 1 - c.first[k];
-        }
-        continue;
-      }
-      const std::uint64_t* m = g.row(k);
-      for(std::size_t j = c.first[k] >> 6; j <= (c.last[k] >> 6); ++j) {
-        const std::uint64_t v = m[j];
-        if((a[q + j] & (v << b)) || (b != 0 && (a[q + j + 1] & (v >> (64 - b))))) {
-          hint = k;
-          return x + 1;
+          return o + 1 - f;
         }
       }
     }
