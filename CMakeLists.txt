@@ -9,10 +9,31 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+option(MESH_PARAMETERIZATION_PRECOMPILED_HEADERS
+       "Precompile the CGAL, Eigen and standard headers that the tests, examples and tool include" ON)
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  # ccache caches the compilations that use a precompiled header only with this sloppiness
+  # (ccache's manual, "Precompiled headers")
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${CCACHE_PROGRAM})
 endif()
+
+# mp_precompile_headers(TARGET [REUSE_FROM OTHER] [EXTRA HEADER...]): TARGET compiles with
+# cmake/precompiled_headers.h (and the EXTRA headers) precompiled, or with OTHER's precompiled
+# header, OTHER having the same compile options.
+function(mp_precompile_headers target)
+  if(NOT MESH_PARAMETERIZATION_PRECOMPILED_HEADERS)
+    return()
+  endif()
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "REUSE_FROM" "EXTRA")
+  if(ARG_REUSE_FROM)
+    target_precompile_headers(${target} REUSE_FROM ${ARG_REUSE_FROM})
+  else()
+    target_precompile_headers(${target} PRIVATE ${PROJECT_SOURCE_DIR}/cmake/precompiled_headers.h ${ARG_EXTRA})
+  endif()
+endfunction()
 
 option(MESH_PARAMETERIZATION_BUILD_EXAMPLES "Build the examples" ON)
 option(MESH_PARAMETERIZATION_BUILD_TESTS "Build the tests" ON)

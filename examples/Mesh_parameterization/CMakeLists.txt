@@ -13,5 +13,11 @@ foreach(example ${MP_EXAMPLES})
   target_link_libraries(${example} PRIVATE CGAL::Mesh_parameterization)
   target_compile_definitions(${example} PRIVATE MP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   add_test(NAME example_${example} COMMAND ${example})
+  # the examples have the same compile options: one precompiled header for all
+  if(example STREQUAL tutte_circle)
+    mp_precompile_headers(${example})
+  else()
+    mp_precompile_headers(${example} REUSE_FROM tutte_circle)
+  endif()
 endforeach()
 

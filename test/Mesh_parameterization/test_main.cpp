@@ -5,9 +5,18 @@
 #include <boost/test/tree/traverse.hpp>
 #include <boost/test/tree/visitor.hpp>
 
+#include "test_utils.h"
+
 #include <iostream>
 #include <string>
 #include <vector>
+
+mp_test::Mesh mp_test::read_mesh(const std::string& path)
+{
+  Mesh m;
+  if(!CGAL::IO::read_polygon_mesh(path, m)) m.clear();
+  return m;
+}
 
 namespace {
 

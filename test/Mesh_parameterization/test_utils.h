@@ -90,12 +90,9 @@ inline Uv fresh_uv(Mesh& m, const std::string& name = "v:uv")
   return uv;
 }
 
-inline Mesh read_mesh(const std::string& path)
-{
-  Mesh m;
-  if(!CGAL::IO::read_polygon_mesh(path, m)) m.clear();
-  return m;
-}
+// The mesh in the file `path` (OFF, OBJ, PLY, STL), empty if it cannot be read. Defined once, in
+// test_main.cpp: CGAL's readers are long to compile.
+Mesh read_mesh(const std::string& path);
 
 // The open-disk meshes of shared/data/meshes (MANIFEST.md, category "open disk").
 inline std::vector<std::string> shared_open_disks()

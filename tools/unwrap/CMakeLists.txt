@@ -6,6 +6,7 @@ add_executable(unwrap main.cpp command_line.cpp output_files.cpp outputs.cpp rep
                methods_non_linear.cpp cut.cpp components.cpp charts.cpp atlas.cpp constraints.cpp)
 target_link_libraries(unwrap PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(unwrap PRIVATE MP_TOOL_VERSION="${PROJECT_VERSION}")
+mp_precompile_headers(unwrap)
 
 # The main job of README.md, as a test: the default method on the bundled default mesh.
 if(MESH_PARAMETERIZATION_BUILD_TESTS)
