@@ -5,6 +5,7 @@
 #include "test_utils.h"
 #include "fuzz/mesh_files.h"
 
+#include <CGAL/Mesh_parameterization/IO/read_and_repair_mesh.h>
 #include <CGAL/Mesh_parameterization/IO/read_mesh.h>
 #include <CGAL/Mesh_parameterization/IO/write_uv.h>
 
@@ -21,9 +22,11 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -481,6 +484,141 @@ BOOST_AUTO_TEST_CASE(obj_writer_reports_a_failed_write,
   BOOST_TEST(!MP::IO::write_obj_with_uv("/dev/full", m, uv, m.points()));
   BOOST_TEST(!MP::IO::write_obj_with_uv(output_file("no_such_folder/x.obj"), m, uv, m.points()));
   BOOST_TEST(MP::IO::write_obj_with_uv(output_file("fine.obj"), m, uv, m.points()));
+}
+
+// --- read_and_repair_mesh()
+
+// The checks every repaired mesh passes: a valid mesh of triangles (CGAL's own check), each
+// vertex at the point of the file it says it is.
+void check_repaired(const Mesh& m, const MP::IO::Mesh_repair_report& r, const std::string& name)
+{
+  BOOST_TEST(CGAL::is_valid_polygon_mesh(m), name);
+  BOOST_TEST(CGAL::is_triangle_mesh(m), name);
+  BOOST_TEST_REQUIRE(r.file_vertex.size() == m.number_of_vertices(), name);
+  std::size_t misplaced = 0;
+  for(auto v : m.vertices()) {
+    const std::size_t i = r.file_vertex[std::size_t(v)];
+    const Point_3& p = m.point(v);
+    misplaced += i >= r.file_points.size() || r.file_points[i] != std::array<double, 3>{p.x(), p.y(), p.z()};
+  }
+  BOOST_TEST(misplaced == 0u, name);
+}
+
+BOOST_AUTO_TEST_CASE(repair_reads_a_valid_file_as_read_mesh_does)
+{
+  for(const char* name : {"eight.off", "cow.off", "cat_head.obj"}) {
+    Mesh read, repaired;
+    BOOST_TEST_REQUIRE(bool(MP::IO::read_mesh(data_file(name), read)), name);
+    MP::IO::Mesh_repair_report r;
+    const MP::Outcome o = MP::IO::read_and_repair_mesh(data_file(name), repaired, r);
+    BOOST_TEST_REQUIRE(bool(o), o.message());
+    BOOST_TEST(same_soup(soup_of(read), soup_of(repaired)), name);
+    BOOST_TEST(!r.changed(), name << ": " << r.summary());
+    BOOST_TEST(r.summary() == "nothing to repair");
+    std::size_t moved = 0;
+    for(std::size_t i = 0; i < r.file_vertex.size(); ++i) moved += r.file_vertex[i] != i;
+    BOOST_TEST(moved == 0u, name);
+    check_repaired(repaired, r, name);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(repair_makes_a_mesh_of_the_broken_files_of_data)
+{
+  struct Broken
+  {
+    const char* name;
+    MP::Status refused_as;
+  };
+  for(const Broken b : {Broken{"cubes.off", MP::Status::Non_manifold_edge},
+                        Broken{"triple_vierbein.obj", MP::Status::Non_manifold_edge},
+                        Broken{"hourglass_ico.obj", MP::Status::Non_manifold_vertex},
+                        Broken{"moebius.off", MP::Status::Not_oriented},
+                        Broken{"blobby-shuffled.off", MP::Status::Not_oriented}}) {
+    Mesh m;
+    BOOST_TEST(MP::IO::read_mesh(data_file(b.name), m).status() == b.refused_as, b.name);
+    MP::IO::Mesh_repair_report r;
+    const MP::Outcome o = MP::IO::read_and_repair_mesh(data_file(b.name), m, r);
+    BOOST_TEST_REQUIRE(bool(o), b.name << ": " << o.message());
+    BOOST_TEST(r.changed(), b.name);
+    check_repaired(m, r, b.name);
+    BOOST_TEST_MESSAGE(b.name << ": " << r.summary());
+    if(b.refused_as == MP::Status::Not_oriented && std::string(b.name) != "moebius.off")
+      BOOST_TEST(r.reversed_faces > 0u, b.name); // orientable: reversing faces is enough
+    else
+      BOOST_TEST(r.duplicated_vertices > 0u, b.name); // split where non-manifold, or cut
+  }
+  // the hourglass is two spheres glued at one vertex: split, one vertex more, and nothing else
+  Mesh hourglass;
+  MP::IO::Mesh_repair_report r;
+  BOOST_TEST_REQUIRE(bool(MP::IO::read_and_repair_mesh(data_file("hourglass_ico.obj"), hourglass, r)));
+  BOOST_TEST(r.duplicated_vertices == 1u);
+  BOOST_TEST(hourglass.number_of_vertices() == r.file_points.size() + 1);
+  BOOST_TEST(r.merged_points + r.unused_points + r.removed_faces + r.reversed_faces == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(repair_counts_what_it_changed_and_the_obj_keeps_the_file_order)
+{
+  // a square of two triangles, written twice (a repeated face), with a copy of point 0 (5), an
+  // unused point (4), a face of the copy that reverses the first (0 1 2 against 5 2 1 would be a
+  // repeat once merged: removed), and a face with a point twice
+  const std::string file = file_with("to_repair.off", "OFF\n6 5 0\n"
+                                                       "0 0 0\n1 0 0\n1 1 0\n0 1 0\n9 9 9\n0 0 0\n"
+                                                       "3 0 1 2\n3 0 2 3\n3 0 2 3\n3 5 1 2\n3 1 1 2\n");
+  Mesh m;
+  MP::IO::Mesh_repair_report r;
+  const MP::Outcome o = MP::IO::read_and_repair_mesh(file, m, r);
+  BOOST_TEST_REQUIRE(bool(o), o.message());
+  BOOST_TEST(r.merged_points == 1u);
+  BOOST_TEST(r.unused_points == 1u);
+  BOOST_TEST(r.removed_faces == 3u); // the repeated face, the repeat through the copy, the degenerate
+  BOOST_TEST(m.number_of_faces() == 2u);
+  BOOST_TEST(m.number_of_vertices() == 4u);
+  BOOST_TEST(r.file_points.size() == 6u);
+  check_repaired(m, r, "to_repair.off");
+  BOOST_TEST(r.summary() == "merged 1 point, left out 1 unused point, removed 3 faces");
+
+  // the OBJ of the repaired mesh has the file's six points as its v lines, in order, and its faces
+  // name them: here the square's corners, 1 to 4
+  auto uv = m.add_property_map<Mesh::Vertex_index, Point_2>("v:uv", Point_2(0, 0)).first;
+  for(auto v : m.vertices()) put(uv, v, Point_2(m.point(v).x(), m.point(v).y()));
+  const std::string obj = output_file("repaired.obj");
+  BOOST_TEST_REQUIRE(MP::IO::write_obj_with_uv(obj, m, uv, r));
+  std::ifstream in(obj);
+  std::vector<std::array<double, 3>> v_lines;
+  std::vector<std::size_t> f_indices;
+  for(std::string line; std::getline(in, line);) {
+    std::istringstream ls(line);
+    std::string key;
+    ls >> key;
+    if(key == "v") {
+      std::array<double, 3> p;
+      ls >> p[0] >> p[1] >> p[2];
+      v_lines.push_back(p);
+    } else if(key == "f") {
+      for(std::string corner; ls >> corner;) f_indices.push_back(std::stoul(corner.substr(0, corner.find('/'))));
+    }
+  }
+  BOOST_TEST(v_lines == r.file_points);
+  BOOST_TEST(f_indices.size() == 6u);
+  for(const std::size_t i : f_indices) BOOST_TEST((i >= 1 && i <= 4), i);
+  // a report of another mesh is refused, and nothing is written
+  MP::IO::Mesh_repair_report other = r;
+  other.file_vertex.pop_back();
+  BOOST_TEST(!MP::IO::write_obj_with_uv(output_file("refused.obj"), m, uv, other));
+  BOOST_TEST(!std::filesystem::exists(output_file("refused.obj")));
+}
+
+BOOST_AUTO_TEST_CASE(repair_gives_the_statuses_of_read_mesh_to_unreadable_files)
+{
+  Mesh m;
+  MP::IO::Mesh_repair_report r;
+  BOOST_TEST(MP::IO::read_and_repair_mesh(data_file("no_such_file.off"), m, r).status() == MP::Status::Unreadable_input);
+  BOOST_TEST(MP::IO::read_and_repair_mesh(file_with("nan.off", "OFF\n3 1 0\n0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n"), m, r)
+               .status() == MP::Status::Non_finite_coordinates);
+  // nothing is left of a file of degenerate faces
+  BOOST_TEST(MP::IO::read_and_repair_mesh(file_with("flat.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1\n"), m, r)
+               .status() == MP::Status::Empty_mesh);
+  BOOST_TEST(m.number_of_faces() == 0u);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -9,6 +9,7 @@
 #include "png_decode.h"
 #include "test_utils.h"
 
+#include <CGAL/Mesh_parameterization/IO/read_and_repair_mesh.h>
 #include <CGAL/Mesh_parameterization/IO/read_mesh.h>
 #include <CGAL/Mesh_parameterization/fixed_border.h>
 #include <CGAL/Mesh_parameterization/free_border/lscm.h>
@@ -26,6 +27,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -955,6 +957,59 @@ BOOST_AUTO_TEST_CASE(charts_mode_writes_the_segmentation)
 // --atlas: a packed atlas of a closed mesh. The OBJ keeps the input's vertices in their order and
 // has every vt in the unit square; read back, the library's judge finds it bijective; the
 // report's charts partition the faces and every key of its "atlas" is in the schema.
+// --repair: a file that read_mesh() refuses (two spheres glued at a vertex; a closed surface with
+// its faces flipped at random) gets an atlas; the report says what was repaired, and the OBJ has
+// the file's vertices, in the file's order.
+BOOST_AUTO_TEST_CASE(atlas_of_a_broken_file_with_repair)
+{
+  const std::filesystem::path dir = output_dir("atlas_repair");
+  for(const std::string name : {"hourglass_ico.obj", "blobby-shuffled.off"}) {
+    const Run refused = unwrap("-q --atlas " + shell_arg(data_file(name)));
+    BOOST_TEST(refused.code == 3, name << ": " << refused.err); // not a mesh the method takes
+    const std::string obj = (dir / (name + ".obj")).string(), json = (dir / (name + ".json")).string();
+    const Run r = unwrap("--atlas --repair -o " + shell_arg(obj) + " --report " + shell_arg(json) + " " +
+                         shell_arg(data_file(name)));
+    BOOST_TEST_REQUIRE(r.code == 0, name << ": " << r.err);
+    BOOST_TEST(r.err.find(name == "hourglass_ico.obj" ? "duplicated 1 vertex" : "reversed") != std::string::npos, r.err);
+    const pt::ptree report = read_json(json);
+    BOOST_TEST(report.get<std::string>("status") == "success", name);
+    BOOST_TEST(report.get<bool>("input.repair.changed"), name);
+    MP::IO::Mesh_repair_report expected;
+    Mesh repaired;
+    BOOST_TEST_REQUIRE(bool(MP::IO::read_and_repair_mesh(data_file(name), repaired, expected)));
+    BOOST_TEST(report.get<std::size_t>("input.repair.duplicated_vertices") == expected.duplicated_vertices, name);
+    BOOST_TEST(report.get<std::size_t>("input.repair.reversed_faces") == expected.reversed_faces, name);
+    BOOST_TEST(report.get<std::size_t>("input.repair.file_vertices") == expected.file_points.size(), name);
+    // the OBJ: the file's points as its v lines, in order (the hourglass's glued vertex is one v
+    // line again, so the OBJ is read line by line, not as a mesh), every vt in the unit square
+    std::ifstream in(obj);
+    std::vector<std::array<double, 3>> v_lines;
+    std::size_t outside = 0, f_lines = 0;
+    for(std::string line; std::getline(in, line);) {
+      std::istringstream ls(line);
+      std::string key;
+      ls >> key;
+      if(key == "v") {
+        std::array<double, 3> p;
+        ls >> p[0] >> p[1] >> p[2];
+        v_lines.push_back(p);
+      } else if(key == "vt") {
+        double u = -1, v = -1;
+        ls >> u >> v;
+        outside += !(u >= 0 && u <= 1 && v >= 0 && v <= 1);
+      } else if(key == "f") {
+        ++f_lines;
+      }
+    }
+    BOOST_TEST((v_lines == expected.file_points), name);
+    BOOST_TEST(outside == 0u, name);
+    BOOST_TEST(f_lines == repaired.number_of_faces(), name);
+  }
+  // --repair names no vertex of the file for the options that do, and does not judge an OBJ's uv
+  BOOST_TEST(unwrap("-q --repair --method evaluate " + shell_arg(data_file("cow.off"))).code == 1);
+  BOOST_TEST(unwrap("-q --repair --method lscm --pin 0:0,0 --pin 1:1,1 " + shell_arg(data_file("nefertiti.off"))).code == 1);
+}
+
 BOOST_AUTO_TEST_CASE(atlas_of_a_closed_mesh)
 {
   const std::filesystem::path dir = output_dir("atlas");

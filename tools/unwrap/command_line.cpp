@@ -202,6 +202,10 @@ void print_help(std::ostream& os)
   for(const Option_help& o : method_option_help()) print_entry(os, "      " + o.usage, o.text);
   os << "\nOther:\n";
   print_entry(os, "      --allow-invalid", "exit 0 even when the map has flips, folds or overlaps");
+  print_entry(os, "      --repair", "repair the input first (CGAL's repair_polygon_soup and orient_polygon_soup): "
+                                   "equal points merged, degenerate and repeated faces removed, faces oriented, "
+                                   "non-manifold vertices and edges split; the report says what changed, and -o "
+                                   "writes the file's vertices in the file's order");
   print_entry(os, "  -q, --quiet", "no progress line and no summary on stderr (errors still are)");
   print_entry(os, "      --list-methods", "print the method names, one per line");
   print_entry(os, "  -h, --help [METHOD]", "this text, or what METHOD needs and reads");
@@ -299,6 +303,7 @@ bool read_run_option(const std::string& a, const Value& value, Command_line& cl)
     cl.charts = value();
     check_choice("--charts", cl.charts, {"vsa", "dcharts", "features", "default"});
   } else if(a == "--atlas") cl.atlas = true;
+  else if(a == "--repair") cl.repair = true;
   else if(a == "--packing") {
     cl.packing = value();
     check_choice("--packing", cl.packing, {"raster", "tetris"});
@@ -427,6 +432,10 @@ void check_command_line(const Command_line& cl)
                        "need a map");
   }
   if(cl.cut != "none" && m->needs == Needs::uv) fail(exit_usage, "--cut is for the methods that compute a map");
+  if(cl.repair && m->needs == Needs::uv) fail(exit_usage, "--repair is for the methods that compute a map, not evaluate");
+  if(cl.repair && (!cl.pin_indices.empty() || !cl.corner_indices.empty() || !cl.constraints_file.empty()))
+    fail(exit_usage, "--pin, --corners and --constraints name vertices of the file, which --repair may merge or "
+                     "copy; they cannot be used with --repair");
   if(cl.cut != "none" && (!cl.pin_indices.empty() || !cl.corner_indices.empty() || !cl.constraints_file.empty()))
     fail(exit_usage, "--pin, --corners and --constraints name vertices of the input; they cannot be used with --cut");
 }

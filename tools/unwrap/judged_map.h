@@ -11,11 +11,13 @@
 #include "json.h"
 #include "tool.h"
 
+#include <CGAL/Mesh_parameterization/IO/mesh_repair_report.h>
 #include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
 #include <CGAL/Mesh_parameterization/atlas/atlas_result.h>
 #include <CGAL/Mesh_parameterization/segmentation/segmentation_result.h>
 #include <CGAL/Mesh_parameterization/validity/uv_validity.h>
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,6 +41,7 @@ struct Judged_map
   Mesh mesh;                 // as read; never changed but for property maps
   Corner_uv_map corner_uv;   // the uv of every face corner, read or computed
   Input_stats stats;
+  std::optional<MP::IO::Mesh_repair_report> repair; // with --repair: what it changed
   MP::Result result;         // of the method (its status: success or not-converged)
   Json method_figures = Json::object();
   Json cut = Json::object(); // the figures of --cut, empty without it

@@ -14,6 +14,7 @@
 
 #include "judged_map.h"
 
+#include <CGAL/Mesh_parameterization/IO/read_and_repair_mesh.h>
 #include <CGAL/Mesh_parameterization/IO/read_mesh.h>
 #include <CGAL/Mesh_parameterization/border/border_loops.h>
 #include <CGAL/Mesh_parameterization/solvers/suitesparse_tuning.h>
@@ -151,6 +152,10 @@ void read_input(const Command_line& cl, const Method& method, Judged_map& run)
     if(method.needs == Needs::uv) {
       run.corner_uv = run.mesh.add_property_map<Mesh::Halfedge_index, Point_2>("h:uv").first;
       r = MP::IO::read_obj_with_uv(cl.input, run.mesh, run.corner_uv);
+    } else if(cl.repair) {
+      run.repair.emplace();
+      r = MP::IO::read_and_repair_mesh(cl.input, run.mesh, *run.repair);
+      run.corner_uv = run.mesh.add_property_map<Mesh::Halfedge_index, Point_2>("h:uv").first;
     } else {
       r = MP::IO::read_mesh(cl.input, run.mesh); // clears the mesh and its property maps first
       run.corner_uv = run.mesh.add_property_map<Mesh::Halfedge_index, Point_2>("h:uv").first;
@@ -162,6 +167,7 @@ void read_input(const Command_line& cl, const Method& method, Judged_map& run)
     fail(exit_unreadable, "cannot read '" + cl.input + "': it announces more elements than can be stored");
   }
   if(!r) fail(r.status() == MP::Status::Unreadable_input ? exit_unreadable : exit_unsupported, r.message());
+  if(run.repair && !cl.quiet) std::cerr << "unwrap: " << cl.input << ": " << run.repair->summary() << '\n';
   run.stats = input_stats(run.mesh);
   check_coordinate_range(run.mesh, cl.input);
 }

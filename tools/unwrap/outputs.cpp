@@ -73,7 +73,9 @@ void write_textured_obj(Judged_map& run, bool raw_uv, const Output_paths& paths,
 {
   Corner_uv_map fitted = fitted_uv(run, raw_uv);
   const std::string mtl_name = std::filesystem::path(paths.mtl).filename().string();
-  write_or_fail(MP::IO::write_obj_with_uv(files.stage(paths.obj), run.mesh, fitted, run.mesh.points(), mtl_name),
+  // with --repair, the file's own vertices in the file's order
+  write_or_fail(run.repair ? MP::IO::write_obj_with_uv(files.stage(paths.obj), run.mesh, fitted, *run.repair, mtl_name)
+                           : MP::IO::write_obj_with_uv(files.stage(paths.obj), run.mesh, fitted, run.mesh.points(), mtl_name),
                 paths.obj);
   run.mesh.remove_property_map(fitted);
   std::ofstream mtl(files.stage(paths.mtl));

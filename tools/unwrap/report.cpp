@@ -150,7 +150,19 @@ Json method_json(const Judged_map& run, const Command_line& cl, const Method& me
 Json input_json(const Judged_map& run, const Command_line& cl)
 {
   const Input_stats& s = run.stats;
+  Json repair = Json::object(); // empty without --repair
+  if(run.repair) {
+    const MP::IO::Mesh_repair_report& r = *run.repair;
+    repair = Json(Json::Object{{"changed", r.changed()},
+                               {"merged_points", r.merged_points},
+                               {"unused_points", r.unused_points},
+                               {"removed_faces", r.removed_faces},
+                               {"reversed_faces", r.reversed_faces},
+                               {"duplicated_vertices", r.duplicated_vertices},
+                               {"file_vertices", r.file_points.size()}});
+  }
   return Json(Json::Object{{"file", cl.input},
+                           {"repair", repair},
                            {"vertices", s.vertices},
                            {"isolated_vertices", s.isolated_vertices},
                            {"faces", s.faces},

@@ -61,6 +61,7 @@ struct Command_line
   std::string charts;  // --charts: segment into charts instead of computing a map (empty: not asked);
                        // with --atlas, the segmentation of the atlas
   bool atlas = false;  // --atlas: a packed atlas of charts instead of one map
+  bool repair = false; // --repair: the input's polygon soup repaired before the mesh is built
   std::string packing = "raster"; // --packing, for --atlas
   int resolution = 1024;          // --resolution, for --atlas
   double gutter = 2;              // --gutter, for --atlas

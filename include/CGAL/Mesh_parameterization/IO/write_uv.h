@@ -7,6 +7,7 @@
 /// \file write_uv.h
 /// Writers for a uv map: a textured OBJ, and (from write_uv_svg.h) an SVG picture of the layout.
 
+#include <CGAL/Mesh_parameterization/IO/mesh_repair_report.h>
 #include <CGAL/Mesh_parameterization/IO/write_uv_svg.h>
 #include <CGAL/Mesh_parameterization/concepts.h>
 #include <CGAL/Mesh_parameterization/internal/corner_uv.h>
@@ -79,48 +80,17 @@ private:
   bool failed_ = false;
 };
 
-} // namespace internal
 
-/// \ingroup PkgMeshParameterizationIO
-/// Writes `tm` with its uv map to the OBJ file `filename`: `v` lines, `vt` lines and `f v/vt`
-/// lines, and, if `material_library` is not empty, a `mtllib` line naming it and a `usemtl` line
-/// for its material `material`. The uv map may be keyed by vertex or by face corner (a
-/// `Corner_uv_map`): a vertex gets one `vt` line per distinct uv of its corners, so that a seam
-/// splits the texture coordinates but not the vertex, and `read_obj_with_uv()` reads the same
-/// mesh and corners back. Coordinates are written in the shortest form that reads back as the
-/// same double (`std::to_chars`): exact. Returns `false` if the file cannot be opened or any
-/// write, the final flush or the close fails (a full disk: the file is then incomplete).
-template <Triangle_face_graph TriangleMesh, typename UvMap, typename VertexPointMap>
-  requires Readable_uv_map<UvMap, TriangleMesh> && Vertex_point_map<VertexPointMap, TriangleMesh>
-bool write_obj_with_uv(const std::string& filename, const TriangleMesh& tm, const UvMap& uv,
-                       const VertexPointMap& vpm, const std::string& material_library = "",
-                       const std::string& material = "checkerboard")
+// The vt and f lines of write_obj_with_uv() (and the material lines), once the v lines are
+// written: `index` gives the number (from 1) of the v line of each vertex, of `number_of_v` lines.
+template <typename TriangleMesh, typename UvMap, typename IndexMap>
+bool write_obj_faces(Text_writer& out, const TriangleMesh& tm, const UvMap& uv, const IndexMap& index,
+                     std::size_t number_of_v, const std::string& material_library, const std::string& material)
 {
-  internal::Text_writer out(filename);
-  if(!out.is_open()) return false;
-  out.text("# written by CGAL Mesh Parameterization\n");
-  if(!material_library.empty()) {
-    out.text("mtllib ");
-    out.text(material_library);
-    out.end_line();
-  }
-  auto index = Mesh_parameterization::internal::vertex_map<std::size_t>(tm, 0);
-  std::size_t n = 0;
-  for(auto v : vertices(tm)) {
-    put(index, v, ++n);
-    const auto p = Mesh_parameterization::internal::to_array(get(vpm, v));
-    out.text("v ");
-    out.number(p[0]);
-    out.character(' ');
-    out.number(p[1]);
-    out.character(' ');
-    out.number(p[2]);
-    out.end_line();
-  }
-  // one vt per distinct (vertex, uv): the vt of a vertex are chained from its first, and the
+  // one vt per distinct (v line, uv): the vt of a v line are chained from its first, and the
   // corners of a vertex usually share one
   auto texture_index = Mesh_parameterization::internal::halfedge_map<std::size_t>(tm, 0);
-  std::vector<std::size_t> first_vt(n, 0), next_vt(1, 0); // 0: none; vt are numbered from 1
+  std::vector<std::size_t> first_vt(number_of_v, 0), next_vt(1, 0); // 0: none; vt are numbered from 1
   std::vector<std::array<double, 2>> vt_uv(1);
   for(auto f : faces(tm))
     for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
@@ -157,6 +127,82 @@ bool write_obj_with_uv(const std::string& filename, const TriangleMesh& tm, cons
     out.end_line();
   }
   return out.close();
+}
+
+inline void write_obj_header(Text_writer& out, const std::string& material_library)
+{
+  out.text("# written by CGAL Mesh Parameterization\n");
+  if(!material_library.empty()) {
+    out.text("mtllib ");
+    out.text(material_library);
+    out.end_line();
+  }
+}
+
+inline void write_obj_point(Text_writer& out, const std::array<double, 3>& p)
+{
+  out.text("v ");
+  out.number(p[0]);
+  out.character(' ');
+  out.number(p[1]);
+  out.character(' ');
+  out.number(p[2]);
+  out.end_line();
+}
+
+} // namespace internal
+
+/// \ingroup PkgMeshParameterizationIO
+/// Writes `tm` with its uv map to the OBJ file `filename`: `v` lines, `vt` lines and `f v/vt`
+/// lines, and, if `material_library` is not empty, a `mtllib` line naming it and a `usemtl` line
+/// for its material `material`. The uv map may be keyed by vertex or by face corner (a
+/// `Corner_uv_map`): a vertex gets one `vt` line per distinct uv of its corners, so that a seam
+/// splits the texture coordinates but not the vertex, and `read_obj_with_uv()` reads the same
+/// mesh and corners back. Coordinates are written in the shortest form that reads back as the
+/// same double (`std::to_chars`): exact. Returns `false` if the file cannot be opened or any
+/// write, the final flush or the close fails (a full disk: the file is then incomplete).
+template <Triangle_face_graph TriangleMesh, typename UvMap, typename VertexPointMap>
+  requires Readable_uv_map<UvMap, TriangleMesh> && Vertex_point_map<VertexPointMap, TriangleMesh>
+bool write_obj_with_uv(const std::string& filename, const TriangleMesh& tm, const UvMap& uv,
+                       const VertexPointMap& vpm, const std::string& material_library = "",
+                       const std::string& material = "checkerboard")
+{
+  internal::Text_writer out(filename);
+  if(!out.is_open()) return false;
+  internal::write_obj_header(out, material_library);
+  auto index = Mesh_parameterization::internal::vertex_map<std::size_t>(tm, 0);
+  std::size_t n = 0;
+  for(auto v : vertices(tm)) {
+    put(index, v, ++n);
+    internal::write_obj_point(out, Mesh_parameterization::internal::to_array(get(vpm, v)));
+  }
+  return internal::write_obj_faces(out, tm, uv, index, n, material_library, material);
+}
+
+/// \ingroup PkgMeshParameterizationIO
+/// Writes `tm`, read from a file by `read_and_repair_mesh()`, with its uv map to the OBJ file
+/// `filename` as the other overload does, but with the file's own points as the `v` lines, all of
+/// them and in the file's order (`report.file_points`), each corner naming the point of the file
+/// of its vertex (`report.file_vertex`): the vertices of the file keep their numbers, whatever
+/// the repair merged, left out or copied. Returns `false` also when `report.file_vertex` does not
+/// have one entry per vertex of `tm` (nothing is then written).
+template <Triangle_face_graph TriangleMesh, typename UvMap>
+  requires Readable_uv_map<UvMap, TriangleMesh>
+bool write_obj_with_uv(const std::string& filename, const TriangleMesh& tm, const UvMap& uv,
+                       const Mesh_repair_report& report, const std::string& material_library = "",
+                       const std::string& material = "checkerboard")
+{
+  if(report.file_vertex.size() != std::size_t(num_vertices(tm))) return false;
+  for(const std::size_t i : report.file_vertex)
+    if(i >= report.file_points.size()) return false;
+  internal::Text_writer out(filename);
+  if(!out.is_open()) return false;
+  internal::write_obj_header(out, material_library);
+  for(const auto& p : report.file_points) internal::write_obj_point(out, p);
+  auto index = Mesh_parameterization::internal::vertex_map<std::size_t>(tm, 0);
+  std::size_t k = 0;
+  for(auto v : vertices(tm)) put(index, v, report.file_vertex[k++] + 1);
+  return internal::write_obj_faces(out, tm, uv, index, report.file_points.size(), material_library, material);
 }
 
 } // namespace IO
