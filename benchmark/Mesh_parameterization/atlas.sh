@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole `unwrap --atlas` process (read, segment, map every chart, pack, judge, write the OBJ)
-# on the closed meshes of the shared set and on a closed mesh of about 1M faces (spot.obj
-# Loop-subdivided three times by CGAL's Subdivision_method_3, through cgal_smp_unwrap): wall-clock
+# on the closed meshes of the shared set and on a closed mesh of about 1M faces (igea.off
+# Loop-subdivided once by CGAL's Subdivision_method_3, through cgal_smp_unwrap: 1.07M faces; spot.obj
+# subdivided three times, as this script did before, has only 375K): wall-clock
 # time (best of REPS runs), and from the JSON report the charts (of the segmentation and of the
 # atlas), the packing's utilization at 1024 texels with a 2-texel gutter, the L2 stretch of the
 # whole atlas at its one texel density, and the judge's overlapping face pairs and flipped faces.
@@ -24,8 +25,8 @@ trap 'rm -rf "$work"' EXIT
 files=()
 for m in ${MP_ATLAS_MESHES:-bunny.off cow.off spot.obj kitten.obj igea.off}; do files+=("$meshes/$m"); done
 if [ "${MP_ATLAS_LARGE:-1}" != 0 ] && [ -x "$cgal" ]; then
-  "$cgal" --loop-subdivide 3 "$meshes/spot.obj" "$work/spot_1m.off"
-  files+=("$work/spot_1m.off")
+  "$cgal" --loop-subdivide 1 "$meshes/igea.off" "$work/igea_1m.off"
+  files+=("$work/igea_1m.off")
 fi
 
 echo "| mesh | faces | seconds | charts (segmentation) | utilization | L2 stretch | overlapping pairs | flipped | status |"

@@ -35,7 +35,7 @@ endif()
 # The suites that take longest run as ctest cases of their own, in parallel (ctest -j); one
 # more case runs all the others. A case that checks no assertion fails (Boost.Test says so on a
 # line of its own), and the cases skipped for want of the shared mesh set are listed by name.
-set(MP_SUITES_ALONE unwrap_tool angle_space distortion_energies free_border vertex_relaxation
+set(MP_SUITES_ALONE unwrap_tool angle_space distortion_energies free_border vertex_relaxation atlas
     cutting barycentric_map validity)
 set(MP_OTHER_SUITES "")
 foreach(suite ${MP_SUITES_ALONE})

@@ -1,7 +1,8 @@
 // compute_atlas(): on closed, higher-genus, multi-border, several-component meshes of data/ (and
-// the closed meshes of the shared set when it is present), the atlas is one map in [0,1]^2 with
-// no flipped face and no two faces overlapping (the library's exact judge, and on small meshes an
-// independent brute-force intersection of every pair of uv triangles); the uv agree across every
+// on every mesh of the shared set that is not broken, when the set is present), the atlas is one
+// map in [0,1]^2 with no flipped face and no two faces overlapping (the library's exact judge, and
+// on small meshes an independent brute-force intersection of every pair of uv triangles), with as
+// few charts and as high a utilization as measured once; the uv agree across every
 // edge inside a chart (each chart is one continuous map); the chart ids partition the faces;
 // every chart keeps its 3D area up to one common scale (one texel density); the stretch is within
 // its bound. Bad options and bad meshes get their status; the input mesh is not modified.
@@ -238,15 +239,43 @@ BOOST_AUTO_TEST_CASE(a_polyhedron_gets_the_same_kind_of_atlas)
   BOOST_TEST(outside == 0u);
 }
 
-BOOST_AUTO_TEST_CASE(closed_meshes_of_the_shared_set, *boost::unit_test::precondition(shared_set_present{}))
+// Every mesh of the shared set that is not in its "broken" category (MANIFEST.md): 30 meshes of
+// every topology, 562 to 269K faces. The bounds were measured once (`unwrap --atlas` gives the
+// same figures) and are written here with some room: at most a tenth more charts (at least 2
+// more), a utilization at most 0.03 below.
+struct Shared_atlas_bound
 {
-  for(const char* name : {"bunny.off", "spot.obj", "bear.off", "fertility.off", "punctured-torus.obj"}) {
-    Mesh m = read_mesh(shared_file(name));
-    BOOST_TEST_REQUIRE(!is_empty(m), name);
-    const Atlas_run run = run_atlas(m);
-    check_atlas(m, run, name);
-    BOOST_TEST_MESSAGE(name << ": " << run.result.number_of_charts << " charts, utilization "
-                            << run.result.packing.utilization << ", L2 stretch " << run.result.l2_stretch);
+  const char* name;
+  std::size_t charts;
+  double utilization;
+};
+const Shared_atlas_bound shared_atlas_bounds[] = {
+  {"cat_head.obj", 5, 0.5714}, {"blob.off", 5, 0.5635}, {"nefertiti.off", 3, 0.5794},
+  {"three_peaks.off", 10, 0.5794}, {"hemisphere.obj", 5, 0.6478}, {"mushroom.off", 10, 0.6213},
+  {"nefertiti_9k.off", 3, 0.6995}, {"maze.obj", 1, 0.5292}, {"camelhead.off", 41, 0.5835},
+  {"mannequin-devil.off", 289, 0.75}, {"face.obj", 79, 0.685}, {"head.off", 20, 0.617},
+  {"elephant-with-holes.off", 119, 0.6256}, {"mech-holes-shark.off", 10, 0.5404}, {"lion.off", 46, 0.6389},
+  {"beetle.off", 23, 0.5958}, {"stanford-bunny.obj", 62, 0.6478}, {"cow.off", 75, 0.6127},
+  {"spot.obj", 29, 0.6389}, {"bunny.off", 30, 0.6042}, {"bear.off", 32, 0.6256},
+  {"double-torus-example.off", 11, 0.5794}, {"eight.off", 19, 0.5255}, {"torus.obj", 13, 0.4867},
+  {"fertility.off", 45, 0.5754}, {"punctured-torus.obj", 14, 0.5147}, {"camel_69k.off", 105, 0.6127},
+  {"nefertiti_100k.obj", 122, 0.6389}, {"kitten.obj", 31, 0.6802}, {"igea.off", 58, 0.6389},
+};
+
+BOOST_AUTO_TEST_CASE(every_shared_mesh_that_is_not_broken, *boost::unit_test::precondition(shared_set_present{}))
+{
+  for(const Shared_atlas_bound& b : shared_atlas_bounds) {
+    Mesh m = read_mesh(shared_file(b.name));
+    BOOST_TEST_REQUIRE(!is_empty(m), b.name);
+    Atlas_run run;
+    run.chart = m.add_property_map<face_descriptor, std::size_t>("f:c", 0).first;
+    run.uv = m.add_property_map<halfedge_descriptor, Point_2>("h:uv", Point_2(0, 0)).first;
+    run.result = MP::compute_atlas<CGAL::Parallel_tag>(m, run.chart, run.uv);
+    check_atlas(m, run, b.name);
+    BOOST_TEST(run.result.number_of_charts <= std::max(b.charts + 2, b.charts + b.charts / 10), b.name);
+    BOOST_TEST(run.result.packing.utilization >= b.utilization - 0.03, b.name);
+    BOOST_TEST_MESSAGE(b.name << ": " << run.result.number_of_charts << " charts, utilization "
+                              << run.result.packing.utilization << ", L2 stretch " << run.result.l2_stretch);
   }
 }
 
