@@ -2,6 +2,7 @@
 // CGAL's readers read, every bad file gets its status and the line (or byte) where it is wrong,
 // counts that the file cannot hold are refused before anything is allocated; and the OBJ writer
 // (write_uv.h) reads back exactly and reports a failed write.
+#include "obj_lines.h"
 #include "test_utils.h"
 #include "fuzz/mesh_files.h"
 
@@ -583,24 +584,11 @@ BOOST_AUTO_TEST_CASE(repair_counts_what_it_changed_and_the_obj_keeps_the_file_or
   for(auto v : m.vertices()) put(uv, v, Point_2(m.point(v).x(), m.point(v).y()));
   const std::string obj = output_file("repaired.obj");
   BOOST_TEST_REQUIRE(MP::IO::write_obj_with_uv(obj, m, uv, r));
-  std::ifstream in(obj);
-  std::vector<std::array<double, 3>> v_lines;
-  std::vector<std::size_t> f_indices;
-  for(std::string line; std::getline(in, line);) {
-    std::istringstream ls(line);
-    std::string key;
-    ls >> key;
-    if(key == "v") {
-      std::array<double, 3> p;
-      ls >> p[0] >> p[1] >> p[2];
-      v_lines.push_back(p);
-    } else if(key == "f") {
-      for(std::string corner; ls >> corner;) f_indices.push_back(std::stoul(corner.substr(0, corner.find('/'))));
-    }
-  }
-  BOOST_TEST(v_lines == r.file_points);
-  BOOST_TEST(f_indices.size() == 6u);
-  for(const std::size_t i : f_indices) BOOST_TEST((i >= 1 && i <= 4), i);
+  const Obj_lines lines = read_obj_lines(obj);
+  BOOST_TEST((lines.v == r.file_points));
+  BOOST_TEST(lines.f_vertices.size() == 2u);
+  for(const auto& f : lines.f_vertices)
+    for(const std::size_t i : f) BOOST_TEST((i >= 1 && i <= 4), i);
   // a report of another mesh is refused, and nothing is written
   MP::IO::Mesh_repair_report other = r;
   other.file_vertex.pop_back();

@@ -6,6 +6,7 @@
 // judges the uv of an OBJ file written by the tool or by another tool; no output overwrites the
 // input or another output, a failed write leaves nothing behind, the report's status agrees
 // with the exit code, its keys are documented and --help fits 100 columns.
+#include "obj_lines.h"
 #include "png_decode.h"
 #include "test_utils.h"
 
@@ -982,28 +983,12 @@ BOOST_AUTO_TEST_CASE(atlas_of_a_broken_file_with_repair)
     BOOST_TEST(report.get<std::size_t>("input.repair.file_vertices") == expected.file_points.size(), name);
     // the OBJ: the file's points as its v lines, in order (the hourglass's glued vertex is one v
     // line again, so the OBJ is read line by line, not as a mesh), every vt in the unit square
-    std::ifstream in(obj);
-    std::vector<std::array<double, 3>> v_lines;
-    std::size_t outside = 0, f_lines = 0;
-    for(std::string line; std::getline(in, line);) {
-      std::istringstream ls(line);
-      std::string key;
-      ls >> key;
-      if(key == "v") {
-        std::array<double, 3> p;
-        ls >> p[0] >> p[1] >> p[2];
-        v_lines.push_back(p);
-      } else if(key == "vt") {
-        double u = -1, v = -1;
-        ls >> u >> v;
-        outside += !(u >= 0 && u <= 1 && v >= 0 && v <= 1);
-      } else if(key == "f") {
-        ++f_lines;
-      }
-    }
-    BOOST_TEST((v_lines == expected.file_points), name);
+    const Obj_lines lines = read_obj_lines(obj);
+    std::size_t outside = 0;
+    for(const auto& [u, v] : lines.vt) outside += !(u >= 0 && u <= 1 && v >= 0 && v <= 1);
+    BOOST_TEST((lines.v == expected.file_points), name);
     BOOST_TEST(outside == 0u, name);
-    BOOST_TEST(f_lines == repaired.number_of_faces(), name);
+    BOOST_TEST(lines.f_vertices.size() == repaired.number_of_faces(), name);
   }
   // --repair names no vertex of the file for the options that do, and does not judge an OBJ's uv
   BOOST_TEST(unwrap("-q --repair --method evaluate " + shell_arg(data_file("cow.off"))).code == 1);
