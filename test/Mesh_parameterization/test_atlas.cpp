@@ -19,6 +19,7 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -94,13 +95,14 @@ void check_atlas(Mesh& m, const Atlas_run& run, const std::string& name, double 
   }
   BOOST_TEST(empty == 0u, name);
   BOOST_TEST(counted_wrong == 0u, name);
-  // one texel density: uv area / 3D area is the same for every chart (each counterclockwise)
+  // one texel density: uv area / (3D area times importance) is the same for every chart (each
+  // counterclockwise)
   double density = -1;
   std::size_t other_density = 0, clockwise = 0;
   for(std::size_t c = 0; c < r.number_of_charts; ++c) {
     if(!(area[c] > 0)) continue;
     clockwise += uv_area[c] <= 0;
-    const double d = uv_area[c] / area[c];
+    const double d = uv_area[c] / (area[c] * r.charts[c].importance);
     if(density < 0) density = d;
     other_density += std::abs(d - density) > 1e-6 * density;
   }
@@ -186,6 +188,59 @@ BOOST_AUTO_TEST_CASE(every_segmentation_and_chart_method)
     std::size_t by_abf = 0;
     for(const auto& c : run.result.charts) by_abf += c.method == "abf++";
     BOOST_TEST(by_abf == 0u);
+  }
+}
+
+// face_importance_map: the faces of the cow above its median height count 4 times. Each chart's
+// importance is its faces' mean weighted by area (charts not split), its uv area is that times
+// its 3D area times one scale for all (check_atlas), and an importance that is not a finite
+// positive number is refused.
+BOOST_AUTO_TEST_CASE(face_importance_scales_the_texel_density_of_charts)
+{
+  Mesh m = read_mesh(data_file("cow.off"));
+  auto importance = m.add_property_map<face_descriptor, double>("f:importance", 1.).first;
+  auto height = [&](face_descriptor f) {
+    double z = 0;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) z += m.point(v).z();
+    return z / 3;
+  };
+  std::vector<double> heights;
+  for(face_descriptor f : m.faces()) heights.push_back(height(f));
+  std::nth_element(heights.begin(), heights.begin() + std::ptrdiff_t(heights.size() / 2), heights.end());
+  const double median = heights[heights.size() / 2];
+  for(face_descriptor f : m.faces()) put(importance, f, height(f) > median ? 4. : 1.);
+  const Atlas_run run = run_atlas(m, MP::parameters::face_importance_map(importance));
+  check_atlas(m, run, "cow, importance", std::numeric_limits<double>::infinity());
+  std::vector<double> weighted(run.result.number_of_charts, 0), area(run.result.number_of_charts, 0);
+  for(face_descriptor f : m.faces()) {
+    const double a = CGAL::Polygon_mesh_processing::face_area(f, m);
+    weighted[get(run.chart, f)] += a * get(importance, f);
+    area[get(run.chart, f)] += a;
+  }
+  std::size_t wrong = 0, unsplit = 0, both = 0;
+  for(std::size_t c = 0; c < run.result.number_of_charts; ++c) {
+    const MP::Atlas_chart& chart = run.result.charts[c];
+    BOOST_TEST((chart.importance >= 1 && chart.importance <= 4), c);
+    both += chart.importance > 1 + 1e-9 && chart.importance < 4 - 1e-9;
+    if(chart.splits > 0) continue;
+    ++unsplit;
+    wrong += std::abs(chart.importance - weighted[c] / area[c]) > 1e-9 * chart.importance;
+  }
+  BOOST_TEST(unsplit > 0u);
+  BOOST_TEST(wrong == 0u);
+  BOOST_TEST_MESSAGE("cow with importance: " << run.result.number_of_charts << " charts, " << both
+                                             << " with faces of both importances");
+  // the same atlas without the map has every importance 1
+  Mesh plain = read_mesh(data_file("cow.off"));
+  const Atlas_run unweighted = run_atlas(plain);
+  std::size_t not_one = 0;
+  for(const auto& chart : unweighted.result.charts) not_one += chart.importance != 1;
+  BOOST_TEST(not_one == 0u);
+
+  for(const double bad : {0., -1., std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    put(importance, *m.faces().begin(), bad);
+    const Atlas_run refused = run_atlas(m, MP::parameters::face_importance_map(importance));
+    BOOST_TEST(refused.result.status() == MP::Status::Invalid_option, refused.result.message());
   }
 }
 

@@ -61,6 +61,9 @@ struct Atlas_chart
   std::size_t segmentation_chart = 0;
   /// how many times that chart was split to reach this one (0: the segmentation's chart itself)
   std::size_t splits = 0;
+  /// the chart's importance (named parameter `face_importance_map` of `compute_atlas()`): its uv
+  /// area is this times its 3D area, before the packing's one scale; 1 without the parameter
+  double importance = 1;
 };
 
 /// \ingroup PkgMeshParameterizationAtlas
@@ -105,7 +108,8 @@ public:
   /// number of charts whose \f$L^2\f$ stretch is above `maximum_chart_stretch` (too small to be
   /// split further)
   std::size_t charts_above_stretch_bound = 0;
-  /// Sander's \f$L^2\f$ stretch of the whole atlas, at its one texel density
+  /// Sander's \f$L^2\f$ stretch of the whole atlas, at its one texel density (with charts of
+  /// different importance, it also measures how their densities differ)
   double l2_stretch = 0;
   /// 3D length of the seams: the edges whose two faces are in different charts
   double seam_length = 0;

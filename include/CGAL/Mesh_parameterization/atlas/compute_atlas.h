@@ -120,7 +120,7 @@ std::vector<Finished_chart> map_all_pieces(std::vector<Chart_piece> pending, Cha
       result.charts_above_stretch_bound += out.above_bound ? 1 : 0;
       Finished_chart chart;
       chart.figures = out.figures;
-      to_texel_density(pending[i], out.uv, out.figures.area, chart);
+      to_texel_density(pending[i], out.uv, out.figures.area * pending[i].importance, chart);
       finished.push_back(std::move(chart));
     }
     pending = std::move(next);
@@ -156,7 +156,10 @@ std::vector<Finished_chart> map_all_pieces(std::vector<Chart_piece> pending, Cha
 ///    above `maximum_chart_stretch` is split the same way while it has at least 64 faces, at
 ///    most six times in a row. Under `CGAL::Parallel_tag`, the charts are mapped concurrently
 ///    (TBB); the result does not depend on the scheduling.
-/// 4. Every chart is scaled so that its uv area is its 3D area: one texel density for all.
+/// 4. Every chart is scaled so that its uv area is its 3D area: one texel density for all; with
+///    `face_importance_map`, its 3D area times its importance, the mean importance of the faces
+///    of its segmentation chart weighted by their 3D areas (a chart split in step 3 keeps the
+///    importance of the chart it comes from).
 /// 5. `pack_charts()` places the charts into \f$[0,1]^2\f$ with a gutter between them, by the
 ///    options `packing_strategy`, `atlas_resolution`, `gutter`, `allow_rotations` and
 ///    `square_atlas`.
@@ -191,6 +194,13 @@ std::vector<Finished_chart> map_all_pieces(std::vector<Chart_piece> pending, Cha
 ///       `std::numeric_limits<double>::infinity()` splits only charts whose map is not bijective}
 ///     \cgalParamDefault{1.1}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{face_importance_map}
+///     \cgalParamDescription{a readable face property map of `tm` whose values convert to
+///       `double`, each finite and positive: how much texture a face deserves per unit of area.
+///       The texel density of a chart is the square root of its importance times the others':
+///       an importance of 4 gives a chart twice the texels along each direction}
+///     \cgalParamDefault{1 for every face}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{packing_strategy} \cgalParamDescription{see `pack_charts()`} \cgalParamNEnd
 ///   \cgalParamNBegin{atlas_resolution} \cgalParamDescription{see `pack_charts()`} \cgalParamNEnd
 ///   \cgalParamNBegin{gutter} \cgalParamDescription{see `pack_charts()`} \cgalParamNEnd
@@ -205,7 +215,8 @@ std::vector<Finished_chart> map_all_pieces(std::vector<Chart_piece> pending, Cha
 /// \cgalNamedParamsEnd
 /// \return an `Atlas_result`. On failure of the input checks or of the segmentation
 ///   (`segment_into_charts()`'s statuses), nothing is written; `Status::Invalid_option` for a
-///   bad `maximum_chart_stretch` or a packing option `pack_charts()` refuses (checked first); when the packing fails (`pack_charts()`'s statuses) the charts
+///   bad `maximum_chart_stretch`, an importance that is not finite and positive, or a packing
+///   option `pack_charts()` refuses (checked first); when the packing fails (`pack_charts()`'s statuses) the charts
 ///   and each chart's uv in its own frame are written.
 template <typename ConcurrencyTag = CGAL::Sequential_tag, Triangle_face_graph TriangleMesh,
           Face_chart_map<TriangleMesh> FaceChartMap, typename CornerUvMap,
@@ -236,6 +247,18 @@ Atlas_result compute_atlas(const TriangleMesh& tm, FaceChartMap face_chart_map, 
 
   if(const Outcome checked = internal::check_packing_options(np); !checked)
     return refuse(checked.status(), checked.message());
+  // the importance of every face, checked before any work
+  if constexpr(internal::has_parameter<NamedParameters, internal_np::face_importance_map_t>()) {
+    const auto importance = get_parameter(np, internal_np::face_importance_map);
+    std::size_t ordinal = 0;
+    for(auto f : faces(tm)) {
+      const double w = double(get(importance, f));
+      if(!std::isfinite(w) || !(w > 0))
+        return refuse(Status::Invalid_option, "face_importance_map: the importance of face " + std::to_string(ordinal) +
+                                                " is " + std::to_string(w) + ", not a finite positive number");
+      ++ordinal;
+    }
+  }
 
   // 1. the segmentation
   auto segment = internal::face_map<std::size_t>(tm, 0);
@@ -263,6 +286,29 @@ Atlas_result compute_atlas(const TriangleMesh& tm, FaceChartMap face_chart_map, 
        [&](halfedge_descriptor h) { return get(corner_index, h); }, pieces))
     return refuse(Status::Non_manifold_vertex, "a chart could not be copied into a mesh of its own: the mesh is not manifold");
   for(std::size_t c = 0; c < pieces.size(); ++c) pieces[c].segmentation_chart = c;
+  if constexpr(internal::has_parameter<NamedParameters, internal_np::face_importance_map_t>()) {
+    // each segmentation chart's importance: its faces', weighted by their 3D areas (by count
+    // where every face of the chart has zero area)
+    const auto importance = get_parameter(np, internal_np::face_importance_map);
+    std::vector<double> weighted(pieces.size(), 0), area(pieces.size(), 0), sum(pieces.size(), 0);
+    std::vector<std::size_t> count(pieces.size(), 0);
+    for(auto f : faces(tm)) {
+      const std::size_t c = get(segment, f);
+      if(c >= pieces.size()) continue;
+      const halfedge_descriptor h = halfedge(f, tm);
+      const auto p = internal::to_array(get(vpm, source(h, tm))), q = internal::to_array(get(vpm, target(h, tm))),
+                 r = internal::to_array(get(vpm, target(next(h, tm), tm)));
+      const double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, v[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+      const double a = std::hypot(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]) / 2;
+      const double w = double(get(importance, f));
+      weighted[c] += a * w;
+      area[c] += a;
+      sum[c] += w;
+      ++count[c];
+    }
+    for(std::size_t c = 0; c < pieces.size(); ++c)
+      pieces[c].importance = area[c] > 0 ? weighted[c] / area[c] : count[c] > 0 ? sum[c] / double(count[c]) : 1.;
+  }
   std::vector<internal::Finished_chart> finished =
     internal::map_all_pieces<ConcurrencyTag>(std::move(pieces), method, rules, result);
 

@@ -38,6 +38,8 @@ struct Chart_piece
   // the chart of the segmentation it comes from, and how many splits led to it
   std::size_t segmentation_chart = 0;
   std::size_t splits = 0;
+  // the texel density of its chart relative to the others' (face_importance_map of compute_atlas())
+  double importance = 1;
 };
 
 // Copies the faces of `g` into one piece per label (0..n-1; a face whose label is n or more is

@@ -60,7 +60,11 @@ inline bool split_piece(Chart_piece& piece, Piece_outcome& out)
     copied = copy_into_pieces(
       m, m.points(), s.number_of_charts, [&](Piece_mesh::Face_index f) { return label[f]; },
       [&](Piece_mesh::Halfedge_index h) { return piece.corner[std::size_t(h)]; }, out.parts);
-    for(Chart_piece& part : out.parts) part.segmentation_chart = piece.segmentation_chart, part.splits = piece.splits + 1;
+    for(Chart_piece& part : out.parts) {
+      part.segmentation_chart = piece.segmentation_chart;
+      part.splits = piece.splits + 1;
+      part.importance = piece.importance;
+    }
   }
   m.remove_property_map(label);
   if(!copied) out.parts.clear();
@@ -108,6 +112,7 @@ inline Piece_outcome map_chart_piece(Chart_piece& piece, Chart_method method, co
   out.figures.bijective = bijective;
   out.figures.segmentation_chart = piece.segmentation_chart;
   out.figures.splits = piece.splits;
+  out.figures.importance = piece.importance;
   out.above_bound = !(out.figures.l2_stretch <= rules.maximum_stretch);
   if(bijective && out.above_bound && faces >= rules.minimum_faces_for_stretch &&
      piece.splits < rules.maximum_stretch_splits && split_piece(piece, out)) {
