@@ -220,7 +220,7 @@ BOOST_AUTO_TEST_CASE(face_importance_scales_the_texel_density_of_charts)
   std::size_t wrong = 0, unsplit = 0, both = 0;
   for(std::size_t c = 0; c < run.result.number_of_charts; ++c) {
     const MP::Atlas_chart& chart = run.result.charts[c];
-    BOOST_TEST((chart.importance >= 1 && chart.importance <= 4), c);
+    BOOST_TEST((chart.importance >= 1 - 1e-12 && chart.importance <= 4 + 1e-12), c); // a mean, rounded
     both += chart.importance > 1 + 1e-9 && chart.importance < 4 - 1e-9;
     if(chart.splits > 0) continue;
     ++unsplit;
