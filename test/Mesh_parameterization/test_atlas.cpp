@@ -10,6 +10,7 @@
 #include "brute_force_overlaps.h"
 #include "test_utils.h"
 
+#include <CGAL/Mesh_parameterization/IO/read_and_repair_mesh.h>
 #include <CGAL/Mesh_parameterization/atlas.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -331,6 +332,24 @@ BOOST_AUTO_TEST_CASE(every_shared_mesh_that_is_not_broken, *boost::unit_test::pr
     BOOST_TEST(run.result.packing.utilization >= b.utilization - 0.03, b.name);
     BOOST_TEST_MESSAGE(b.name << ": " << run.result.number_of_charts << " charts, utilization "
                               << run.result.packing.utilization << ", L2 stretch " << run.result.l2_stretch);
+  }
+}
+
+// The broken meshes of the shared set that have triangles, read by IO::read_and_repair_mesh()
+// (what unwrap --repair does): each gets a valid atlas, non-manifold and unoriented ones too.
+// (zero_area_face.obj, one triangle of no area, also does, but has no L2 stretch to check.)
+BOOST_AUTO_TEST_CASE(broken_shared_meshes_repaired, *boost::unit_test::precondition(shared_set_present{}))
+{
+  for(const char* name : {"degtri_sliding.off", "cubes.off", "hourglass_ico.obj",
+                          "triple_vierbein.obj", "moebius.off", "blobby-shuffled.off", "cow_common3d.obj",
+                          "inverted_triangles.obj"}) {
+    Mesh m;
+    MP::IO::Mesh_repair_report report;
+    const MP::Outcome read = MP::IO::read_and_repair_mesh(shared_file(name), m, report);
+    BOOST_TEST_REQUIRE(bool(read), name << ": " << read.message());
+    const Atlas_run run = run_atlas(m);
+    check_atlas(m, run, name, std::numeric_limits<double>::infinity());
+    BOOST_TEST_MESSAGE(name << " (" << report.summary() << "): " << run.result.number_of_charts << " charts");
   }
 }
 
