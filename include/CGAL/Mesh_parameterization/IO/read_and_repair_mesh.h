@@ -119,7 +119,6 @@ Outcome read_and_repair_mesh(const std::string& filename, PolygonMesh& mesh, Mes
 
     soup.points.reserve(points.size());
     for(const Point& p : points) soup.points.push_back({p.x(), p.y(), p.z()});
-    soup.face_where.clear();
     for(std::size_t f = 0; f < polygons.size(); ++f) {
       soup.corners.insert(soup.corners.end(), polygons[f].begin(), polygons[f].end());
       soup.end_face(f + 1);

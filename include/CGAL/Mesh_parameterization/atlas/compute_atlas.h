@@ -18,6 +18,7 @@
 #include <CGAL/Mesh_parameterization/packing/pack_charts.h>
 #include <CGAL/Mesh_parameterization/parameters.h>
 #include <CGAL/Mesh_parameterization/segmentation/face_chart_map.h>
+#include <CGAL/Mesh_parameterization/segmentation/internal/face_area_vector.h>
 #include <CGAL/Mesh_parameterization/segmentation/segment_into_charts.h>
 #include <CGAL/Mesh_parameterization/validity/uv_validity.h>
 
@@ -287,27 +288,18 @@ Atlas_result compute_atlas(const TriangleMesh& tm, FaceChartMap face_chart_map, 
     return refuse(Status::Non_manifold_vertex, "a chart could not be copied into a mesh of its own: the mesh is not manifold");
   for(std::size_t c = 0; c < pieces.size(); ++c) pieces[c].segmentation_chart = c;
   if constexpr(internal::has_parameter<NamedParameters, internal_np::face_importance_map_t>()) {
-    // each segmentation chart's importance: its faces', weighted by their 3D areas (by count
-    // where every face of the chart has zero area)
+    // each segmentation chart's importance: its faces', weighted by their 3D areas (1 for a chart
+    // of no area, which to_texel_density() leaves unscaled anyway)
     const auto importance = get_parameter(np, internal_np::face_importance_map);
-    std::vector<double> weighted(pieces.size(), 0), area(pieces.size(), 0), sum(pieces.size(), 0);
-    std::vector<std::size_t> count(pieces.size(), 0);
+    std::vector<double> weighted(pieces.size(), 0), area(pieces.size(), 0);
     for(auto f : faces(tm)) {
       const std::size_t c = get(segment, f);
       if(c >= pieces.size()) continue;
-      const halfedge_descriptor h = halfedge(f, tm);
-      const auto p = internal::to_array(get(vpm, source(h, tm))), q = internal::to_array(get(vpm, target(h, tm))),
-                 r = internal::to_array(get(vpm, target(next(h, tm), tm)));
-      const double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, v[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
-      const double a = std::hypot(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]) / 2;
-      const double w = double(get(importance, f));
-      weighted[c] += a * w;
+      const double a = internal::norm(internal::face_area_vector(tm, vpm, f));
+      weighted[c] += a * double(get(importance, f));
       area[c] += a;
-      sum[c] += w;
-      ++count[c];
     }
-    for(std::size_t c = 0; c < pieces.size(); ++c)
-      pieces[c].importance = area[c] > 0 ? weighted[c] / area[c] : count[c] > 0 ? sum[c] / double(count[c]) : 1.;
+    for(std::size_t c = 0; c < pieces.size(); ++c) pieces[c].importance = area[c] > 0 ? weighted[c] / area[c] : 1.;
   }
   std::vector<internal::Finished_chart> finished =
     internal::map_all_pieces<ConcurrencyTag>(std::move(pieces), method, rules, result);
