@@ -245,6 +245,58 @@ BOOST_AUTO_TEST_CASE(face_importance_scales_the_texel_density_of_charts)
   }
 }
 
+// Merging: each merge replaces two charts by one, the merged charts are disks mapped by LSCM
+// under the stretch bound, and the seams get shorter.
+BOOST_AUTO_TEST_CASE(merging_neighbouring_charts_leaves_fewer_charts_and_shorter_seams)
+{
+  Mesh m = read_mesh(data_file("cow.off"));
+  const Atlas_run apart = run_atlas(m, MP::parameters::merge_charts(false));
+  check_atlas(m, apart, "cow, no merges");
+  BOOST_TEST(apart.result.merges == 0u);
+  Mesh m2 = read_mesh(data_file("cow.off"));
+  const Atlas_run merged = run_atlas(m2);
+  check_atlas(m2, merged, "cow, merged");
+  const MP::Atlas_result& r = merged.result;
+  BOOST_TEST(r.merges > 0u);
+  BOOST_TEST(r.number_of_charts + r.merges == apart.result.number_of_charts);
+  BOOST_TEST(r.seam_length < apart.result.seam_length);
+  std::size_t merges = 0, not_lscm = 0, above = 0;
+  for(const MP::Atlas_chart& c : r.charts) {
+    merges += c.merges;
+    if(c.merges == 0) continue;
+    not_lscm += c.method != "lscm";
+    above += !(c.l2_stretch <= 1.1);
+  }
+  BOOST_TEST(merges == r.merges);
+  BOOST_TEST(not_lscm == 0u);
+  BOOST_TEST(above == 0u);
+  // every chart is a disk: V - E + F = 1 over its faces (it is edge-connected, and check_atlas
+  // found its map continuous and bijective)
+  std::vector<long> chi(r.number_of_charts, 0);
+  for(face_descriptor f : m2.faces()) ++chi[get(merged.chart, f)];
+  for(auto e : m2.edges()) {
+    std::vector<std::size_t> sides;
+    for(halfedge_descriptor h : {m2.halfedge(e), m2.opposite(m2.halfedge(e))})
+      if(!m2.is_border(h)) sides.push_back(get(merged.chart, m2.face(h)));
+    std::sort(sides.begin(), sides.end());
+    sides.erase(std::unique(sides.begin(), sides.end()), sides.end());
+    for(std::size_t c : sides) --chi[c];
+  }
+  for(auto v : m2.vertices()) {
+    std::vector<std::size_t> around;
+    for(face_descriptor f : CGAL::faces_around_target(m2.halfedge(v), m2))
+      if(f != Mesh::null_face()) around.push_back(get(merged.chart, f));
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
+    for(std::size_t c : around) ++chi[c];
+  }
+  std::size_t not_disk = 0;
+  for(long x : chi) not_disk += x != 1;
+  BOOST_TEST(not_disk == 0u);
+  BOOST_TEST_MESSAGE("cow: " << apart.result.number_of_charts << " charts apart, " << r.number_of_charts
+                             << " merged; seams " << apart.result.seam_length << " and " << r.seam_length);
+}
+
 BOOST_AUTO_TEST_CASE(a_lower_stretch_bound_splits_more)
 {
   Mesh m = read_mesh(data_file("cow.off"));
@@ -306,16 +358,16 @@ struct Shared_atlas_bound
   double utilization;
 };
 const Shared_atlas_bound shared_atlas_bounds[] = {
-  {"cat_head.obj", 5, 0.5714}, {"blob.off", 5, 0.5635}, {"nefertiti.off", 3, 0.5794},
-  {"three_peaks.off", 10, 0.5794}, {"hemisphere.obj", 5, 0.6478}, {"mushroom.off", 10, 0.6213},
-  {"nefertiti_9k.off", 3, 0.6995}, {"maze.obj", 1, 0.5292}, {"camelhead.off", 41, 0.5835},
-  {"mannequin-devil.off", 289, 0.75}, {"face.obj", 79, 0.685}, {"head.off", 20, 0.617},
-  {"elephant-with-holes.off", 119, 0.6256}, {"mech-holes-shark.off", 10, 0.5404}, {"lion.off", 46, 0.6389},
-  {"beetle.off", 23, 0.5958}, {"stanford-bunny.obj", 62, 0.6478}, {"cow.off", 75, 0.6127},
-  {"spot.obj", 29, 0.6389}, {"bunny.off", 30, 0.6042}, {"bear.off", 32, 0.6256},
-  {"double-torus-example.off", 11, 0.5794}, {"eight.off", 19, 0.5255}, {"torus.obj", 13, 0.4867},
-  {"fertility.off", 45, 0.5754}, {"punctured-torus.obj", 14, 0.5147}, {"camel_69k.off", 105, 0.6127},
-  {"nefertiti_100k.obj", 122, 0.6389}, {"kitten.obj", 31, 0.6802}, {"igea.off", 58, 0.6389},
+  {"cat_head.obj", 3, 0.5442}, {"blob.off", 3, 0.5635}, {"nefertiti.off", 1, 0.7243},
+  {"three_peaks.off", 7, 0.5367}, {"hemisphere.obj", 5, 0.6478}, {"mushroom.off", 8, 0.5958},
+  {"nefertiti_9k.off", 1, 0.7345}, {"maze.obj", 1, 0.5292}, {"camelhead.off", 32, 0.6662},
+  {"mannequin-devil.off", 218, 0.7699}, {"face.obj", 58, 0.7093}, {"head.off", 15, 0.6708},
+  {"elephant-with-holes.off", 104, 0.6170}, {"mech-holes-shark.off", 8, 0.5219}, {"lion.off", 35, 0.6170},
+  {"beetle.off", 21, 0.5635}, {"stanford-bunny.obj", 47, 0.6662}, {"cow.off", 55, 0.6662},
+  {"spot.obj", 23, 0.6300}, {"bunny.off", 18, 0.6569}, {"bear.off", 23, 0.6615},
+  {"double-torus-example.off", 10, 0.5596}, {"eight.off", 10, 0.5480}, {"torus.obj", 8, 0.5674},
+  {"fertility.off", 32, 0.5480}, {"punctured-torus.obj", 8, 0.5557}, {"camel_69k.off", 81, 0.6170},
+  {"nefertiti_100k.obj", 84, 0.7093}, {"kitten.obj", 20, 0.6478}, {"igea.off", 42, 0.6478},
 };
 
 BOOST_AUTO_TEST_CASE(every_shared_mesh_that_is_not_broken, *boost::unit_test::precondition(shared_set_present{}))

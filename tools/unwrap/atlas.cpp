@@ -39,7 +39,8 @@ MP::Atlas_result unwrap_atlas(const Command_line& cl, Judged_map& run, const Pro
                      .add("method", c.method)
                      .add("bijective", c.bijective)
                      .add("segmentation_chart", c.segmentation_chart)
-                     .add("splits", c.splits));
+                     .add("splits", c.splits)
+                     .add("merges", c.merges));
   run.atlas = Json::object()
                 .add("strategy", std::string(MP::to_string(strategy)))
                 .add("chart_method", cl.method)
@@ -47,6 +48,7 @@ MP::Atlas_result unwrap_atlas(const Command_line& cl, Judged_map& run, const Pro
                 .add("number_of_charts", r.number_of_charts)
                 .add("splits_for_validity", r.splits_for_validity)
                 .add("splits_for_stretch", r.splits_for_stretch)
+                .add("merges", r.merges)
                 .add("fallback_charts", r.fallback_charts)
                 .add("repaired_charts", r.repaired_charts)
                 .add("invalid_charts", r.invalid_charts)

@@ -131,7 +131,9 @@
 ///   normals of two faces, in radians, from which their edge is sharp; default π/4)
 /// - the options of `compute_atlas()`: `chart_method` (a `Chart_method`, how each chart is mapped;
 ///   default `Chart_method::abf_plus_plus`) and `maximum_chart_stretch` (the \f$L^2\f$ stretch
-///   above which a chart is split, at least 1; default 1.1); `compute_atlas()` reads the options
+///   above which a chart is split, at least 1; default 1.1), `merge_charts` (a `bool`: whether
+///   neighbouring charts are merged while the merged chart's map is bijective and under that
+///   bound; default `true`) and `face_importance_map`; `compute_atlas()` reads the options
 ///   of `segment_into_charts()` (its default strategy is `Segmentation_strategy::d_charts`) and
 ///   of `pack_charts()` too
 /// - the options of `spherical_map()`: `sphere_method` (a `Sphere_method`; default

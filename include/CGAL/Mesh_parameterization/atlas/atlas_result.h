@@ -57,10 +57,15 @@ struct Atlas_chart
   std::string method;
   /// `true` if the exact judge found the chart's own map bijective
   bool bijective = false;
-  /// the chart of the segmentation it comes from (`Atlas_result::segmentation`)
+  /// the chart of the segmentation it comes from (`Atlas_result::segmentation`); for a merged
+  /// chart, that of its larger part at each merge
   std::size_t segmentation_chart = 0;
-  /// how many times that chart was split to reach this one (0: the segmentation's chart itself)
+  /// how many times that chart was split to reach this one (0: the segmentation's chart itself);
+  /// for a merged chart, the most of its parts
   std::size_t splits = 0;
+  /// how many merges of two charts made this one (0: not merged; named parameter
+  /// `merge_charts` of `compute_atlas()`)
+  std::size_t merges = 0;
   /// the chart's importance (named parameter `face_importance_map` of `compute_atlas()`): its uv
   /// area is this times its 3D area, before the packing's one scale; 1 without the parameter
   double importance = 1;
@@ -99,6 +104,8 @@ public:
   /// number of splits of a chart whose map was bijective but stretched above
   /// `maximum_chart_stretch`
   std::size_t splits_for_stretch = 0;
+  /// number of merges of two neighbouring charts into one
+  std::size_t merges = 0;
   /// number of charts mapped by `lscm()` because the map of `abf_plus_plus()` was not bijective
   std::size_t fallback_charts = 0;
   /// number of charts whose map was relaxed into a bijective one (`repair_flips`)

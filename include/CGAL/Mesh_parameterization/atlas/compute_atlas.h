@@ -11,6 +11,7 @@
 #include <CGAL/Mesh_parameterization/atlas/atlas_result.h>
 #include <CGAL/Mesh_parameterization/atlas/internal/chart_pieces.h>
 #include <CGAL/Mesh_parameterization/atlas/internal/map_chart_piece.h>
+#include <CGAL/Mesh_parameterization/atlas/internal/merge_charts.h>
 #include <CGAL/Mesh_parameterization/concepts.h>
 #include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
 #include <CGAL/Mesh_parameterization/internal/parallel_chunks.h>
@@ -41,20 +42,21 @@ namespace CGAL {
 namespace Mesh_parameterization {
 namespace internal {
 
-// a chart that is done: its corners' uv (input corner index, uv) and its figures
+// a chart placed in the atlas: its corners' uv (input corner index, uv) and its figures
 struct Finished_chart
 {
   std::vector<std::pair<std::size_t, Piece_kernel::Point_2>> corners;
   Atlas_chart figures;
 };
 
-// Scales a finished chart so that its uv area is its 3D area (one texel density for all
-// charts), mirrored if its map came out clockwise: the methods orient the faces of one chart
-// alike, not those of different charts.
-inline void to_texel_density(const Chart_piece& piece, const std::vector<Piece_kernel::Point_2>& uv, double area,
-                             Finished_chart& chart)
+// Scales a mapped chart so that its uv area is its 3D area times its importance (one texel
+// density for all charts), mirrored if its map came out clockwise: the methods orient the faces
+// of one chart alike, not those of different charts.
+inline Finished_chart to_texel_density(const Mapped_chart& mapped)
 {
-  const Piece_mesh& m = piece.mesh;
+  const Piece_mesh& m = mapped.piece.mesh;
+  const std::vector<Piece_kernel::Point_2>& uv = mapped.uv;
+  const double area = mapped.figures.area * mapped.piece.importance;
   double signed_area = 0;
   for(auto f : m.faces()) {
     const auto h = m.halfedge(f);
@@ -65,12 +67,16 @@ inline void to_texel_density(const Chart_piece& piece, const std::vector<Piece_k
   double s = 1;
   if(std::isfinite(signed_area) && signed_area != 0 && area > 0) s = std::sqrt(area / std::abs(signed_area));
   const double sx = signed_area < 0 ? -s : s;
+  Finished_chart chart;
+  chart.figures = mapped.figures;
+  chart.figures.merges = mapped.merges;
   for(auto h : m.halfedges()) {
-    const std::size_t c = piece.corner[std::size_t(h)];
+    const std::size_t c = mapped.piece.corner[std::size_t(h)];
     if(c == no_corner) continue;
     const auto& p = uv[std::size_t(m.target(h))];
     chart.corners.emplace_back(c, Piece_kernel::Point_2(sx * p.x(), s * p.y()));
   }
+  return chart;
 }
 
 template <typename ConcurrencyTag, typename F>
@@ -89,12 +95,12 @@ void for_each_index(std::size_t n, const F& f)
 }
 
 // Maps the pieces, splitting those the rules say, round after round until every piece is a
-// finished chart. The order of the finished charts depends on the input only.
+// mapped chart. The order of the mapped charts depends on the input only.
 template <typename ConcurrencyTag>
-std::vector<Finished_chart> map_all_pieces(std::vector<Chart_piece> pending, Chart_method method,
-                                           const Chart_split_rules& rules, Atlas_result& result)
+std::vector<Mapped_chart> map_all_pieces(std::vector<Chart_piece> pending, Chart_method method,
+                                         const Chart_split_rules& rules, Atlas_result& result)
 {
-  std::vector<Finished_chart> finished;
+  std::vector<Mapped_chart> mapped;
   while(!pending.empty()) {
     std::vector<Piece_outcome> outs(pending.size());
     // the largest first, so that the last task to finish is a small one
@@ -115,22 +121,22 @@ std::vector<Finished_chart> map_all_pieces(std::vector<Chart_piece> pending, Cha
         for(Chart_piece& part : out.parts) next.push_back(std::move(part));
         continue;
       }
-      result.fallback_charts += out.fallback ? 1 : 0;
-      result.repaired_charts += out.repaired ? 1 : 0;
-      result.invalid_charts += out.figures.bijective ? 0 : 1;
-      result.charts_above_stretch_bound += out.above_bound ? 1 : 0;
-      Finished_chart chart;
-      chart.figures = out.figures;
-      to_texel_density(pending[i], out.uv, out.figures.area * pending[i].importance, chart);
-      finished.push_back(std::move(chart));
+      Mapped_chart chart;
+      chart.piece = std::move(pending[i]);
+      chart.uv = std::move(out.uv);
+      chart.figures = std::move(out.figures);
+      chart.fallback = out.fallback;
+      chart.repaired = out.repaired;
+      chart.above_bound = out.above_bound;
+      mapped.push_back(std::move(chart));
     }
     pending = std::move(next);
   }
-  // charts of the same segmentation chart together, in the order they were finished
-  std::stable_sort(finished.begin(), finished.end(), [](const Finished_chart& a, const Finished_chart& b) {
+  // charts of the same segmentation chart together, in the order they were mapped
+  std::stable_sort(mapped.begin(), mapped.end(), [](const Mapped_chart& a, const Mapped_chart& b) {
     return a.figures.segmentation_chart < b.figures.segmentation_chart;
   });
-  return finished;
+  return mapped;
 }
 
 } // namespace internal
@@ -157,17 +163,23 @@ std::vector<Finished_chart> map_all_pieces(std::vector<Chart_piece> pending, Cha
 ///    above `maximum_chart_stretch` is split the same way while it has at least 64 faces, at
 ///    most six times in a row. Under `CGAL::Parallel_tag`, the charts are mapped concurrently
 ///    (TBB); the result does not depend on the scheduling.
-/// 4. Every chart is scaled so that its uv area is its 3D area: one texel density for all; with
+/// 4. With `merge_charts` (the default), neighbouring charts are merged two at a time, the pairs
+///    that remove most of the shorter chart's border first, when the union is a topological disk
+///    whose `lscm()` map is bijective, has an \f$L^2\f$ stretch of at most
+///    `maximum_chart_stretch`, and whose minimum-area bounding box (at one texel density) is at
+///    most 95% of the two charts' boxes together. A merged chart keeps that LSCM map. Charts of
+///    different importance are not merged.
+/// 5. Every chart is scaled so that its uv area is its 3D area: one texel density for all; with
 ///    `face_importance_map`, its 3D area times its importance, the mean importance of the faces
 ///    of its segmentation chart weighted by their 3D areas (a chart split in step 3 keeps the
 ///    importance of the chart it comes from).
-/// 5. `pack_charts()` places the charts into \f$[0,1]^2\f$ with a gutter between them, by the
+/// 6. `pack_charts()` places the charts into \f$[0,1]^2\f$ with a gutter between them, by the
 ///    options `packing_strategy`, `atlas_resolution`, `gutter`, `allow_rotations` and
 ///    `square_atlas`.
-/// 6. The exact judge checks the whole atlas, charts against each other included.
+/// 7. The exact judge checks the whole atlas, charts against each other included.
 ///
 /// `Atlas_result` gives the charts with their figures (faces, area, stretch, the method that
-/// mapped them, splits), the packing's utilization, the \f$L^2\f$ stretch of the whole atlas,
+/// mapped them, splits, merges), the packing's utilization, the \f$L^2\f$ stretch of the whole atlas,
 /// the seam length, and the judge's counts.
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or `CGAL::Parallel_tag`
@@ -192,8 +204,14 @@ std::vector<Finished_chart> map_all_pieces(std::vector<Chart_piece> pending, Cha
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{maximum_chart_stretch}
 ///     \cgalParamDescription{the \f$L^2\f$ stretch above which a chart is split, at least 1;
-///       `std::numeric_limits<double>::infinity()` splits only charts whose map is not bijective}
+///       `std::numeric_limits<double>::infinity()` splits only charts whose map is not bijective,
+///       and merges none}
 ///     \cgalParamDefault{1.1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{merge_charts}
+///     \cgalParamDescription{a `bool`: whether neighbouring charts are merged (step 4); with an
+///       infinite `maximum_chart_stretch`, none is}
+///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{face_importance_map}
 ///     \cgalParamDescription{a readable face property map of `tm` whose values convert to
@@ -242,6 +260,7 @@ Atlas_result compute_atlas(const TriangleMesh& tm, FaceChartMap face_chart_map, 
   const Chart_method method = choose_parameter(get_parameter(np, internal_np::chart_method), Chart_method::abf_plus_plus);
   internal::Chart_split_rules rules;
   rules.maximum_stretch = double(choose_parameter(get_parameter(np, internal_np::maximum_chart_stretch), 1.1));
+  const bool merge = choose_parameter(get_parameter(np, internal_np::merge_charts), true);
   if(!(rules.maximum_stretch >= 1))
     return refuse(Status::Invalid_option,
                   "maximum_chart_stretch must be at least 1 (the L2 stretch of an isometry) or infinite");
@@ -272,7 +291,7 @@ Atlas_result compute_atlas(const TriangleMesh& tm, FaceChartMap face_chart_map, 
     return refuse(result.segmentation.status(), "segmentation: " + result.segmentation.message());
   timer.lap("segmentation");
 
-  // 2-4. the charts, each mapped in a mesh of its own
+  // 2-5. the charts, each mapped in a mesh of its own, merged, scaled
   std::vector<halfedge_descriptor> corners;
   corners.reserve(3 * std::size_t(num_faces(tm)));
   auto corner_index = get(CGAL::dynamic_halfedge_property_t<std::size_t>(), tm);
@@ -301,8 +320,34 @@ Atlas_result compute_atlas(const TriangleMesh& tm, FaceChartMap face_chart_map, 
     }
     for(std::size_t c = 0; c < pieces.size(); ++c) pieces[c].importance = area[c] > 0 ? weighted[c] / area[c] : 1.;
   }
-  std::vector<internal::Finished_chart> finished =
+  std::vector<internal::Mapped_chart> mapped =
     internal::map_all_pieces<ConcurrencyTag>(std::move(pieces), method, rules, result);
+  if(merge) {
+    // each corner's vertex and the corner across its edge, for gluing charts back together
+    internal::Corner_links links;
+    auto ordinal = internal::vertex_map<std::size_t>(tm, 0);
+    std::size_t next_vertex = 0;
+    for(auto v : vertices(tm)) put(ordinal, v, next_vertex++);
+    links.vertex.resize(corners.size());
+    links.opposite.resize(corners.size(), internal::no_corner);
+    for(std::size_t c = 0; c < corners.size(); ++c) {
+      links.vertex[c] = get(ordinal, target(corners[c], tm));
+      const halfedge_descriptor o = opposite(corners[c], tm);
+      if(!is_border(o, tm)) links.opposite[c] = get(corner_index, o);
+    }
+    result.merges = internal::merge_charts(mapped, links, rules.maximum_stretch,
+                                           [](std::size_t n, const auto& f) { internal::for_each_index<ConcurrencyTag>(n, f); });
+  }
+  std::vector<internal::Finished_chart> finished;
+  finished.reserve(mapped.size());
+  for(internal::Mapped_chart& chart : mapped) {
+    result.fallback_charts += chart.fallback ? 1 : 0;
+    result.repaired_charts += chart.repaired ? 1 : 0;
+    result.invalid_charts += chart.figures.bijective ? 0 : 1;
+    result.charts_above_stretch_bound += chart.above_bound ? 1 : 0;
+    finished.push_back(internal::to_texel_density(chart));
+    chart = internal::Mapped_chart(); // its piece is no longer needed
+  }
 
   result.number_of_charts = finished.size();
   auto chart_of = internal::face_map<std::size_t>(tm, 0);
@@ -316,12 +361,12 @@ Atlas_result compute_atlas(const TriangleMesh& tm, FaceChartMap face_chart_map, 
   }
   timer.lap("charts");
 
-  // 5. the packing
+  // 6. the packing
   result.packing = pack_charts(tm, chart_of, uv, np);
   if(!result.packing) return refuse(result.packing.status(), "packing: " + result.packing.message());
   timer.lap("packing");
 
-  // 6. the whole atlas, judged and measured
+  // 7. the whole atlas, judged and measured
   {
     Result judged;
     internal::record_validity(judged, tm, uv, np);

@@ -71,56 +71,91 @@ inline bool split_piece(Chart_piece& piece, Piece_outcome& out)
   return out.split = copied;
 }
 
+using Piece_uv_map = Piece_mesh::Property_map<Piece_mesh::Vertex_index, Piece_kernel::Point_2>;
+
+// How a piece's first map came out
+struct Piece_map
+{
+  bool bijective = false;
+  bool fallback = false; // ABF++'s map was not bijective, LSCM's was taken
+  bool repaired = false; // relaxed by repair_flips
+  const char* method = "lscm";
+};
+
+// The chart method's map of a piece: ABF++, and LSCM when ABF++'s map is not bijective (or
+// when the method is LSCM); LSCM's map is relaxed into a bijective one when `repair` (the
+// repair runs only on a map that is not valid, so that no LSCM system is solved twice).
+inline Piece_map map_piece(Piece_mesh& m, Piece_uv_map uv, Chart_method method, bool repair)
+{
+  Piece_map out;
+  if(method == Chart_method::abf_plus_plus) {
+    const Angle_space_result r = abf_plus_plus(m, uv, CGAL::parameters::check_validity(Validity_check::full));
+    out.bijective = r.is_bijective();
+    out.method = "abf++";
+    out.fallback = !out.bijective;
+    if(out.bijective) return out;
+  }
+  const Result r = lscm(m, uv, CGAL::parameters::check_validity(Validity_check::full).repair_flips(repair));
+  out.bijective = r.is_bijective();
+  out.repaired = r.repaired_faces > 0;
+  out.method = out.repaired ? "lscm, repaired" : "lscm";
+  return out;
+}
+
+// The figures of a mapped piece
+inline Atlas_chart measure_piece(const Chart_piece& piece, Piece_uv_map uv, const Piece_map& map)
+{
+  const Distortion_metrics dm = distortion_metrics(piece.mesh, uv, CGAL::parameters::histogram_bins(0));
+  Atlas_chart figures;
+  figures.l2_stretch = dm.l2_stretch.rms;
+  figures.area = dm.surface_area;
+  figures.faces = piece.mesh.number_of_faces();
+  figures.method = map.method;
+  figures.bijective = map.bijective;
+  figures.segmentation_chart = piece.segmentation_chart;
+  figures.splits = piece.splits;
+  figures.importance = piece.importance;
+  return figures;
+}
+
+inline std::vector<Piece_kernel::Point_2> to_vector(const Piece_mesh& m, Piece_uv_map uv)
+{
+  std::vector<Piece_kernel::Point_2> out(m.number_of_vertices());
+  for(auto v : m.vertices()) out[std::size_t(v)] = uv[v];
+  return out;
+}
+
 inline Piece_outcome map_chart_piece(Chart_piece& piece, Chart_method method, const Chart_split_rules& rules)
 {
   Piece_outcome out;
   Piece_mesh& m = piece.mesh;
   auto uv = m.add_property_map<Piece_mesh::Vertex_index, Piece_kernel::Point_2>("v:atlas_uv", Piece_kernel::Point_2(0, 0)).first;
-  bool bijective = false;
-  if(method == Chart_method::abf_plus_plus) {
-    const Angle_space_result r = abf_plus_plus(m, uv, CGAL::parameters::check_validity(Validity_check::full));
-    bijective = r.is_bijective();
-    out.figures.method = "abf++";
-    out.fallback = !bijective;
-  }
   const std::size_t faces = m.number_of_faces();
   const bool may_split = faces >= 2 && piece.splits < rules.maximum_splits;
-  if(!bijective) {
-    // a chart that cannot be split is repaired by the same call (the repair runs only on a map
-    // that is not valid), so that its LSCM system is not solved twice
-    const Result r = lscm(m, uv, CGAL::parameters::check_validity(Validity_check::full).repair_flips(!may_split));
-    bijective = r.is_bijective();
-    out.repaired = r.repaired_faces > 0;
-    out.figures.method = out.repaired ? "lscm, repaired" : "lscm";
-  }
+  // a chart that cannot be split is repaired at once
+  Piece_map map = map_piece(m, uv, method, !may_split);
   const auto finish = [&] {
     m.remove_property_map(uv);
     return std::move(out);
   };
-  if(!bijective && may_split) {
+  if(!map.bijective && may_split) {
     if(split_piece(piece, out)) return finish();
     // no split was found (rare): repair after all
     const Result r = lscm(m, uv, CGAL::parameters::check_validity(Validity_check::full).repair_flips(true));
-    bijective = r.is_bijective();
-    out.repaired = r.repaired_faces > 0;
-    if(out.repaired) out.figures.method = "lscm, repaired";
+    map.bijective = r.is_bijective();
+    map.repaired = r.repaired_faces > 0;
+    if(map.repaired) map.method = "lscm, repaired";
   }
-  const Distortion_metrics dm = distortion_metrics(m, uv, CGAL::parameters::histogram_bins(0));
-  out.figures.l2_stretch = dm.l2_stretch.rms;
-  out.figures.area = dm.surface_area;
-  out.figures.faces = faces;
-  out.figures.bijective = bijective;
-  out.figures.segmentation_chart = piece.segmentation_chart;
-  out.figures.splits = piece.splits;
-  out.figures.importance = piece.importance;
+  out.fallback = map.fallback;
+  out.repaired = map.repaired;
+  out.figures = measure_piece(piece, uv, map);
   out.above_bound = !(out.figures.l2_stretch <= rules.maximum_stretch);
-  if(bijective && out.above_bound && faces >= rules.minimum_faces_for_stretch &&
+  if(map.bijective && out.above_bound && faces >= rules.minimum_faces_for_stretch &&
      piece.splits < rules.maximum_stretch_splits && split_piece(piece, out)) {
     out.split_for_stretch = true;
     return finish();
   }
-  out.uv.resize(m.number_of_vertices());
-  for(auto v : m.vertices()) out.uv[std::size_t(v)] = uv[v];
+  out.uv = to_vector(m, uv);
   return finish();
 }
 
