@@ -1059,9 +1059,18 @@ BOOST_AUTO_TEST_CASE(atlas_of_a_closed_mesh)
   BOOST_TEST(te.get<std::string>("atlas.strategy") == "vsa");
   BOOST_TEST(te.get<std::string>("status") == "success");
 
+  // --no-merge keeps the charts apart: the merges of the default run are the difference
+  const std::string apart = (dir / "cow_apart.json").string();
+  const Run u = unwrap("-q --atlas --no-merge --report " + shell_arg(apart) + " " + shell_arg(data_file("cow.off")));
+  BOOST_TEST_REQUIRE(u.code == 0, u.err);
+  const pt::ptree ua = read_json(apart);
+  BOOST_TEST(ua.get<std::size_t>("atlas.merges") == 0u);
+  BOOST_TEST(report.get<std::size_t>("atlas.merges") > 0u);
+  BOOST_TEST(ua.get<std::size_t>("atlas.number_of_charts") == n + report.get<std::size_t>("atlas.merges"));
+
   // options that do not go with --atlas, or without it
   for(const std::string bad : {"--atlas --method mvc", "--atlas --cut tree", "--packing tetris", "--atlas --resolution 4",
-                               "--atlas --gutter -1", "--atlas --raw-uv", "--atlas --packing shelf"}) {
+                               "--atlas --gutter -1", "--atlas --raw-uv", "--atlas --packing shelf", "--no-merge"}) {
     const Run b = unwrap("-q " + bad + " " + shell_arg(data_file("cow.off")));
     BOOST_TEST(b.code == 1, bad << ": " << b.err);
   }

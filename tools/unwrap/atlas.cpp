@@ -23,6 +23,7 @@ MP::Atlas_result unwrap_atlas(const Command_line& cl, Judged_map& run, const Pro
                     .packing_strategy(cl.packing == "tetris" ? MP::Packing_strategy::tetris : MP::Packing_strategy::raster)
                     .atlas_resolution(cl.resolution)
                     .gutter(cl.gutter)
+                    .merge_charts(cl.merge_charts)
                     // the tool judges the whole atlas itself, as every map
                     .check_validity(MP::Validity_check::none);
   MP::Atlas_result r = MP::compute_atlas<CGAL::Parallel_tag>(run.mesh, chart, run.corner_uv, np);
@@ -62,6 +63,9 @@ MP::Atlas_result unwrap_atlas(const Command_line& cl, Judged_map& run, const Pro
                                   .add("utilization", r.packing.utilization)
                                   .add("rotated_charts", r.packing.rotated_charts))
                 .add("per_chart", per_chart);
+  Json seconds = Json::object();
+  for(const auto& [phase, t] : r.outcome.timings) seconds.add(phase, t);
+  run.atlas.add("seconds", seconds);
   return r;
 }
 

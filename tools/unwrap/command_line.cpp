@@ -161,13 +161,15 @@ void print_atlas(std::ostream& os)
   os << "\nAtlas (any mesh: closed, any genus, several components):\n";
   print_entry(os, "      --atlas", "cut the mesh into charts (--charts, default dcharts), map each with --method "
                                    "abf++ (default; lscm where its map is not bijective) or lscm, split the "
-                                   "charts whose map is not bijective or whose L2 stretch is above 1.1, scale "
-                                   "them to one texel density and pack them into the unit square; -o writes "
-                                   "the vt of every chart corner");
+                                   "charts whose map is not bijective or whose L2 stretch is above 1.1, merge "
+                                   "neighbours whose LSCM map stays under it and packs smaller, scale them to "
+                                   "one texel density and pack them into the unit square; -o writes the vt of "
+                                   "every chart corner");
   print_entry(os, "      --packing P", "raster (default: each chart rasterized and placed at the first free "
                                        "place, rotations tried) or tetris (Levy et al. 2002)");
   print_entry(os, "      --resolution N", "texels along a side of the atlas, 8 to 16384 (default 1024)");
   print_entry(os, "      --gutter G", "texels kept free between charts (default 2)");
+  print_entry(os, "      --no-merge", "keep the charts of the segmentation and of the splits, unmerged");
 }
 
 void print_exit_codes(std::ostream& os)
@@ -317,6 +319,9 @@ bool read_run_option(const std::string& a, const Value& value, Command_line& cl)
     cl.packing_given = true;
     cl.gutter = parse_double(a, value());
     if(cl.gutter < 0) fail(exit_usage, "--gutter needs a number of texels, 0 or more");
+  } else if(a == "--no-merge") {
+    cl.packing_given = true;
+    cl.merge_charts = false;
   }
   else if(a == "-o" || a == "--output") cl.output = value();
   else if(a == "--svg") cl.svg = value();
@@ -422,7 +427,7 @@ void check_command_line(const Command_line& cl)
       fail(exit_usage, "--pin and --corners do not apply to --atlas, which maps each chart with its own pins");
     if(cl.raw_uv) fail(exit_usage, "--raw-uv does not apply to --atlas, whose uv are in the unit square already");
   } else if(cl.packing_given)
-    fail(exit_usage, "--packing, --resolution and --gutter are options of --atlas");
+    fail(exit_usage, "--packing, --resolution, --gutter and --no-merge are options of --atlas");
   if(!cl.charts.empty() && !cl.atlas) {
     if(cl.method_given || !cl.method_options_given.empty() || cl.cut != "none")
       fail(exit_usage, "--charts segments the mesh and computes no map: --method, --cut and the method options do "

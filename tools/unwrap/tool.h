@@ -65,7 +65,8 @@ struct Command_line
   std::string packing = "raster"; // --packing, for --atlas
   int resolution = 1024;          // --resolution, for --atlas
   double gutter = 2;              // --gutter, for --atlas
-  bool packing_given = false;     // --packing, --resolution or --gutter on the command line
+  bool merge_charts = true;       // off with --no-merge, for --atlas
+  bool packing_given = false;     // --packing, --resolution, --gutter or --no-merge on the command line
   bool method_given = false;
   bool raw_uv = false, allow_invalid = false, quiet = false;
 };

@@ -87,8 +87,8 @@ public:
   /// a result with this outcome and no chart
   Atlas_result(Outcome o) : outcome(std::move(o)) {}
 
-  /// the status, the message and the timings (phases `"segmentation"`, `"charts"`,
-  /// `"packing"`, `"validity"`)
+  /// the status, the message and the timings (phases `"segmentation"`, `"charts"`, `"merges"`
+  /// (with `merge_charts`), `"scaling"`, `"packing"`, `"validity"`)
   Outcome outcome;
   /// the segmentation the atlas started from, before any chart was split
   Segmentation_result segmentation;

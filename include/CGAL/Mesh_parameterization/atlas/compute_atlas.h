@@ -322,6 +322,7 @@ Atlas_result compute_atlas(const TriangleMesh& tm, FaceChartMap face_chart_map, 
   }
   std::vector<internal::Mapped_chart> mapped =
     internal::map_all_pieces<ConcurrencyTag>(std::move(pieces), method, rules, result);
+  timer.lap("charts");
   if(merge) {
     // each corner's vertex and the corner across its edge, for gluing charts back together
     internal::Corner_links links;
@@ -337,6 +338,7 @@ Atlas_result compute_atlas(const TriangleMesh& tm, FaceChartMap face_chart_map, 
     }
     result.merges = internal::merge_charts(mapped, links, rules.maximum_stretch,
                                            [](std::size_t n, const auto& f) { internal::for_each_index<ConcurrencyTag>(n, f); });
+    timer.lap("merges");
   }
   std::vector<internal::Finished_chart> finished;
   finished.reserve(mapped.size());
@@ -359,7 +361,7 @@ Atlas_result compute_atlas(const TriangleMesh& tm, FaceChartMap face_chart_map, 
     }
     result.charts.push_back(std::move(finished[k].figures));
   }
-  timer.lap("charts");
+  timer.lap("scaling");
 
   // 6. the packing
   result.packing = pack_charts(tm, chart_of, uv, np);
