@@ -15,6 +15,7 @@
 #include <CGAL/Mesh_parameterization/fixed_border.h>
 #include <CGAL/Mesh_parameterization/free_border/lscm.h>
 #include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
+#include <CGAL/Mesh_parameterization/sphere/spherical_validity.h>
 #include <CGAL/Mesh_parameterization/validity/uv_validity.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -29,11 +30,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -1065,6 +1068,165 @@ BOOST_AUTO_TEST_CASE(atlas_of_a_closed_mesh)
     const Run b = unwrap("-q " + bad + " " + shell_arg(data_file("cow.off")));
     BOOST_TEST(b.code == 1, bad << ": " << b.err);
   }
+}
+
+// The octahedral unfolding of a point of the unit sphere (Praun & Hoppe 2003), written again
+// here from its definition: q = p / |p|_1 on the octahedron; its upper half is the inner diamond
+// (q_x, q_y), a point of its lower half is folded out to its corner, ((1 - |q_y|) sign q_x,
+// (1 - |q_x|) sign q_y); [-1, 1]^2 is then scaled to [0, 1]^2.
+std::array<double, 2> octahedral_point(const std::array<double, 3>& p)
+{
+  const double n = std::abs(p[0]) + std::abs(p[1]) + std::abs(p[2]);
+  const double x = p[0] / n, y = p[1] / n;
+  const double sx = x >= 0 ? 1 : -1, sy = y >= 0 ? 1 : -1;
+  const double u = p[2] >= 0 ? x : (1 - std::abs(y)) * sx, v = p[2] >= 0 ? y : (1 - std::abs(x)) * sy;
+  return {(u + 1) / 2, (v + 1) / 2};
+}
+
+// --domain sphere on data/cow.off (closed, genus 0). The sphere OBJ has the input's vertices, in
+// the file's order, and its faces, every vertex on the unit sphere, and the spherical judge finds
+// it bijective. The OBJ of -o, read back, is bijective under the planar judge; a face inside
+// one octant has at its corners the octahedral unfolding of their points on the sphere, and the
+// faces cover the unit square once (their uv areas sum to its area, up to the slivers that the
+// seam faces put outside it and leave open inside). The report's sphere figures are the
+// spherical judge's and documented. The relaxation collapses on the cow, and says so (exit 5,
+// outputs written); the torus and an open mesh exit 3 with what to try.
+BOOST_AUTO_TEST_CASE(sphere_domain_maps_a_closed_genus_0_mesh)
+{
+  const std::filesystem::path dir = output_dir("sphere");
+  const std::string input = data_file("cow.off");
+  const std::string sphere = (dir / "cow_sphere.obj").string(), obj = (dir / "cow.obj").string(),
+                    json = (dir / "cow.json").string(), png = (dir / "cow.png").string();
+  const Run r = unwrap("-q --domain sphere --sphere " + shell_arg(sphere) + " -o " + shell_arg(obj) + " --png " +
+                       shell_arg(png) + " --report " + shell_arg(json) + " " + shell_arg(input));
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  const Mesh cow = read_mesh(input);
+
+  // the sphere: the input's vertices in order, its faces, on the unit sphere, bijective
+  const Obj_lines lines = read_obj_lines(sphere);
+  BOOST_TEST_REQUIRE(lines.v.size() == cow.number_of_vertices());
+  BOOST_TEST_REQUIRE(lines.f_vertices.size() == cow.number_of_faces());
+  std::size_t other_faces = 0;
+  for(auto f : cow.faces()) {
+    std::vector<std::size_t> corners;
+    for(auto v : CGAL::vertices_around_face(cow.halfedge(f), cow)) corners.push_back(std::size_t(v) + 1);
+    other_faces += corners != lines.f_vertices[std::size_t(f)];
+  }
+  BOOST_TEST(other_faces == 0u);
+  double radius_error = 0;
+  for(const auto& p : lines.v) radius_error = std::max(radius_error, std::abs(std::hypot(p[0], p[1], p[2]) - 1));
+  BOOST_TEST(radius_error <= 1e-9);
+  const Mesh on_sphere = read_mesh(sphere);
+  BOOST_TEST_REQUIRE(on_sphere.number_of_vertices() == cow.number_of_vertices());
+  const auto judged = MP::check_spherical_validity(on_sphere, on_sphere.points());
+  BOOST_TEST(judged.is_bijective());
+
+  // the octahedral uv: bijective, the unfolding of the sphere off the seams, covering the square
+  const auto [back, uv] = read_back(obj);
+  BOOST_TEST_REQUIRE(back.number_of_faces() == cow.number_of_faces());
+  const auto validity = MP::check_uv_validity(back, uv);
+  BOOST_TEST(validity.is_bijective());
+  BOOST_TEST(validity.flipped_faces.size() == 0u);
+  BOOST_TEST(validity.overlaps.size() == 0u);
+  std::size_t in_one_octant = 0, unfolded = 0;
+  double uv_area = 0;
+  for(auto f : back.faces()) {
+    std::vector<Mesh::Halfedge_index> h;
+    for(auto g : CGAL::halfedges_around_face(back.halfedge(f), back)) h.push_back(g);
+    const Point_2 a = get(uv, h[0]), b = get(uv, h[1]), c = get(uv, h[2]);
+    uv_area += std::abs(CGAL::area(a, b, c));
+    // a face inside one octant is mapped by one linear formula, which keeps it as it is
+    std::set<std::array<bool, 3>> octants;
+    for(auto g : h) {
+      const Point_3& p = on_sphere.point(back.target(g));
+      octants.insert({p.x() >= 0, p.y() >= 0, p.z() >= 0});
+    }
+    if(octants.size() != 1) continue;
+    ++in_one_octant;
+    bool same = true;
+    for(auto g : h) {
+      const Point_3& p = on_sphere.point(back.target(g));
+      const auto q = octahedral_point({p.x(), p.y(), p.z()});
+      same = same && std::abs(get(uv, g).x() - q[0]) < 1e-9 && std::abs(get(uv, g).y() - q[1]) < 1e-9;
+    }
+    unfolded += same;
+  }
+  BOOST_TEST(in_one_octant > 0.9 * double(cow.number_of_faces()));
+  BOOST_TEST(unfolded == in_one_octant);
+  BOOST_TEST(std::abs(uv_area - 1) < 0.02, "uv area " << uv_area);
+
+  const pt::ptree report = read_json(json);
+  BOOST_TEST(report.get<std::string>("status") == "success");
+  BOOST_TEST(report.get<int>("exit_code") == 0);
+  BOOST_TEST(report.get<std::string>("method.name") == "stereographic");
+  BOOST_TEST(report.get<bool>("validity.valid"));
+  BOOST_TEST(report.get<std::string>("sphere.method") == "stereographic");
+  BOOST_TEST(report.get<bool>("sphere.bijective"));
+  BOOST_TEST(report.get<std::size_t>("sphere.flipped_faces") == judged.flipped_faces.size());
+  BOOST_TEST(report.get<long>("sphere.covering_degree") == 1);
+  BOOST_TEST(std::abs(report.get<double>("sphere.spherical_area") - judged.spherical_area) < 1e-9);
+  BOOST_TEST(report.get<double>("sphere.centroid_norm") <= 1e-9);
+  BOOST_TEST(report.get<std::size_t>("sphere.mobius_iterations") > 0u);
+  BOOST_TEST(report.get<double>("sphere.distortion.mean_conformal_distortion") >= 1.);
+  BOOST_TEST(report.get<double>("sphere.distortion.mean_area_distortion") >= 1.);
+  BOOST_TEST(report.get<std::size_t>("sphere.unfolding.seam_faces") > 0u);
+  BOOST_TEST(report.get<std::size_t>("sphere.unfolding.one_octant_faces") < 0.01 * double(cow.number_of_faces()));
+  // cotangent weights first; the uniform ones only when those folded the map
+  const std::string weights = report.get<std::string>("sphere.weights");
+  BOOST_TEST((weights == "cotangent" || weights == "uniform"));
+  BOOST_TEST(report.get_child("sphere.cotangent_attempt").empty() == (weights == "cotangent"));
+  if(weights == "uniform")
+    BOOST_TEST(report.get<std::size_t>("sphere.cotangent_attempt.flipped_faces") +
+                 report.get<std::size_t>("sphere.cotangent_attempt.degenerate_faces") > 0u);
+  BOOST_TEST(report.get<std::string>("outputs.sphere") == sphere);
+  const std::string doc = slurp(std::string(MP_TEST_DATA_DIR) + "/../tools/unwrap/report_schema.md");
+  std::function<void(const pt::ptree&, const std::string&)> walk = [&](const pt::ptree& t, const std::string& path) {
+    for(const auto& [key, child] : t) {
+      if(key.empty()) return; // an array: a leaf of the schema
+      const std::string name = path + "." + key;
+      BOOST_TEST(doc.find("| `" + name + "` |") != std::string::npos, name);
+      walk(child, name);
+    }
+  };
+  walk(report.get_child("sphere"), "sphere");
+  BOOST_TEST(doc.find("| `outputs.sphere` |") != std::string::npos);
+  const Png_image views = decode_png(png);
+  BOOST_TEST(views.width == 1024);
+  BOOST_TEST(views.height == 512);
+
+  // the relaxation collapses on the cow: invalid-map, exit 5, every output written (-d)
+  const std::filesystem::path d = output_dir("sphere_relaxed");
+  const Run g = unwrap("-q --domain sphere --method gauss-seidel -d " + shell_arg(d) + " " + shell_arg(input));
+  BOOST_TEST(g.code == 5, g.err);
+  BOOST_TEST(g.err.find("collapse") != std::string::npos, g.err);
+  for(const char* name : {"cow.obj", "cow_sphere.obj", "cow_views.png", "cow_uv.svg", "cow_report.json"})
+    BOOST_TEST(std::filesystem::exists(d / name), name);
+  const pt::ptree relaxed = read_json((d / "cow_report.json").string());
+  BOOST_TEST(relaxed.get<std::string>("status") == "invalid-map");
+  BOOST_TEST(relaxed.get<int>("exit_code") == 5);
+  BOOST_TEST(relaxed.get<bool>("sphere.collapsed"));
+  BOOST_TEST(!relaxed.get<bool>("sphere.bijective"));
+  BOOST_TEST(!relaxed.get<bool>("validity.valid"));
+
+  // not a closed surface of genus 0: exit 3, one line that says what to try, nothing written
+  for(const std::string name : {"torus.obj", "hemisphere.obj"}) {
+    const std::string out = (dir / (name + "_sphere.obj")).string();
+    const Run t = unwrap("--domain sphere --sphere " + shell_arg(out) + " " + shell_arg(data_file(name)));
+    BOOST_TEST(t.code == 3, name << ": " << t.err);
+    BOOST_TEST(t.err.find(name == "torus.obj" ? "genus 1" : "border") != std::string::npos, t.err);
+    BOOST_TEST(t.err.find("--atlas") != std::string::npos, t.err);
+    BOOST_TEST(t.err.find("--cut") != std::string::npos, t.err);
+    BOOST_TEST(std::count(t.err.begin(), t.err.end(), '\n') == 1, t.err);
+    BOOST_TEST(!std::filesystem::exists(out), name);
+  }
+
+  for(const std::string bad : {"--domain sphere --method mvc", "--sphere x.obj", "--domain sphere --cut tree",
+                               "--domain sphere --atlas", "--domain sphere --border square", "--domain cube",
+                               "--domain sphere --raw-uv", "--domain sphere --charts vsa"})
+    BOOST_TEST(unwrap("-q " + bad + " " + shell_arg(input)).code == 1, bad);
+  const Run help = unwrap("--help");
+  BOOST_TEST(help.out.find("--domain sphere") != std::string::npos);
+  BOOST_TEST(help.out.find("the default is stereographic") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -170,6 +170,25 @@ void print_atlas(std::ostream& os)
   print_entry(os, "      --gutter G", "texels kept free between charts (default 2)");
 }
 
+void print_sphere(std::ostream& os)
+{
+  os << "\nSphere (closed genus-0 meshes, no cut):\n";
+  print_entry(os, "      --domain sphere", "map the mesh onto the unit sphere, judged exactly (every face keeps its "
+                                           "orientation seen from the centre, the faces cover the sphere once); a "
+                                           "mesh that is not a closed connected surface of genus 0 exits 3. -o "
+                                           "writes as uv the octahedral unfolding of the sphere into the unit square "
+                                           "(Praun & Hoppe 2003; seams on the four lower half-meridians; the sphere "
+                                           "turned until the unfolding is bijective), judged as any map; --png shows "
+                                           "the sphere with its checkerboard");
+  print_entry(os, "      --sphere FILE.obj", "the mesh with its vertices on the unit sphere: the same faces and the "
+                                             "vertices in the file's order (-d: NAME_sphere.obj)");
+  std::string names;
+  for(const Method& m : sphere_methods()) names += (names.empty() ? "" : ", ") + m.name;
+  print_entry(os, "      --method M", names + "; the default is stereographic, as in the library: " +
+                                        sphere_methods().front().details);
+  for(const Method& m : sphere_methods()) print_entry(os, "        " + m.name, m.summary);
+}
+
 void print_exit_codes(std::ostream& os)
 {
   os << "\nExit codes, and the status of the report (written only with exit 0 or 5):\n";
@@ -198,6 +217,7 @@ void print_help(std::ostream& os)
   print_cutting(os);
   print_charts(os);
   print_atlas(os);
+  print_sphere(os);
   os << "\nMethod options (each method reads some of them and refuses the others; see --help METHOD):\n";
   for(const Option_help& o : method_option_help()) print_entry(os, "      " + o.usage, o.text);
   os << "\nOther:\n";
@@ -304,6 +324,10 @@ bool read_run_option(const std::string& a, const Value& value, Command_line& cl)
     check_choice("--charts", cl.charts, {"vsa", "dcharts", "features", "default"});
   } else if(a == "--atlas") cl.atlas = true;
   else if(a == "--repair") cl.repair = true;
+  else if(a == "--domain") {
+    cl.domain = value();
+    check_choice("--domain", cl.domain, {"plane", "sphere"});
+  } else if(a == "--sphere") cl.sphere = value();
   else if(a == "--packing") {
     cl.packing = value();
     check_choice("--packing", cl.packing, {"raster", "tetris"});
@@ -397,9 +421,27 @@ bool read_solver_option(const std::string& a, const Value& value, Command_line& 
   return true;
 }
 
+// --domain sphere: its own methods, and none of the options of the planar maps.
+void check_sphere_command_line(const Command_line& cl)
+{
+  if(!find_sphere_method(cl.method)) {
+    std::string names;
+    for(const Method& m : sphere_methods()) names += (names.empty() ? "" : ", ") + m.name;
+    fail(exit_usage, "--domain sphere maps with --method " + names + ", not " + cl.method);
+  }
+  if(!cl.method_options_given.empty())
+    fail(exit_usage, "--domain sphere reads none of the method options (given: " +
+                       option_list({cl.method_options_given.begin(), cl.method_options_given.end()}) + ")");
+  if(cl.atlas || !cl.charts.empty() || cl.cut != "none")
+    fail(exit_usage, "--domain sphere maps the closed mesh without a cut: --atlas, --charts and --cut do not apply");
+  if(cl.raw_uv) fail(exit_usage, "--raw-uv does not apply to --domain sphere, whose uv are in the unit square already");
+}
+
 // What the options say together, once they are all read.
 void check_command_line(const Command_line& cl)
 {
+  if(!cl.sphere.empty() && cl.domain != "sphere") fail(exit_usage, "--sphere is for --domain sphere");
+  if(cl.domain == "sphere") return check_sphere_command_line(cl);
   const Method* m = find_method(cl.method);
   if(!m) fail(exit_usage, "unknown method '" + cl.method + "'; the methods are listed by --help");
   for(const auto& given : cl.method_options_given)
@@ -474,7 +516,9 @@ Command_line parse_command_line(int argc, char** argv)
   if(positional.size() != 1)
     fail(exit_usage, positional.empty() ? "no input mesh given" : "more than one input mesh given");
   cl.input = positional.front();
+  if(cl.domain == "sphere" && !cl.method_given) cl.method = sphere_methods().front().name;
   check_command_line(cl);
+  if(cl.domain == "sphere") cl.raw_uv = true; // the unfolding is in the unit square already
   if(cl.atlas) {
     if(!cl.method_given) cl.method = "abf++";
     cl.raw_uv = true; // the packed uv are the texture's already

@@ -26,6 +26,7 @@ namespace unwrap {
 
 using Corner_uv_map = Mesh::Property_map<Mesh::Halfedge_index, Point_2>;
 using Face_distortion_map = Mesh::Property_map<Mesh::Face_index, MP::Face_distortion>;
+using Sphere_point_map = Mesh::Property_map<Vertex, Point_3>;
 
 /// The figures of the input mesh for the report and the error hints.
 struct Input_stats
@@ -46,13 +47,16 @@ struct Judged_map
   Json method_figures = Json::object();
   Json cut = Json::object(); // the figures of --cut, empty without it
   Json atlas = Json::object(); // the figures of --atlas, empty without it
+  Json sphere = Json::object(); // the figures of --domain sphere, empty without it
+  std::optional<Sphere_point_map> sphere_points; // --domain sphere: the point of each vertex on the sphere
+  bool sphere_bijective = true; // --domain sphere: the spherical judge's verdict
   MP::Uv_validity<Mesh> validity;  // the exact check, in full (overlaps included)
   MP::Distortion_metrics metrics;
   Face_distortion_map face_distortion;
   std::vector<Mesh::Face_index> marked; // the faces at fault, red in the pictures
   std::vector<std::pair<std::string, double>> seconds; // the tool's phases, in order
 
-  bool valid() const { return validity.is_bijective(); }
+  bool valid() const { return validity.is_bijective() && sphere_bijective; }
 };
 
 /// The status the report gives and the exit code that goes with it, which always agree:
@@ -91,6 +95,16 @@ int unwrap_charts(const Command_line& cl, const Output_paths& paths, Judged_map&
 /// (atlas.cpp); returns the library's result, which the caller turns into an exit code when it
 /// failed.
 MP::Atlas_result unwrap_atlas(const Command_line& cl, Judged_map& run, const Progress& progress);
+
+/// --domain sphere (sphere.cpp): maps run.mesh onto the unit sphere by the sphere method
+/// cl.method into run.sphere_points, its octahedral unfolding into run.corner_uv, its figures
+/// into run.result and run.sphere; fails with exit_unsupported (what to try) on a mesh that is
+/// not a closed surface of genus 0.
+void unwrap_sphere(const Command_line& cl, Judged_map& run, const Progress& progress);
+
+/// --sphere: writes run.mesh with the vertices at run.sphere_points, same faces, the vertices in
+/// the file's order (sphere.cpp); false if a write fails.
+bool write_sphere_obj(const std::string& path, const Judged_map& run);
 
 /// The JSON report of --charts (report.cpp): the input, the segmentation and its charts.
 Json charts_report_json(const Judged_map& run, const Command_line& cl, const MP::Segmentation_result& r,

@@ -411,6 +411,7 @@ void print_summary(const Judged_map& run, const Command_line& cl, const Method& 
   if(!paths.obj.empty()) std::cerr << "  textured mesh: " << paths.obj << '\n';
   if(!paths.svg.empty()) std::cerr << "  uv layout:     " << paths.svg << '\n';
   if(!paths.png.empty()) std::cerr << "  views:         " << paths.png << '\n';
+  if(!paths.sphere.empty()) std::cerr << "  sphere:        " << paths.sphere << '\n';
   if(!paths.report.empty() && paths.report != "-") std::cerr << "  report:        " << paths.report << '\n';
 }
 
@@ -425,7 +426,7 @@ void create_output_dir(const std::string& dir)
 int run(int argc, char** argv)
 {
   Command_line cl = parse_command_line(argc, argv);
-  const Method& method = *find_method(cl.method);
+  const Method& method = cl.domain == "sphere" ? *find_sphere_method(cl.method) : *find_method(cl.method);
   const Output_paths paths = output_paths(cl);
   check_output_paths(cl.input, paths);
   const Progress progress(!cl.quiet && isatty(fileno(stderr)));
@@ -441,7 +442,10 @@ int run(int argc, char** argv)
     return unwrap_charts(cl, paths, run, progress);
   }
   if(cl.atlas) compute_atlas_map(cl, run, progress, clock);
-  else compute_map(cl, method, run, progress, clock);
+  else if(cl.domain == "sphere") {
+    unwrap_sphere(cl, run, progress);
+    clock.split("cut", 0, "method");
+  } else compute_map(cl, method, run, progress, clock);
   judge_map(run, progress, clock);
 
   progress.phase("writing the outputs");
@@ -468,6 +472,8 @@ int run(int argc, char** argv)
 Verdict verdict_of(const Judged_map& run, bool allow_invalid)
 {
   if(run.valid()) return {run.result.status(), run.result.message(), exit_success};
+  if(!run.sphere_bijective) // --domain sphere: the map onto the sphere is not valid
+    return {MP::Status::Invalid_map, run.result.message(), allow_invalid ? exit_success : exit_invalid_result};
   const MP::Uv_validity<Mesh>& v = run.validity;
   std::string message = "the map is not valid: " + plural(v.flipped_faces.size(), "flipped face") + ", " +
                         plural(v.degenerate_faces.size(), "degenerate face") + ", " +

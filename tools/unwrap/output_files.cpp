@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 Output_paths output_paths(const Command_line& cl)
 {
-  Output_paths p{cl.output, "", "", cl.svg, cl.png, cl.report};
+  Output_paths p{cl.output, "", "", cl.svg, cl.png, cl.report, cl.sphere};
   if(!cl.output_dir.empty()) {
     const fs::path dir(cl.output_dir);
     const std::string stem = fs::path(cl.input).stem().string();
@@ -27,6 +27,7 @@ Output_paths output_paths(const Command_line& cl)
     if(p.svg.empty() && !segmentation_only) p.svg = (dir / (stem + "_uv.svg")).string();
     if(p.png.empty()) p.png = (dir / (stem + (segmentation_only ? "_charts.png" : "_views.png"))).string();
     if(p.report.empty()) p.report = (dir / (stem + "_report.json")).string();
+    if(p.sphere.empty() && cl.domain == "sphere") p.sphere = (dir / (stem + "_sphere.obj")).string();
   }
   if(!p.obj.empty()) {
     p.mtl = fs::path(p.obj).replace_extension(".mtl").string();
@@ -65,7 +66,7 @@ void check_output_paths(const std::string& input, const Output_paths& paths)
   const std::vector<std::pair<std::string, std::string>> files{
     {"the input", input},           {"the OBJ (-o)", paths.obj}, {"the MTL of the OBJ", paths.mtl},
     {"the texture of the OBJ", paths.texture}, {"the SVG (--svg)", paths.svg}, {"the PNG (--png)", paths.png},
-    {"the report (--report)", paths.report == "-" ? "" : paths.report}};
+    {"the report (--report)", paths.report == "-" ? "" : paths.report}, {"the sphere (--sphere)", paths.sphere}};
   for(std::size_t i = 0; i < files.size(); ++i)
     for(std::size_t j = i + 1; j < files.size(); ++j) {
       const auto& [what_a, a] = files[i];

@@ -140,10 +140,17 @@ Json write_outputs(Judged_map& run, const Command_line& cl, const Method& method
     outputs.add("svg", paths.svg);
   }
   if(!paths.png.empty()) {
-    write_or_fail(MP::IO::write_textured_views_png(files.stage(paths.png), run.mesh, run.corner_uv, run.mesh.points(),
-                                                   run.marked),
+    // --domain sphere: the sphere is shown, textured by its unfolding
+    const std::string staged = files.stage(paths.png);
+    write_or_fail(run.sphere_points
+                    ? MP::IO::write_textured_views_png(staged, run.mesh, run.corner_uv, *run.sphere_points, run.marked)
+                    : MP::IO::write_textured_views_png(staged, run.mesh, run.corner_uv, run.mesh.points(), run.marked),
                   paths.png);
     outputs.add("png", paths.png);
+  }
+  if(!paths.sphere.empty()) {
+    write_or_fail(write_sphere_obj(files.stage(paths.sphere), run), paths.sphere);
+    outputs.add("sphere", paths.sphere);
   }
   return outputs;
 }

@@ -196,7 +196,13 @@ std::string snake_case(std::string_view name)
 {
   std::string key;
   bool gap = false;
-  for(char c : name) {
+  for(std::size_t i = 0; i < name.size(); ++i) {
+    char c = name[i];
+    // the accented letters of phase names ("Möbius normalization") as their plain letter
+    if(static_cast<unsigned char>(c) == 0xC3 && i + 1 < name.size()) {
+      static constexpr std::string_view accented = "\xA4\xB6\xBC\xA9\xA8", plain = "aouee";
+      if(const auto k = accented.find(name[i + 1]); k != std::string_view::npos) c = plain[k], ++i;
+    }
     const unsigned char u = static_cast<unsigned char>(c);
     if(u < 0x80 && std::isalnum(u)) {
       if(gap && !key.empty()) key += '_';
@@ -229,6 +235,7 @@ Json report_json(const Judged_map& run, const Command_line& cl, const Method& me
   j.add("method", method_json(run, cl, method));
   j.add("cut", run.cut);
   j.add("atlas", run.atlas);
+  j.add("sphere", run.sphere);
   add_seconds(j, run.seconds);
   j.add("validity", validity_json(run.validity));
   j.add("distortion", metrics_json(run.metrics));

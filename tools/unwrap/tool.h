@@ -62,6 +62,8 @@ struct Command_line
                        // with --atlas, the segmentation of the atlas
   bool atlas = false;  // --atlas: a packed atlas of charts instead of one map
   bool repair = false; // --repair: the input's polygon soup repaired before the mesh is built
+  std::string domain = "plane"; // --domain: "sphere" maps a closed genus-0 mesh onto the sphere
+  std::string sphere;           // --sphere FILE.obj, for --domain sphere
   std::string packing = "raster"; // --packing, for --atlas
   int resolution = 1024;          // --resolution, for --atlas
   double gutter = 2;              // --gutter, for --atlas
@@ -73,6 +75,11 @@ struct Command_line
 /// Reads the command line; prints --help, --help METHOD, --version or --list-methods and
 /// exits 0 when asked; throws a Failure with exit_usage when it is not right.
 Command_line parse_command_line(int argc, char** argv);
+
+/// The methods of --domain sphere (sphere.cpp): not in method_registry(), whose methods compute
+/// planar maps of a disk; find_sphere_method() is null for another name.
+const std::vector<Method>& sphere_methods();
+const Method* find_sphere_method(const std::string& name);
 
 /// The values of --color-by other than "none" (outputs.cpp, which knows what each one draws).
 const std::vector<std::string>& color_by_names();
@@ -86,7 +93,7 @@ std::string option_list(const std::vector<std::string>& names);
 /// stdout. The MTL and the texture come with the OBJ, next to it.
 struct Output_paths
 {
-  std::string obj, mtl, texture, svg, png, report;
+  std::string obj, mtl, texture, svg, png, report, sphere;
 };
 
 /// The output paths of the command line.
