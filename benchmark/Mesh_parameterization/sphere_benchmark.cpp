@@ -1,7 +1,7 @@
 // Times spherical_map() by each method on the shared closed genus-0 meshes (or the meshes given on
-// the command line): the stereographic map with cotangent and with uniform weights (best of
-// `reps` runs, with its phases), the Gauss-Seidel relaxation (one run), with the spherical judge's
-// verdict and the distortion of each map.
+// the command line): the stereographic map with cotangent and with uniform weights and the two
+// hemispheres (best of `reps` runs, with their phases), the Gauss-Seidel relaxation (one run),
+// with the spherical judge's verdict and the distortion of each map.
 //   ./sphere_benchmark [reps [MESH...]]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -55,6 +55,9 @@ int main(int argc, char** argv)
     measure(name, "stereographic, cotangent", reps, [&] { return MP::spherical_map(mesh, sphere); });
     measure(name, "stereographic, uniform", reps,
             [&] { return MP::spherical_map(mesh, sphere, MP::parameters::weights(MP::Uniform_weights{})); });
+    measure(name, "two hemispheres, mean value", reps, [&] {
+      return MP::spherical_map(mesh, sphere, MP::parameters::sphere_method(MP::Sphere_method::two_hemispheres));
+    });
     measure(name, "Gauss-Seidel, uniform", 1, [&] {
       return MP::spherical_map(mesh, sphere, MP::parameters::sphere_method(MP::Sphere_method::gauss_seidel));
     });

@@ -1,7 +1,7 @@
 // A closed genus-0 mesh mapped onto the unit sphere: the stereographic map (conformal, the
-// default), then, when its cotangent weights fold it, the same map with uniform weights, and the
-// Gauss-Seidel relaxation; each judged by the spherical judge. The first bijective map is
-// written as an OFF file of the same faces with the vertices on the sphere.
+// default), then, when its cotangent weights fold it, the same map with uniform weights, the
+// Gauss-Seidel relaxation and the two hemispheres; each judged by the spherical judge. The first
+// bijective map is written as an OFF file of the same faces with the vertices on the sphere.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Mesh_parameterization/sphere.h>
@@ -50,5 +50,8 @@ int main(int argc, char** argv)
   auto relaxed_sphere = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_3>("v:relaxed").first;
   print("Gauss-Seidel, uniform weights",
         MP::spherical_map(mesh, relaxed_sphere, MP::parameters::sphere_method(MP::Sphere_method::gauss_seidel)));
+  auto hemispheres = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_3>("v:hemispheres").first;
+  print("two hemispheres, mean value weights",
+        MP::spherical_map(mesh, hemispheres, MP::parameters::sphere_method(MP::Sphere_method::two_hemispheres)));
   return bijective ? 0 : 1;
 }

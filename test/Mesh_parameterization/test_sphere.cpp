@@ -1,7 +1,7 @@
 // Spherical maps of closed genus-0 meshes (course §8.1): the exact spherical judge on made maps,
-// the conformality of the stereographic map on a round sphere, the Möbius normalization, both
-// methods on the repository's cow and on the shared closed genus-0 meshes, and the status of the
-// meshes that are not spheres.
+// the conformality of the stereographic map on a round sphere, the Möbius normalization, the two
+// hemispheres on round spheres and the cow, the methods on the repository's cow and on the
+// shared closed genus-0 meshes, and the status of the meshes that are not spheres.
 #include "test_utils.h"
 
 #include <CGAL/Mesh_parameterization/sphere.h>
@@ -269,6 +269,54 @@ BOOST_AUTO_TEST_CASE(each_method_on_the_cow_is_bijective_or_says_why)
   BOOST_TEST(relaxed.message().find("collapsed") != std::string::npos);
 }
 
+// Two hemispheres (Isenburg et al. 2001): a bijection on the round sphere, from the icosahedron
+// up, and on the cow; without the Möbius normalization, the loop's vertices are on the equator
+// and the faces above it have half the surface area (measured on the cow: 38 loop vertices, 0.502
+// of the area).
+BOOST_AUTO_TEST_CASE(two_hemispheres_map_is_bijective)
+{
+  const auto two_hemispheres = MP::parameters::sphere_method(MP::Sphere_method::two_hemispheres);
+  for(int levels : {0, 2, 4}) {
+    Mesh m = icosphere(levels);
+    Sphere_map s = fresh_sphere_map(m);
+    const MP::Spherical_result r = MP::spherical_map(m, s, two_hemispheres);
+    BOOST_TEST(r.status() == MP::Status::Success, levels << ": " << r.outcome);
+    BOOST_TEST(r.is_bijective(), levels);
+    BOOST_TEST(MP::check_spherical_validity(m, s).is_bijective(), levels);
+    BOOST_TEST(area_centroid_norm(m, s) <= 1e-9, levels);
+    BOOST_TEST(r.negative_weights == 0u); // mean value weights
+    BOOST_TEST(r.method.find("two hemispheres") == 0u, r.method);
+  }
+  Mesh cow = read_mesh(data_file("cow.off"));
+  Sphere_map s = fresh_sphere_map(cow);
+  const MP::Spherical_result r = MP::spherical_map(cow, s, two_hemispheres);
+  BOOST_TEST(r.status() == MP::Status::Success, r.outcome);
+  BOOST_TEST(r.is_bijective());
+  BOOST_TEST(MP::check_spherical_validity(cow, s).is_bijective());
+  BOOST_TEST(area_centroid_norm(cow, s) <= 1e-9);
+  BOOST_TEST(r.mobius_iterations > 0u);
+
+  const MP::Spherical_result raw = MP::two_hemispheres_spherical_map(cow, s, MP::parameters::mobius_normalization(false));
+  BOOST_TEST(raw.status() == MP::Status::Success, raw.outcome);
+  BOOST_TEST(raw.mobius_iterations == 0u);
+  BOOST_TEST(MP::check_spherical_validity(cow, s).is_bijective());
+  std::size_t on_equator = 0;
+  for(auto v : vertices(cow)) on_equator += get(s, v).z() == 0;
+  double upper = 0, total = 0;
+  for(auto f : faces(cow)) {
+    std::vector<vertex_descriptor> c;
+    bool above = true;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, cow), cow)) c.push_back(v), above = above && get(s, v).z() >= 0;
+    const double area = std::sqrt(CGAL::squared_area(cow.point(c[0]), cow.point(c[1]), cow.point(c[2])));
+    total += area;
+    if(above) upper += area;
+  }
+  BOOST_TEST(on_equator >= 3u);
+  BOOST_TEST(upper > 0.4 * total);
+  BOOST_TEST(upper < 0.6 * total);
+  BOOST_TEST(MP::to_string(MP::Sphere_method::two_hemispheres) == "hemispheres");
+}
+
 BOOST_AUTO_TEST_CASE(shared_closed_meshes_get_a_bijective_or_a_documented_map,
                      *boost::unit_test::precondition(shared_set_present{}))
 {
@@ -285,6 +333,9 @@ BOOST_AUTO_TEST_CASE(shared_closed_meshes_get_a_bijective_or_a_documented_map,
     const MP::Spherical_result g = MP::gauss_seidel_spherical_map(m, s, MP::parameters::maximum_iterations(3000));
     BOOST_TEST(agrees_with_verdict(g), name);
     BOOST_TEST_MESSAGE(name << ": Gauss-Seidel " << g.outcome << ", " << g.iterations << " sweeps");
+    const MP::Spherical_result h = MP::two_hemispheres_spherical_map(m, s);
+    BOOST_TEST(agrees_with_verdict(h), name);
+    BOOST_TEST(h.is_bijective(), name << ": two hemispheres " << h.outcome);
   }
 }
 
@@ -294,7 +345,8 @@ BOOST_AUTO_TEST_CASE(meshes_that_are_not_spheres_get_not_a_sphere)
     Mesh m = read_mesh(data_file(name));
     BOOST_TEST_REQUIRE(num_faces(m) > 0u, name);
     Sphere_map s = fresh_sphere_map(m);
-    for(MP::Sphere_method method : {MP::Sphere_method::stereographic, MP::Sphere_method::gauss_seidel}) {
+    for(MP::Sphere_method method :
+        {MP::Sphere_method::stereographic, MP::Sphere_method::gauss_seidel, MP::Sphere_method::two_hemispheres}) {
       const MP::Spherical_result r = MP::spherical_map(m, s, MP::parameters::sphere_method(method));
       BOOST_TEST(r.status() == MP::Status::Not_a_sphere, name << ": " << r.outcome);
       BOOST_TEST(r.message().find(name == "torus.obj" ? "genus 1" : "border") != std::string::npos, r.message());

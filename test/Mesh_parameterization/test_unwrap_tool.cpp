@@ -1194,6 +1194,16 @@ BOOST_AUTO_TEST_CASE(sphere_domain_maps_a_closed_genus_0_mesh)
   BOOST_TEST(views.width == 1024);
   BOOST_TEST(views.height == 512);
 
+  // the two hemispheres: bijective, and so is their unfolding
+  const std::string hemispheres = (dir / "hemispheres.json").string();
+  const Run h = unwrap("-q --domain sphere --method hemispheres --report " + shell_arg(hemispheres) + " " + shell_arg(input));
+  BOOST_TEST(h.code == 0, h.err);
+  const pt::ptree hr = read_json(hemispheres);
+  BOOST_TEST(hr.get<std::string>("sphere.method") == "hemispheres");
+  BOOST_TEST(hr.get<std::string>("sphere.weights") == "mean value");
+  BOOST_TEST(hr.get<bool>("sphere.bijective"));
+  BOOST_TEST(hr.get<bool>("validity.valid"));
+
   // the relaxation collapses on the cow: invalid-map, exit 5, every output written (-d)
   const std::filesystem::path d = output_dir("sphere_relaxed");
   const Run g = unwrap("-q --domain sphere --method gauss-seidel -d " + shell_arg(d) + " " + shell_arg(input));
@@ -1220,7 +1230,7 @@ BOOST_AUTO_TEST_CASE(sphere_domain_maps_a_closed_genus_0_mesh)
     BOOST_TEST(!std::filesystem::exists(out), name);
   }
 
-  for(const std::string bad : {"--domain sphere --method mvc", "--sphere x.obj", "--domain sphere --cut tree",
+  for(const std::string bad : {"--domain sphere --method mvc", "--domain sphere --method two-hemispheres", "--sphere x.obj", "--domain sphere --cut tree",
                                "--domain sphere --atlas", "--domain sphere --border square", "--domain cube",
                                "--domain sphere --raw-uv", "--domain sphere --charts vsa"})
     BOOST_TEST(unwrap("-q " + bad + " " + shell_arg(input)).code == 1, bad);

@@ -33,6 +33,10 @@ const std::vector<Method>& methods()
                 "relaxation takes many sweeps and can collapse; cotangent weights first, and where their "
                 "negative weights fold the map, uniform weights (a Tutte-like embedding, not conformal); the "
                 "report says which"},
+    {.name = "hemispheres",
+     .summary = "two disks onto two hemispheres, mean value weights (Isenburg et al. 2001)",
+     .details = "the mesh cut along a loop into two disks of half the area each, both mapped onto the unit "
+                "disk with the same border, lifted to the two hemispheres"},
     {.name = "gauss-seidel",
      .summary = "projected Gauss-Seidel relaxation, uniform weights (Alexa 2000)",
      .details = "each vertex moved to the normalized mean of its neighbours, sweep after sweep; a collapse "
@@ -42,7 +46,9 @@ const std::vector<Method>& methods()
 
 MP::Sphere_method library_method(const std::string& name)
 {
-  return name == "gauss-seidel" ? MP::Sphere_method::gauss_seidel : MP::Sphere_method::stereographic;
+  return name == "gauss-seidel"  ? MP::Sphere_method::gauss_seidel
+         : name == "hemispheres" ? MP::Sphere_method::two_hemispheres
+                                 : MP::Sphere_method::stereographic;
 }
 
 using Vector3 = std::array<double, 3>;
@@ -200,7 +206,9 @@ void unwrap_sphere(const Command_line& cl, Judged_map& run, const Progress& prog
   MP::Spherical_result r = MP::spherical_map(run.mesh, sphere, MP::parameters::sphere_method(method));
   // the cotangent weights of the conformal map are negative across obtuse angles and may fold it;
   // the uniform weights of the same method give a Tutte-like embedding instead
-  std::string weights = method == MP::Sphere_method::stereographic ? "cotangent" : "uniform";
+  std::string weights = method == MP::Sphere_method::stereographic     ? "cotangent"
+                        : method == MP::Sphere_method::two_hemispheres ? "mean value"
+                                                                       : "uniform";
   Json cotangent_attempt = Json::object();
   if(method == MP::Sphere_method::stereographic && r.status() == MP::Status::Invalid_map) {
     cotangent_attempt.add("flipped_faces", r.flipped_faces).add("degenerate_faces", r.degenerate_faces);

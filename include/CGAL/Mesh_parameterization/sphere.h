@@ -15,5 +15,6 @@
 #include <CGAL/Mesh_parameterization/sphere/spherical_result.h>
 #include <CGAL/Mesh_parameterization/sphere/spherical_validity.h>
 #include <CGAL/Mesh_parameterization/sphere/stereographic_map.h>
+#include <CGAL/Mesh_parameterization/sphere/two_hemispheres_map.h>
 
 #endif

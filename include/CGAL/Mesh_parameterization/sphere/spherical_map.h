@@ -11,6 +11,7 @@
 #include <CGAL/Mesh_parameterization/sphere/gauss_seidel_sphere_map.h>
 #include <CGAL/Mesh_parameterization/sphere/spherical_result.h>
 #include <CGAL/Mesh_parameterization/sphere/stereographic_map.h>
+#include <CGAL/Mesh_parameterization/sphere/two_hemispheres_map.h>
 
 namespace CGAL {
 namespace Mesh_parameterization {
@@ -20,9 +21,10 @@ namespace Mesh_parameterization {
 /// gets a point of the sphere, and the map is valid when every face keeps its orientation seen
 /// from the centre and the faces cover the sphere once (`check_spherical_validity()`, whose
 /// verdict is in the result). The method is the named parameter `sphere_method`:
-/// `Sphere_method::stereographic` (the default, `stereographic_spherical_map()`) or
-/// `Sphere_method::gauss_seidel` (`gauss_seidel_spherical_map()`); the other named parameters
-/// are those of the method. The stereographic map is the default: one sparse solve and a few
+/// `Sphere_method::stereographic` (the default, `stereographic_spherical_map()`),
+/// `Sphere_method::gauss_seidel` (`gauss_seidel_spherical_map()`) or
+/// `Sphere_method::two_hemispheres` (`two_hemispheres_spherical_map()`); the other named
+/// parameters are those of the method. The stereographic map is the default: one sparse solve and a few
 /// Möbius steps, conformal up to discretization error, where the relaxation takes many sweeps
 /// and can collapse (see benchmark/Mesh_parameterization/results.md for both on the meshes of
 /// the tests).
@@ -38,8 +40,8 @@ namespace Mesh_parameterization {
 ///     \cgalParamDefault{`Sphere_method::stereographic`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{mobius_normalization}
-///     \cgalParamDescription{a `bool`: whether the stereographic map is Möbius-normalized, see
-///       `stereographic_spherical_map()`}
+///     \cgalParamDescription{a `bool`: whether the stereographic map and the two hemispheres are
+///       Möbius-normalized, see `stereographic_spherical_map()`}
 ///     \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
@@ -56,6 +58,7 @@ Spherical_result spherical_map(const TriangleMesh& tm, SpherePointMap sphere_poi
     choose_parameter(get_parameter(np, internal_np::sphere_method), Sphere_method::stereographic);
   switch(method) {
     case Sphere_method::gauss_seidel: return gauss_seidel_spherical_map(tm, sphere_points, np);
+    case Sphere_method::two_hemispheres: return two_hemispheres_spherical_map(tm, sphere_points, np);
     case Sphere_method::stereographic: break;
   }
   return stereographic_spherical_map(tm, sphere_points, np);

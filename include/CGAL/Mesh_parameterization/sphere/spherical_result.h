@@ -22,18 +22,20 @@ namespace Mesh_parameterization {
 /// \ingroup PkgMeshParameterizationSphere
 /// The method of `spherical_map()` (named parameter `sphere_method`).
 enum class Sphere_method {
-  stereographic, ///< a planar conformal map plus stereographic projection, `stereographic_spherical_map()`
-  gauss_seidel   ///< projected Gauss-Seidel relaxation, `gauss_seidel_spherical_map()`
+  stereographic,  ///< a planar conformal map plus stereographic projection, `stereographic_spherical_map()`
+  gauss_seidel,   ///< projected Gauss-Seidel relaxation, `gauss_seidel_spherical_map()`
+  two_hemispheres ///< two disks mapped onto the two hemispheres, `two_hemispheres_spherical_map()`
 };
 
 /// \ingroup PkgMeshParameterizationSphere
-/// A short, stable name of a method (`"stereographic"`, `"gauss-seidel"`), used in reports and
-/// by the `unwrap` tool.
+/// A short, stable name of a method (`"stereographic"`, `"gauss-seidel"`, `"hemispheres"`), used
+/// in reports and by the `unwrap` tool.
 inline std::string_view to_string(Sphere_method m)
 {
   switch(m) {
     case Sphere_method::stereographic: return "stereographic";
     case Sphere_method::gauss_seidel: return "gauss-seidel";
+    case Sphere_method::two_hemispheres: return "hemispheres";
   }
   return "unknown";
 }
