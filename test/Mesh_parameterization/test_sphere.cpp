@@ -271,8 +271,7 @@ BOOST_AUTO_TEST_CASE(each_method_on_the_cow_is_bijective_or_says_why)
 
 // Two hemispheres (Isenburg et al. 2001): a bijection on the round sphere, from the icosahedron
 // up, and on the cow; without the Möbius normalization, the loop's vertices are on the equator
-// and the faces above it have half the surface area (measured on the cow: 38 loop vertices, 0.502
-// of the area).
+// and the faces above it have about half the surface area.
 BOOST_AUTO_TEST_CASE(two_hemispheres_map_is_bijective)
 {
   const auto two_hemispheres = MP::parameters::sphere_method(MP::Sphere_method::two_hemispheres);

@@ -1204,6 +1204,28 @@ BOOST_AUTO_TEST_CASE(sphere_domain_maps_a_closed_genus_0_mesh)
   BOOST_TEST(hr.get<bool>("sphere.bijective"));
   BOOST_TEST(hr.get<bool>("validity.valid"));
 
+  // --repair (a closed surface with its faces flipped at random): the sphere OBJ has the file's
+  // points as its v lines, in order, and the repaired faces, bijective on the sphere
+  const std::string repaired_sphere = (dir / "blobby_sphere.obj").string();
+  const Run rep = unwrap("-q --domain sphere --repair --sphere " + shell_arg(repaired_sphere) + " " +
+                         shell_arg(data_file("blobby-shuffled.off")));
+  BOOST_TEST_REQUIRE(rep.code == 0, rep.err);
+  MP::IO::Mesh_repair_report expected;
+  Mesh repaired;
+  BOOST_TEST_REQUIRE(bool(MP::IO::read_and_repair_mesh(data_file("blobby-shuffled.off"), repaired, expected)));
+  const Obj_lines blobby = read_obj_lines(repaired_sphere);
+  BOOST_TEST(blobby.v.size() == expected.file_points.size());
+  BOOST_TEST(blobby.f_vertices.size() == repaired.number_of_faces());
+  std::size_t moved_corners = 0;
+  for(auto f : repaired.faces()) {
+    std::size_t k = 0;
+    for(auto v : CGAL::vertices_around_face(repaired.halfedge(f), repaired))
+      moved_corners += blobby.f_vertices[std::size_t(f)][k++] != expected.file_vertex[std::size_t(v)] + 1;
+  }
+  BOOST_TEST(moved_corners == 0u);
+  const Mesh blobby_on_sphere = read_mesh(repaired_sphere);
+  BOOST_TEST(MP::check_spherical_validity(blobby_on_sphere, blobby_on_sphere.points()).is_bijective());
+
   // the relaxation collapses on the cow: invalid-map, exit 5, every output written (-d)
   const std::filesystem::path d = output_dir("sphere_relaxed");
   const Run g = unwrap("-q --domain sphere --method gauss-seidel -d " + shell_arg(d) + " " + shell_arg(input));

@@ -181,7 +181,8 @@ void print_sphere(std::ostream& os)
                                            "turned until the unfolding is bijective), judged as any map; --png shows "
                                            "the sphere with its checkerboard");
   print_entry(os, "      --sphere FILE.obj", "the mesh with its vertices on the unit sphere: the same faces and the "
-                                             "vertices in the file's order (-d: NAME_sphere.obj)");
+                                             "vertices in the file's order, a point on no face at the centre (-d: "
+                                             "NAME_sphere.obj)");
   std::string names;
   for(const Method& m : sphere_methods()) names += (names.empty() ? "" : ", ") + m.name;
   print_entry(os, "      --method M", names + "; the default is stereographic, as in the library: " +
