@@ -229,8 +229,7 @@ void unwrap_sphere(const Command_line& cl, Judged_map& run, const Progress& prog
   if(r.status() == MP::Status::Not_converged) std::cerr << "unwrap: warning: " << cl.input << ": " << r.message() << '\n';
 
   // The unfolding has folds and four singular points on the equator, where the seams start; the
-  // sphere is turned (a rotation keeps the map as it is) until its unfolding is bijective, the
-  // rotations tried in the order of the faces they make the unfolding patch or still turn over.
+  // sphere is turned (a rotation keeps the map as it is) until its unfolding is bijective.
   progress.phase("unfolding the sphere onto the octahedron");
   std::vector<Face_corners> corners(run.mesh.number_of_faces());
   std::vector<std::array<Mesh::Halfedge_index, 3>> halfedges(corners.size());
@@ -257,14 +256,16 @@ void unwrap_sphere(const Command_line& cl, Judged_map& run, const Progress& prog
     ++judged;
     return MP::check_uv_validity(run.mesh, run.corner_uv).is_bijective();
   };
-  std::vector<std::pair<std::pair<std::size_t, std::size_t>, std::size_t>> ranked; // ((turned, patched), k)
+  // ranked by the faces still turned over, then by the faces given one octant's formula (whose
+  // corners no longer meet their neighbours', the likeliest overlaps), then by the seam faces
+  std::vector<std::pair<std::array<std::size_t, 3>, std::size_t>> ranked; // ((turned, one octant, seam), k)
   std::size_t chosen = 0;
   bool found = bijective_with(0); // as the map came
   if(!found && r.is_bijective()) { // the unfolding of a folded sphere map cannot be bijective
     for(std::size_t k = 1; k < rotations; ++k) {
       rotate(candidate_rotation(k));
       const Unfolding u = unfold_octahedrally(corners);
-      ranked.push_back({{u.turned_faces, u.one_octant_faces + u.seam_faces}, k});
+      ranked.push_back({{u.turned_faces, u.one_octant_faces, u.seam_faces}, k});
     }
     std::sort(ranked.begin(), ranked.end());
     for(std::size_t i = 0; i < ranked.size() && judged < judged_at_most && !found; ++i)
