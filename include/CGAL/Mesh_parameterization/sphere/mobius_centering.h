@@ -11,6 +11,7 @@
 #include <CGAL/Mesh_parameterization/concepts.h>
 #include <CGAL/Mesh_parameterization/parameters.h>
 #include <CGAL/Mesh_parameterization/sphere/internal/indexed_sphere_mesh.h>
+#include <CGAL/Mesh_parameterization/sphere/spherical_result.h>
 #include <CGAL/Mesh_parameterization/sphere/spherical_validity.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -19,6 +20,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <string>
 
 namespace CGAL {
 namespace Mesh_parameterization {
@@ -92,6 +94,19 @@ Mobius_centering_result center_by_mobius(const Indexed_sphere_mesh<TM>& m, Spher
   r.centroid_norm = mu.norm();
   r.converged = r.centroid_norm <= tolerance;
   return r;
+}
+
+// The Möbius normalization that ends a spherical method: its steps into `r`, and
+// `Status::Not_converged` when it stopped with the centroid above the tolerance.
+template <typename TM>
+void normalize_spherical_map(Spherical_result& r, const Indexed_sphere_mesh<TM>& m, Sphere_points& x,
+                             std::size_t maximum_iterations, double tolerance)
+{
+  const Mobius_centering_result mc = center_by_mobius(m, x, maximum_iterations, tolerance);
+  r.mobius_iterations = mc.iterations;
+  if(!mc.converged)
+    r.outcome.fail(Status::Not_converged, "the Möbius normalization stopped with the area centroid at " +
+                                            std::to_string(mc.centroid_norm) + " from the centre, above the tolerance");
 }
 
 } // namespace internal

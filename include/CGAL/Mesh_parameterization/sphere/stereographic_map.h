@@ -248,11 +248,7 @@ Spherical_result stereographic_spherical_map(const TriangleMesh& tm, SpherePoint
   timer.lap("stereographic projection");
 
   if(normalize) {
-    const Mobius_centering_result mc = internal::center_by_mobius(m, points, maximum_iterations, tolerance);
-    r.mobius_iterations = mc.iterations;
-    if(!mc.converged)
-      r.outcome.fail(Status::Not_converged, "the Möbius normalization stopped with the area centroid at " +
-                                              std::to_string(mc.centroid_norm) + " from the centre, above the tolerance");
+    internal::normalize_spherical_map(r, m, points, maximum_iterations, tolerance);
     timer.lap("Möbius normalization");
   }
   internal::write_sphere_points(m, points, sphere_points);
