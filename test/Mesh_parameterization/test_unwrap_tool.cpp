@@ -1023,6 +1023,17 @@ BOOST_AUTO_TEST_CASE(atlas_of_a_closed_mesh)
   const double utilization = report.get<double>("atlas.packing.utilization");
   BOOST_TEST(utilization > 0.);
   BOOST_TEST(utilization <= 1.);
+  // one texel density: at 1024 texels and utilization u, the mean density is near
+  // 1024 sqrt(u / 3D area); the spread stays small under a stretch bound of 1.1
+  const double p5 = report.get<double>("atlas.texel_density.p5"), p95 = report.get<double>("atlas.texel_density.p95");
+  const double mean = report.get<double>("atlas.texel_density.mean");
+  BOOST_TEST(p5 > 0.);
+  BOOST_TEST(p5 <= mean);
+  BOOST_TEST(mean <= p95);
+  BOOST_TEST(report.get<double>("atlas.texel_density.spread") == p95 / p5, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(p95 / p5 < 2.);
+  const double expected = 1024 * std::sqrt(utilization / CGAL::Polygon_mesh_processing::area(read_mesh(data_file("cow.off"))));
+  BOOST_TEST(mean == expected, boost::test_tools::tolerance(0.1));
 
   const auto [back, uv] = read_back(obj);
   BOOST_TEST_REQUIRE(back.number_of_vertices() == cow.number_of_vertices());

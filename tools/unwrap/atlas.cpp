@@ -9,7 +9,50 @@
 
 #include <CGAL/Mesh_parameterization/atlas.h>
 
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
 namespace unwrap {
+namespace {
+
+// The texel density of every face (texels per unit of 3D length: the resolution times the
+// square root of its uv area over its 3D area), summarized over the surface by area: its mean,
+// and the densities below which 5% and 95% of the area lie. One texel density for all charts
+// makes the spread the stretch inside the charts, and the importance where it is given.
+Json texel_density(const Mesh& m, const Corner_uv_map& uv, double resolution)
+{
+  std::vector<std::pair<double, double>> density; // (density, 3D area)
+  double total = 0, weighted = 0;
+  for(auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    const Point_3 &p = m.point(m.source(h)), &q = m.point(m.target(h)), &o = m.point(m.target(m.next(h)));
+    const double area = std::sqrt(CGAL::to_double(CGAL::squared_area(p, q, o)));
+    const auto &a = get(uv, m.prev(h)), &b = get(uv, h), &c = get(uv, m.next(h));
+    const double uv_area = std::abs((b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y())) / 2;
+    if(!(area > 0) || !std::isfinite(uv_area)) continue;
+    const double d = resolution * std::sqrt(uv_area / area);
+    density.emplace_back(d, area);
+    total += area;
+    weighted += d * area;
+  }
+  Json out = Json::object();
+  if(density.empty() || !(total > 0)) return out;
+  std::sort(density.begin(), density.end());
+  const auto below = [&](double fraction) {
+    double sum = 0;
+    for(const auto& [d, a] : density) {
+      sum += a;
+      if(sum >= fraction * total) return d;
+    }
+    return density.back().first;
+  };
+  const double p5 = below(0.05), p95 = below(0.95);
+  return out.add("mean", weighted / total).add("p5", p5).add("p95", p95).add("spread", p5 > 0 ? p95 / p5 : 0.);
+}
+
+} // namespace
 
 MP::Atlas_result unwrap_atlas(const Command_line& cl, Judged_map& run, const Progress& progress)
 {
@@ -56,6 +99,7 @@ MP::Atlas_result unwrap_atlas(const Command_line& cl, Judged_map& run, const Pro
                 .add("charts_above_stretch_bound", r.charts_above_stretch_bound)
                 .add("l2_stretch", r.l2_stretch)
                 .add("seam_length", r.seam_length)
+                .add("texel_density", texel_density(run.mesh, run.corner_uv, double(cl.resolution)))
                 .add("packing", Json::object()
                                   .add("strategy", r.packing.strategy)
                                   .add("resolution", cl.resolution)
