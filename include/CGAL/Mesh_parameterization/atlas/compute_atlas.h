@@ -55,25 +55,17 @@ struct Finished_chart
 inline Finished_chart to_texel_density(const Mapped_chart& mapped)
 {
   const Piece_mesh& m = mapped.piece.mesh;
-  const std::vector<Piece_kernel::Point_2>& uv = mapped.uv;
   const double area = mapped.figures.area * mapped.piece.importance;
-  double signed_area = 0;
-  for(auto f : m.faces()) {
-    const auto h = m.halfedge(f);
-    const auto &p = uv[std::size_t(m.source(h))], &q = uv[std::size_t(m.target(h))],
-               &r = uv[std::size_t(m.target(m.next(h)))];
-    signed_area += ((q.x() - p.x()) * (r.y() - p.y()) - (r.x() - p.x()) * (q.y() - p.y())) / 2;
-  }
+  const double signed_area = signed_uv_area(mapped);
   double s = 1;
   if(std::isfinite(signed_area) && signed_area != 0 && area > 0) s = std::sqrt(area / std::abs(signed_area));
   const double sx = signed_area < 0 ? -s : s;
   Finished_chart chart;
   chart.figures = mapped.figures;
-  chart.figures.merges = mapped.merges;
   for(auto h : m.halfedges()) {
     const std::size_t c = mapped.piece.corner[std::size_t(h)];
     if(c == no_corner) continue;
-    const auto& p = uv[std::size_t(m.target(h))];
+    const auto& p = mapped.uv[std::size_t(m.target(h))];
     chart.corners.emplace_back(c, Piece_kernel::Point_2(sx * p.x(), s * p.y()));
   }
   return chart;

@@ -25,6 +25,8 @@
 #include <CGAL/Mesh_parameterization/atlas/internal/map_chart_piece.h>
 #include <CGAL/Mesh_parameterization/packing/internal/minimum_area_box.h>
 
+#include <CGAL/Polygon_mesh_processing/measure.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -47,25 +49,31 @@ struct Mapped_chart
   std::vector<Piece_kernel::Point_2> uv;
   Atlas_chart figures;
   bool fallback = false, repaired = false, above_bound = false;
-  std::size_t merges = 0;
   // measure_box(): the area of the minimum-area box around its uv scaled to its 3D area, that
   // scale, and whether its map is clockwise
   double box_area = -1, scale = 1;
   bool mirrored = false;
 };
 
-// Sets `box_area`, the area of the minimum-area box around a chart's uv at the scale where its uv
-// area is its 3D area: what the chart costs a packing at best, up to the gutter.
-inline void measure_box(Mapped_chart& chart)
+// the summed signed area of a chart's uv triangles: negative when its map is clockwise
+inline double signed_uv_area(const Mapped_chart& chart)
 {
   const Piece_mesh& m = chart.piece.mesh;
-  double uv_area = 0;
+  double area = 0;
   for(auto f : m.faces()) {
     const auto h = m.halfedge(f);
     const auto &p = chart.uv[std::size_t(m.source(h))], &q = chart.uv[std::size_t(m.target(h))],
                &r = chart.uv[std::size_t(m.target(m.next(h)))];
-    uv_area += ((q.x() - p.x()) * (r.y() - p.y()) - (r.x() - p.x()) * (q.y() - p.y())) / 2;
+    area += ((q.x() - p.x()) * (r.y() - p.y()) - (r.x() - p.x()) * (q.y() - p.y())) / 2;
   }
+  return area;
+}
+
+// Sets `box_area`, the area of the minimum-area box around a chart's uv at the scale where its uv
+// area is its 3D area: what the chart costs a packing at best, up to the gutter.
+inline void measure_box(Mapped_chart& chart)
+{
+  const double uv_area = signed_uv_area(chart);
   chart.mirrored = uv_area < 0;
   chart.scale = uv_area != 0 && chart.figures.area > 0 ? std::sqrt(chart.figures.area / std::abs(uv_area)) : 1.;
   std::vector<std::array<double, 2>> points;
@@ -82,17 +90,12 @@ struct Corner_links
   std::vector<std::size_t> opposite;
 };
 
-inline double edge_length(const Piece_mesh& m, Piece_mesh::Halfedge_index h)
-{
-  return std::sqrt(CGAL::to_double(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h)))));
-}
-
 // the length of the border of a piece
 inline double border_length(const Piece_mesh& m)
 {
   double length = 0;
   for(auto h : m.halfedges())
-    if(m.is_border(h)) length += edge_length(m, h);
+    if(m.is_border(h)) length += CGAL::Polygon_mesh_processing::edge_length(h, m);
   return length;
 }
 
@@ -225,7 +228,7 @@ inline std::optional<Mapped_chart> map_merged_pair(const Mapped_chart& a, const 
   merged.piece = std::move(*u);
   measure_box(merged);
   if(!(merged.box_area <= box_gain * (a.box_area + b.box_area))) return std::nullopt;
-  merged.merges = a.merges + b.merges + 1;
+  merged.figures.merges = a.figures.merges + b.figures.merges + 1;
   return merged;
 }
 
@@ -278,7 +281,7 @@ std::size_t merge_charts(std::vector<Mapped_chart>& charts, const Corner_links& 
         if(b == a || b < a) continue;
         auto it = std::find_if(shared.begin(), shared.end(), [&](const auto& s) { return s.first == b; });
         if(it == shared.end()) it = shared.insert(shared.end(), {b, 0.});
-        it->second += edge_length(m, h);
+        it->second += CGAL::Polygon_mesh_processing::edge_length(h, m);
       }
       for(const auto& [b, length] : shared) {
         if(charts[a].piece.importance != charts[b].piece.importance || failed.count({id[a], id[b]})) continue;
