@@ -13,6 +13,7 @@
 #include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
 #include <CGAL/Mesh_parameterization/cutting/distortion_driven_cut.h>
 #include <CGAL/Mesh_parameterization/cutting/seamster_cut.h>
+#include <CGAL/Mesh_parameterization/cutting/vertex_visibility.h>
 #include <CGAL/Mesh_parameterization/fixed_border.h>
 
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
@@ -238,7 +239,7 @@ BOOST_AUTO_TEST_CASE(shortening_keeps_every_chain_of_a_theta_graph)
   mark(at(nx - 1, 0), at(0, 1));                                     // ... back to the meridian at (0, 1)
   BOOST_TEST_REQUIRE(check_cut(torus, seams).ok()); // a disk: (0, 0)-(0, 1) is the one-edge chain
   const std::size_t before = MP::cut_statistics(torus, seams).cut_edges;
-  MP::internal::shorten_cut_chains(torus, torus.points(), seams, 1);
+  MP::internal::shorten_cut_chains(torus, MP::internal::edge_lengths(torus, torus.points()), seams, 1);
   const Disk_check c = check_cut(torus, seams);
   BOOST_TEST(c.ok(), c.failure);
   BOOST_TEST(get(seams, torus.edge(halfedge(at(0, 0), at(0, 1), torus).first)));
@@ -455,6 +456,90 @@ BOOST_AUTO_TEST_CASE(seamster_cuts_through_the_most_curved_vertices)
     const Disk_check c = check_cut(mesh, seams);
     BOOST_TEST(c.ok(), c.failure);
   }
+}
+
+// Seamster's visibility: on a sphere with two spikes and a deep trench along a meridian between
+// them, the trench's floor is seen from a small part of its half-space and the far side from all
+// of it; the tree cut joins the two tips along the shortest path, and with the visibility the
+// seams move into the trench, as far as they can: about 0.6 of their length, the rest climbing
+// the spikes (the mesh stays a disk).
+BOOST_AUTO_TEST_CASE(seamster_hides_seams_where_visibility_is_low)
+{
+  Mesh mesh;
+  CGAL::make_icosahedron(mesh, Point_3(0, 0, 0), 1.0);
+  CGAL::Polygon_mesh_processing::isotropic_remeshing(faces(mesh), 0.06, mesh);
+  auto in_trench = [](const Point_3& p) { return std::abs(p.y()) < 0.12 && p.x() > 0.2; };
+  for(auto v : vertices(mesh)) {
+    const Kernel::Vector_3 d = (mesh.point(v) - CGAL::ORIGIN) / std::sqrt(CGAL::to_double((mesh.point(v) - CGAL::ORIGIN).squared_length()));
+    const double z = CGAL::to_double(d.z()), theta = std::acos(std::clamp(std::abs(z), 0., 1.));
+    double r = 1 + 0.8 * std::exp(-theta * theta / 0.04);
+    if(d.x() > 0) r -= 0.35 * std::exp(-CGAL::to_double(d.y() * d.y()) / 0.004) * std::exp(-std::pow(z / 0.75, 8));
+    mesh.point(v) = CGAL::ORIGIN + r * d;
+  }
+  auto visibility = mesh.add_property_map<Mesh::Vertex_index, double>("v:visibility", -1.).first;
+  const MP::Outcome o = MP::vertex_visibility<CGAL::Parallel_tag>(mesh, visibility);
+  BOOST_TEST_REQUIRE(bool(o), o.message());
+  double floor_sum = 0, far_sum = 0;
+  std::size_t floor = 0, far = 0;
+  for(auto v : vertices(mesh)) {
+    const Point_3& p = mesh.point(v);
+    BOOST_TEST((get(visibility, v) >= 0 && get(visibility, v) <= 1));
+    if(std::abs(p.y()) < 0.03 && p.x() > 0.3 && std::abs(p.z()) < 0.5) floor_sum += get(visibility, v), ++floor;
+    if(p.x() < -0.5 && std::abs(p.z()) < 0.5) far_sum += get(visibility, v), ++far;
+  }
+  BOOST_TEST_REQUIRE(floor > 5u);
+  BOOST_TEST_REQUIRE(far > 50u);
+  BOOST_TEST_MESSAGE("visibility: " << floor_sum / double(floor) << " on the trench's floor, " << far_sum / double(far)
+                                     << " on the far side");
+  BOOST_TEST(floor_sum / double(floor) < 0.5);
+  BOOST_TEST(far_sum / double(far) > 0.97);
+  // the same values sequentially
+  auto sequential = mesh.add_property_map<Mesh::Vertex_index, double>("v:sequential", -1.).first;
+  BOOST_TEST_REQUIRE(bool(MP::vertex_visibility(mesh, sequential)));
+  bool same = true;
+  for(auto v : vertices(mesh)) same = same && get(sequential, v) == get(visibility, v);
+  BOOST_TEST(same);
+
+  // the fraction of the seams' length that lies in the trench, with and without the visibility
+  auto trench_fraction = [&](auto seams) {
+    double in = 0, all = 0;
+    for(auto e : edges(mesh)) {
+      if(!get(seams, e)) continue;
+      const Point_3 a = mesh.point(source(e, mesh)), b = mesh.point(target(e, mesh));
+      const double l = std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)));
+      all += l;
+      if(in_trench(CGAL::midpoint(a, b))) in += l;
+    }
+    return in / all;
+  };
+  auto plain = mesh.add_property_map<Mesh::Edge_index, bool>("e:plain", false).first;
+  auto hidden = mesh.add_property_map<Mesh::Edge_index, bool>("e:hidden", false).first;
+  BOOST_TEST_REQUIRE(bool(MP::cut_graph(mesh, plain)));
+  for(auto e : edges(mesh)) put(hidden, e, get(plain, e));
+  BOOST_TEST_REQUIRE(bool(MP::seamster_cut(mesh, plain)));
+  const MP::Cut_result s = MP::seamster_cut(mesh, hidden, MP::parameters::vertex_visibility_map(visibility));
+  BOOST_TEST_REQUIRE(bool(s), s.message());
+  const double plain_fraction = trench_fraction(plain), hidden_fraction = trench_fraction(hidden);
+  BOOST_TEST_MESSAGE(num_faces(mesh) << " faces: seams in the trench " << plain_fraction << " of the length without "
+                                     << "visibility, " << hidden_fraction << " with");
+  // the rest of the seams climb the spikes, whose tips are the ends of the cut
+  BOOST_TEST(hidden_fraction > 0.5);
+  BOOST_TEST(hidden_fraction > plain_fraction + 0.25);
+  const Disk_check c = check_cut(mesh, hidden);
+  BOOST_TEST(c.ok(), c.failure);
+
+  // a convex surface is seen from everywhere; an empty mesh and a non-finite point are refused
+  Mesh ball;
+  CGAL::make_icosahedron(ball, Point_3(0, 0, 0), 1.0);
+  CGAL::Polygon_mesh_processing::isotropic_remeshing(faces(ball), 0.2, ball);
+  auto ball_visibility = ball.add_property_map<Mesh::Vertex_index, double>("v:visibility", -1.).first;
+  BOOST_TEST_REQUIRE(bool(MP::vertex_visibility(ball, ball_visibility)));
+  for(auto v : vertices(ball)) BOOST_TEST(get(ball_visibility, v) == 1.);
+  Mesh empty;
+  auto empty_visibility = empty.add_property_map<Mesh::Vertex_index, double>("v:visibility", -1.).first;
+  BOOST_TEST(MP::vertex_visibility(empty, empty_visibility).status() == MP::Status::Empty_mesh);
+  ball.point(*vertices(ball).begin()) = Point_3(std::nan(""), 0, 0);
+  BOOST_TEST(MP::vertex_visibility(ball, ball_visibility).status() == MP::Status::Non_finite_coordinates);
 }
 
 // Our reader of CGAL's selection files marks the same seams as CGAL's Seam_mesh::add_seams(),

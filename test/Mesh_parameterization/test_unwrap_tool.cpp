@@ -478,6 +478,12 @@ BOOST_AUTO_TEST_CASE(cut_tree_unwraps_any_manifold_mesh)
                               shell_arg(dir / "icosahedron.off"));
   BOOST_TEST(seamster.code == 0, seamster.err);
   BOOST_TEST(read_json((dir / "seamster.json").string()).get<std::string>("cut.method") == "seamster");
+  const Run hidden = unwrap("--cut hidden --method mvc -q --report " + shell_arg(dir / "hidden.json") + " " +
+                            shell_arg(data_file("cow.off")));
+  BOOST_TEST(hidden.code == 0, hidden.err);
+  const auto hidden_report = read_json((dir / "hidden.json").string());
+  BOOST_TEST(hidden_report.get<std::string>("cut.method") == "hidden");
+  BOOST_TEST(hidden_report.get<std::size_t>("cut.seam_edges") > 0u);
   const Run gu = unwrap("--cut gu --method mvc -q --report " + shell_arg(dir / "gu.json") + " " + shell_arg(dir / "icosahedron.off"));
   BOOST_TEST(gu.code == 0, gu.err);
   BOOST_TEST(read_json((dir / "gu.json").string()).get_child("cut.linf_stretch_per_step").size() >= 1u);

@@ -144,6 +144,8 @@ void print_cutting(std::ostream& os)
   print_entry(os, "      --cut gu", "the tree cut, then lengthened towards the worst stretch of the mean value "
                                     "map while that lowers it (Gu et al. 2002)");
   print_entry(os, "      --cut seamster", "the tree cut, then joined to the most curved vertices (Sheffer & Hart 2002)");
+  print_entry(os, "      --cut hidden", "the Seamster cut with its paths weighed by visibility (rays from each "
+                                        "vertex): the seams move into folds and hollows, where they are least seen");
 }
 
 void print_charts(std::ostream& os)
@@ -380,7 +382,7 @@ bool read_run_option(const std::string& a, const Value& value, Command_line& cl)
   else if(a == "--color-by") cl.color_by = value(), cl.color_by_given = true;
   else if(a == "--cut") {
     cl.cut = value();
-    check_choice("--cut", cl.cut, {"none", "tree", "gu", "seamster"});
+    check_choice("--cut", cl.cut, {"none", "tree", "gu", "seamster", "hidden"});
   } else if(a == "--raw-uv") cl.raw_uv = true;
   else if(a == "--allow-invalid") cl.allow_invalid = true;
   else if(a == "-q" || a == "--quiet") cl.quiet = true;

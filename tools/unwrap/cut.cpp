@@ -11,6 +11,7 @@
 #include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
 #include <CGAL/Mesh_parameterization/cutting/distortion_driven_cut.h>
 #include <CGAL/Mesh_parameterization/cutting/seamster_cut.h>
+#include <CGAL/Mesh_parameterization/cutting/vertex_visibility.h>
 
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
@@ -24,15 +25,22 @@ MP::Outcome cut_into_disk(const Mesh& mesh, const std::string& how, Cut_mesh& ou
   auto seams = get(CGAL::dynamic_edge_property_t<bool>(), mesh);
   out.cut = MP::cut_graph(mesh, seams);
   if(!out.cut) return out.cut.outcome;
-  if(how == "gu" || how == "seamster") {
+  if(how == "gu" || how == "seamster" || how == "hidden") {
     // lengthen the tree cut towards the worst stretch while it helps, or to the most curved stars
-    const auto tree_timings = out.cut.outcome.timings;
-    if(how == "gu")
+    auto timings = out.cut.outcome.timings;
+    if(how == "gu") {
       out.cut = MP::distortion_driven_cut(mesh, seams, MP::parameters::worst_stretch_output(std::back_inserter(out.worst_stretch)));
-    else
+    } else if(how == "seamster") {
       out.cut = MP::seamster_cut(mesh, seams);
+    } else {
+      auto visibility = get(CGAL::dynamic_vertex_property_t<double>(), mesh);
+      const MP::Outcome seen = MP::vertex_visibility<CGAL::Parallel_tag>(mesh, visibility);
+      if(!seen) return seen;
+      for(const auto& t : seen.timings) timings.push_back({"visibility " + t.first, t.second});
+      out.cut = MP::seamster_cut(mesh, seams, MP::parameters::vertex_visibility_map(visibility));
+    }
     if(!out.cut) return out.cut.outcome;
-    out.cut.outcome.timings.insert(out.cut.outcome.timings.begin(), tree_timings.begin(), tree_timings.end());
+    out.cut.outcome.timings.insert(out.cut.outcome.timings.begin(), timings.begin(), timings.end());
   }
   // the mesh opens along the cut edges; the border edges separate wedges already
   auto separates = [&](Halfedge h) { return mesh.is_border(mesh.edge(h)) || MP::is_cut_edge(mesh.edge(h), mesh, seams); };

@@ -95,6 +95,9 @@
 ///   of `distortion_driven_cut()` before its first step and after each kept one; default none
 /// - `extremities_output`: an output iterator of vertex descriptors that receives the
 ///   extremities `seamster_cut()` joins to the cut, most curved first; default none
+/// - `vertex_visibility_map`: a readable vertex → `double` property map of values in [0, 1]
+///   (`vertex_visibility()`, or any the caller paints) by which `seamster_cut()` weighs the
+///   lengths of its paths, so that seams go where it is low; default none (plain lengths)
 /// - `mollification_factor`: the margin, relative to the mean edge length, with which the edge
 ///   lengths seen by the methods satisfy every triangle inequality: all of them are lengthened by
 ///   the smallest offset that gives every face this margin (intrinsic mollification, Sharp &

@@ -66,15 +66,22 @@ void shortest_paths(const TM& tm, const std::vector<typename boost::graph_traits
   }
 }
 
-// The same along the 3D lengths of the edges.
-template <typename TM, typename VPM, typename PredecessorMap, typename DistanceMap>
-void shortest_path_tree(const TM& tm, const VPM& vpm,
+// The 3D length of a halfedge's edge, as a function of the halfedge: the lengths the cuts follow
+// unless a caller weighs them (seamster_cut()'s visibility).
+template <typename TM, typename VPM>
+auto edge_lengths(const TM& tm, const VPM& vpm)
+{
+  return [&tm, vpm](typename boost::graph_traits<TM>::halfedge_descriptor h) { return edge_length(tm, vpm, h); };
+}
+
+// The same along the lengths `length(h)` of the edges.
+template <typename TM, typename Length, typename PredecessorMap, typename DistanceMap>
+void shortest_path_tree(const TM& tm, const Length& length,
                         const std::vector<typename boost::graph_traits<TM>::vertex_descriptor>& sources,
                         PredecessorMap predecessor, DistanceMap distance)
 {
   using edge_descriptor = typename boost::graph_traits<TM>::edge_descriptor;
-  shortest_paths(tm, sources, [&](edge_descriptor e) { return edge_length(tm, vpm, halfedge(e, tm)); },
-                 predecessor, distance);
+  shortest_paths(tm, sources, [&](edge_descriptor e) { return length(halfedge(e, tm)); }, predecessor, distance);
 }
 
 // The edges of the path of a shortest-path tree from `from` back to its source.
@@ -100,13 +107,13 @@ void mark_cut_vertices(const TM& tm, const SeamEdgeMap& seams, VertexFlags on_cu
 // The shortest path of edges from `apex` to the nearest vertex on the cut of its component,
 // listed from that vertex (empty if there is none). Its other vertices are off the cut: they are
 // closer to the apex than the nearest cut vertex.
-template <typename TM, typename VPM, typename VertexFlags, typename PredecessorMap, typename DistanceMap>
+template <typename TM, typename Length, typename VertexFlags, typename PredecessorMap, typename DistanceMap>
 std::vector<typename boost::graph_traits<TM>::edge_descriptor>
-shortest_path_to_cut(const TM& tm, const VPM& vpm, typename boost::graph_traits<TM>::vertex_descriptor apex,
+shortest_path_to_cut(const TM& tm, const Length& length, typename boost::graph_traits<TM>::vertex_descriptor apex,
                      const VertexFlags& on_cut, PredecessorMap predecessor, DistanceMap distance)
 {
   using vertex_descriptor = typename boost::graph_traits<TM>::vertex_descriptor;
-  shortest_path_tree(tm, vpm, {apex}, predecessor, distance);
+  shortest_path_tree(tm, length, {apex}, predecessor, distance);
   vertex_descriptor nearest = boost::graph_traits<TM>::null_vertex();
   double nearest_distance = std::numeric_limits<double>::infinity();
   for(auto v : vertices(tm))
@@ -118,9 +125,10 @@ shortest_path_to_cut(const TM& tm, const VPM& vpm, typename boost::graph_traits<
 // Shortens a cut graph: each chain of seams between two distinct branch points (vertices with
 // other than two seams, or on a border) is replaced by the shortest path of edges between them
 // that keeps off the rest of the cut (its edges, its other vertices and the borders), when that
-// path is shorter and every component stays a disk. Returns the number of chains replaced.
-template <typename TM, typename VPM, typename SeamEdgeMap>
-std::size_t shorten_cut_chains(const TM& tm, const VPM& vpm, SeamEdgeMap seams, std::size_t components)
+// path is shorter and every component stays a disk, the lengths being `length(h)`. Returns the
+// number of chains replaced.
+template <typename TM, typename Length, typename SeamEdgeMap>
+std::size_t shorten_cut_chains(const TM& tm, const Length& length, SeamEdgeMap seams, std::size_t components)
 {
   using GTr = boost::graph_traits<TM>;
   using vertex_descriptor = typename GTr::vertex_descriptor;
@@ -151,7 +159,7 @@ std::size_t shorten_cut_chains(const TM& tm, const VPM& vpm, SeamEdgeMap seams, 
       for(;;) {
         put(visited, edge(h, tm), true);
         c.edges.push_back(edge(h, tm));
-        c.length += edge_length(tm, vpm, h);
+        c.length += length(h);
         const vertex_descriptor v = target(h, tm);
         if(is_node(v)) {
           c.to = v;
@@ -180,7 +188,7 @@ std::size_t shorten_cut_chains(const TM& tm, const VPM& vpm, SeamEdgeMap seams, 
       const vertex_descriptor a = source(e, tm), b = target(e, tm);
       const bool closed = get(seams, e) || CGAL::is_border(e, tm) || (get(on_cut, a) && a != c.from && a != c.to) ||
                           (get(on_cut, b) && b != c.from && b != c.to);
-      return closed ? std::numeric_limits<double>::infinity() : edge_length(tm, vpm, halfedge(e, tm));
+      return closed ? std::numeric_limits<double>::infinity() : length(halfedge(e, tm));
     }, predecessor, distance, [&](vertex_descriptor v) { return v == c.to || !(get(distance, v) < c.length); });
     std::vector<edge_descriptor> path;
     if(get(distance, c.to) < c.length * (1 - 1e-9)) path = path_to_source(tm, predecessor, c.to);
@@ -276,7 +284,7 @@ Cut_result cut_graph(const TriangleMesh& tm, SeamEdgeMap seams,
   // 1. the shortest-path trees, one per component
   auto predecessor = internal::vertex_map<vertex_descriptor>(tm, GTr::null_vertex());
   auto distance = internal::vertex_map<double>(tm, 0.);
-  internal::shortest_path_tree(tm, vpm, roots, predecessor, distance);
+  internal::shortest_path_tree(tm, internal::edge_lengths(tm, vpm), roots, predecessor, distance);
   auto in_tree = internal::halfedge_map<bool>(tm, false); // by edge: both halfedges
   for(auto v : vertices(tm)) {
     const vertex_descriptor p = get(predecessor, v);
@@ -358,7 +366,7 @@ Cut_result cut_graph(const TriangleMesh& tm, SeamEdgeMap seams,
     if(get(in_cut, h) && !CGAL::is_border(e, tm)) put(seams, e, true);
   }
   // 4. shortened: the chains between branch points become shortest paths where that keeps disks
-  r.steps = internal::shorten_cut_chains(tm, vpm, seams, components);
+  r.steps = internal::shorten_cut_chains(tm, internal::edge_lengths(tm, vpm), seams, components);
   timer.lap("shortening");
 
   // 5. the closed spheres: the shortest path between two far vertices of each, all spheres in
@@ -368,7 +376,7 @@ Cut_result cut_graph(const TriangleMesh& tm, SeamEdgeMap seams,
     if(topology.loops[c] == 0 && topology.genus(c) == 0) sweep.push_back(roots[c]);
   if(!sweep.empty()) {
     auto farthest = [&](const std::vector<vertex_descriptor>& from) {
-      internal::shortest_path_tree(tm, vpm, from, predecessor, distance);
+      internal::shortest_path_tree(tm, internal::edge_lengths(tm, vpm), from, predecessor, distance);
       std::vector<vertex_descriptor> best(components, GTr::null_vertex());
       for(auto v : vertices(tm)) {
         if(halfedge(v, tm) == GTr::null_halfedge() || !(get(distance, v) < std::numeric_limits<double>::infinity()))

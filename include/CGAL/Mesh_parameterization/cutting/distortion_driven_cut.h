@@ -146,7 +146,7 @@ Cut_result distortion_driven_cut(const TriangleMesh& tm, SeamEdgeMap seams,
     for(std::size_t c = 0; c < tries && !improved; ++c) {
       const vertex_descriptor apex = candidates[c].second;
       // the shortest path from the cut to it
-      const auto path = internal::shortest_path_to_cut(tm, vpm, apex, on_cut, predecessor, distance);
+      const auto path = internal::shortest_path_to_cut(tm, internal::edge_lengths(tm, vpm), apex, on_cut, predecessor, distance);
       if(path.empty()) break;
       for(auto e : path) put(seams, e, true);
       const double after = internal::worst_stretch_after_cut(tm, vpm, seams, trial).second;

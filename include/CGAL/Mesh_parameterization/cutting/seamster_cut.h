@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -51,8 +52,16 @@ void angle_defects(const TM& tm, const VPM& vpm, DefectMap defect)
 /// from the most curved one down, each is joined to the seams of its component by the shortest
 /// path of edges (a Steiner tree grown by shortest paths, so that every path leaves the cut at
 /// one vertex and the mesh stays a disk). A flattening then opens the cut at the extremities
-/// instead of stretching around them. Seamster also scales the edge lengths by a visibility
-/// term, to hide the seams; that term is not implemented here (plain 3D lengths).
+/// instead of stretching around them.
+///
+/// Seamster also weighs the lengths by visibility, to hide the seams. Given a
+/// `vertex_visibility_map` (from `vertex_visibility()`, or one the caller paints: values in
+/// [0, 1]), each edge's length is multiplied by \f$0.1 + 0.9\,\bar v\f$, \f$\bar v\f$ the mean
+/// visibility of its two vertices, so that a path through what nobody sees costs a tenth of one
+/// in plain view; the paths to the extremities follow these lengths, and then every chain of
+/// seams between two branch points (the given seams included) is replaced by the shortest path
+/// of these lengths between its ends when that keeps the mesh a disk, as `cut_graph()` shortens
+/// its chains: the seams move into the folds and hollows of the surface.
 ///
 /// The extremities are an optional output, so they go to an output iterator given as a named
 /// parameter (`extremities_output`), as CGAL's newer functions take their optional outputs and
@@ -70,6 +79,9 @@ void angle_defects(const TM& tm, const VPM& vpm, DefectMap defect)
 ///   \cgalParamNBegin{extremities_output} \cgalParamDescription{an output iterator of vertex
 ///     descriptors of `tm` that receives the extremities joined, most curved first}
 ///     \cgalParamDefault{none} \cgalParamNEnd
+///   \cgalParamNBegin{vertex_visibility_map} \cgalParamDescription{a readable vertex → `double`
+///     property map of the visibility of the vertices, in [0, 1], by which the lengths are
+///     weighed} \cgalParamDefault{none: the 3D lengths} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
 ///   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the vertex points} \cgalParamNEnd
 /// \cgalNamedParamsEnd
@@ -92,6 +104,17 @@ Cut_result seamster_cut(const TriangleMesh& tm, SeamEdgeMap seams,
   const double most = double(choose_parameter(get_parameter(np, internal_np::maximum_iterations), 16));
   const double threshold = double(choose_parameter(get_parameter(np, internal_np::tolerance), std::numbers::pi / 2));
   auto extremities = choose_parameter(get_parameter(np, internal_np::extremities_output), CGAL::Emptyset_iterator());
+  const auto visibility = get_parameter(np, internal_np::vertex_visibility_map);
+  constexpr bool weighs = !std::is_same_v<std::remove_cv_t<decltype(visibility)>, CGAL::internal_np::Param_not_found>;
+  auto length = [&](typename GTr::halfedge_descriptor h) {
+    const double l = internal::edge_length(tm, vpm, h);
+    if constexpr(weighs) {
+      const double v = 0.5 * (double(get(visibility, source(h, tm))) + double(get(visibility, target(h, tm))));
+      return l * (0.1 + 0.9 * std::clamp(v, 0., 1.));
+    } else {
+      return l;
+    }
+  };
   Cut_result r;
   r.method = "Seamster cut (Sheffer & Hart 2002)";
   internal::Phase_timer timer(r.outcome);
@@ -139,7 +162,7 @@ Cut_result seamster_cut(const TriangleMesh& tm, SeamEdgeMap seams,
     if(double(r.steps) >= most) break;
     const vertex_descriptor apex = candidate.second;
     if(get(on_cut, apex)) continue; // an earlier path went through it
-    const auto path = internal::shortest_path_to_cut(tm, vpm, apex, on_cut, predecessor, distance);
+    const auto path = internal::shortest_path_to_cut(tm, length, apex, on_cut, predecessor, distance);
     if(path.empty()) continue;
     for(auto e : path) {
       put(seams, e, true);
@@ -149,6 +172,10 @@ Cut_result seamster_cut(const TriangleMesh& tm, SeamEdgeMap seams,
     ++r.steps;
   }
   timer.lap("cutting");
+  if constexpr(weighs) {
+    internal::shorten_cut_chains(tm, length, seams, internal::mesh_topology(tm).count());
+    timer.lap("seams moved out of sight");
+  }
   static_cast<Cut_statistics&>(r) = cut_statistics(tm, seams, np);
   return r;
 }
