@@ -251,6 +251,46 @@ BOOST_AUTO_TEST_CASE(mobius_normalization_puts_the_area_centroid_at_the_centre)
   BOOST_TEST(stopped.centroid_norm > 1e-4);
 }
 
+// The pole's face is where the caller says: before the normalization it covers the south pole,
+// the image of the point at infinity; a face the mesh does not have is refused.
+BOOST_AUTO_TEST_CASE(stereographic_pole_in_the_given_face)
+{
+  using face_descriptor = Mesh::Face_index;
+  for(Mesh m : {icosphere(3), read_mesh(data_file("cow.off"))}) {
+    BOOST_TEST_REQUIRE(!is_empty(m));
+    const bool round = num_faces(m) == 1280;
+    Sphere_map s = fresh_sphere_map(m);
+    // whether the spherical triangle of f, counterclockwise seen from outside, contains the
+    // south pole (all negative would be the north pole, in the antipodal triangle)
+    auto covers_south_pole = [&](face_descriptor f) {
+      std::vector<Kernel::Vector_3> p;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, m), m)) p.push_back(get(s, v) - CGAL::ORIGIN);
+      const Kernel::Vector_3 south(0, 0, -1);
+      auto side = [&](const Kernel::Vector_3& a, const Kernel::Vector_3& b) { return CGAL::determinant(a, b, south); };
+      return side(p[0], p[1]) > 0 && side(p[1], p[2]) > 0 && side(p[2], p[0]) > 0;
+    };
+    for(std::size_t rank : {std::size_t(0), std::size_t(1000), std::size_t(num_faces(m) - 1)}) {
+      const face_descriptor f = *std::next(faces(m).begin(), std::ptrdiff_t(rank));
+      const auto np = MP::parameters::pole_face(f).mobius_normalization(false);
+      const MP::Spherical_result r = MP::stereographic_spherical_map(m, s, np);
+      // the cow's cotangent map may flip a few faces, wherever the pole is; the round sphere's not
+      BOOST_TEST_REQUIRE((r.status() == MP::Status::Success || (!round && r.status() == MP::Status::Invalid_map)), r.outcome);
+      BOOST_TEST(covers_south_pole(f), num_faces(m) << " faces, pole in face " << rank);
+      if(r.status() == MP::Status::Success) {
+        std::size_t covering = 0;
+        for(auto g : faces(m)) covering += covers_south_pole(g) ? 1 : 0;
+        BOOST_TEST(covering == 1u);
+      }
+      // spherical_map() passes it on
+      (void)MP::spherical_map(m, s, np);
+      BOOST_TEST(covers_south_pole(f));
+    }
+    const MP::Spherical_result beyond =
+      MP::stereographic_spherical_map(m, s, MP::parameters::pole_face(face_descriptor(std::uint32_t(num_faces(m) + 5))));
+    BOOST_TEST(beyond.status() == MP::Status::Invalid_option);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(gauss_seidel_map_of_the_round_sphere_is_bijective)
 {
   Mesh m = icosphere(3);

@@ -95,6 +95,8 @@
 ///   of `distortion_driven_cut()` before its first step and after each kept one; default none
 /// - `extremities_output`: an output iterator of vertex descriptors that receives the
 ///   extremities `seamster_cut()` joins to the cut, most curved first; default none
+/// - `pole_face`: the face of `tm` in which `stereographic_spherical_map()` puts its pole (the
+///   south pole of the sphere before the Möbius normalization); default a face of median area
 /// - `vertex_visibility_map`: a readable vertex → `double` property map of values in [0, 1]
 ///   (`vertex_visibility()`, or any the caller paints) by which `seamster_cut()` weighs the
 ///   lengths of its paths, so that seams go where it is low; default none (plain lengths)

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -68,7 +69,11 @@ inline Eigen::Vector3d inverse_stereographic(double u, double v)
 /// area-weighted centre of the faces is at the origin and half the surface area falls inside the
 /// unit circle, which starts the normalization near its end.
 ///
-/// The pole is in a face of median 3D area. The map is conformal up to discretization error,
+/// The pole is in the face given by `pole_face`, by default in a face of median 3D area: a face
+/// like most others, which puts neither a large hole nor a sliver around the pole. Before the
+/// Möbius normalization the pole's face covers the south pole \f$(0, 0, -1)\f$, the image of the
+/// point at infinity; so `pole_face` chooses where on the surface the map is least resolved, e.g.
+/// under the base of a statue. The map is conformal up to discretization error,
 /// but not always bijective: cotangent weights are negative on obtuse meshes and may fold the
 /// planar map, and even a planar embedding can flip a spherical triangle (course §8.1). The
 /// result then says so (`Status::Invalid_map`, with the counts of the spherical judge); with
@@ -97,6 +102,10 @@ inline Eigen::Vector3d inverse_stereographic(double u, double v)
 ///       planar step}
 ///     \cgalParamDefault{`Default_solver`, its symmetric part}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{pole_face}
+///     \cgalParamDescription{a face descriptor of `tm`: the face of the pole}
+///     \cgalParamDefault{a face of median 3D area}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{mobius_normalization}
 ///     \cgalParamDescription{a `bool`: whether to run the Möbius normalization}
 ///     \cgalParamDefault{`true`}
@@ -120,6 +129,7 @@ inline Eigen::Vector3d inverse_stereographic(double u, double v)
 /// \return a `Spherical_result`: on failure its status says why (the input checks of
 ///   `check_input_mesh()` for `Topology_requirement::Closed_genus_0`, among them
 ///   `Status::Not_a_sphere`; `Status::Degenerate_face` for a face around the pole with no area;
+///   `Status::Invalid_option` for a `pole_face` that is not a face of `tm`;
 ///   `Status::Solver_failure`) and `sphere_points` is not written; `Status::Invalid_map` when
 ///   the spherical judge found the map not bijective, `Status::Not_converged` when the Möbius
 ///   normalization stopped above its tolerance on a bijective map, both with `sphere_points`
@@ -183,7 +193,18 @@ Spherical_result stereographic_spherical_map(const TriangleMesh& tm, SpherePoint
 
   // the pole: in the face's frame, A = (0, 0), B = (l, 0), C = (x, y), the hat functions have
   // the derivatives d/du = (-1/l, 1/l, 0) and d/dv = (-(1 - x/l)/y, -(x/l)/y, 1/y)
-  const std::size_t pole = internal::median_area_face(m);
+  std::size_t pole = internal::median_area_face(m);
+  if constexpr(!std::is_same_v<std::remove_cv_t<decltype(get_parameter(np, internal_np::pole_face))>,
+                               CGAL::internal_np::Param_not_found>) {
+    const typename GTr::face_descriptor given = get_parameter(np, internal_np::pole_face);
+    std::size_t rank = 0;
+    for(auto f : faces(tm)) { // the faces of m are in the order of faces(tm)
+      if(f == given) break;
+      ++rank;
+    }
+    if(rank == m.faces.size()) return fail(Status::Invalid_option, "the pole_face is not a face of the mesh");
+    pole = rank;
+  }
   const auto& corner = m.faces[pole];
   const Eigen::Vector3d pa = m.point(tm, vpm, corner[0]), pb = m.point(tm, vpm, corner[1]), pc = m.point(tm, vpm, corner[2]);
   const double l = (pb - pa).norm();
