@@ -347,6 +347,20 @@ BOOST_AUTO_TEST_CASE(unwrap_tool_constraints)
     BOOST_TEST(r.get<double>("method.figures.largest_hard_constraint_residual") <= 1e-9 * size);
     BOOST_TEST(r.get<double>("method.figures.largest_soft_constraint_residual") > 0);
   }
+  // the SVG circles the four targets, each with its tail
+  {
+    std::string err;
+    const std::filesystem::path svg = dir / "lscm.svg";
+    BOOST_REQUIRE_MESSAGE(run("--method lscm --constraints " + good + " --svg \"" + svg.string() + "\" " + input, err) == 0, err);
+    std::ifstream in(svg);
+    std::stringstream picture;
+    picture << in.rdbuf();
+    const std::string text = picture.str();
+    BOOST_TEST(text.find("constraints: 4") != std::string::npos);
+    std::size_t circles = 0;
+    for(auto at = text.find("<circle "); at != std::string::npos; at = text.find("<circle ", at + 1)) ++circles;
+    BOOST_TEST(circles == 4u);
+  }
   // bad lines, each refused with its line number
   const std::vector<std::pair<std::string, std::string>> bad = {
     {"v 1 0 0\nv 299 0 0\n", ":2: vertex 299 does not exist"},

@@ -1,9 +1,11 @@
 // The SVG picture of a uv layout (write_uv_svg.h), read back with an XML parser that throws on
-// malformed XML: faces and their colours, the legend, border and seam edges, the escaped title,
-// non-finite uv and values, the named parameters, and a write that fails when the file is closed.
+// malformed XML: faces and their colours, the legend, border and seam edges, the marks of the
+// positional constraints, the escaped title, non-finite uv and values, the named parameters,
+// and a write that fails when the file is closed.
 #include "test_utils.h"
 
 #include <CGAL/Mesh_parameterization/IO/write_uv_svg.h>
+#include <CGAL/Mesh_parameterization/constraints/uv_constraints.h>
 #include <CGAL/Mesh_parameterization/validity/uv_validity.h>
 
 #include <boost/property_tree/ptree.hpp>
@@ -215,6 +217,57 @@ BOOST_AUTO_TEST_CASE(faces_colours_legend_and_border)
   BOOST_TEST(p.face_group_stroke != "");                // interior edges drawn
   // compact: no coordinate with more than two decimals
   BOOST_TEST(!std::regex_search(p.text, std::regex("[0-9]\\.[0-9]{3}")));
+}
+
+// Positional constraints: each target circled, with a tail from where its point landed; the
+// frame holds a target outside the layout; the legend counts them.
+BOOST_AUTO_TEST_CASE(constraint_targets_and_landings)
+{
+  const Mesh m = make_planar_grid(4);
+  const std::vector<Point_2> uv = planar_uv(m);
+  const auto v0 = *vertices(m).begin();
+  const face_descriptor f = *faces(m).begin();
+  const std::array<double, 2> far{10., 10.}; // outside the layout
+  std::vector<MP::Uv_constraint<Mesh>> constraints{
+    MP::Uv_constraint<Mesh>::at_vertex(v0, {uv[v0.idx()].x() + 0.1, uv[v0.idx()].y()}),
+    MP::Uv_constraint<Mesh>::in_face(f, {0.2, 0.3, 0.5}, far).soft(2.)};
+  const std::string path = output_path("svg_constraints.svg");
+  BOOST_REQUIRE(MP::IO::write_uv_svg(path, m, CGAL::make_property_map(uv), MP::parameters::constraints(std::cref(constraints))));
+  const Picture p = read_picture(path);
+  BOOST_TEST(has_text_containing(p, "legend", "constraints: 2"));
+  BOOST_TEST(lines(p, "constraints").size() == 2u);
+  std::smatch group;
+  BOOST_REQUIRE(std::regex_search(p.text, group, std::regex("<g id=\"constraints\"[^>]*>([^]*?)</g>")));
+  const std::string marks = group[1].str();
+  std::vector<std::array<double, 4>> segments; // x1 y1 x2 y2
+  const std::regex line("<line x1=\"([-0-9.]+)\" y1=\"([-0-9.]+)\" x2=\"([-0-9.]+)\" y2=\"([-0-9.]+)\"/>");
+  for(auto it = std::sregex_iterator(marks.begin(), marks.end(), line); it != std::sregex_iterator(); ++it)
+    segments.push_back({std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]), std::stod((*it)[4])});
+  BOOST_REQUIRE(segments.size() == 2u);
+  const std::regex circle("<circle ");
+  BOOST_TEST(std::distance(std::sregex_iterator(marks.begin(), marks.end(), circle), std::sregex_iterator()) == 2);
+  // the picture's scale from the layout's polygons: the grid spans [xmin, xmax] in uv
+  double uv_min = 1e300, uv_max = -1e300, px_min = 1e300, px_max = -1e300;
+  for(auto v : vertices(m)) uv_min = std::min(uv_min, uv[v.idx()].x()), uv_max = std::max(uv_max, uv[v.idx()].x());
+  for(const Polygon& q : p.polygons)
+    for(const auto& pt : q.points) px_min = std::min(px_min, pt[0]), px_max = std::max(px_max, pt[0]);
+  // the frame now reaches the far target, so the layout is smaller than the picture's side
+  const double scale = (px_max - px_min) / (uv_max - uv_min);
+  BOOST_TEST(scale < 1024. / (uv_max - uv_min) * 0.9);
+  // the vertex constraint: its tail starts at the vertex and its target is 0.1 to the right
+  BOOST_TEST(segments[0][2] - segments[0][0] == 0.1 * scale, boost::test_tools::tolerance(0.02));
+  BOOST_TEST(segments[0][1] == segments[0][3], boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(segments[0][0] == px_min + (uv[v0.idx()].x() - uv_min) * scale, boost::test_tools::tolerance(0.01));
+  // the point in the face lands at its barycentric combination, and its target is the far corner
+  const auto h = halfedge(f, m);
+  const double landing_x =
+    0.2 * uv[source(h, m).idx()].x() + 0.3 * uv[target(h, m).idx()].x() + 0.5 * uv[target(next(h, m), m).idx()].x();
+  BOOST_TEST(segments[1][0] == px_min + (landing_x - uv_min) * scale, boost::test_tools::tolerance(0.01));
+  BOOST_TEST(segments[1][2] == px_min + (far[0] - uv_min) * scale, boost::test_tools::tolerance(0.01));
+  // no constraint, no mark
+  const std::string plain = output_path("svg_no_constraints.svg");
+  BOOST_REQUIRE(MP::IO::write_uv_svg(plain, m, CGAL::make_property_map(uv)));
+  BOOST_TEST(lines(read_picture(plain), "constraints").empty());
 }
 
 // A given high end, values above it and below the ideal, NaN and infinite values.

@@ -99,7 +99,9 @@ void write_layout_svg(Judged_map& run, const Command_line& cl, const Method& met
                             (run.valid() ? std::string("valid")
                                          : plural(run.validity.flipped_faces.size(), "flipped face") + ", " +
                                              plural(run.validity.overlaps.size(), "overlapping pair"));
-  const auto common = MP::parameters::marked_faces(std::cref(run.marked)).svg_title(title);
+  // the constraints of --constraints (none with a cut or an atlas, which refuse them)
+  const auto common =
+    MP::parameters::marked_faces(std::cref(run.marked)).svg_title(title).constraints(std::cref(cl.options.constraints));
   const std::string staged = files.stage(path);
   if(cl.color_by == "none") {
     write_or_fail(MP::IO::write_uv_svg(staged, run.mesh, run.corner_uv, common), path);

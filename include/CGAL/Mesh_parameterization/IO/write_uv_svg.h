@@ -82,6 +82,7 @@ inline std::string svg_hex(const Svg_rgb& c)
 constexpr const char* svg_marked_colour = "#e41a1c";   // marked faces, and nothing else
 constexpr const char* svg_border_colour = "#000000";
 constexpr const char* svg_seam_colour = "#c000c0";     // magenta: apart from the scale and the red
+constexpr const char* svg_constraint_colour = "#ff7f00"; // orange: the constraints' targets
 constexpr const char* svg_interior_colour = "#8c8c8c";
 constexpr const char* svg_plain_colour = "#d4e4f4";    // the faces when no value is given
 constexpr const char* svg_no_value_colour = "#b0b0b0"; // faces whose value is NaN
@@ -382,6 +383,37 @@ double svg_interior_edge_width(Svg_faces<Face>& faces, const Svg_frame& frame)
 using Svg_side = std::array<Svg_uv, 2>;
 struct Svg_sides { std::vector<Svg_side> border, seams; };
 
+// Each positional constraint as where its point landed and its target: a segment drawn from
+// the one to the other, the target circled, so that a residual shows as a tail.
+template <typename TM, typename UvMap, typename ConstraintRange>
+std::vector<Svg_side> svg_constraint_marks(const TM& tm, const UvMap& uv, const ConstraintRange& constraints)
+{
+  using GTr = boost::graph_traits<TM>;
+  namespace MPI = Mesh_parameterization::internal;
+  std::vector<Svg_side> marks;
+  for(const auto& c : constraints) {
+    Svg_uv landing{0., 0.};
+    if(c.on_vertex()) {
+      if(c.vertex == GTr::null_vertex() || halfedge(c.vertex, tm) == GTr::null_halfedge()) continue;
+      // the uv of a corner of the vertex (the same on every corner but across a seam)
+      for(auto h : CGAL::halfedges_around_target(halfedge(c.vertex, tm), tm))
+        if(face(h, tm) != GTr::null_face()) {
+          landing = MPI::corner_uv(tm, uv, h);
+          break;
+        }
+    } else {
+      if(c.face == GTr::null_face()) continue;
+      // face_uv() and Uv_constraint take the corners in the same order
+      const auto q = MPI::face_uv(tm, uv, halfedge(c.face, tm));
+      for(int k = 0; k < 3; ++k)
+        for(int i = 0; i < 2; ++i) landing[std::size_t(i)] += c.barycentric[std::size_t(k)] * q[std::size_t(k)][std::size_t(i)];
+    }
+    const Svg_uv target{c.target[0], c.target[1]};
+    if(svg_finite(landing) && svg_finite(target)) marks.push_back({landing, target});
+  }
+  return marks;
+}
+
 // The border sides (a face on one side only) and the seam sides (a face on each side, with
 // different uv: only a corner map has them, and each side of a seam is drawn).
 template <typename TM, typename UvMap>
@@ -420,7 +452,8 @@ struct Svg_legend
 
 template <typename Face>
 Svg_legend svg_legend(const Svg_settings& s, const Svg_faces<Face>& faces, const Svg_value_scale& scale,
-                      const Svg_sides& sides, bool has_values, bool interior_edges, const Svg_frame& frame)
+                      const Svg_sides& sides, std::size_t constraints, bool has_values, bool interior_edges,
+                      const Svg_frame& frame)
 {
   const double font = frame.font;
   Svg_legend l{has_values, faces.below_ideal, s.value_name, svg_label(scale.high), svg_label(scale.low) + " (ideal)",
@@ -434,6 +467,9 @@ Svg_legend svg_legend(const Svg_settings& s, const Svg_faces<Face>& faces, const
   // seams a little wider than the border, to tell them apart where the two sides of a seam touch
   if(!sides.seams.empty())
     l.swatches.push_back({svg_seam_colour, 1.5 * frame.thick, "seam: " + std::to_string(sides.seams.size() / 2) + " edges"});
+  if(constraints > 0)
+    l.swatches.push_back({svg_constraint_colour, frame.thick,
+                          "constraints: " + std::to_string(constraints) + " (target circled, tail to where it landed)"});
   if(faces.not_drawn > 0) l.notes.push_back(std::to_string(faces.not_drawn) + " faces with non-finite uv not drawn");
   if(s.draw_interior_edges && !interior_edges)
     l.notes.push_back("interior edges omitted above " + std::to_string(s.interior_edges_face_limit) + " faces");
@@ -507,6 +543,19 @@ inline void svg_write_sides(Svg_writer& out, const char* id, const char* colour,
   out << "</g>\n";
 }
 
+inline void svg_write_constraint_marks(Svg_writer& out, const std::vector<Svg_side>& marks, const Svg_frame& frame)
+{
+  if(marks.empty()) return;
+  out << "<g id=\"constraints\" stroke=\"" << svg_constraint_colour << "\" stroke-width=\"" << frame.thick
+      << "\" fill=\"none\" stroke-linecap=\"round\">\n";
+  for(const Svg_side& m : marks) {
+    out << "<line x1=\"" << frame.x(m[0]) << "\" y1=\"" << frame.y(m[0]) << "\" x2=\"" << frame.x(m[1]) << "\" y2=\""
+        << frame.y(m[1]) << "\"/>\n<circle cx=\"" << frame.x(m[1]) << "\" cy=\"" << frame.y(m[1]) << "\" r=\""
+        << 3 * frame.thick << "\"/>\n";
+  }
+  out << "</g>\n";
+}
+
 inline void svg_write_text(Svg_writer& out, double x, double y, const std::string& t, const char* extra = "")
 {
   out << "<text x=\"" << x << "\" y=\"" << y << '"' << extra << '>' << t << "</text>\n";
@@ -566,23 +615,33 @@ inline void svg_write_legend(Svg_writer& out, const Svg_legend& l, const Svg_val
 // the steps above, then the file closed and checked, so that a full disk is not a success.
 template <typename TM, typename UvMap, typename ValueOf, typename FaceRange>
 bool write_uv_svg_impl(const std::string& filename, const TM& tm, const UvMap& uv, bool has_values,
-                       const ValueOf& value_of, const FaceRange& marked, const Svg_settings& s)
+                       const ValueOf& value_of, const FaceRange& marked, const std::vector<Svg_side>& constraint_marks,
+                       const Svg_settings& s)
 {
   std::ofstream file(filename);
   if(!file) return false;
   auto faces = svg_collect_faces(tm, uv, has_values, value_of, marked, s.ideal_value);
+  // the frame holds the constraints' targets too, wherever they are
+  if(!faces.drawn.empty())
+    for(const Svg_side& m : constraint_marks)
+      for(const Svg_uv& q : m) {
+        faces.xmin = std::min(faces.xmin, q[0]), faces.ymin = std::min(faces.ymin, q[1]);
+        faces.xmax = std::max(faces.xmax, q[0]), faces.ymax = std::max(faces.ymax, q[1]);
+      }
   const Svg_value_scale scale = svg_choose_scale(s, faces.unmarked_values);
   const auto groups = svg_colour_groups(faces, has_values, scale);
   const Svg_frame frame = svg_frame(s, faces);
   const bool interior_edges = s.draw_interior_edges && faces.drawn.size() <= s.interior_edges_face_limit;
   const Svg_sides sides = svg_border_and_seams(tm, uv);
-  const Svg_legend legend = svg_legend(s, faces, scale, sides, has_values, interior_edges, frame);
+  const Svg_legend legend =
+    svg_legend(s, faces, scale, sides, constraint_marks.size(), has_values, interior_edges, frame);
 
   Svg_writer out{file, {}};
   svg_write_header(out, s, legend, frame);
   svg_write_faces(out, tm, uv, groups, has_values, frame, interior_edges, svg_interior_edge_width(faces, frame));
   svg_write_sides(out, "seam-edges", svg_seam_colour, 1.5 * frame.thick, sides.seams, frame);
   svg_write_sides(out, "border-edges", svg_border_colour, frame.thick, sides.border, frame);
+  svg_write_constraint_marks(out, constraint_marks, frame);
   svg_write_legend(out, legend, scale, frame);
   out << "</svg>\n";
   file << out.s;
@@ -606,6 +665,9 @@ bool write_uv_svg_impl(const std::string& filename, const TM& tm, const UvMap& u
 /// - the border edges (with no face on one side) in black, the seam edges (with a face on each
 ///   side but different uv on the two sides, which only a `Corner_uv_map` can give; the uv are
 ///   compared as doubles) in magenta on each side, and the interior edges thin and grey;
+/// - the positional constraints of `constraints` (constraints/uv_constraints.h), if given: each
+///   target circled in orange, with a tail to where its point landed in `uv`, so that a
+///   residual shows at a glance; the frame holds the targets;
 /// - `svg_title` above the layout.
 ///
 /// The v axis points up. Faces with a non-finite uv corner are not drawn (the legend counts
@@ -634,6 +696,11 @@ bool write_uv_svg_impl(const std::string& filename, const TM& tm, const UvMap& u
 ///   \cgalParamNBegin{marked_faces}
 ///     \cgalParamDescription{the faces to fill in red; a face listed twice is drawn once}
 ///     \cgalParamType{a range of faces of `tm` (`std::cref(range)` to avoid a copy)}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{constraints}
+///     \cgalParamDescription{positional constraints to mark, as given to `lscm()`}
+///     \cgalParamType{a range of `Uv_constraint<TriangleMesh>` (`std::cref(range)` to avoid a copy)}
 ///     \cgalParamDefault{none}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{svg_size}
@@ -696,6 +763,10 @@ bool write_uv_svg(const std::string& filename, const TriangleMesh& tm, const UvM
   namespace MPI = Mesh_parameterization::internal;
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
   const internal::Svg_settings settings = internal::svg_settings(np);
+  std::vector<internal::Svg_side> constraint_marks;
+  if constexpr(MPI::has_parameter<NamedParameters, internal_np::constraints_t>())
+    constraint_marks =
+      internal::svg_constraint_marks(tm, uv, CGAL::parameters::get_parameter_reference(np, internal_np::constraints));
   auto draw = [&](const auto& marked) {
     static_assert(internal::Svg_face_range<std::remove_cvref_t<decltype(marked)>, TriangleMesh>,
                   "marked_faces must be a range of faces of the mesh");
@@ -704,9 +775,10 @@ bool write_uv_svg(const std::string& filename, const TriangleMesh& tm, const UvM
       static_assert(internal::Svg_face_value_map<decltype(values), TriangleMesh>,
                     "face_value_map must map the faces of the mesh to numbers");
       return internal::write_uv_svg_impl(filename, tm, uv, true, [&](face_descriptor f) { return double(get(values, f)); },
-                                         marked, settings);
+                                         marked, constraint_marks, settings);
     } else {
-      return internal::write_uv_svg_impl(filename, tm, uv, false, [](face_descriptor) { return 0.; }, marked, settings);
+      return internal::write_uv_svg_impl(filename, tm, uv, false, [](face_descriptor) { return 0.; }, marked,
+                                         constraint_marks, settings);
     }
   };
   if constexpr(MPI::has_parameter<NamedParameters, internal_np::marked_faces_t>())

@@ -7,7 +7,8 @@
 /// \file uv_constraints.h
 /// Positional constraints of a uv map (course §6.2): a vertex, or a point inside a face, sent to
 /// a given uv position, exactly (hard) or in the least-squares sense (soft, Lévy 2001). They are
-/// the items of the named parameter `constraints` of `lscm()` and `discrete_conformal_map()`.
+/// the items of the named parameter `constraints` of `lscm()` and `discrete_conformal_map()`, and
+/// `IO::write_uv_svg()` marks them.
 
 #include <CGAL/Mesh_parameterization/concepts.h>
 
