@@ -1252,6 +1252,24 @@ BOOST_AUTO_TEST_CASE(sphere_domain_maps_a_closed_genus_0_mesh)
   BOOST_TEST(br.get<std::size_t>("sphere.mobius_iterations") == 0u);
   BOOST_TEST(br.get<std::string>("method.status") == "success");
 
+  // --pole: the stereographic map with its pole in the given face, another map than the default's
+  // (bijective with face 1000; not with every face: 0, 17 and 4000 flip a face, exit 5)
+  const std::string pole_sphere = (dir / "cow_pole.obj").string(), default_sphere = (dir / "cow_default.obj").string();
+  const Run pole = unwrap("-q --domain sphere --pole 1000 --sphere " + shell_arg(pole_sphere) + " " + shell_arg(input));
+  BOOST_TEST(pole.code == 0, pole.err);
+  BOOST_TEST(unwrap("-q --domain sphere --sphere " + shell_arg(default_sphere) + " " + shell_arg(input)).code == 0);
+  auto file_text = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  BOOST_TEST(!file_text(pole_sphere).empty());
+  BOOST_TEST(file_text(pole_sphere) != file_text(default_sphere));
+  for(const std::string bad : {"--domain sphere --method hemispheres --pole 3", "--pole 3", "--domain sphere --pole 99999",
+                               "--domain sphere --pole x"})
+    BOOST_TEST(unwrap("-q " + bad + " " + shell_arg(input)).code == 1, bad);
+
   // --repair (a closed surface with its faces flipped at random): the sphere OBJ has the file's
   // points as its v lines, in order, and the repaired faces, bijective on the sphere
   const std::string repaired_sphere = (dir / "blobby_sphere.obj").string();

@@ -187,6 +187,8 @@ void print_sphere(std::ostream& os)
   print_entry(os, "      --sphere FILE.obj", "the mesh with its vertices on the unit sphere: the same faces and the "
                                              "vertices in the file's order, a point on no face at the centre (-d: "
                                              "NAME_sphere.obj)");
+  print_entry(os, "      --pole FACE", "stereographic: the face (0-based, in the file's order) that holds the "
+                                       "pole, where the map is least resolved (default: a face of median area)");
   std::string names;
   for(const Method& m : sphere_methods()) names += (names.empty() ? "" : ", ") + m.name;
   print_entry(os, "      --method M", names + " (unwrap --help NAME for each); the default is stereographic, as "
@@ -357,6 +359,7 @@ bool read_run_option(const std::string& a, const Value& value, Command_line& cl)
     cl.domain = value();
     check_choice("--domain", cl.domain, {"plane", "sphere"});
   } else if(a == "--sphere") cl.sphere = value();
+  else if(a == "--pole") cl.pole = value();
   else if(a == "--packing") {
     cl.packing = value();
     check_choice("--packing", cl.packing, {"raster", "tetris"});
@@ -473,6 +476,8 @@ void check_sphere_command_line(const Command_line& cl)
 void check_command_line(const Command_line& cl)
 {
   if(!cl.sphere.empty() && cl.domain != "sphere") fail(exit_usage, "--sphere is for --domain sphere");
+  if(!cl.pole.empty() && (cl.domain != "sphere" || cl.method != "stereographic"))
+    fail(exit_usage, "--pole is for --domain sphere --method stereographic");
   if(cl.domain == "sphere") return check_sphere_command_line(cl);
   const Method* m = find_method(cl.method);
   if(!m) fail(exit_usage, "unknown method '" + cl.method + "'; the methods are listed by --help");

@@ -210,7 +210,18 @@ void unwrap_sphere(const Command_line& cl, Judged_map& run, const Progress& prog
   progress.phase("mapping onto the sphere");
   Sphere_point_map sphere = run.mesh.add_property_map<Vertex, Point_3>("v:unwrap_sphere", Point_3(0, 0, 0)).first;
   const MP::Sphere_method method = library_method(cl.method);
-  MP::Spherical_result r = MP::spherical_map(run.mesh, sphere, MP::parameters::sphere_method(method));
+  // --pole: a face by its index in the file; the null face is the library's default
+  Mesh::Face_index pole;
+  if(!cl.pole.empty()) {
+    const std::string& t = cl.pole;
+    if(t.find_first_not_of("0123456789") != std::string::npos || t.size() > 18)
+      fail(exit_usage, "--pole needs a face index (0-based), not '" + t + "'");
+    if(std::stoull(t) >= run.mesh.number_of_faces())
+      fail(exit_usage, "--pole: face " + t + " does not exist (the mesh has " +
+                         std::to_string(run.mesh.number_of_faces()) + " faces)");
+    pole = Mesh::Face_index(Mesh::size_type(std::stoull(t)));
+  }
+  MP::Spherical_result r = MP::spherical_map(run.mesh, sphere, MP::parameters::sphere_method(method).pole_face(pole));
   // the cotangent weights of the conformal map are negative across obtuse angles and may fold it;
   // the uniform weights of the same method give a Tutte-like embedding instead
   std::string weights = method == MP::Sphere_method::stereographic     ? "cotangent"
@@ -222,7 +233,7 @@ void unwrap_sphere(const Command_line& cl, Judged_map& run, const Progress& prog
   if(method == MP::Sphere_method::stereographic && r.status() == MP::Status::Invalid_map) {
     cotangent_attempt.add("flipped_faces", r.flipped_faces).add("degenerate_faces", r.degenerate_faces);
     MP::Spherical_result uniform = MP::spherical_map(
-      run.mesh, sphere, MP::parameters::sphere_method(method).weights(MP::Uniform_weights{}));
+      run.mesh, sphere, MP::parameters::sphere_method(method).pole_face(pole).weights(MP::Uniform_weights{}));
     uniform.outcome.timings.insert(uniform.outcome.timings.begin(), r.outcome.timings.begin(), r.outcome.timings.end());
     r = std::move(uniform);
     weights = "uniform";

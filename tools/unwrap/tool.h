@@ -64,6 +64,7 @@ struct Command_line
   bool repair = false; // --repair: the input's polygon soup repaired before the mesh is built
   std::string domain = "plane"; // --domain: "sphere" maps a closed genus-0 mesh onto the sphere
   std::string sphere;           // --sphere FILE.obj, for --domain sphere
+  std::string pole;             // --pole FACE (0-based, file order), for --domain sphere --method stereographic
   std::string packing = "raster"; // --packing, for --atlas
   int resolution = 1024;          // --resolution, for --atlas
   double gutter = 2;              // --gutter, for --atlas

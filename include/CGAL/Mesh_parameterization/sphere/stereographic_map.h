@@ -103,7 +103,8 @@ inline Eigen::Vector3d inverse_stereographic(double u, double v)
 ///     \cgalParamDefault{`Default_solver`, its symmetric part}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{pole_face}
-///     \cgalParamDescription{a face descriptor of `tm`: the face of the pole}
+///     \cgalParamDescription{a face descriptor of `tm`: the face of the pole; the null face
+///       means the default}
 ///     \cgalParamDefault{a face of median 3D area}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{mobius_normalization}
@@ -197,13 +198,15 @@ Spherical_result stereographic_spherical_map(const TriangleMesh& tm, SpherePoint
   if constexpr(!std::is_same_v<std::remove_cv_t<decltype(get_parameter(np, internal_np::pole_face))>,
                                CGAL::internal_np::Param_not_found>) {
     const typename GTr::face_descriptor given = get_parameter(np, internal_np::pole_face);
-    std::size_t rank = 0;
-    for(auto f : faces(tm)) { // the faces of m are in the order of faces(tm)
-      if(f == given) break;
-      ++rank;
+    if(given != GTr::null_face()) {
+      std::size_t rank = 0;
+      for(auto f : faces(tm)) { // the faces of m are in the order of faces(tm)
+        if(f == given) break;
+        ++rank;
+      }
+      if(rank == m.faces.size()) return fail(Status::Invalid_option, "the pole_face is not a face of the mesh");
+      pole = rank;
     }
-    if(rank == m.faces.size()) return fail(Status::Invalid_option, "the pole_face is not a face of the mesh");
-    pole = rank;
   }
   const auto& corner = m.faces[pole];
   const Eigen::Vector3d pa = m.point(tm, vpm, corner[0]), pb = m.point(tm, vpm, corner[1]), pc = m.point(tm, vpm, corner[2]);
