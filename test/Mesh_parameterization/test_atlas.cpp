@@ -173,6 +173,16 @@ BOOST_AUTO_TEST_CASE(closed_higher_genus_and_multi_border_meshes_of_data)
   }
 }
 
+// Genus 5: a plate with five holes gets a valid atlas within the stretch bound.
+BOOST_AUTO_TEST_CASE(a_closed_genus_5_plate)
+{
+  Mesh plate = make_plate_with_holes(5);
+  const Atlas_run run = run_atlas(plate);
+  check_atlas(plate, run, "genus-5 plate");
+  BOOST_TEST_MESSAGE("genus-5 plate: " << run.result.number_of_charts << " charts, utilization "
+                                       << run.result.packing.utilization << ", L2 stretch " << run.result.l2_stretch);
+}
+
 BOOST_AUTO_TEST_CASE(every_segmentation_and_chart_method)
 {
   using MP::Segmentation_strategy;

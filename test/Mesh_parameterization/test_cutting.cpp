@@ -163,6 +163,7 @@ BOOST_AUTO_TEST_CASE(generated_meshes_become_disks)
   check_every_cut(make_grid(24, 12, [](int i, int j) { return (i % 8 == 3 && j % 6 == 2); }, true), "torus with holes", 1, 6);
   check_every_cut(make_grid(12, 12, [](int i, int j) { return (i % 4 == 1 && j % 4 == 1); }), "grid with holes", 0, 10);
   check_every_cut(make_planar_grid(6), "square", 0, 1);
+  check_every_cut(make_plate_with_holes(5), "plate with five holes", 5, 0);
   Mesh icosahedron;
   CGAL::make_icosahedron(icosahedron, Point_3(0, 0, 0), 1.0);
   check_every_cut(icosahedron, "icosahedron", 0, 0);

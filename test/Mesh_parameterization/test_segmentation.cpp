@@ -219,6 +219,23 @@ BOOST_AUTO_TEST_CASE(closed_higher_genus_and_multi_border_meshes_of_data_get_dis
   }
 }
 
+// Genus 5 (a plate with five holes, square-cut as a CAD part): every strategy's charts are disks.
+BOOST_AUTO_TEST_CASE(a_closed_genus_5_plate_gets_disks)
+{
+  const Mesh plate = make_plate_with_holes(5);
+  using MP::Segmentation_strategy;
+  for(const auto strategy : {Segmentation_strategy::vsa, Segmentation_strategy::d_charts, Segmentation_strategy::features}) {
+    const std::string s(MP::to_string(strategy));
+    const auto r = check_segmentation(plate, "genus-5 plate, " + s, MP::parameters::segmentation_strategy(strategy));
+    // a surface of genus 5 needs charts: at least two, and the flat sides make many more
+    BOOST_TEST(r.number_of_charts >= 2u, s);
+  }
+  // the features are the plate's edges: every chart is flat, one side of the part
+  const auto f = check_segmentation(plate, "genus-5 plate, features",
+                                    MP::parameters::segmentation_strategy(Segmentation_strategy::features));
+  BOOST_TEST(f.number_of_charts >= 2u + 4 * 5u + 4u);
+}
+
 // D-charts and feature charts through the framework: their labels become disks too
 BOOST_AUTO_TEST_CASE(every_strategy_gives_disks)
 {

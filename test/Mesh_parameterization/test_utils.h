@@ -10,8 +10,10 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -210,6 +212,50 @@ Mesh make_grid(int nx, int ny, Skip skip, bool wrap = false)
 inline Mesh make_planar_grid(int n)
 {
   return make_grid(n, n, [](int, int) { return false; });
+}
+
+// A closed surface of genus `holes`: the boundary of a plate of 4 * holes + 1 by 5 unit cubes,
+// one cube thick, with a square hole through the middle row every four cubes. Each side of a
+// cube on the boundary is split into `s` by `s` squares of two triangles, so that the flat parts
+// have interior vertices; the sides meet at right angles, as a CAD part's do.
+inline Mesh make_plate_with_holes(int holes, int s = 2)
+{
+  const int nx = 4 * holes + 1, ny = 5;
+  auto solid = [&](int i, int j) {
+    if(i < 0 || j < 0 || i >= nx || j >= ny) return false;
+    return !(j == 2 && i % 4 == 2);
+  };
+  Mesh m;
+  std::map<std::array<int, 3>, vertex_descriptor> at; // by coordinates in units of 1/s
+  auto vertex = [&](std::array<int, 3> p) {
+    auto [it, added] = at.try_emplace(p);
+    if(added) it->second = m.add_vertex(Point_3(double(p[0]) / s, double(p[1]) / s, double(p[2]) / s));
+    return it->second;
+  };
+  // the unit square at corner c spanned by u and v (u x v the outward normal), split s by s
+  auto square = [&](std::array<int, 3> c, std::array<int, 3> u, std::array<int, 3> v) {
+    for(int a = 0; a < s; ++a)
+      for(int b = 0; b < s; ++b) {
+        auto p = [&](int da, int db) {
+          std::array<int, 3> q;
+          for(int k = 0; k < 3; ++k) q[std::size_t(k)] = s * c[std::size_t(k)] + (a + da) * u[std::size_t(k)] + (b + db) * v[std::size_t(k)];
+          return vertex(q);
+        };
+        m.add_face(p(0, 0), p(1, 0), p(1, 1));
+        m.add_face(p(0, 0), p(1, 1), p(0, 1));
+      }
+  };
+  for(int i = 0; i < nx; ++i)
+    for(int j = 0; j < ny; ++j) {
+      if(!solid(i, j)) continue;
+      square({i, j, 1}, {1, 0, 0}, {0, 1, 0});     // top, normal +z
+      square({i, j + 1, 0}, {1, 0, 0}, {0, -1, 0}); // bottom, normal -z
+      if(!solid(i + 1, j)) square({i + 1, j, 0}, {0, 1, 0}, {0, 0, 1});     // +x
+      if(!solid(i - 1, j)) square({i, j + 1, 0}, {0, -1, 0}, {0, 0, 1});    // -x
+      if(!solid(i, j + 1)) square({i + 1, j + 1, 0}, {-1, 0, 0}, {0, 0, 1}); // +y
+      if(!solid(i, j - 1)) square({i, j, 0}, {1, 0, 0}, {0, 0, 1});         // -y
+    }
+  return m;
 }
 
 } // namespace mp_test
