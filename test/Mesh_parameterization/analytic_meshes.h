@@ -385,6 +385,45 @@ inline Mesh make_grid_cube(int n, double offset = 0, Mesh m = Mesh())
   return m;
 }
 
+// A subdivided icosahedron, its vertices projected on the unit sphere: 20 * 4^levels faces.
+inline Mesh icosphere(int levels)
+{
+  const double t = (1 + std::sqrt(5.)) / 2;
+  std::vector<std::array<double, 3>> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                                          {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                       {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                       {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                       {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for(int l = 0; l < levels; ++l) {
+    std::map<std::pair<int, int>, int> middle;
+    auto mid = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      if(auto it = middle.find(key); it != middle.end()) return it->second;
+      p.push_back({(p[std::size_t(a)][0] + p[std::size_t(b)][0]) / 2, (p[std::size_t(a)][1] + p[std::size_t(b)][1]) / 2,
+                   (p[std::size_t(a)][2] + p[std::size_t(b)][2]) / 2});
+      return middle[key] = int(p.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> g;
+    for(const auto& c : f) {
+      const int a = mid(c[0], c[1]), b = mid(c[1], c[2]), d = mid(c[2], c[0]);
+      g.push_back({c[0], a, d});
+      g.push_back({c[1], b, a});
+      g.push_back({c[2], d, b});
+      g.push_back({a, b, d});
+    }
+    f = g;
+  }
+  Mesh mesh;
+  std::vector<vertex_descriptor> v;
+  for(const auto& q : p) {
+    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+    v.push_back(mesh.add_vertex(Point_3(q[0] / n, q[1] / n, q[2] / n)));
+  }
+  for(const auto& c : f) mesh.add_face(v[std::size_t(c[0])], v[std::size_t(c[1])], v[std::size_t(c[2])]);
+  return mesh;
+}
+
 } // namespace mp_test
 
 #endif

@@ -1,0 +1,410 @@
+// The homology basis (tree-cotree, Erickson & Whittlesey 2005) and the Laplace-Beltrami
+// eigenfunctions (manifold harmonics, course §8.3): the loops' topology checked independently of
+// their construction, the eigenpairs against the spectra of the round sphere and the flat square.
+#include "analytic_meshes.h"
+
+#include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
+#include <CGAL/Mesh_parameterization/global/homology_basis.h>
+#include <CGAL/Mesh_parameterization/spectral/laplace_beltrami_eigenfunctions.h>
+
+#include <CGAL/Polygon_mesh_processing/measure.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace MP = CGAL::Mesh_parameterization;
+
+namespace {
+
+using namespace mp_test;
+using halfedge_descriptor = Mesh::Halfedge_index;
+using edge_descriptor = Mesh::Edge_index;
+using face_descriptor = Mesh::Face_index;
+using Loop = std::vector<halfedge_descriptor>;
+
+// Closed (head to tail) and simple (no vertex twice).
+bool is_closed_simple_loop(const Mesh& m, const Loop& loop)
+{
+  if(loop.empty()) return false;
+  std::set<vertex_descriptor> seen;
+  for(std::size_t i = 0; i < loop.size(); ++i) {
+    if(target(loop[i], m) != source(loop[(i + 1) % loop.size()], m)) return false;
+    if(!seen.insert(source(loop[i], m)).second) return false;
+  }
+  return true;
+}
+
+// The Z/2 homology classes of edge loops of a connected closed (or filled: each border loop
+// bounds a disk) surface, computed with a spanning structure of its own: a breadth-first tree T
+// of the vertices, a breadth-first tree C of the dual graph (faces and one node per border loop)
+// over the edges not in T, and the 2g edges X in neither. A cycle z plus the boundary of the
+// dual nodes x, with x(root) = 0 and x(child) = x(parent) + z(edge between them) down C, has no
+// edge of C; a cycle of T and X is known by its edges of X. So the class of z is the parity of
+// z + dx on each edge of X.
+struct Z2_homology
+{
+  const Mesh& m;
+  std::map<edge_descriptor, std::size_t> coordinate; // the edges of X
+  std::vector<std::pair<std::size_t, std::size_t>> dual_edge_nodes;
+  std::map<halfedge_descriptor, std::size_t> node_of; // the dual node on the left of a halfedge
+  std::vector<std::pair<std::size_t, edge_descriptor>> parent; // of each dual node in C
+  std::vector<std::size_t> order;                            // dual nodes, parents first
+
+  explicit Z2_homology(const Mesh& mesh) : m(mesh)
+  {
+    // T
+    std::set<edge_descriptor> in_t;
+    std::set<vertex_descriptor> reached{*vertices(m).begin()};
+    std::deque<vertex_descriptor> queue{*vertices(m).begin()};
+    while(!queue.empty()) {
+      const vertex_descriptor v = queue.front();
+      queue.pop_front();
+      for(auto h : CGAL::halfedges_around_source(v, m))
+        if(reached.insert(target(h, m)).second) in_t.insert(edge(h, m)), queue.push_back(target(h, m));
+    }
+    // dual nodes
+    std::size_t nodes = 0;
+    for(auto f : faces(m)) {
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m)) node_of[h] = nodes;
+      ++nodes;
+    }
+    for(auto h : halfedges(m))
+      if(is_border(h, m) && !node_of.count(h)) {
+        for(auto g : CGAL::halfedges_around_face(h, m)) node_of[g] = nodes;
+        ++nodes;
+      }
+    // C, breadth first from node 0
+    parent.assign(nodes, {nodes, Mesh::null_edge()});
+    std::vector<std::vector<halfedge_descriptor>> around(nodes);
+    for(auto h : halfedges(m)) around[node_of[h]].push_back(h);
+    std::set<edge_descriptor> in_c;
+    std::vector<bool> seen(nodes, false);
+    seen[0] = true;
+    std::deque<std::size_t> q{0};
+    while(!q.empty()) {
+      const std::size_t a = q.front();
+      q.pop_front();
+      order.push_back(a);
+      for(auto h : around[a]) {
+        const std::size_t b = node_of[opposite(h, m)];
+        if(seen[b] || in_t.count(edge(h, m))) continue;
+        seen[b] = true;
+        parent[b] = {a, edge(h, m)};
+        in_c.insert(edge(h, m));
+        q.push_back(b);
+      }
+    }
+    for(auto e : edges(m))
+      if(!in_t.count(e) && !in_c.count(e)) coordinate.emplace(e, coordinate.size());
+  }
+
+  std::vector<int> class_of(const Loop& loop) const
+  {
+    std::map<edge_descriptor, int> z;
+    for(auto h : loop) z[edge(h, m)] ^= 1;
+    std::vector<int> x(parent.size(), 0);
+    for(std::size_t a : order)
+      if(a != 0) x[a] = x[parent[a].first] ^ (z.count(parent[a].second) ? z.at(parent[a].second) : 0);
+    std::vector<int> c(coordinate.size(), 0);
+    for(const auto& [e, i] : coordinate) {
+      const halfedge_descriptor h = halfedge(e, m);
+      c[i] = (z.count(e) ? z.at(e) : 0) ^ x[node_of.at(h)] ^ x[node_of.at(opposite(h, m))];
+    }
+    return c;
+  }
+};
+
+// The rank over Z/2 of the rows.
+std::size_t z2_rank(std::vector<std::vector<int>> rows)
+{
+  std::size_t rank = 0;
+  const std::size_t columns = rows.empty() ? 0 : rows[0].size();
+  for(std::size_t c = 0; c < columns && rank < rows.size(); ++c) {
+    auto pivot = std::find_if(rows.begin() + long(rank), rows.end(), [c](const auto& r) { return r[c] == 1; });
+    if(pivot == rows.end()) continue;
+    std::swap(*pivot, rows[rank]);
+    for(std::size_t i = 0; i < rows.size(); ++i)
+      if(i != rank && rows[i][c] == 1)
+        for(std::size_t j = 0; j < columns; ++j) rows[i][j] ^= rows[rank][j];
+    ++rank;
+  }
+  return rank;
+}
+
+// The checks of a homology basis of a mesh of genus g: 2g closed simple loops of the mesh's
+// halfedges, independent over Z/2 (rank 2g in a homology computed apart), and the mesh cut
+// along all of them is connected and of genus 0.
+void check_homology_basis(const Mesh& m, std::size_t genus, const std::vector<Loop>& loops,
+                          const MP::Homology_basis_result& r)
+{
+  BOOST_TEST_REQUIRE(bool(r), r.outcome);
+  BOOST_TEST(r.genus == genus);
+  BOOST_TEST_REQUIRE(loops.size() == 2 * genus);
+  BOOST_TEST(r.loop_lengths.size() == loops.size());
+  for(std::size_t i = 0; i < loops.size(); ++i) {
+    BOOST_TEST(is_closed_simple_loop(m, loops[i]), "loop " << i);
+    double length = 0;
+    for(auto h : loops[i]) length += CGAL::Polygon_mesh_processing::edge_length(h, m);
+    BOOST_TEST(std::abs(length - r.loop_lengths[i]) <= 1e-12 * length);
+    if(i > 0) BOOST_TEST(r.loop_lengths[i - 1] <= r.loop_lengths[i]);
+  }
+  const Z2_homology h(m);
+  BOOST_TEST_REQUIRE(h.coordinate.size() == 2 * genus);
+  std::vector<std::vector<int>> classes;
+  for(const Loop& loop : loops) classes.push_back(h.class_of(loop));
+  BOOST_TEST(z2_rank(classes) == 2 * genus);
+  std::set<edge_descriptor> cut;
+  for(const Loop& loop : loops)
+    for(auto e : loop) cut.insert(edge(e, m));
+  const auto t = MP::internal::cut_mesh_topology(m, [&](edge_descriptor e) { return cut.count(e) > 0; });
+  BOOST_TEST(t.count() == 1u);
+  BOOST_TEST(t.genus(0) == 0u);
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(homology_basis)
+
+BOOST_AUTO_TEST_CASE(torus_has_two_independent_loops_no_longer_than_the_cut_graph)
+{
+  const Mesh m = read_mesh(data_file("torus.obj"));
+  std::vector<Loop> loops;
+  const auto r = MP::homology_basis(m, std::back_inserter(loops));
+  check_homology_basis(m, 1, loops, r);
+  // the cut graph of a torus is two loops joined at a vertex, shortened chain by chain
+  Mesh copy = m;
+  auto cut_seams = copy.add_property_map<edge_descriptor, bool>("e:seams", false).first;
+  const MP::Cut_result c = MP::cut_graph(copy, cut_seams);
+  BOOST_TEST_REQUIRE(bool(c));
+  BOOST_TEST_MESSAGE("torus loops " << r.loop_lengths[0] << ", " << r.loop_lengths[1] << "; cut graph " << c.cut_length);
+  BOOST_TEST(r.total_length() <= c.cut_length * (1 + 1e-9));
+}
+
+BOOST_AUTO_TEST_CASE(double_torus_has_four_independent_loops)
+{
+  const Mesh m = read_mesh(data_file("double-torus-example.off"));
+  std::vector<Loop> loops;
+  check_homology_basis(m, 2, loops, MP::homology_basis(m, std::back_inserter(loops)));
+}
+
+BOOST_AUTO_TEST_CASE(sphere_has_no_loop)
+{
+  const Mesh m = icosphere(2);
+  std::vector<Loop> loops;
+  const auto r = MP::homology_basis(m, std::back_inserter(loops));
+  BOOST_TEST_REQUIRE(bool(r), r.outcome);
+  BOOST_TEST(r.genus == 0u);
+  BOOST_TEST(loops.empty());
+}
+
+BOOST_AUTO_TEST_CASE(torus_with_holes_gets_the_loops_of_the_filled_torus)
+{
+  Mesh m = read_mesh(data_file("torus.obj"));
+  // two holes far apart: a face and the face farthest from it
+  const face_descriptor first = *faces(m).begin();
+  const Point_3 p = m.point(target(halfedge(first, m), m));
+  face_descriptor far = first;
+  for(auto f : faces(m))
+    if(CGAL::squared_distance(m.point(target(halfedge(f, m), m)), p) >
+       CGAL::squared_distance(m.point(target(halfedge(far, m), m)), p))
+      far = f;
+  CGAL::Euler::remove_face(halfedge(first, m), m);
+  CGAL::Euler::remove_face(halfedge(far, m), m);
+  m.collect_garbage();
+  std::vector<Loop> loops;
+  const auto r = MP::homology_basis(m, std::back_inserter(loops));
+  BOOST_TEST(r.border_loops == 2u);
+  check_homology_basis(m, 1, loops, r);
+}
+
+BOOST_AUTO_TEST_CASE(bad_meshes_get_their_status)
+{
+  std::vector<Loop> loops;
+  Mesh pinched;
+  const auto c = pinched.add_vertex(Point_3(0, 0, 0));
+  const auto a = pinched.add_vertex(Point_3(1, 0, 0)), b = pinched.add_vertex(Point_3(1, 1, 0));
+  const auto d = pinched.add_vertex(Point_3(-1, 0, 0)), e = pinched.add_vertex(Point_3(-1, -1, 0));
+  pinched.add_face(c, a, b);
+  pinched.add_face(c, d, e);
+  BOOST_TEST(MP::homology_basis(pinched, std::back_inserter(loops)).status() == MP::Status::Non_manifold_vertex);
+  Mesh two = icosphere(1);
+  CGAL::copy_face_graph(icosphere(1), two);
+  BOOST_TEST(MP::homology_basis(two, std::back_inserter(loops)).status() == MP::Status::Several_components);
+  BOOST_TEST(MP::homology_basis(Mesh(), std::back_inserter(loops)).status() == MP::Status::Empty_mesh);
+  BOOST_TEST(loops.empty());
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+namespace {
+
+using Eigenfunction_map = Mesh::Property_map<vertex_descriptor, std::vector<double>>;
+
+Eigenfunction_map fresh_eigenfunctions(Mesh& m)
+{
+  return m.add_property_map<vertex_descriptor, std::vector<double>>("v:phi", {}).first;
+}
+
+// The cotangent Laplacian and lumped mass, written again here from the corners' positions
+// (the test meshes have no nearly degenerate face, so no mollification).
+struct Operators
+{
+  std::vector<std::map<std::size_t, double>> L;
+  std::vector<double> mass;
+};
+Operators operators(const Mesh& m)
+{
+  Operators o{std::vector<std::map<std::size_t, double>>(num_vertices(m)), std::vector<double>(num_vertices(m), 0.)};
+  for(auto f : faces(m)) {
+    const auto h = halfedge(f, m);
+    const std::array<vertex_descriptor, 3> v = {source(h, m), target(h, m), target(next(h, m), m)};
+    const double area = CGAL::Polygon_mesh_processing::face_area(f, m);
+    for(int c = 0; c < 3; ++c) {
+      const vertex_descriptor a = v[std::size_t(c)], b = v[std::size_t((c + 1) % 3)], d = v[std::size_t((c + 2) % 3)];
+      const auto u = m.point(b) - m.point(a), w = m.point(d) - m.point(a);
+      const double cot = (u * w) / std::sqrt(CGAL::cross_product(u, w).squared_length());
+      o.L[b][d] -= cot / 2, o.L[d][b] -= cot / 2, o.L[b][b] += cot / 2, o.L[d][d] += cot / 2;
+      o.mass[a] += area / 3;
+    }
+  }
+  return o;
+}
+
+// The largest |phi_i^T M phi_j - delta_ij| and the largest |L phi - lambda M phi|_{M^-1}
+// relative to max(1, lambda).
+std::pair<double, double> orthonormality_and_residual(const Mesh& m, const Eigenfunction_map& phi,
+                                                       const std::vector<double>& lambda)
+{
+  const Operators o = operators(m);
+  const std::size_t k = lambda.size();
+  double orth = 0, res = 0;
+  for(std::size_t i = 0; i < k; ++i) {
+    for(std::size_t j = 0; j < k; ++j) {
+      double dot = 0;
+      for(auto v : vertices(m)) dot += o.mass[v] * get(phi, v)[i] * get(phi, v)[j];
+      orth = std::max(orth, std::abs(dot - (i == j ? 1. : 0.)));
+    }
+    double r2 = 0;
+    for(auto v : vertices(m)) {
+      double lv = 0;
+      for(const auto& [w, x] : o.L[v]) lv += x * get(phi, vertex_descriptor(Mesh::size_type(w)))[i];
+      const double r = lv - lambda[i] * o.mass[v] * get(phi, v)[i];
+      r2 += r * r / o.mass[v];
+    }
+    res = std::max(res, std::sqrt(r2) / std::max(1., lambda[i]));
+  }
+  return {orth, res};
+}
+
+struct Failing_solver : Plain_ldlt
+{
+  bool factor(const Matrix&) { return false; }
+};
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(spectral)
+
+// Spherical harmonics: l(l+1) with multiplicity 2l + 1. The icosphere of 2562 vertices (above
+// the dense size, so by Lanczos) meets them within 1.5 % up to l = 3 (measured: 0.43 %).
+BOOST_AUTO_TEST_CASE(unit_sphere_eigenvalues_are_those_of_the_spherical_harmonics)
+{
+  Mesh m = icosphere(4);
+  auto phi = fresh_eigenfunctions(m);
+  const auto r = MP::laplace_beltrami_eigenfunctions(m, 16, phi);
+  BOOST_TEST_REQUIRE(bool(r), r.outcome);
+  BOOST_TEST(r.block_steps > 0u);
+  BOOST_TEST_REQUIRE(r.eigenvalues.size() == 16u);
+  std::size_t i = 0;
+  double worst = 0;
+  for(int l = 0; l <= 3; ++l)
+    for(int j = 0; j < 2 * l + 1; ++j, ++i) {
+      const double exact = l * (l + 1);
+      worst = std::max(worst, std::abs(r.eigenvalues[i] - exact) / std::max(1., exact));
+      BOOST_TEST(std::abs(r.eigenvalues[i] - exact) <= 0.015 * std::max(1., exact), "lambda_" << i << " = " << r.eigenvalues[i]);
+    }
+  BOOST_TEST_MESSAGE("sphere: worst relative eigenvalue error " << worst << ", " << r.block_steps << " block steps, "
+                                                                << r.restarts << " restarts, " << r.solver);
+  for(std::size_t j = 1; j < 16; ++j) BOOST_TEST(r.eigenvalues[j - 1] <= r.eigenvalues[j]);
+  const auto [orth, res] = orthonormality_and_residual(m, phi, r.eigenvalues);
+  BOOST_TEST(orth <= 1e-8);
+  BOOST_TEST(res <= 1e-6);
+  for(double x : r.residuals) BOOST_TEST(x <= 1e-6 * r.eigenvalues.back());
+}
+
+// The Neumann eigenvalues of the unit square, pi^2 (a^2 + b^2): 0, pi^2 twice, 2 pi^2, 4 pi^2
+// twice, 5 pi^2 twice, on a 24 x 24 grid (625 vertices), within 3 % (measured: 0.72 %).
+BOOST_AUTO_TEST_CASE(flat_square_eigenvalues_are_the_neumann_ones)
+{
+  Mesh m = make_planar_grid(24);
+  for(auto v : vertices(m)) m.point(v) = Point_3(m.point(v).x() / 24, m.point(v).y() / 24, 0);
+  auto phi = fresh_eigenfunctions(m);
+  const auto r = MP::laplace_beltrami_eigenfunctions(m, 8, phi);
+  BOOST_TEST_REQUIRE(bool(r), r.outcome);
+  const double pi2 = M_PI * M_PI;
+  const std::vector<double> exact = {0, pi2, pi2, 2 * pi2, 4 * pi2, 4 * pi2, 5 * pi2, 5 * pi2};
+  double worst = 0;
+  for(std::size_t i = 0; i < exact.size(); ++i) {
+    worst = std::max(worst, std::abs(r.eigenvalues[i] - exact[i]) / std::max(1., exact[i]));
+    BOOST_TEST(std::abs(r.eigenvalues[i] - exact[i]) <= 0.03 * std::max(1., exact[i]), "lambda_" << i << " = " << r.eigenvalues[i]);
+  }
+  BOOST_TEST_MESSAGE("square: worst relative eigenvalue error " << worst);
+  const auto [orth, res] = orthonormality_and_residual(m, phi, r.eigenvalues);
+  BOOST_TEST(orth <= 1e-8);
+  BOOST_TEST(res <= 1e-6);
+}
+
+// A small mesh is solved densely; the first function is the constant.
+BOOST_AUTO_TEST_CASE(small_mesh_is_solved_densely)
+{
+  Mesh m = icosphere(2); // 162 vertices
+  auto phi = fresh_eigenfunctions(m);
+  const auto r = MP::laplace_beltrami_eigenfunctions(m, 9, phi);
+  BOOST_TEST_REQUIRE(bool(r), r.outcome);
+  BOOST_TEST(r.block_steps == 0u);
+  BOOST_TEST(std::abs(r.eigenvalues[0]) <= 1e-10);
+  for(std::size_t i = 1; i < 4; ++i) BOOST_TEST(std::abs(r.eigenvalues[i] - 2) <= 0.05);
+  for(std::size_t i = 4; i < 9; ++i) BOOST_TEST(std::abs(r.eigenvalues[i] - 6) <= 0.3);
+  const double first = get(phi, *vertices(m).begin())[0];
+  for(auto v : vertices(m)) BOOST_TEST(std::abs(get(phi, v)[0] - first) <= 1e-8 * std::abs(first));
+  const auto [orth, res] = orthonormality_and_residual(m, phi, r.eigenvalues);
+  BOOST_TEST(orth <= 1e-8);
+  BOOST_TEST(res <= 1e-8);
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_gets_its_status)
+{
+  Mesh m = icosphere(3); // 642 vertices
+  auto phi = fresh_eigenfunctions(m);
+  BOOST_TEST(MP::laplace_beltrami_eigenfunctions(m, 0, phi).status() == MP::Status::Invalid_option);
+  BOOST_TEST(MP::laplace_beltrami_eigenfunctions(m, int(num_vertices(m)), phi).status() == MP::Status::Invalid_option);
+  BOOST_TEST(MP::laplace_beltrami_eigenfunctions(m, 5, phi, MP::parameters::tolerance(0.)).status() ==
+             MP::Status::Invalid_option);
+  BOOST_TEST(MP::laplace_beltrami_eigenfunctions(m, 5, phi, MP::parameters::maximum_iterations(0)).status() ==
+             MP::Status::Invalid_option);
+  const auto unconverged = MP::laplace_beltrami_eigenfunctions(m, 16, phi, MP::parameters::maximum_iterations(1));
+  BOOST_TEST(unconverged.status() == MP::Status::Not_converged);
+  BOOST_TEST(unconverged.eigenvalues.size() == 16u);
+  BOOST_TEST(MP::laplace_beltrami_eigenfunctions(m, 5, phi, MP::parameters::solver(Failing_solver{})).status() ==
+             MP::Status::Solver_failure);
+  Mesh pinched;
+  const auto c = pinched.add_vertex(Point_3(0, 0, 0));
+  const auto a = pinched.add_vertex(Point_3(1, 0, 0)), b = pinched.add_vertex(Point_3(1, 1, 0));
+  const auto d = pinched.add_vertex(Point_3(-1, 0, 0)), e = pinched.add_vertex(Point_3(-1, -1, 0));
+  pinched.add_face(c, a, b);
+  pinched.add_face(c, d, e);
+  auto pinched_phi = fresh_eigenfunctions(pinched);
+  BOOST_TEST(MP::laplace_beltrami_eigenfunctions(pinched, 2, pinched_phi).status() == MP::Status::Non_manifold_vertex);
+  Mesh two = icosphere(1);
+  CGAL::copy_face_graph(icosphere(1), two);
+  auto two_phi = fresh_eigenfunctions(two);
+  BOOST_TEST(MP::laplace_beltrami_eigenfunctions(two, 2, two_phi).status() == MP::Status::Several_components);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
