@@ -14,6 +14,7 @@
 #   newton_curvature_study : the quadratic model of minimize_distortion()'s Newton steps against the
 #                            energy's curvature along them
 #   sphere_benchmark       : spherical_map() by each method on the shared closed genus-0 meshes
+#   spectral_benchmark     : laplace_beltrami_eigenfunctions() (k = 20, 50) and homology_basis()
 # All but judges_benchmark, cutting_benchmark, constraints_benchmark, angle_space_benchmark,
 # non_linear_benchmark and newton_curvature_study need SuiteSparse (CHOLMOD, UMFPACK) for
 # their bare solves, independently of how the library itself was configured.
@@ -42,6 +43,13 @@ target_compile_definitions(angle_space_benchmark PRIVATE
 add_executable(sphere_benchmark sphere_benchmark.cpp)
 target_link_libraries(sphere_benchmark PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(sphere_benchmark PRIVATE
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
+
+# The Laplace-Beltrami eigenfunctions and the homology basis on the shared meshes; CGAL and Eigen
+# only (the library's own CHOLMOD when it was configured with it).
+add_executable(spectral_benchmark spectral_benchmark.cpp)
+target_link_libraries(spectral_benchmark PRIVATE CGAL::Mesh_parameterization)
+target_compile_definitions(spectral_benchmark PRIVATE
   MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
 
 # The non-linear free-border methods (minimize_distortion) on the shared open disks; CGAL and Eigen
