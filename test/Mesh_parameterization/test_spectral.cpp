@@ -5,6 +5,7 @@
 
 #include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
 #include <CGAL/Mesh_parameterization/global/homology_basis.h>
+#include <CGAL/Mesh_parameterization/spectral/isomap_map.h>
 #include <CGAL/Mesh_parameterization/spectral/laplace_beltrami_eigenfunctions.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -405,6 +406,72 @@ BOOST_AUTO_TEST_CASE(bad_input_gets_its_status)
   CGAL::copy_face_graph(icosphere(1), two);
   auto two_phi = fresh_eigenfunctions(two);
   BOOST_TEST(MP::laplace_beltrami_eigenfunctions(two, 2, two_phi).status() == MP::Status::Several_components);
+}
+
+// The distance of a uv map to the 3D points of a planar mesh (z = 0) after the best rigid motion
+// (Procrustes: the rotation of the centred points that best matches, no reflection), relative to
+// the mesh's diameter: the root mean square and the largest.
+std::pair<double, double> distance_to_a_rigid_motion(const Mesh& m, const Uv& uv)
+{
+  double cx = 0, cy = 0, cu = 0, cv = 0;
+  const double n = double(num_vertices(m));
+  for(auto v : vertices(m)) cx += m.point(v).x() / n, cy += m.point(v).y() / n, cu += get(uv, v).x() / n, cv += get(uv, v).y() / n;
+  double sxx = 0, sxy = 0, diameter = 0;
+  for(auto v : vertices(m)) {
+    const double x = m.point(v).x() - cx, y = m.point(v).y() - cy, u = get(uv, v).x() - cu, w = get(uv, v).y() - cv;
+    sxx += x * u + y * w;
+    sxy += x * w - y * u;
+    diameter = std::max(diameter, 2 * std::hypot(x, y));
+  }
+  const double angle = std::atan2(sxy, sxx), c = std::cos(angle), s = std::sin(angle);
+  double sum = 0, worst = 0;
+  for(auto v : vertices(m)) {
+    const double x = m.point(v).x() - cx, y = m.point(v).y() - cy;
+    const double e = std::hypot(c * x - s * y - (get(uv, v).x() - cu), s * x + c * y - (get(uv, v).y() - cv));
+    sum += e * e / n;
+    worst = std::max(worst, e);
+  }
+  return {std::sqrt(sum) / diameter, worst / diameter};
+}
+
+// Edge distances overestimate the Euclidean ones by a few percent on this disk, so the layout is
+// the disk up to a rigid motion within 1 % of its diameter on average, 3 % at worst (measured: ...).
+BOOST_AUTO_TEST_CASE(isomap_reproduces_a_planar_disk_up_to_a_rigid_motion)
+{
+  Mesh m = make_planar_disk(16);
+  Uv uv = fresh_uv(m);
+  const MP::Result r = MP::isomap_map(m, uv);
+  BOOST_TEST_REQUIRE(bool(r), r.outcome);
+  BOOST_TEST(r.is_bijective());
+  const auto [rms, worst] = distance_to_a_rigid_motion(m, uv);
+  BOOST_TEST_MESSAGE("isomap of the planar disk: " << rms << " (rms), " << worst << " (largest), relative to the diameter");
+  BOOST_TEST(rms <= 0.01);
+  BOOST_TEST(worst <= 0.03);
+}
+
+// On a curved disk the judge gives the verdict: the hemisphere of the repository is mapped
+// bijectively (measured), the status agrees with the check whatever it is.
+BOOST_AUTO_TEST_CASE(isomap_of_a_curved_disk_is_judged)
+{
+  Mesh m = read_mesh(data_file("hemisphere.obj"));
+  Uv uv = fresh_uv(m);
+  const MP::Result r = MP::isomap_map(m, uv);
+  BOOST_TEST(uv_written(r));
+  BOOST_TEST_REQUIRE(r.validity.has_value());
+  BOOST_TEST_MESSAGE("isomap of hemisphere.obj: " << r.outcome);
+  BOOST_TEST(r.is_bijective());
+}
+
+BOOST_AUTO_TEST_CASE(isomap_refuses_what_is_not_a_disk)
+{
+  Mesh sphere = icosphere(2);
+  Uv uv = fresh_uv(sphere);
+  BOOST_TEST(MP::isomap_map(sphere, uv).status() == MP::Status::No_border);
+  Mesh torus = read_mesh(data_file("torus.obj"));
+  CGAL::Euler::remove_face(halfedge(*faces(torus).begin(), torus), torus);
+  torus.collect_garbage();
+  Uv torus_uv = fresh_uv(torus);
+  BOOST_TEST(MP::isomap_map(torus, torus_uv).status() == MP::Status::Not_a_disk);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
