@@ -168,6 +168,26 @@ void check_homology_basis(const Mesh& m, std::size_t genus, const std::vector<Lo
   BOOST_TEST(t.genus(0) == 0u);
 }
 
+// Two triangles that share only a vertex.
+Mesh pinched_mesh()
+{
+  Mesh m;
+  const auto c = m.add_vertex(Point_3(0, 0, 0));
+  const auto a = m.add_vertex(Point_3(1, 0, 0)), b = m.add_vertex(Point_3(1, 1, 0));
+  const auto d = m.add_vertex(Point_3(-1, 0, 0)), e = m.add_vertex(Point_3(-1, -1, 0));
+  m.add_face(c, a, b);
+  m.add_face(c, d, e);
+  return m;
+}
+
+// Two spheres in one mesh.
+Mesh two_spheres()
+{
+  Mesh m = icosphere(1);
+  CGAL::copy_face_graph(icosphere(1), m);
+  return m;
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_SUITE(homology_basis)
@@ -227,15 +247,9 @@ BOOST_AUTO_TEST_CASE(torus_with_holes_gets_the_loops_of_the_filled_torus)
 BOOST_AUTO_TEST_CASE(bad_meshes_get_their_status)
 {
   std::vector<Loop> loops;
-  Mesh pinched;
-  const auto c = pinched.add_vertex(Point_3(0, 0, 0));
-  const auto a = pinched.add_vertex(Point_3(1, 0, 0)), b = pinched.add_vertex(Point_3(1, 1, 0));
-  const auto d = pinched.add_vertex(Point_3(-1, 0, 0)), e = pinched.add_vertex(Point_3(-1, -1, 0));
-  pinched.add_face(c, a, b);
-  pinched.add_face(c, d, e);
+  Mesh pinched = pinched_mesh();
   BOOST_TEST(MP::homology_basis(pinched, std::back_inserter(loops)).status() == MP::Status::Non_manifold_vertex);
-  Mesh two = icosphere(1);
-  CGAL::copy_face_graph(icosphere(1), two);
+  Mesh two = two_spheres();
   BOOST_TEST(MP::homology_basis(two, std::back_inserter(loops)).status() == MP::Status::Several_components);
   BOOST_TEST(MP::homology_basis(Mesh(), std::back_inserter(loops)).status() == MP::Status::Empty_mesh);
   BOOST_TEST(loops.empty());
@@ -394,16 +408,10 @@ BOOST_AUTO_TEST_CASE(bad_input_gets_its_status)
   BOOST_TEST(unconverged.eigenvalues.size() == 16u);
   BOOST_TEST(MP::laplace_beltrami_eigenfunctions(m, 5, phi, MP::parameters::solver(Failing_solver{})).status() ==
              MP::Status::Solver_failure);
-  Mesh pinched;
-  const auto c = pinched.add_vertex(Point_3(0, 0, 0));
-  const auto a = pinched.add_vertex(Point_3(1, 0, 0)), b = pinched.add_vertex(Point_3(1, 1, 0));
-  const auto d = pinched.add_vertex(Point_3(-1, 0, 0)), e = pinched.add_vertex(Point_3(-1, -1, 0));
-  pinched.add_face(c, a, b);
-  pinched.add_face(c, d, e);
+  Mesh pinched = pinched_mesh();
   auto pinched_phi = fresh_eigenfunctions(pinched);
   BOOST_TEST(MP::laplace_beltrami_eigenfunctions(pinched, 2, pinched_phi).status() == MP::Status::Non_manifold_vertex);
-  Mesh two = icosphere(1);
-  CGAL::copy_face_graph(icosphere(1), two);
+  Mesh two = two_spheres();
   auto two_phi = fresh_eigenfunctions(two);
   BOOST_TEST(MP::laplace_beltrami_eigenfunctions(two, 2, two_phi).status() == MP::Status::Several_components);
 }
