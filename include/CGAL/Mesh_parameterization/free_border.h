@@ -6,8 +6,10 @@
 
 /// \file free_border.h
 /// Everything of the linear free-border methods (course §4.3): `lscm()`,
-/// `discrete_conformal_map()` and `spectral_conformal_map()`, with the solvers.
+/// `discrete_conformal_map()` and `spectral_conformal_map()`, and `boundary_first_flattening()`
+/// (Sawhney & Crane 2017), with the solvers.
 
+#include <CGAL/Mesh_parameterization/free_border/boundary_first_flattening.h>
 #include <CGAL/Mesh_parameterization/free_border/discrete_conformal_map.h>
 #include <CGAL/Mesh_parameterization/free_border/lscm.h>
 #include <CGAL/Mesh_parameterization/free_border/spectral_conformal_map.h>

@@ -34,6 +34,22 @@ struct is_variant : std::false_type {};
 template <typename... T>
 struct is_variant<std::variant<T...>> : std::true_type {};
 
+// A border distribution of the edge lengths lengthened by the offset of intrinsic mollification,
+// so that a border edge of zero length does not put two border vertices at the same uv.
+template <typename Distribution>
+struct Lengthened_distribution
+{
+  Distribution distribution;
+  double offset = 0;
+  double step(double length) const
+  {
+    if constexpr(is_variant<Distribution>::value)
+      return std::visit([&](const auto& d) { return double(d.step(length + offset)); }, distribution);
+    else
+      return distribution.step(length + offset);
+  }
+};
+
 // Cumulative distribution parameter of each loop vertex, t[0] = 0, and the total in t.back()
 // (the closing edge included, so t has loop.size() + 1 entries).
 template <typename TM, typename VPM, typename Distribution>
@@ -121,6 +137,68 @@ inline std::vector<std::size_t> default_corners(const std::vector<std::array<dou
   return c;
 }
 
+// The polygon of a polygonal border shape (`Square_border` or `Convex_polygon_border`),
+// counterclockwise, and the indices in `loop` of the vertices at its corners (strictly
+// increasing; poly[j] is the place of loop[corner_index[j]]): those of the `corners` named
+// parameter, or the default ones for the border parameters `t` (border_parameters()). A failed
+// Result on a polygon that is not strictly convex or corners that do not fit.
+template <typename TM, typename GT, typename Shape, typename NP>
+Result polygon_and_corners(const std::vector<typename boost::graph_traits<TM>::vertex_descriptor>& loop,
+                           const GT& gt, const Shape& shape, const std::vector<double>& t, const NP& np,
+                           std::vector<std::array<double, 2>>& poly, std::vector<std::size_t>& corner_index)
+{
+  const std::size_t n = loop.size();
+  poly.clear();
+  corner_index.clear();
+  if constexpr(std::is_same_v<Shape, Square_border>) {
+    poly = {{{0., 0.}}, {{1., 0.}}, {{1., 1.}}, {{0., 1.}}};
+  } else {
+    static_assert(std::is_same_v<Shape, Convex_polygon_border>,
+                  "border_shape must be Circle_border, Square_border, Convex_polygon_border or "
+                  "Projected_border");
+    poly = shape.corners;
+    for(const auto& c : poly)
+      if(!std::isfinite(c[0]) || !std::isfinite(c[1]))
+        return Result(Status::Non_convex_polygon, "the border polygon has a non-finite corner");
+    if(!make_strictly_convex_ccw(poly, gt))
+      return Result(Status::Non_convex_polygon,
+                    "the border polygon (" + std::to_string(poly.size()) +
+                      " corners) is not strictly convex");
+  }
+  const std::size_t k = poly.size();
+  if(n < k)
+    return Result(Status::Too_few_border_vertices,
+                  "the border has " + std::to_string(n) + " vertices, fewer than the " +
+                    std::to_string(k) + " corners of the border shape");
+  if constexpr(has_parameter<NP, internal_np::corners_t>()) {
+    const auto& corners = CGAL::parameters::get_parameter_reference(np, internal_np::corners);
+    for(const auto& c : corners) {
+      const auto it = std::find(loop.begin(), loop.end(), c);
+      if(it == loop.end())
+        return Result(Status::Invalid_option, "a corner vertex is not on the mapped border loop");
+      corner_index.push_back(std::size_t(it - loop.begin()));
+    }
+    if(!corner_index.empty()) { // an empty range means the default corners
+      if(corner_index.size() != k)
+        return Result(Status::Invalid_option,
+                      "the border shape has " + std::to_string(k) + " corners but " +
+                        std::to_string(corner_index.size()) + " corner vertices were given");
+      // corners must follow the border order; rotate so that the first is the smallest
+      const auto first = std::min_element(corner_index.begin(), corner_index.end());
+      const std::size_t shift = std::size_t(first - corner_index.begin());
+      std::rotate(corner_index.begin(), first, corner_index.end());
+      std::rotate(poly.begin(), poly.begin() + shift, poly.end());
+      for(std::size_t j = 1; j < k; ++j)
+        if(corner_index[j] <= corner_index[j - 1])
+          return Result(Status::Invalid_option,
+                        "the corner vertices are repeated or not in the order of the border "
+                        "(counterclockwise, faces on the left)");
+    }
+  }
+  if(corner_index.empty()) corner_index = default_corners(poly, t); // none given, or an empty range
+  return Result();
+}
+
 // Maps the vertices of `loop` to `uv` (same order). Returns a failed Result on bad options.
 template <typename TM, typename VPM, typename GT, typename Shape, typename Distribution,
           typename NP>
@@ -189,53 +267,8 @@ Result map_border_loop(const TM& tm, const VPM& vpm, const GT& gt,
     return Result();
   } else {
     std::vector<std::array<double, 2>> poly;
-    if constexpr(std::is_same_v<Shape, Square_border>) {
-      poly = {{{0., 0.}}, {{1., 0.}}, {{1., 1.}}, {{0., 1.}}};
-    } else {
-      static_assert(std::is_same_v<Shape, Convex_polygon_border>,
-                    "border_shape must be Circle_border, Square_border, Convex_polygon_border or "
-                    "Projected_border");
-      poly = shape.corners;
-      for(const auto& c : poly)
-        if(!std::isfinite(c[0]) || !std::isfinite(c[1]))
-          return Result(Status::Non_convex_polygon, "the border polygon has a non-finite corner");
-      if(!make_strictly_convex_ccw(poly, gt))
-        return Result(Status::Non_convex_polygon,
-                      "the border polygon (" + std::to_string(poly.size()) +
-                        " corners) is not strictly convex");
-    }
-    const std::size_t k = poly.size();
-    if(n < k)
-      return Result(Status::Too_few_border_vertices,
-                    "the border has " + std::to_string(n) + " vertices, fewer than the " +
-                      std::to_string(k) + " corners of the border shape");
     std::vector<std::size_t> corner_index;
-    if constexpr(has_parameter<NP, internal_np::corners_t>()) {
-      const auto& corners = CGAL::parameters::get_parameter_reference(np, internal_np::corners);
-      for(const auto& c : corners) {
-        const auto it = std::find(loop.begin(), loop.end(), c);
-        if(it == loop.end())
-          return Result(Status::Invalid_option, "a corner vertex is not on the mapped border loop");
-        corner_index.push_back(std::size_t(it - loop.begin()));
-      }
-      if(!corner_index.empty()) { // an empty range means the default corners
-        if(corner_index.size() != k)
-          return Result(Status::Invalid_option,
-                        "the border shape has " + std::to_string(k) + " corners but " +
-                          std::to_string(corner_index.size()) + " corner vertices were given");
-        // corners must follow the border order; rotate so that the first is the smallest
-        const auto first = std::min_element(corner_index.begin(), corner_index.end());
-        const std::size_t shift = std::size_t(first - corner_index.begin());
-        std::rotate(corner_index.begin(), first, corner_index.end());
-        std::rotate(poly.begin(), poly.begin() + shift, poly.end());
-        for(std::size_t j = 1; j < k; ++j)
-          if(corner_index[j] <= corner_index[j - 1])
-            return Result(Status::Invalid_option,
-                          "the corner vertices are repeated or not in the order of the border "
-                          "(counterclockwise, faces on the left)");
-      }
-    }
-    if(corner_index.empty()) corner_index = default_corners(poly, t); // none given, or an empty range
+    if(Result p = polygon_and_corners<TM>(loop, gt, shape, t, np, poly, corner_index); !p) return p;
     place_on_polygon(poly, corner_index, t, uv);
     return Result();
   }

@@ -44,22 +44,6 @@ constexpr bool takes_length_offset()
                   std::vector<double>& out) { w.one_ring_weights(v, tm, vpm, out, 0.); };
 }
 
-// A border distribution of the edge lengths lengthened by the offset of intrinsic mollification,
-// so that a border edge of zero length does not put two border vertices at the same uv.
-template <typename Distribution>
-struct Lengthened_distribution
-{
-  Distribution distribution;
-  double offset = 0;
-  double step(double length) const
-  {
-    if constexpr(is_variant<Distribution>::value)
-      return std::visit([&](const auto& d) { return double(d.step(length + offset)); }, distribution);
-    else
-      return distribution.step(length + offset);
-  }
-};
-
 // The interior rows of a barycentric map, A X = B: row i holds sum_j w_ij on the diagonal and
 // -w_ij for each interior neighbour j; B(i) = sum over border neighbours of w_ij uv_j. The
 // weights are those of the edge lengths lengthened by `length_offset` when the policy takes it.
