@@ -198,7 +198,7 @@ BOOST_AUTO_TEST_CASE(help_lists_every_registered_method)
 {
   const std::vector<std::string> names = registered_methods();
   for(const char* expected : {"tutte", "chord", "wachspress", "harmonic", "mvc", "shape-preserving", "lscm", "dcp",
-                              "spectral-conformal", "evaluate"})
+                              "spectral-conformal", "bff", "evaluate"})
     BOOST_TEST((std::find(names.begin(), names.end(), expected) != names.end()), expected);
   const Run help = unwrap("--help");
   BOOST_TEST(help.code == 0);
@@ -334,6 +334,32 @@ BOOST_AUTO_TEST_CASE(report_on_stdout_and_lscm_pins)
   BOOST_TEST(relative_difference(report.get<double>("distortion.conformal_distortion.mean"),
                                  m.conformal_distortion.mean) < 1e-12);
   BOOST_TEST(relative_difference(report.get<double>("distortion.l2_stretch_unscaled"), m.l2_stretch_unscaled) < 1e-12);
+}
+
+// bff: a free border without --border, the shape of --border with it; bijective on nefertiti,
+// with the library's figures; --border projected is the method's refusal, not a crash.
+BOOST_AUTO_TEST_CASE(bff_free_and_square_borders)
+{
+  const std::string input = data_file("nefertiti.off");
+  const Mesh mesh = read_mesh(input);
+  auto uv = get(CGAL::dynamic_vertex_property_t<Point_2>(), mesh);
+  for(const std::string border : {"", "square"}) {
+    const Run r = unwrap("--method bff " + (border.empty() ? "" : "--border " + border + " ") + "--report - " + shell_arg(input));
+    BOOST_TEST_REQUIRE(r.code == 0, border << ": " << r.err);
+    std::istringstream is(r.out);
+    pt::ptree report;
+    BOOST_REQUIRE_NO_THROW(pt::read_json(is, report));
+    BOOST_TEST(report.get<bool>("validity.bijective"), border);
+    BOOST_TEST(report.get<std::string>("method.options.border") == (border.empty() ? "free" : border));
+    const MP::Result l = border.empty() ? MP::boundary_first_flattening(mesh, uv)
+                                        : MP::boundary_first_flattening(mesh, uv, MP::parameters::border_shape(MP::Square_border{}));
+    BOOST_REQUIRE(bool(l));
+    BOOST_TEST(relative_difference(report.get<double>("distortion.conformal_distortion.mean"),
+                                   MP::distortion_metrics(mesh, uv).conformal_distortion.mean) < 1e-12, border);
+  }
+  const Run projected = unwrap("--method bff --border projected " + shell_arg(input));
+  BOOST_TEST(projected.code != 0);
+  BOOST_TEST(projected.err.find("border_shape") != std::string::npos, projected.err);
 }
 
 BOOST_AUTO_TEST_CASE(multi_border_mesh)

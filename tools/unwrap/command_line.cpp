@@ -403,6 +403,7 @@ bool read_placement_option(const std::string& a, const Value& value, Command_lin
   Method_options& o = cl.options;
   if(a == "--border") {
     o.border = value();
+    o.border_given = true;
     check_choice("--border", o.border, {"circle", "square", "polygon", "projected"});
   } else if(a == "--polygon") {
     const auto parts = split(value(), ',');

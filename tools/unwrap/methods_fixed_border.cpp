@@ -14,16 +14,7 @@
 namespace unwrap {
 namespace {
 
-using Shape = std::variant<MP::Circle_border, MP::Square_border, MP::Convex_polygon_border, MP::Projected_border>;
 using Distribution = std::variant<MP::Uniform_distribution, MP::Chord_length_distribution, MP::Centripetal_distribution>;
-
-Shape shape_of(const Method_options& o)
-{
-  if(o.border == "square") return MP::Square_border{};
-  if(o.border == "polygon") return MP::Convex_polygon_border(o.polygon);
-  if(o.border == "projected") return MP::Projected_border{};
-  return MP::Circle_border{}; // the option parser accepts only these four names
-}
 
 Distribution distribution_of(const Method_options& o)
 {
@@ -40,7 +31,7 @@ MP::Result run_barycentric(const Mesh& mesh, Vertex_uv_map uv, const Method_opti
   // the tool judges the result itself (on the corner map it writes), so the method does not
   return MP::barycentric_map<CGAL::Parallel_if_available_tag>(mesh, uv,
                              MP::parameters::weights(weights)
-                               .border_shape(shape_of(o))
+                               .border_shape(border_shape_of(o))
                                .border_distribution(distribution_of(o))
                                .corners(o.corners)
                                .check_validity(MP::Validity_check::none));

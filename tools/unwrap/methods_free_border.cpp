@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The linear free-border methods of the unwrap tool (course 4.3): LSCM, the discrete conformal
-// map with its intrinsic family, and the spectral conformal map. They take any connected mesh
-// with a border, several border loops included.
+// map with its intrinsic family, and the spectral conformal map, which take any connected mesh
+// with a border, several border loops included; and boundary first flattening, on a disk.
 
 #include "unwrap.h"
 
@@ -69,6 +69,26 @@ const Register_method spectral{{
         .tolerance(o.tolerance.value_or(1e-10))
         .iteration_callback([&p](std::size_t k, double rayleigh) { p.iteration("inverse iteration", k, rayleigh); })
         .check_validity(MP::Validity_check::none));
+  }}};
+
+const Register_method bff{{
+  .name = "bff",
+  .summary = "boundary first flattening, Sawhney & Crane 2017: free, circle or polygon border",
+  .details = "A conformal map whose border is chosen: without --border, free with the least area distortion (the "
+             "border edges keep their lengths); --border circle, a disk; --border square or polygon (--polygon, "
+             "--corners), the polygon's angles at the corner vertices and straight sides, whose lengths the "
+             "conformal map gives. One Cholesky factorization of the interior cotangent Laplacian, and one of "
+             "the grounded full one for a circle or a polygon; the interior is the harmonic extension of the "
+             "border curve.",
+  .needs = Needs::disk,
+  .options = {"border", "polygon", "corners"},
+  .order = 103,
+  .run = [](const Mesh& mesh, Vertex_uv_map uv, const Method_options& o, const Progress& p) -> Method_result {
+    p.phase("boundary first flattening");
+    const auto no_check = MP::parameters::check_validity(MP::Validity_check::none);
+    if(!o.border_given) return MP::boundary_first_flattening(mesh, uv, no_check);
+    // --border projected is refused by the method, with its message
+    return MP::boundary_first_flattening(mesh, uv, no_check.border_shape(border_shape_of(o)).corners(o.corners));
   }}};
 
 } // namespace

@@ -86,7 +86,7 @@ Json options_json(const Command_line& cl, const Method& m)
   const Method_options& o = cl.options;
   Json j = Json::object();
   for(const auto& name : m.options) {
-    if(name == "border") j.add("border", o.border);
+    if(name == "border") j.add("border", o.border_given || m.name != "bff" ? o.border : std::string("free"));
     else if(name == "polygon" && !o.polygon.empty()) {
       Json p = Json::array();
       for(const auto& c : o.polygon) p.push(Json(Json::Array{c[0], c[1]}));

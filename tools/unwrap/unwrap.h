@@ -14,6 +14,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <CGAL/Mesh_parameterization/border/border_shapes.h>
 #include <CGAL/Mesh_parameterization/constraints/uv_constraints.h>
 #include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
 #include <CGAL/Mesh_parameterization/result.h>
@@ -25,6 +26,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 namespace unwrap {
@@ -42,6 +44,7 @@ using Vertex_uv_map = Mesh::Property_map<Vertex, Point_2>;
 struct Method_options
 {
   std::string border = "circle";        // --border circle|square|polygon|projected
+  bool border_given = false;            // --border was given (bff: a free border without)
   std::vector<std::array<double, 2>> polygon; // --polygon x,y,x,y,... (for --border polygon)
   std::string distribution = "chord";   // --distribution uniform|chord|centripetal
   std::vector<Vertex> corners;          // --corners i,j,k,...
@@ -57,6 +60,18 @@ struct Method_options
   bool border_barrier = true;           // --no-border-barrier turns it off
   std::vector<MP::Uv_constraint<Mesh>> constraints; // --constraints FILE (read_constraints_file())
 };
+
+/// The border shapes of --border, chosen at run time.
+using Border_shape = std::variant<MP::Circle_border, MP::Square_border, MP::Convex_polygon_border, MP::Projected_border>;
+
+/// The shape of --border (and --polygon).
+inline Border_shape border_shape_of(const Method_options& o)
+{
+  if(o.border == "square") return MP::Square_border{};
+  if(o.border == "polygon") return MP::Convex_polygon_border(o.polygon);
+  if(o.border == "projected") return MP::Projected_border{};
+  return MP::Circle_border{}; // the option parser accepts only these four names
+}
 
 /// Reads the file of --constraints into `o.constraints` (constraints.cpp, which gives the
 /// format); fails with exit_usage, naming the line, on a line that is not right or names a
