@@ -18,8 +18,13 @@
 //   child's ru_maxrss (mesh included). The children write their uv in shared memory for
 //   max |uv_ours - uv_bare|.
 //
+// With --bff, boundary_first_flattening() (free border, check_validity(false), best of --reps, then
+//   one default call for the verdict) runs beside lscm() on each mesh, in a child of its own, and
+//   gets a table of its own; --subdivide K Loop-subdivides every mesh read K times first
+//   (CGAL::Subdivision_method_3, untimed: face.obj's 34K faces become 136K, 546K, 2.18M).
+//
 // Usage: free_border_benchmark [--meshes DIR] [--files a,b] [--quick] [--disk-rings N]
-//          [--reps N] [--large F] [--skip-cgal-large] [--no-cgal]
+//          [--reps N] [--large F] [--skip-cgal-large] [--no-cgal] [--bff] [--subdivide K]
 
 #include <CGAL/Mesh_parameterization/solvers/suitesparse_tuning.h>
 #include <CGAL/Mesh_parameterization/free_border.h>
@@ -29,6 +34,7 @@
 #include <CGAL/Polygon_mesh_processing/repair.h>
 #include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <Eigen/CholmodSupport>
@@ -149,14 +155,18 @@ static void copy_uv(const Mesh& m, const Uv& uv, double* out)
 
 // ---------------------------------------------------------------- ours
 
-static Report run_ours(Mesh& mesh, int reps, double* uv_out)
+// The best of `reps` calls of `map(mesh, uv, check_validity(false))` with its phases, then one
+// default call `map(mesh, uv, default_values())` for the verdict; the uv of the best run go to
+// `uv_out` if given.
+template <typename Map>
+static Report run_map(Mesh& mesh, int reps, double* uv_out, const Map& map)
 {
   Report rep;
   auto uv = mesh.add_property_map<VD, Point_2>("v:bench_uv", Point_2(0, 0)).first;
   MP::Result best;
   for(int k = 0; k < reps; ++k) {
     const double t0 = now_ms();
-    MP::Result r = MP::lscm(mesh, uv, MP::parameters::check_validity(false));
+    MP::Result r = map(mesh, uv, MP::parameters::check_validity(false));
     const double t = now_ms() - t0;
     if(!r) {
       std::snprintf(rep.msg, sizeof rep.msg, "%s: %s", std::string(MP::to_string(r.status())).c_str(), r.message().c_str());
@@ -171,14 +181,27 @@ static Report run_ours(Mesh& mesh, int reps, double* uv_out)
   double sum = 0;
   for(const auto& p : best.outcome.timings) { rep.add_phase(p.first.c_str(), 1e3 * p.second); sum += 1e3 * p.second; }
   rep.add_phase("other", rep.ms - sum);
-  copy_uv(mesh, uv, uv_out);
+  if(uv_out) copy_uv(mesh, uv, uv_out);
   const double t0 = now_ms();
-  const MP::Result r = MP::lscm(mesh, uv);
+  const MP::Result r = map(mesh, uv, CGAL::parameters::default_values());
   rep.default_ms = now_ms() - t0;
   for(const auto& p : r.outcome.timings) if(p.first == "validity") rep.validity_ms = 1e3 * p.second;
   rep.flipped = r.validity ? long(r.validity->flipped_faces) : -1;
   rep.overlaps = r.validity && r.validity->overlapping_face_pairs ? long(*r.validity->overlapping_face_pairs) : -1;
   return rep;
+}
+
+static Report run_ours(Mesh& mesh, int reps, double* uv_out)
+{
+  return run_map(mesh, reps, uv_out, [](const Mesh& m, auto uv, const auto& np) { return MP::lscm(m, uv, np); });
+}
+
+// ---------------------------------------------------------------- boundary first flattening
+
+static Report run_bff(Mesh& mesh, int reps)
+{
+  return run_map(mesh, reps, nullptr,
+                 [](const Mesh& m, auto uv, const auto& np) { return MP::boundary_first_flattening(m, uv, np); });
 }
 
 // ---------------------------------------------------------------- CGAL 5.5.1
@@ -330,7 +353,7 @@ struct Row
 {
   std::string mesh;
   std::size_t faces = 0;
-  Child ours, cgal, bare;
+  Child ours, cgal, bare, bff;
   double diff = -1, rel = -1;
 };
 
@@ -371,7 +394,8 @@ int main(int argc, char** argv)
                                     "mech-holes-shark.off", "lion.off", "beetle.off", "stanford-bunny.obj"};
   int rings = 408, reps = 3;
   std::size_t large = 200000;
-  bool skip_cgal_large = false, no_cgal = false;
+  bool skip_cgal_large = false, no_cgal = false, bff = false;
+  int subdivisions = 0;
   for(int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
     auto next = [&]() -> std::string {
@@ -390,9 +414,11 @@ int main(int argc, char** argv)
     else if(s == "--large") large = std::size_t(std::atol(next().c_str()));
     else if(s == "--skip-cgal-large") skip_cgal_large = true;
     else if(s == "--no-cgal") no_cgal = true;
+    else if(s == "--bff") bff = true;
+    else if(s == "--subdivide") subdivisions = std::max(0, std::atoi(next().c_str()));
     else {
       std::fprintf(stderr, "usage: %s [--meshes DIR] [--files a,b] [--quick] [--disk-rings N] [--reps N] "
-                   "[--large F] [--skip-cgal-large] [--no-cgal]\n", argv[0]);
+                   "[--large F] [--skip-cgal-large] [--no-cgal] [--bff] [--subdivide K]\n", argv[0]);
       return 2;
     }
   }
@@ -418,6 +444,10 @@ int main(int argc, char** argv)
         std::printf("# %s: cannot read, skipped\n", path.c_str());
         continue;
       }
+      if(subdivisions > 0) {
+        CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(subdivisions));
+        row.mesh += " (Loop x" + std::to_string(subdivisions) + ")";
+      }
     }
     row.faces = mesh.number_of_faces();
     std::printf("# mesh %s: V=%zu F=%zu, parent RSS with the mesh %.0f MB\n", row.mesh.c_str(),
@@ -427,6 +457,7 @@ int main(int argc, char** argv)
     row.bare = run_in_child([&] { return run_bare(mesh, reps, uv_bare.d); });
     double ext = 0;
     if(row.ours.rep.ok && row.bare.rep.ok) { compare(uv_ours, uv_bare, row.diff, ext); row.rel = row.diff / ext; }
+    if(bff) row.bff = run_in_child([&] { return run_bff(mesh, reps); });
     if(!no_cgal && !(skip_cgal_large && row.faces > large))
       row.cgal = run_in_child([&] { return run_cgal(mesh, row.faces > large ? 1 : reps); });
     const Report &o = row.ours.rep, &b = row.bare.rep, &c = row.cgal.rep;
@@ -475,6 +506,27 @@ int main(int argc, char** argv)
                 fmt(r.ours.peak_mb, "%.0f").c_str(), r.cgal.ran ? fmt(r.cgal.peak_mb, "%.0f").c_str() : "–",
                 fmt(r.bare.peak_mb, "%.0f").c_str(), o.solver, num(o.flipped).c_str(), num(o.overlaps).c_str(),
                 c.ok ? num(c.flipped).c_str() : "–", c.ok ? num(c.overlaps).c_str() : "–", diff.c_str(), target.c_str());
+  }
+
+  if(bff) {
+    std::printf("\n## Boundary first flattening (free border) beside lscm()\n\n");
+    std::printf("bff ms = boundary_first_flattening(check_validity(false)), best of %d, with its phases; lscm ms as above; "
+                "peak = child ru_maxrss incl. the mesh; flips/overlaps = the default call's verdict.\n\n", reps);
+    std::printf("| mesh | faces | bff ms | lscm ms | bff/lscm | peak MB bff/lscm | checks | assembly | factorization | "
+                "solve | other | default call | flips/overlaps | solver |\n");
+    std::printf("|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---|---|\n");
+    for(const Row& r : rows) {
+      const Report &f = r.bff.rep, &o = r.ours.rep;
+      const double bff_ms = f.ok ? f.ms : -1, lscm_ms = o.ok ? o.ms : -1;
+      std::printf("| %s | %zu | %s | %s | %s | %s/%s | %s | %s | %s | %s | %s | %s | %s/%s | %s |\n", r.mesh.c_str(), r.faces,
+                  f.ok ? fmt_ms(bff_ms).c_str() : ("FAILED: " + std::string(f.msg)).c_str(), fmt_ms(lscm_ms).c_str(),
+                  bff_ms > 0 && lscm_ms > 0 ? fmt(bff_ms / lscm_ms, "%.2f").c_str() : "–",
+                  fmt(r.bff.peak_mb, "%.0f").c_str(), fmt(r.ours.peak_mb, "%.0f").c_str(),
+                  fmt_ms(f.phase("input checks")).c_str(), fmt_ms(f.phase("assembly")).c_str(),
+                  fmt_ms(f.phase("factorization")).c_str(), fmt_ms(f.phase("solve")).c_str(),
+                  fmt_ms(f.phase("other")).c_str(), fmt_ms(f.default_ms).c_str(), num(f.flipped).c_str(),
+                  num(f.overlaps).c_str(), f.solver);
+    }
   }
 
   std::printf("\n## Phases (ms): ours (best check_validity(false) run; default call apart) and bare\n\n");

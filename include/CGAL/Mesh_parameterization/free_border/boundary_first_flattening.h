@@ -314,10 +314,10 @@ Result boundary_first_flattening(const TriangleMesh& tm, UvMap uv,
       grounded.push_back(loop[k]);
     }
     const Sparse_matrix A_grounded = internal::laplacian_block(tm, grounded, grounded_number, w);
-    timer.lap("assembly");
+    timer.lap("grounded assembly");
     if(!neumann_solver.factor(A_grounded))
       return r.fail(Status::Solver_failure, "the factorization of the grounded Laplacian failed (" + r.solver + ")");
-    timer.lap("factorization");
+    timer.lap("grounded factorization");
     Dense_matrix rhs(A_grounded.rows(), 1), x;
     rhs.topRows(Eigen::Index(ni)) = -defect;
     const bool circle = target.kind == internal::Bff_target::Kind::circle;
@@ -349,8 +349,8 @@ Result boundary_first_flattening(const TriangleMesh& tm, UvMap uv,
       if(change < 1e-12 * 2 * pi / double(nb) || solves == internal::bff_circle_solves) break;
     }
     if(circle) r.iterations = std::size_t(solves);
-    timer.lap("scale factors");
   }
+  timer.lap("scale factors");
 
   // the border curve of the target lengths, the layout of the border
   std::vector<double> target_length(nb);
