@@ -13,6 +13,7 @@
 #include <CGAL/Mesh_parameterization/IO/read_and_repair_mesh.h>
 #include <CGAL/Mesh_parameterization/IO/read_mesh.h>
 #include <CGAL/Mesh_parameterization/fixed_border.h>
+#include <CGAL/Mesh_parameterization/free_border/boundary_first_flattening.h>
 #include <CGAL/Mesh_parameterization/free_border/lscm.h>
 #include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
 #include <CGAL/Mesh_parameterization/sphere/spherical_validity.h>
