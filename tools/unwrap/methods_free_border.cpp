@@ -73,7 +73,7 @@ const Register_method spectral{{
 
 const Register_method bff{{
   .name = "bff",
-  .summary = "boundary first flattening, Sawhney & Crane 2017: free, circle or polygon border",
+  .summary = "boundary first flattening, Sawhney & Crane 2017: border free, circle, polygon",
   .details = "A conformal map whose border is chosen: without --border, free with the least area distortion (the "
              "border edges keep their lengths); --border circle, a disk; --border square or polygon (--polygon, "
              "--corners), the polygon's angles at the corner vertices and straight sides, whose lengths the "
