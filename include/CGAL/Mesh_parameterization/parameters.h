@@ -49,7 +49,8 @@
 /// - `pins`: the pinned vertices of a free-border method and their uv: a range of pairs (vertex
 ///   descriptor, 2D point), at least two of them at distinct positions; default: the two ends of
 ///   a diameter of the longest border loop, at (0, 0) and (d, 0), d their 3D distance
-/// - `constraints`: the positional constraints of `lscm()` and `discrete_conformal_map()`, a range
+/// - `constraints`: the positional constraints of `lscm()`, `discrete_conformal_map()` and
+///   `minimize_distortion()`, a range
 ///   of `Uv_constraint<TriangleMesh>` (constraints/uv_constraints.h): vertices and points inside
 ///   faces sent to uv targets, hard (met exactly: pins, and Lagrange multipliers for points in
 ///   faces) or soft (a weighted least-squares term in the energy); with two of them at distinct

@@ -7,7 +7,8 @@
 /// \file uv_constraints.h
 /// Positional constraints of a uv map (course §6.2): a vertex, or a point inside a face, sent to
 /// a given uv position, exactly (hard) or in the least-squares sense (soft, Lévy 2001). They are
-/// the items of the named parameter `constraints` of `lscm()` and `discrete_conformal_map()`.
+/// the items of the named parameter `constraints` of `lscm()`, `discrete_conformal_map()` and
+/// `minimize_distortion()`.
 
 #include <CGAL/Mesh_parameterization/concepts.h>
 
@@ -36,7 +37,9 @@ namespace Mesh_parameterization {
 /// constraint adds \f$w\,|\sum_i b_i\,uv_i - \mathrm{target}|^2\f$ to the energy of the method
 /// (Lévy 2001), \f$w\f$ = `weight`: the larger the weight, the closer the point lands to its
 /// target. The energies of `lscm()` and `discrete_conformal_map()` are in units of uv area and
-/// the term in squared uv lengths, so the weight has no unit. Build constraints with
+/// the term in squared uv lengths, so the weight has no unit; so does it in `minimize_distortion()`,
+/// whose energies $\sum_T |T| f_T$ are in units of 3D area with their minimum at the scale
+/// of the surface, where uv lengths are 3D lengths. Build constraints with
 /// `at_vertex()` and `in_face()`, and make them soft with `soft()`:
 /// \code
 /// std::vector<MP::Uv_constraint<Mesh>> c = {MP::Uv_constraint<Mesh>::at_vertex(v, {0, 0}),

@@ -11,7 +11,9 @@
 #include <CGAL/Mesh_parameterization/concepts.h>
 #include <CGAL/Mesh_parameterization/fixed_border/barycentric_map.h>
 #include <CGAL/Mesh_parameterization/free_border/distortion_energies.h>
+#include <CGAL/Mesh_parameterization/free_border/lscm.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/collapse_barrier.h>
+#include <CGAL/Mesh_parameterization/free_border/internal/constraint_terms.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/distortion_problem.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/flip_free_start.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/newton_minimizer.h>
@@ -81,7 +83,8 @@ inline std::ostream& operator<<(std::ostream& os, Distortion_stop s) { return os
 /// The `Result` of `minimize_distortion()`, with the figures of the minimization. Energies are
 /// means over the surface, \f$\sum_T |T| f_T / \sum_T |T|\f$. (What the optimizer minimizes,
 /// and what `iteration_callback` reports, adds the border barrier of `prevent_border_overlaps`,
-/// zero unless two parts of the uv border come closer than a quarter of a border edge.)
+/// zero unless two parts of the uv border come closer than a quarter of a border edge, and the
+/// terms of the soft constraints; `constraint_residuals()` gives the constraints' residuals.)
 struct Distortion_result : Result
 {
   using Result::Result;
@@ -234,7 +237,6 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
     r.fail(s, std::move(m));
     return r;
   };
-  if(std::string m; internal::refuses_constraints<NamedParameters>(r.method, m)) return fail(Status::Invalid_option, m);
   if(const std::string bad = internal::invalid_minimization_option(options, energy); !bad.empty())
     return fail(Status::Invalid_option, bad);
   if constexpr(!has_hierarchy)
@@ -244,6 +246,7 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
   if(start_from_uv && multiresolution)
     return fail(Status::Invalid_option, "multiresolution starts from the mean-value map of its coarsest level: "
                                         "it cannot be combined with start_from_uv");
+  constexpr bool has_constraints = internal::has_parameter<NamedParameters, internal_np::constraints_t>();
   const Topology_requirement needs = start_from_uv ? Topology_requirement::Has_border : Topology_requirement::Disk;
   if(Outcome c = check_input_mesh(tm, needs, np); !c) return fail(c.status(), c.message());
   const double mollification = internal::mollification_factor(np);
@@ -257,6 +260,33 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
   const auto& vertex_of = arrays.vertex_of;
   const auto& points = arrays.points;
   const auto& triangles = arrays.triangles;
+  // the constraints over the optimizer's unknowns
+  std::vector<internal::Constraint_row<TriangleMesh>> constraint_rows;
+  internal::Constraint_terms constraint_terms;
+  if constexpr(has_constraints) {
+    auto index = internal::vertex_map<int>(tm, -1);
+    for(std::size_t i = 0; i < vertex_of.size(); ++i) put(index, vertex_of[i], int(i));
+    if(Result c = internal::read_constraints(tm, index, np, constraint_rows); !c) return fail(c.status(), c.message());
+    auto rank = internal::face_map<int>(tm, -1);
+    int k = 0;
+    for(auto f : faces(tm)) put(rank, f, k++);
+    if(Result c = internal::make_constraint_terms(constraint_rows, vertex_of.size(), [&](auto f) { return get(rank, f); },
+                                                  constraint_terms);
+       !c)
+      return fail(c.status(), c.message());
+    if(optimizer == Distortion_optimizer::vertex_relaxation && !constraint_terms.hard.entries.empty())
+      return fail(Status::Invalid_option, "the vertex relaxation moves one vertex at a time, which cannot keep a hard "
+                                          "point inside a face on its target: use the Newton optimizer, or make the "
+                                          "constraint soft");
+    options.constraints = &constraint_terms;
+  }
+  // an empty range of constraints is none
+  const bool constrained = !constraint_rows.empty();
+  if(constrained && multiresolution)
+    return fail(Status::Invalid_option, "multiresolution does not take constraints (its coarse levels have other "
+                                        "vertices): run without it");
+  const bool has_hard = constraint_terms.has_hard();
+  Result lscm_start; // with constraints: the lscm() map that starts the minimization
   // The start, and meanwhile (with threads) the problem and the Newton matrices' pattern and
   // analysis, which do not depend on it: the two take about as long on large meshes (results.md).
   Result start;
@@ -265,7 +295,21 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
   const bool prepares_newton = optimizer == Distortion_optimizer::newton && !multiresolution;
   internal::Newton_system<Solver> newton_system{{}, solver};
   auto compute_start = [&] {
-    if(!start_from_uv) start = internal::barycentric_start(tm, uv, vpm, mollification, false);
+    if(start_from_uv) return;
+    if constexpr(has_constraints) if(constrained) {
+      // at least the local check: a start that folds cannot be used
+      const Validity_check level = internal::to_validity_check(choose_parameter(
+        get_parameter(np, internal_np::check_validity), Validity_check::full)) == Validity_check::full
+                                     ? Validity_check::full
+                                     : Validity_check::local;
+      lscm_start = lscm(tm, uv,
+                        parameters::vertex_point_map(vpm)
+                          .mollification_factor(mollification)
+                          .check_validity(level)
+                          .constraints(CGAL::parameters::get_parameter_reference(np, internal_np::constraints)));
+      if(lscm_start || has_hard) return;
+    }
+    start = internal::barycentric_start(tm, uv, vpm, mollification, false);
   };
   auto set_up_problem = [&] {
     has_problem = internal::make_distortion_problem(points, triangles, P, r.mollification_offset);
@@ -282,13 +326,36 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
     compute_start();
     set_up_problem();
   }
+  if(has_hard && !start_from_uv && !lscm_start) {
+    if(lscm_start.status() != Status::Constraints_fold && lscm_start.status() != Status::Invalid_map)
+      return fail(lscm_start.status(), "the lscm() start under the constraints failed: " + lscm_start.message());
+    // uv holds the folded map
+    r.validity = lscm_start.validity;
+    return fail(Status::Constraints_fold,
+                "the start, the lscm() map under the same constraints, is not valid (the hard constraints may have "
+                "no valid map with this connectivity): " + lscm_start.message());
+  }
   if(!start) return fail(start.status(), "the mean-value start failed: " + start.message());
   if(!has_problem) return fail(Status::Degenerate_face, "a face has zero area");
-  timer.lap(start_from_uv ? "set-up" : "start (mean-value map) and set-up");
-  // counterclockwise faces, every one of them, scaled to the area of the surface
+  bool from_lscm = constrained && !start_from_uv && bool(lscm_start);
+  timer.lap(start_from_uv ? "set-up" : from_lscm ? "start (lscm() under the constraints) and set-up"
+                                                 : "start (mean-value map) and set-up");
+  // counterclockwise faces, every one of them, scaled to the area of the surface; a start in the
+  // constraints' uv coordinates as it is
   Eigen::VectorXd x;
   double uv_area = 0;
-  std::size_t not_positive = internal::read_start(P, uv, vertex_of, x, uv_area);
+  std::size_t not_positive = internal::read_start(P, uv, vertex_of, x, uv_area, !(from_lscm || (constrained && start_from_uv)));
+  if(not_positive > 0 && from_lscm) {
+    if(has_hard)
+      return fail(Status::Constraints_fold, "the start, the lscm() map under the same constraints, has " +
+                                              std::to_string(not_positive) +
+                                              " faces flipped or degenerate in double precision");
+    // soft constraints only: the mean-value start, moved below
+    from_lscm = false;
+    if(Result mean_value = internal::barycentric_start(tm, uv, vpm, mollification, false); !mean_value)
+      return fail(mean_value.status(), "the mean-value start failed: " + mean_value.message());
+    not_positive = internal::read_start(P, uv, vertex_of, x, uv_area);
+  }
   if(not_positive > 0 && !start_from_uv) { // round-off in the mean-value map: Tutte's
     if(Result tutte = internal::barycentric_start(tm, uv, vpm, mollification, true); !tutte)
       return fail(tutte.status(), "the Tutte start failed: " + tutte.message());
@@ -299,6 +366,29 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
                 start_from_uv ? "the start is not locally injective: " + std::to_string(not_positive) +
                                   " faces are flipped or degenerate in uv (or too small for double precision)"
                               : internal::start_failure_message(not_positive));
+  if(constrained && !start_from_uv && !from_lscm) {
+    // a start of the surface's size, moved by the similarity that best fits the soft targets
+    constraint_terms.fit_similarity(x);
+    if(internal::count_not_positive(P, x) > 0)
+      return fail(Status::Solver_failure, internal::start_failure_message(internal::count_not_positive(P, x)));
+  }
+  if(has_hard && start_from_uv) {
+    // the caller's start must meet the hard constraints; it is then moved onto them exactly
+    double lo[2] = {x[0], x[1]}, hi[2] = {x[0], x[1]};
+    for(Eigen::Index i = 0; i + 1 < x.size(); i += 2)
+      for(int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], x[i + a]), hi[a] = std::max(hi[a], x[i + a]);
+    const double size = std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
+    double miss = constraint_terms.largest_hard_residual(x);
+    constraint_terms.snap_pins(x);
+    miss = std::max(miss, constraint_terms.largest_hard_residual(x));
+    if(!(miss <= 1e-6 * size))
+      return fail(Status::Invalid_option, "the start (start_from_uv) misses a hard constraint by " +
+                                            std::to_string(miss) + ", more than 1e-6 times the layout size " +
+                                            std::to_string(size));
+    if(const std::size_t bad = internal::count_not_positive(P, x); bad > 0)
+      return fail(Status::Invalid_option, "the start moved onto its pins is not locally injective: " +
+                                            std::to_string(bad) + " faces are flipped or degenerate in uv");
+  }
   // the callback sees the iterate in uv (the optimizers keep x current when they call it); the
   // coarse levels of the multiresolution have other vertex sets, so there it only gets energies
   options.callback = [&](std::size_t k, double e) {
@@ -349,6 +439,7 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
   internal::record_validity(r, tm, uv, np);
   if(r.validity) timer.lap("validity");
   internal::conclude_validity(r);
+  if constexpr(has_constraints) internal::conclude_constraints(r, tm, uv, np, constraint_rows, vertex_of);
   return r;
 }
 
@@ -377,6 +468,27 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
 /// `prevent_border_overlaps` (the default) the border cannot overlap itself either (a barrier
 /// between border vertices and non-adjacent border edges, and a line search that stops before
 /// any contact; Smith & Schaefer 2015): a bijective start then gives a bijective result.
+///
+/// Positional constraints (named parameter `constraints`, course §6.2; `Uv_constraint`): a soft
+/// constraint adds \f$w\,|\sum_i b_i\,uv_i - \mathrm{target}|^2\f$ to the energy, a quadratic
+/// whose positive semidefinite Hessian adds to the projected Newton matrix; \f$f\f$ has no unit
+/// and the minimum of the energy is at the scale of the surface (uv lengths are 3D lengths), so
+/// that `weight` has no unit, as in `lscm()`. A hard constraint on a vertex takes its unknowns
+/// out of every step; hard points inside faces restrict each Newton step to the subspace where
+/// they hold (Lagrange multipliers through the Schur complement of the step's factorization, a
+/// new factorization at every step then). The line search is that of the unconstrained problem,
+/// so no face flips. The targets are in the caller's uv coordinates: the start is the map of
+/// `lscm()` under the same constraints (not scaled), which meets the hard ones; when that map is
+/// not valid (`check_validity`, at least `Validity_check::local`), a set with a hard constraint
+/// gives `Status::Constraints_fold`, the message naming the constraints nearest the faces at
+/// fault (the connectivity may have no valid map that meets them; `uv` then holds that map),
+/// and a set of soft constraints only starts from the mean-value map moved by the similarity
+/// that best fits the constraints' points to their targets. With `start_from_uv`, the start is
+/// taken as it is (neither mirrored nor scaled) and must meet the hard constraints within
+/// \f$10^{-6}\f$ times the diagonal of its bounding box (else `Status::Invalid_option`); its
+/// pinned vertices are then moved onto their targets and its points in faces are brought onto
+/// theirs by the first step. A result that is not valid under constraints (the border overlaps,
+/// without `prevent_border_overlaps`) gives `Status::Constraints_fold` too.
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or `CGAL::Parallel_tag` (which
 ///   `CGAL::Parallel_if_available_tag` is when CGAL is linked with TBB): with the second,
@@ -412,6 +524,15 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
 ///     \cgalParamDefault{`Symmetric_dirichlet_energy`} \cgalParamNEnd
 ///   \cgalParamNBegin{optimizer} \cgalParamDescription{a `Distortion_optimizer`}
 ///     \cgalParamDefault{`Distortion_optimizer::newton`} \cgalParamNEnd
+///   \cgalParamNBegin{constraints}
+///     \cgalParamDescription{a range of `Uv_constraint<TriangleMesh>`, soft or hard, as above;
+///       with both optimizers, except hard points inside faces with
+///       `Distortion_optimizer::vertex_relaxation`, which moves one vertex at a time and so cannot
+///       keep them, and not with `multiresolution`, whose coarse levels have other vertices (both
+///       `Status::Invalid_option`); constraints that are not valid for `tm` are refused as by
+///       `lscm()`}
+///     \cgalParamDefault{none: the start is the mean-value map scaled to the area of the surface}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{multiresolution}
 ///     \cgalParamDescription{a `Multiresolution` (free_border/multiresolution.h, whose code only
 ///       the translation units including it compile): optimize a simplified mesh first (half-edge
@@ -462,8 +583,10 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
 /// \cgalNamedParamsEnd
 /// \return a `Distortion_result`. Reaching `maximum_iterations` gives `Status::Not_converged`
 ///   with the last iterate written. On failure (the statuses of `check_input_mesh()`, those of
-///   `barycentric_map()` for the default start, `Status::Invalid_option` for a bad option or a
-///   start that is not locally injective) `uv` is not written.
+///   `barycentric_map()` for the default start, those of `lscm()` for the start under
+///   constraints, `Status::Invalid_option` for a bad option or constraint, or a start that is not
+///   locally injective or misses a hard constraint) `uv` is not written; `Status::Constraints_fold`
+///   as above.
 template <typename ConcurrencyTag = CGAL::Sequential_tag, Triangle_face_graph TriangleMesh, typename UvMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
   requires Uv_map<UvMap, TriangleMesh>

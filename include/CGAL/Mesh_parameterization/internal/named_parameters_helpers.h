@@ -27,13 +27,13 @@ constexpr bool has_parameter()
 }
 
 // Whether the method named `method` must refuse the named parameter `constraints` of NP, which
-// only lscm() and discrete_conformal_map() read: then `message` says so.
+// only lscm(), discrete_conformal_map() and minimize_distortion() read: then `message` says so.
 template <typename NP>
 bool refuses_constraints(const std::string& method, std::string& message)
 {
   if constexpr(!has_parameter<NP, CGAL::internal_np::constraints_t>()) return false;
   message = (method.empty() ? std::string("this method") : method) +
-            " does not take constraints (lscm() and discrete_conformal_map() do)";
+            " does not take constraints (lscm(), discrete_conformal_map() and minimize_distortion() do)";
   return true;
 }
 

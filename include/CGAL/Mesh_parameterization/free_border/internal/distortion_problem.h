@@ -136,6 +136,8 @@ inline double first_degenerate_step(const Distortion_problem& P, const Eigen::Ve
   return *std::min_element(t.begin(), t.end());
 }
 
+struct Constraint_terms; // constraint_terms.h
+
 // The options and the outcome of an optimizer; the energies are mean energies (above).
 struct Minimization_options
 {
@@ -145,6 +147,9 @@ struct Minimization_options
   bool border_barrier = true;       // keep the uv border from overlapping itself
   bool parallel = false;            // Newton: loop over the faces in concurrent chunks (parallel_chunks.h)
   std::function<void(std::size_t, double)> callback; // after each iteration: (iteration, energy)
+  // positional constraints: their soft terms added to the energy, their hard ones kept by every
+  // step (the start meets them); null or empty: none
+  const Constraint_terms* constraints = nullptr;
 };
 
 // stalled: the energy hardly decreases, but only because the steps are cut short (by faces about

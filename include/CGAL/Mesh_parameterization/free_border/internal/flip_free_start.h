@@ -37,14 +37,25 @@ Result barycentric_start(const TM& tm, UvMap uv, const VPM& vpm, double mollific
   return uniform ? barycentric_map(tm, uv, np.weights(Uniform_weights{})) : barycentric_map(tm, uv, np);
 }
 
+// the faces of P whose Jacobian in x has no positive determinant
+inline std::size_t count_not_positive(const Distortion_problem& P, const Eigen::VectorXd& x)
+{
+  std::size_t not_positive = 0;
+  for(std::size_t f = 0; f < P.triangles.size(); ++f)
+    not_positive += !(face_jacobian_matrix(P.frames[f], face_uv(x, P.triangles[f])).determinant() > 0);
+  return not_positive;
+}
+
 // Reads the uv of the vertices of P (vertex i is vertex_of[i]) into x, mirrored if most of the
 // uv area is clockwise and scaled to the area of P; returns the number of faces whose Jacobian
 // then has no positive determinant (flipped, degenerate, or too small for double precision: a
 // face whose corners are a few units in the last place apart, which the scaling may merge; the
 // energies are infinite on them), and the uv area before the scaling in `uv_area`.
+// `to_surface_area` false: neither mirrored nor scaled, the start of constraints in the caller's
+// uv coordinates.
 template <typename UvMap, typename Vertices>
 std::size_t read_start(const Distortion_problem& P, const UvMap& uv, const Vertices& vertex_of, Eigen::VectorXd& x,
-                       double& uv_area)
+                       double& uv_area, bool to_surface_area = true)
 {
   x.resize(Eigen::Index(2 * P.vertices));
   for(std::size_t i = 0; i < P.vertices; ++i) {
@@ -57,16 +68,13 @@ std::size_t read_start(const Distortion_problem& P, const UvMap& uv, const Verti
     const Face_uv q = face_uv(x, t);
     uv_area += 0.5 * ((q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x());
   }
-  if(uv_area < 0) {
+  if(uv_area < 0 && to_surface_area) {
     for(std::size_t i = 0; i < P.vertices; ++i) x[Eigen::Index(2 * i + 1)] = -x[Eigen::Index(2 * i + 1)];
     uv_area = -uv_area;
   }
   if(!(uv_area > 0) || !std::isfinite(uv_area)) return P.triangles.size();
-  x *= std::sqrt(P.area / uv_area);
-  std::size_t not_positive = 0;
-  for(std::size_t f = 0; f < P.triangles.size(); ++f)
-    not_positive += !(face_jacobian_matrix(P.frames[f], face_uv(x, P.triangles[f])).determinant() > 0);
-  return not_positive;
+  if(to_surface_area) x *= std::sqrt(P.area / uv_area);
+  return count_not_positive(P, x);
 }
 
 // Why neither the mean-value nor Tutte's map could start a flip-free optimizer.

@@ -14,6 +14,7 @@
 
 #include <CGAL/Mesh_parameterization/concepts.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/border_barrier.h>
+#include <CGAL/Mesh_parameterization/free_border/internal/constraint_terms.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/distortion_problem.h>
 #include <CGAL/Mesh_parameterization/solvers/default_solver.h>
 
@@ -263,6 +264,47 @@ bool preconditioned_cg(const Sparse_matrix& H, const Eigen::VectorXd& g, Solver&
   return false;
 }
 
+// The soft constraint terms' gradient and Hessian added to g and H (the Hessian of a point in
+// a face couples the corners of that face only, which the pattern has), and the gradient of
+// the pinned unknowns cleared: the step is restricted to the free ones.
+inline void add_constraint_derivatives(const Constraint_terms& C, const Eigen::VectorXd& x, Eigen::VectorXd& g,
+                                       Newton_pattern& pattern)
+{
+  C.add_gradient(x, g);
+  double* values = pattern.H.valuePtr();
+  for(const Constraint_terms::Soft& s : C.soft) {
+    if(s.count == 1) {
+      const int v = s.vertex[0], o = pattern.diagonal[std::size_t(v)], L = pattern.column_length[std::size_t(v)];
+      values[o] += 2 * s.weight;
+      values[o + L + 1] += 2 * s.weight;
+      continue;
+    }
+    for(int p = 0; p < 3; ++p)
+      for(int q = 0; q < 3; ++q) {
+        const double w = 2 * s.weight * s.coefficient[std::size_t(p)] * s.coefficient[std::size_t(q)];
+        pattern.add_block(values, std::size_t(s.face), p, q, s.vertex[std::size_t(q)], w * Eigen::Matrix2d::Identity());
+      }
+  }
+  if(C.has_pins)
+    for(std::size_t i = 0; i < C.pinned.size(); ++i)
+      if(C.pinned[i]) g.segment<2>(2 * Eigen::Index(i)).setZero();
+}
+
+// The rows and columns of the pinned unknowns of H replaced by those of `diagonal` times the
+// identity: the unknowns taken out of the system without changing its pattern (whose analysis
+// is kept), the step on them zero since their gradient is.
+inline void hold_pinned_unknowns(const std::vector<char>& pinned, Sparse_matrix& H, double diagonal)
+{
+  const int* outer = H.outerIndexPtr();
+  const int* inner = H.innerIndexPtr();
+  double* values = H.valuePtr();
+  for(Eigen::Index j = 0; j < H.cols(); ++j) {
+    const bool column_pinned = pinned[std::size_t(j / 2)] != 0;
+    for(int p = outer[j]; p < outer[j + 1]; ++p)
+      if(column_pinned || pinned[std::size_t(inner[p] / 2)]) values[p] = inner[p] == j ? diagonal : 0.;
+  }
+}
+
 // The Newton matrices' pattern and the solver that factors them. prepare() builds the pattern
 // and, when the solver can (`analyze()`, as Default_solver), has it analyzed: the ordering and
 // the symbolic factorization, which take longer than the numeric one on large meshes
@@ -301,13 +343,19 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
 
   Border_barrier barrier;
   const bool use_barrier = options.border_barrier && !P.border_loops.empty();
+  const Constraint_terms* constraints =
+    options.constraints != nullptr && !options.constraints->empty() ? options.constraints : nullptr;
+  // hard points in faces: each step by the Schur complement, which the conjugate gradient on an
+  // earlier factorization does not keep on the rows, so every step factors
+  const bool hard_rows = constraints != nullptr && !constraints->hard.entries.empty();
   if(use_barrier) init_border_barrier(barrier, P.border_loops, x, P.area / double(P.triangles.size()));
   // the loops over the faces in chunks, concurrent with options.parallel (one chunk otherwise)
   const std::size_t chunks = chunk_count(options.parallel, P.triangles.size(), 2048);
   Newton_chunk_buffers chunk_buffers;
   auto total_energy = [&](const Eigen::VectorXd& y) {
-    const double e = total_face_energy(energy, P, y, chunks);
+    double e = total_face_energy(energy, P, y, chunks);
     if(!std::isfinite(e)) return e;
+    if(constraints != nullptr) e += constraints->value(y);
     return use_barrier ? e + barrier.value(y) : e;
   };
 
@@ -338,6 +386,7 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
         v[o + L + 1] += barrier_blocks[i](1, 1);
       }
     }
+    if(constraints != nullptr) add_constraint_derivatives(*constraints, x, g, pattern);
     out.gradient_norm = g.norm() / sqrt_area;
     if(options.gradient_tolerance > 0 && out.gradient_norm < options.gradient_tolerance) {
       out.stop = Minimization_stop::gradient_norm;
@@ -354,6 +403,7 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
       trace += pattern.H.valuePtr()[pattern.diagonal[i]] +
                pattern.H.valuePtr()[pattern.diagonal[i] + pattern.column_length[i] + 1];
     const double mean_diagonal = trace / double(2 * n);
+    if(constraints != nullptr && constraints->has_pins) hold_pinned_unknowns(constraints->pinned, pattern.H, mean_diagonal);
     auto shift = [&](double mu) {
       for(std::size_t i = 0; i < n; ++i) {
         pattern.H.valuePtr()[pattern.diagonal[i]] += mu;
@@ -371,7 +421,7 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
     // factorizations, 5 instead of 7 for MIPS on camelhead.off; the L2 stretch takes another
     // path along its slow valley, 49 iterations and 14 factorizations instead of 57 and 31 on
     // mushroom.off; results.md.)
-    if(factored && preconditioned_cg(pattern.H, g, solver, step, 3e-2, 16, chunks)) {
+    if(factored && !hard_rows && preconditioned_cg(pattern.H, g, solver, step, 3e-2, 16, chunks)) {
       solved = true;
       ++out.reused_factorizations;
     }
@@ -385,7 +435,12 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
       factored = factored || ok;
       system.analyzed = system.analyzed || ok;
       rhs.col(0) = -g;
-      if(ok && solver.solve(rhs, sol) && sol.allFinite()) {
+      auto solve = [&] {
+        if(!hard_rows) return solver.solve(rhs, sol);
+        const Hard_rows<double> rows = constraints->step_rows(x);
+        return bool(solve_with_hard_rows(rows, rhs, [&](const Dense_matrix& B, Dense_matrix& X) { return solver.solve(B, X); }, sol));
+      };
+      if(ok && solve() && sol.allFinite()) {
         solved = true;
         step = sol.col(0);
         ++out.factorizations;
@@ -403,6 +458,10 @@ Minimization_outcome newton_minimize(const Energy& energy, const Distortion_prob
     }
     double slope = g.dot(step);
     if(!(slope < 0)) { // not a descent direction (round-off): the gradient instead
+      if(hard_rows) { // which would leave the hard rows
+        out.stop = Minimization_stop::no_descent;
+        return out;
+      }
       step = -g;
       slope = -g.squaredNorm();
     }

@@ -13,6 +13,7 @@
 // large meshes.
 
 #include <CGAL/Mesh_parameterization/free_border/internal/border_barrier.h>
+#include <CGAL/Mesh_parameterization/free_border/internal/constraint_terms.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/distortion_problem.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -414,8 +415,12 @@ template <typename Energy>
 class Vertex_relaxation
 {
 public:
-  Vertex_relaxation(const Energy& energy, const Distortion_problem& P, Eigen::VectorXd& x, bool use_barrier)
-    : energy_(energy), P_(P), x_(x), use_barrier_(use_barrier && !P.border_loops.empty())
+  // `constraints`: soft terms and pins, or null (hard points in faces cannot be kept by moves of
+  // one vertex: minimize_distortion() refuses them here)
+  Vertex_relaxation(const Energy& energy, const Distortion_problem& P, Eigen::VectorXd& x, bool use_barrier,
+                    const Constraint_terms* constraints = nullptr)
+    : energy_(energy), P_(P), x_(x), use_barrier_(use_barrier && !P.border_loops.empty()),
+      constraints_(constraints != nullptr && !constraints->empty() ? constraints : nullptr)
   {
     if(use_barrier_) {
       init_border_barrier(barrier_, P.border_loops, x, P.triangles.empty() ? 0. : P.area / double(P.triangles.size()));
@@ -423,10 +428,10 @@ public:
     }
   }
 
-  // sum |T| f + barrier: what each move decreases
+  // sum |T| f + barrier + soft constraint terms: what each move decreases
   double total_energy() const
   {
-    double e = 0;
+    double e = constraints_ != nullptr ? constraints_->value(x_) : 0.;
     for(std::size_t f = 0; f < P_.triangles.size(); ++f) {
       e += face_energy(energy_, P_.frames[f], face_uv(x_, P_.triangles[f]));
       if(!std::isfinite(e)) return e;
@@ -449,6 +454,12 @@ public:
       std::vector<Eigen::Matrix2d> blocks(P_.vertices, Eigen::Matrix2d::Zero());
       barrier_.add_gradient_and_hessian(x_, g, blocks);
     }
+    if(constraints_ != nullptr) {
+      constraints_->add_gradient(x_, g);
+      if(constraints_->has_pins)
+        for(std::size_t i = 0; i < P_.vertices; ++i)
+          if(constraints_->pinned[i]) g.segment<2>(2 * Eigen::Index(i)).setZero();
+    }
     return g.norm();
   }
 
@@ -462,6 +473,7 @@ public:
   // false if no step lowers it.
   bool relax(int v)
   {
+    if(constraints_ != nullptr && constraints_->has_pins && constraints_->pinned[std::size_t(v)]) return false;
     const int begin = P_.vertex_face_offsets[std::size_t(v)], end = P_.vertex_face_offsets[std::size_t(v) + 1];
     Barrier_hook hook{*this, v};
     const bool moved = move_vertex(energy_, v, std::size_t(end - begin), [&](std::size_t k) {
@@ -481,10 +493,16 @@ private:
     Vertex_relaxation& R;
     int v;
     bool here = false;
-    double b0 = 0;
+    double b0 = 0, c0 = 0; // the barrier's and the soft constraints' energy before the move
+
+    double constraint_value() const { return R.constraints_ != nullptr ? R.constraints_->vertex_value(v, R.x_) : 0.; }
 
     bool prepare(const Eigen::Vector2d&, Eigen::Vector2d& g, Eigen::Matrix2d& H)
     {
+      if(R.constraints_ != nullptr) {
+        c0 = constraint_value();
+        R.constraints_->add_vertex_derivatives(v, R.x_, g, H);
+      }
       here = R.use_barrier_ && R.local_.on_border(v);
       if(!here) return true;
       // the pairs that act now, with a margin for round-off
@@ -505,19 +523,21 @@ private:
       return std::min(t, 0.9 * R.local_.max_step(R.x_, v, d, t / 0.9));
     }
     bool clear(const Eigen::Vector2d& from) const { return !here || R.local_.clear(R.x_, v, from); }
-    double base() const { return here ? b0 : 0.; }
-    double value() const { return here ? R.local_.value(R.x_) : 0.; }
+    double base() const { return (here ? b0 : 0.) + c0; }
+    double value() const { return (here ? R.local_.value(R.x_) : 0.) + constraint_value(); }
   };
 
   const Energy& energy_;
   const Distortion_problem& P_;
   Eigen::VectorXd& x_;
   bool use_barrier_;
+  const Constraint_terms* constraints_;
   Border_barrier barrier_;       // the whole barrier: the energy reported
   Vertex_border_barrier local_;  // its terms in one vertex: the moves
 };
 
-// Minimizes sum |T| f (+ the border barrier with options.border_barrier) by vertex relaxation
+// Minimizes sum |T| f (+ the border barrier with options.border_barrier, + the soft terms of
+// options.constraints, whose pinned vertices do not move) by vertex relaxation
 // (course §4.2, Fig. 4.6): one iteration is one Gauss-Seidel sweep over the vertices in index
 // order, each moving alone by a 2x2 Newton step on the energy of its incident faces (their
 // projected Hessian blocks, shifted by a small multiple of the identity when not definite),
@@ -534,7 +554,7 @@ Minimization_outcome relax_vertices(const Energy& energy, const Distortion_probl
                                     const Minimization_options& options)
 {
   Minimization_outcome out;
-  Vertex_relaxation<Energy> relaxation(energy, P, x, options.border_barrier);
+  Vertex_relaxation<Energy> relaxation(energy, P, x, options.border_barrier, options.constraints);
   const double area = P.area > 0 ? P.area : 1.;
   const double sqrt_area = std::sqrt(area);
   double E = relaxation.total_energy();
