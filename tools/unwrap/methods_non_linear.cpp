@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The non-linear free-border methods of the unwrap tool (course 4.2): one distortion energy
-// each, all minimized by minimize_distortion() from the mean-value map on a circle, so they
-// take a disk.
+// each, all minimized by minimize_distortion() from the mean-value map on a circle (under
+// --constraints, from the LSCM map under the same constraints), so they take a disk.
 
 #include "unwrap.h"
 
@@ -27,24 +27,31 @@ Method_result run_energy(const Energy& energy, const Mesh& mesh, Vertex_uv_map u
                                                            : MP::Distortion_optimizer::newton)
                     .prevent_border_overlaps(o.border_barrier)
                     .iteration_callback([&](std::size_t k, double e) { p.iteration(energy.name() + " energy", k, e); })
-                    .check_validity(MP::Validity_check::none);
+                    .check_validity(MP::Validity_check::none)
+                    .constraints(o.constraints); // an empty range: none
   auto minimize = [&](const auto& with) { return MP::minimize_distortion<CGAL::Parallel_if_available_tag>(mesh, uv, with); };
   const MP::Distortion_result r = o.multiresolution ? minimize(np.multiresolution(MP::Multiresolution{})) : minimize(np);
-  return Method_result(r,
+  Method_result out(r,
                        {{"initial_energy", r.initial_energy},
                         {"energy", r.energy},
                         {"relative_decrease", r.relative_decrease},
                         {"gradient_norm", r.gradient_norm},
                         {"factorizations", double(r.factorizations)}},
                        {{"stopped_by", std::string(MP::to_string(r.stop))}});
+  add_constraint_figures(mesh, uv, o, out);
+  return out;
 }
 
 const std::string newton_details =
   "It is minimized from the mean-value map on a circle by a projected Newton method that never flips a "
   "face and, unless --no-border-barrier, never lets the border overlap itself; --optimizer relaxation "
-  "moves one vertex at a time instead (course Fig. 4.6), --multiresolution starts on a simplified mesh.";
+  "moves one vertex at a time instead (course Fig. 4.6), --multiresolution starts on a simplified mesh. "
+  "--constraints FILE sends vertices and points inside faces to given uv, exactly or (soft) with a weighted "
+  "term in the energy, from the LSCM map under the same constraints (not with --multiresolution, nor hard "
+  "points in faces with --optimizer relaxation); the report gives each one's residual.";
 
-const std::vector<std::string> common = {"iterations", "tolerance", "optimizer", "multiresolution", "no-border-barrier"};
+const std::vector<std::string> common = {"iterations", "tolerance", "optimizer", "multiresolution", "no-border-barrier",
+                                         "constraints"};
 std::vector<std::string> with(std::vector<std::string> extra)
 {
   extra.insert(extra.begin(), common.begin(), common.end());
