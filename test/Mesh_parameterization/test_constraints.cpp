@@ -1,7 +1,8 @@
-// Positional constraints (named parameter `constraints`, course §6.2) of lscm() and
-// discrete_conformal_map(): hard ones met to rounding, soft ones closer as their weight grows,
-// a set the connectivity cannot meet reported as Status::Constraints_fold with the constraints
-// it names, bad constraints refused with a message; on Surface_mesh and Polyhedron_3.
+// Positional constraints (named parameter `constraints`, course §6.2) of lscm(),
+// discrete_conformal_map() and minimize_distortion(): hard ones met to rounding, soft ones
+// closer as their weight grows, a set the connectivity cannot meet reported as
+// Status::Constraints_fold with the constraints it names, bad constraints refused with a
+// message; on Surface_mesh and Polyhedron_3.
 #include <boost/test/unit_test.hpp>
 
 #include "test_utils.h"
@@ -15,6 +16,8 @@
 #include <CGAL/Mesh_parameterization/fixed_border.h>
 #include <CGAL/Mesh_parameterization/free_border.h>
 #include <CGAL/Mesh_parameterization/free_border/minimize_distortion.h>
+#include <CGAL/Mesh_parameterization/free_border/multiresolution.h>
+#include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
@@ -212,9 +215,10 @@ BOOST_AUTO_TEST_CASE(invalid_constraints_are_refused)
   for(const Case& k : cases) {
     // a valid constraint first: the message gives the rank of the bad one
     const std::vector<Constraint> c = {Constraint::at_vertex(nth_vertex(n.m, 3), {1, 1}), k.c};
-    for(int method = 0; method < 2; ++method) {
-      const MP::Result r = method == 0 ? MP::lscm(n.m, uv, MP::parameters::constraints(c))
-                                       : MP::discrete_conformal_map(n.m, uv, MP::parameters::constraints(c));
+    for(int method = 0; method < 3; ++method) {
+      const MP::Result r = method == 0   ? MP::lscm(n.m, uv, MP::parameters::constraints(c))
+                           : method == 1 ? MP::discrete_conformal_map(n.m, uv, MP::parameters::constraints(c))
+                                         : MP::Result(MP::minimize_distortion(n.m, uv, MP::parameters::constraints(c)));
       BOOST_TEST_INFO(k.what);
       BOOST_TEST(r.status() == MP::Status::Invalid_option);
       BOOST_TEST(r.message().find("constraint 1: ") != std::string::npos, r.message());
@@ -238,8 +242,7 @@ BOOST_AUTO_TEST_CASE(invalid_constraints_are_refused)
   BOOST_TEST(r.message().find("repair_flips") != std::string::npos, r.message());
   const auto np = MP::parameters::constraints(twice);
   for(const MP::Result& other : {MP::barycentric_map(n.m, uv, np), MP::spectral_conformal_map(n.m, uv, np),
-                                 MP::Result(MP::abf_plus_plus(n.m, uv, np)), MP::Result(MP::abf(n.m, uv, np)),
-                                 MP::Result(MP::minimize_distortion(n.m, uv, np))}) {
+                                 MP::Result(MP::abf_plus_plus(n.m, uv, np)), MP::Result(MP::abf(n.m, uv, np))}) {
     BOOST_TEST(other.status() == MP::Status::Invalid_option);
     BOOST_TEST(other.message().find("does not take constraints") != std::string::npos, other.message());
   }
@@ -291,8 +294,184 @@ BOOST_AUTO_TEST_CASE(constraints_on_a_polyhedron)
   BOOST_TEST(bad.message().find("not a vertex of the mesh") != std::string::npos, bad.message());
 }
 
-// unwrap --constraints FILE: the tool's lscm and dcp meet the file's hard constraints and
-// report each residual; a bad line is refused with its number; other methods refuse the option.
+
+// minimize_distortion() under constraints, on disks of the repository: mushroom.off (4608
+// faces), whose LSCM map is bijective, and three_peaks.off (3671 faces), whose LSCM map folds
+namespace {
+
+struct Disk
+{
+  Mesh m;
+  Uv uv0;
+  // uv0: the unconstrained minimizer of `energy`, or the LSCM map
+  template <typename Energy = MP::Symmetric_dirichlet_energy>
+  explicit Disk(const std::string& name, const Energy& energy = {}, bool lscm = false)
+    : m(read_mesh(data_file(name))), uv0(fresh_uv(m, "v:uv0"))
+  {
+    BOOST_REQUIRE(!is_empty(m));
+    const MP::Result r = lscm ? MP::lscm(m, uv0) : MP::Result(MP::minimize_distortion(m, uv0, MP::parameters::energy(energy)));
+    BOOST_REQUIRE_MESSAGE(r, r.message());
+  }
+  // two vertices and two points inside faces, spread over the mesh, their targets `shift`
+  // times the layout size away from where they land in uv0
+  std::vector<Constraint> four_points(double shift) const
+  {
+    return shifted(m, uv0,
+                   {Constraint::at_vertex(nth_vertex(m, 300), {0, 0}), Constraint::at_vertex(nth_vertex(m, 1500), {0, 0}),
+                    Constraint::in_face(nth_face(m, 700), {0.2, 0.3, 0.5}, {0, 0}),
+                    Constraint::in_face(nth_face(m, 3000), {0.6, 0.1, 0.3}, {0, 0})},
+                   shift);
+  }
+};
+
+double sum_of_squares(const std::vector<double>& x)
+{
+  double s = 0;
+  for(double r : x) s += r * r;
+  return s;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(minimize_distortion_soft_residuals_decrease_as_the_weight_grows)
+{
+  // three_peaks: the lscm() start under the soft constraints folds, so the mean-value start
+  // moved onto the targets by a similarity starts instead; mushroom: the lscm() start
+  for(const char* name : {"three_peaks.off", "mushroom.off"}) {
+    Disk t(name);
+    const std::vector<Constraint> targets = t.four_points(0.005);
+    // where the unconstrained map puts the points
+    const double plain = std::sqrt(sum_of_squares(MP::constraint_residuals(t.m, t.uv0, targets)));
+    double previous = std::numeric_limits<double>::infinity();
+    for(double w : {1., 10., 100.}) {
+      std::vector<Constraint> c;
+      for(const auto& h : targets) c.push_back(h.soft(w));
+      Uv uv = fresh_uv(t.m);
+      const MP::Distortion_result r = MP::minimize_distortion(t.m, uv, MP::parameters::constraints(c));
+      BOOST_TEST_INFO(name << ", weight " << w);
+      BOOST_REQUIRE_MESSAGE(r, r.message());
+      BOOST_TEST(r.is_bijective());
+      const double s = std::sqrt(sum_of_squares(MP::constraint_residuals(t.m, uv, c)));
+      BOOST_TEST(s < previous);
+      previous = s;
+    }
+    BOOST_TEST(previous < 0.5 * plain, name << ": " << previous << " against " << plain);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(minimize_distortion_meets_hard_constraints)
+{
+  // targets a little away from the LSCM map, which lscm() can meet without folding
+  Disk t("mushroom.off", MP::Symmetric_dirichlet_energy{}, true);
+  for(int run = 0; run < 3; ++run) {
+    // 0: from lscm(); 1: from the caller's start, lscm() under the constraints; 2: by vertex
+    // relaxation, the point in a face soft
+    BOOST_TEST_INFO("run " << run);
+    std::vector<Constraint> c = t.four_points(0.005);
+    c[3] = c[3].soft(10.);
+    if(run == 2) c[2] = c[2].soft(10.);
+    Uv start = fresh_uv(t.m, "v:start");
+    BOOST_REQUIRE(MP::lscm(t.m, start, MP::parameters::constraints(c)));
+    // the energy of the lscm() start: no iteration from it
+    Uv uv = fresh_uv(t.m);
+    for(auto v : vertices(t.m)) put(uv, v, get(start, v));
+    const MP::Distortion_result s =
+      MP::minimize_distortion(t.m, uv, MP::parameters::constraints(c).start_from_uv(true).maximum_iterations(0));
+    BOOST_TEST(s.status() == MP::Status::Not_converged, s.message());
+    for(auto v : vertices(t.m)) put(uv, v, run == 1 ? get(start, v) : Point_2(0, 0));
+    const auto np = MP::parameters::constraints(c);
+    const MP::Distortion_result r =
+      run == 0   ? MP::minimize_distortion(t.m, uv, np)
+      : run == 1 ? MP::minimize_distortion(t.m, uv, np.start_from_uv(true))
+                 : MP::minimize_distortion(t.m, uv, np.optimizer(MP::Distortion_optimizer::vertex_relaxation).maximum_iterations(30));
+    BOOST_REQUIRE_MESSAGE(r || (run == 2 && r.status() == MP::Status::Not_converged), r.message());
+    BOOST_TEST(r.is_bijective());
+    const std::vector<double> res = MP::constraint_residuals(t.m, uv, c);
+    const double size = layout_size(t.m, uv);
+    BOOST_TEST(std::max(res[0], res[1]) <= 1e-9 * size);
+    if(run < 2) BOOST_TEST(res[2] <= 1e-9 * size);
+    // the start is the lscm() map under the constraints, and the result is better than it
+    BOOST_TEST(std::abs(r.initial_energy - s.initial_energy) <= 1e-9 * s.initial_energy);
+    BOOST_TEST(r.energy < s.initial_energy);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(minimize_distortion_infeasible_hard_constraints_fold)
+{
+  Nefertiti n;
+  // as in swapped_targets_fold_and_are_named: the lscm() start folds, and so would any map
+  const vertex_descriptor a = nth_vertex(n.m, 40), b = nth_vertex(n.m, 200);
+  auto at = [&](vertex_descriptor v) { return std::array<double, 2>{get(n.uv0, v).x(), get(n.uv0, v).y()}; };
+  std::vector<Constraint> c;
+  for(auto v : {nth_vertex(n.m, 0), nth_vertex(n.m, 120)}) c.push_back(Constraint::at_vertex(v, at(v)));
+  c.push_back(Constraint::at_vertex(a, at(b)));
+  c.push_back(Constraint::in_face(nth_face(n.m, 300), {0.2, 0.3, 0.5}, at(a)));
+  Uv uv = fresh_uv(n.m);
+  const MP::Distortion_result r = MP::minimize_distortion(n.m, uv, MP::parameters::constraints(c));
+  BOOST_TEST(r.status() == MP::Status::Constraints_fold, r.status() << ": " << r.message());
+  BOOST_TEST(r.message().find("constraint ") != std::string::npos, r.message());
+  BOOST_TEST(r.message().find("lscm()") != std::string::npos, r.message());
+  BOOST_REQUIRE(r.validity);
+  BOOST_TEST(!r.validity->is_valid());
+}
+
+BOOST_AUTO_TEST_CASE(minimize_distortion_refuses_what_it_cannot_keep)
+{
+  Nefertiti n;
+  // a start that misses a hard constraint
+  const vertex_descriptor v = nth_vertex(n.m, 40);
+  const double size = layout_size(n.m, n.uv0);
+  const std::vector<Constraint> c = {Constraint::at_vertex(v, {get(n.uv0, v).x() + 0.05 * size, get(n.uv0, v).y()})};
+  Uv uv = fresh_uv(n.m);
+  for(auto w : vertices(n.m)) put(uv, w, get(n.uv0, w));
+  MP::Distortion_result r = MP::minimize_distortion(n.m, uv, MP::parameters::constraints(c).start_from_uv(true));
+  BOOST_TEST(r.status() == MP::Status::Invalid_option);
+  BOOST_TEST(r.message().find("misses a hard constraint") != std::string::npos, r.message());
+  // the same start takes it as a soft one
+  r = MP::minimize_distortion(n.m, uv, MP::parameters::constraints(std::vector<Constraint>{c[0].soft(1.)}).start_from_uv(true));
+  BOOST_TEST(r.status() == MP::Status::Success, r.message());
+  // hard points in faces with the vertex relaxation, and constraints with multiresolution
+  const std::vector<Constraint> in_face = {Constraint::in_face(nth_face(n.m, 100), {0.2, 0.3, 0.5}, {0, 0})};
+  r = MP::minimize_distortion(
+    n.m, uv, MP::parameters::constraints(in_face).optimizer(MP::Distortion_optimizer::vertex_relaxation));
+  BOOST_TEST(r.status() == MP::Status::Invalid_option);
+  BOOST_TEST(r.message().find("vertex relaxation") != std::string::npos, r.message());
+  r = MP::minimize_distortion(n.m, uv, MP::parameters::constraints(in_face).multiresolution(MP::Multiresolution{}));
+  BOOST_TEST(r.status() == MP::Status::Invalid_option);
+  BOOST_TEST(r.message().find("multiresolution does not take constraints") != std::string::npos, r.message());
+}
+
+BOOST_AUTO_TEST_CASE(minimize_distortion_other_energies_and_relaxation_take_soft_constraints)
+{
+  // MIPS and ARAP (no flip barrier: the symmetric Dirichlet warm-up runs under the constraints
+  // too) by Newton, and the symmetric Dirichlet energy by vertex relaxation from the
+  // unconstrained minimizer (start_from_uv); the targets a little away from the unconstrained
+  // minimizer of the same energy
+  for(int run = 0; run < 3; ++run) {
+    BOOST_TEST_INFO("run " << run);
+    Disk t = run == 0 ? Disk("mushroom.off", MP::Mips_energy{})
+                            : run == 1 ? Disk("mushroom.off", MP::Arap_energy{}) : Disk("mushroom.off");
+    std::vector<Constraint> c = t.four_points(0.005);
+    for(auto& k : c) k = k.soft(100.);
+    Uv uv = fresh_uv(t.m);
+    for(auto v : vertices(t.m)) put(uv, v, run == 2 ? get(t.uv0, v) : Point_2(0, 0));
+    const auto np = MP::parameters::constraints(c);
+    const MP::Distortion_result r =
+      run == 0   ? MP::minimize_distortion(t.m, uv, np.energy(MP::Mips_energy{}))
+      : run == 1 ? MP::minimize_distortion(t.m, uv, np.energy(MP::Arap_energy{}))
+                 : MP::minimize_distortion(
+                     t.m, uv, np.optimizer(MP::Distortion_optimizer::vertex_relaxation).start_from_uv(true).maximum_iterations(100));
+    BOOST_REQUIRE_MESSAGE(r || r.status() == MP::Status::Not_converged, r.message());
+    BOOST_TEST(r.is_bijective());
+    const std::vector<double> res = MP::constraint_residuals(t.m, uv, c);
+    const double plain = std::sqrt(sum_of_squares(MP::constraint_residuals(t.m, t.uv0, c)));
+    BOOST_TEST(std::sqrt(sum_of_squares(res)) < 0.5 * plain,
+               "run " << run << ": " << std::sqrt(sum_of_squares(res)) << " against " << plain);
+  }
+}
+
+// unwrap --constraints FILE: the tool's lscm, dcp and a non-linear method meet the file's hard
+// constraints and report each residual; a bad line is refused with its number; other methods refuse the option.
 BOOST_AUTO_TEST_CASE(unwrap_tool_constraints)
 {
   Nefertiti n;
@@ -346,6 +525,29 @@ BOOST_AUTO_TEST_CASE(unwrap_tool_constraints)
     }
     BOOST_TEST(r.get<double>("method.figures.largest_hard_constraint_residual") <= 1e-9 * size);
     BOOST_TEST(r.get<double>("method.figures.largest_soft_constraint_residual") > 0);
+  }
+  {
+    // minimize_distortion() (MIPS) from the tool, against the library's
+    std::string err;
+    const std::filesystem::path report = dir / "mips.json";
+    const int code = run("--method mips --constraints " + good + " --report \"" + report.string() + "\" " + input, err);
+    BOOST_REQUIRE_MESSAGE(code == 0, err);
+    boost::property_tree::ptree r;
+    boost::property_tree::read_json(report.string(), r);
+    Uv uv = fresh_uv(n.m);
+    const MP::Distortion_result d = MP::minimize_distortion<CGAL::Parallel_if_available_tag>(
+      n.m, uv, MP::parameters::constraints(c).energy(MP::Mips_energy{}));
+    BOOST_REQUIRE_MESSAGE(d, d.message());
+    const std::vector<double> res = MP::constraint_residuals(n.m, uv, c);
+    const double size = layout_size(n.m, uv);
+    for(std::size_t k = 0; k < c.size(); ++k) {
+      const double reported = r.get<double>("method.figures.constraint_" + std::to_string(k) + "_residual");
+      BOOST_TEST(std::abs(reported - res[k]) <= 1e-6 * size);
+    }
+    BOOST_TEST(r.get<double>("method.figures.largest_hard_constraint_residual") <= 1e-9 * size);
+    // with the multiresolution, refused with the library's message
+    BOOST_TEST(run("--method mips --multiresolution --constraints " + good + " " + input, err) != 0);
+    BOOST_TEST(err.find("multiresolution does not take constraints") != std::string::npos, err);
   }
   // bad lines, each refused with its line number
   const std::vector<std::pair<std::string, std::string>> bad = {
