@@ -189,6 +189,13 @@ BOOST_AUTO_TEST_CASE(swapped_targets_fold_and_are_named)
   BOOST_TEST(!r.validity->is_valid());
   // the hard constraints still hold: the map is written
   BOOST_TEST(largest(MP::constraint_residuals(n.m, uv, c)) <= 1e-9 * layout_size(n.m, uv));
+  // minimize_distortion() starts from that map: the same verdict, and it says why
+  const MP::Distortion_result d = MP::minimize_distortion(n.m, uv, MP::parameters::constraints(c));
+  BOOST_TEST(d.status() == MP::Status::Constraints_fold, d.status() << ": " << d.message());
+  BOOST_TEST(d.message().find("constraint ") != std::string::npos, d.message());
+  BOOST_TEST(d.message().find("the lscm() map under the same constraints") != std::string::npos, d.message());
+  BOOST_REQUIRE(d.validity);
+  BOOST_TEST(!d.validity->is_valid());
 }
 
 BOOST_AUTO_TEST_CASE(invalid_constraints_are_refused)
@@ -396,25 +403,6 @@ BOOST_AUTO_TEST_CASE(minimize_distortion_meets_hard_constraints)
   }
 }
 
-BOOST_AUTO_TEST_CASE(minimize_distortion_infeasible_hard_constraints_fold)
-{
-  Nefertiti n;
-  // as in swapped_targets_fold_and_are_named: the lscm() start folds, and so would any map
-  const vertex_descriptor a = nth_vertex(n.m, 40), b = nth_vertex(n.m, 200);
-  auto at = [&](vertex_descriptor v) { return std::array<double, 2>{get(n.uv0, v).x(), get(n.uv0, v).y()}; };
-  std::vector<Constraint> c;
-  for(auto v : {nth_vertex(n.m, 0), nth_vertex(n.m, 120)}) c.push_back(Constraint::at_vertex(v, at(v)));
-  c.push_back(Constraint::at_vertex(a, at(b)));
-  c.push_back(Constraint::in_face(nth_face(n.m, 300), {0.2, 0.3, 0.5}, at(a)));
-  Uv uv = fresh_uv(n.m);
-  const MP::Distortion_result r = MP::minimize_distortion(n.m, uv, MP::parameters::constraints(c));
-  BOOST_TEST(r.status() == MP::Status::Constraints_fold, r.status() << ": " << r.message());
-  BOOST_TEST(r.message().find("constraint ") != std::string::npos, r.message());
-  BOOST_TEST(r.message().find("lscm()") != std::string::npos, r.message());
-  BOOST_REQUIRE(r.validity);
-  BOOST_TEST(!r.validity->is_valid());
-}
-
 BOOST_AUTO_TEST_CASE(minimize_distortion_refuses_what_it_cannot_keep)
 {
   Nefertiti n;
@@ -503,49 +491,37 @@ BOOST_AUTO_TEST_CASE(unwrap_tool_constraints)
        << "p 100 0.2 0.3 0.5 " << c[2].target[0] << ' ' << c[2].target[1] << "\n"
        << "p 420 0.6 0.1 0.3 " << c[3].target[0] << ' ' << c[3].target[1] << " soft 10\n";
   const std::string good = write("good.txt", text.str());
-  for(const char* method : {"lscm", "dcp"}) {
+  for(const std::string method : {"lscm", "dcp", "mips"}) {
     std::string err;
-    const std::filesystem::path report = dir / (std::string(method) + ".json");
-    const int code = run(std::string("--method ") + method + " --constraints " + good + " --report \"" + report.string() +
+    const std::filesystem::path report = dir / (method + ".json");
+    const int code = run("--method " + method + " --constraints " + good + " --report \"" + report.string() +
                            "\" " + input,
                          err);
     BOOST_TEST_INFO(method);
     BOOST_REQUIRE_MESSAGE(code == 0, err);
     boost::property_tree::ptree r;
     boost::property_tree::read_json(report.string(), r);
-    // the library with the same constraints gives the same residuals
+    // the library with the same constraints gives the same residuals (the minimization to the
+    // round-off of its path, on the tool's threads)
     Uv uv = fresh_uv(n.m);
-    BOOST_REQUIRE(std::string(method) == "lscm" ? MP::lscm(n.m, uv, MP::parameters::constraints(c))
-                                                : MP::discrete_conformal_map(n.m, uv, MP::parameters::constraints(c)));
+    const auto np = MP::parameters::constraints(c);
+    const MP::Result same =
+      method == "lscm"  ? MP::lscm(n.m, uv, np)
+      : method == "dcp" ? MP::discrete_conformal_map(n.m, uv, np)
+                        : MP::Result(MP::minimize_distortion<CGAL::Parallel_if_available_tag>(n.m, uv, np.energy(MP::Mips_energy{})));
+    BOOST_REQUIRE_MESSAGE(same, same.message());
     const std::vector<double> res = MP::constraint_residuals(n.m, uv, c);
     const double size = layout_size(n.m, uv);
     for(std::size_t k = 0; k < c.size(); ++k) {
       const double reported = r.get<double>("method.figures.constraint_" + std::to_string(k) + "_residual");
-      BOOST_TEST(std::abs(reported - res[k]) <= 1e-9 * size);
+      BOOST_TEST(std::abs(reported - res[k]) <= (method == "mips" ? 1e-6 : 1e-9) * size);
     }
     BOOST_TEST(r.get<double>("method.figures.largest_hard_constraint_residual") <= 1e-9 * size);
     BOOST_TEST(r.get<double>("method.figures.largest_soft_constraint_residual") > 0);
   }
   {
-    // minimize_distortion() (MIPS) from the tool, against the library's
+    // the non-linear methods with the multiresolution: refused with the library's message
     std::string err;
-    const std::filesystem::path report = dir / "mips.json";
-    const int code = run("--method mips --constraints " + good + " --report \"" + report.string() + "\" " + input, err);
-    BOOST_REQUIRE_MESSAGE(code == 0, err);
-    boost::property_tree::ptree r;
-    boost::property_tree::read_json(report.string(), r);
-    Uv uv = fresh_uv(n.m);
-    const MP::Distortion_result d = MP::minimize_distortion<CGAL::Parallel_if_available_tag>(
-      n.m, uv, MP::parameters::constraints(c).energy(MP::Mips_energy{}));
-    BOOST_REQUIRE_MESSAGE(d, d.message());
-    const std::vector<double> res = MP::constraint_residuals(n.m, uv, c);
-    const double size = layout_size(n.m, uv);
-    for(std::size_t k = 0; k < c.size(); ++k) {
-      const double reported = r.get<double>("method.figures.constraint_" + std::to_string(k) + "_residual");
-      BOOST_TEST(std::abs(reported - res[k]) <= 1e-6 * size);
-    }
-    BOOST_TEST(r.get<double>("method.figures.largest_hard_constraint_residual") <= 1e-9 * size);
-    // with the multiresolution, refused with the library's message
     BOOST_TEST(run("--method mips --multiresolution --constraints " + good + " " + input, err) != 0);
     BOOST_TEST(err.find("multiresolution does not take constraints") != std::string::npos, err);
   }
