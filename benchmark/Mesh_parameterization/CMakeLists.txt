@@ -6,7 +6,8 @@
 #   io_benchmark           : read_mesh() and write_obj_with_uv() vs CGAL's readers and an iostream writer
 #   cgal_smp_unwrap        : CGAL SMP's whole process (read, map, write), for whole_process.sh
 #   cutting_benchmark      : cut_graph() and distortion_driven_cut() on the shared meshes
-#   constraints_benchmark  : lscm() with 10 hard and 10 soft positional constraints against plain
+#   constraints_benchmark  : lscm() (or minimize_distortion()) with 10 hard and 10 soft positional
+#                            constraints against plain
 #   angle_space_benchmark  : abf_plus_plus() and abf() (with lscm() for comparison) on the shared meshes
 #   non_linear_benchmark   : minimize_distortion() (MIPS, symmetric Dirichlet, L2 stretch; Newton and
 #                            the classical vertex relaxation) on the shared open disks

@@ -7,11 +7,17 @@
 // the largest residual of its hard and soft constraints and the status. With ONLY (0 plain, 1 hard,
 // 2 soft, 3 both, -1 none), only that call runs, once, after the plain one that sets the targets:
 // for instruction counts (valgrind --tool=callgrind), the difference with ONLY = -1.
-//   ./constraints_benchmark [MESH [REPS [ONLY]]]
+// With --minimize-distortion first, the same for minimize_distortion() (symmetric Dirichlet,
+// projected Newton): plain (from the mean-value map), 10 hard (5 vertices, 5 points in faces:
+// every step factors), 10 soft and 10 hard vertices (pins: the steps keep the conjugate
+// gradient on an earlier factorization), each constrained call starting from lscm() under its
+// constraints, which the time includes.
+//   ./constraints_benchmark [--minimize-distortion] [MESH [REPS [ONLY]]]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Mesh_parameterization/IO/read_mesh.h>
 #include <CGAL/Mesh_parameterization/free_border.h>
+#include <CGAL/Mesh_parameterization/free_border/minimize_distortion.h>
 
 #include <algorithm>
 #include <array>
@@ -32,6 +38,8 @@ using Constraint = MP::Uv_constraint<Mesh>;
 
 int main(int argc, char** argv)
 {
+  const bool md = argc > 1 && std::string(argv[1]) == "--minimize-distortion";
+  if(md) --argc, ++argv;
   const std::string file = argc > 1 ? argv[1] : "/tmp/disk103k.off";
   const int reps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   const int only = argc > 3 ? std::atoi(argv[3]) : 4; // 4: all of them
@@ -68,15 +76,34 @@ int main(int argc, char** argv)
     both.push_back(c);
   }
   both.insert(both.end(), hard.begin(), hard.end());
+  // for minimize_distortion(): 10 hard vertices, the 5 of `hard` and the next ones
+  std::vector<Constraint> pins;
+  for(const auto& c : hard) {
+    if(!c.on_vertex()) continue;
+    pins.push_back(c);
+    auto d = c;
+    d.vertex = Mesh::Vertex_index(std::uint32_t(c.vertex) + 7);
+    const auto q = MP::constraint_landing(mesh, uv, d);
+    d.target = {q[0] - 1e-4 * size, q[1]};
+    pins.push_back(d);
+  }
 
-  const char* names[4] = {"plain lscm()", "10 hard", "10 soft", "10 hard + 10 soft"};
-  const std::vector<Constraint>* sets[4] = {nullptr, &hard, &soft, &both};
+  const char* lscm_names[4] = {"plain lscm()", "10 hard", "10 soft", "10 hard + 10 soft"};
+  const char* md_names[4] = {"plain minimize", "10 hard", "10 soft", "10 hard vertices"};
+  const char* const* names = md ? md_names : lscm_names;
+  const std::vector<Constraint>* sets[4] = {nullptr, &hard, &soft, md ? &pins : &both};
+  auto call = [&](const std::vector<Constraint>* c) -> MP::Result {
+    if(md)
+      return c ? MP::Result(MP::minimize_distortion(mesh, uv, MP::parameters::constraints(*c)))
+               : MP::Result(MP::minimize_distortion(mesh, uv));
+    return c ? MP::lscm(mesh, uv, MP::parameters::constraints(*c)) : MP::lscm(mesh, uv);
+  };
   double best[4];
   std::fill(best, best + 4, std::numeric_limits<double>::infinity());
   MP::Result last[4];
   if(only < 4) {
     if(only >= 0) {
-      const MP::Result r = sets[only] ? MP::lscm(mesh, uv, MP::parameters::constraints(*sets[only])) : MP::lscm(mesh, uv);
+      const MP::Result r = call(sets[only]);
       std::printf("%s: %s\n", names[only], std::string(MP::to_string(r.status())).c_str());
     }
     return 0;
@@ -84,7 +111,7 @@ int main(int argc, char** argv)
   for(int rep = 0; rep < reps; ++rep)
     for(int k = 0; k < 4; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
-      last[k] = sets[k] ? MP::lscm(mesh, uv, MP::parameters::constraints(*sets[k])) : MP::lscm(mesh, uv);
+      last[k] = call(sets[k]);
       best[k] = std::min(best[k], std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       if(k > 0 && rep == reps - 1) {
         double h = 0, s = 0;
