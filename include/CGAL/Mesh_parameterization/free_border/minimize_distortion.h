@@ -541,9 +541,9 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
 ///       `true` gives `Status::Invalid_option`}
 ///     \cgalParamDefault{`false`} \cgalParamNEnd
 ///   \cgalParamNBegin{start_from_uv}
-///     \cgalParamDescription{whether `uv` holds the start, which must be locally injective (not
-///       with `multiresolution`, which starts from the mean-value map of its coarsest level)}
-///     \cgalParamDefault{`false`: the mean-value map on a circle} \cgalParamNEnd
+///     \cgalParamDescription{whether `uv` holds the start, which must be locally injective and meet the hard constraints
+///       (not with `multiresolution`, which starts from the mean-value map of its coarsest level)}
+///     \cgalParamDefault{`false`: the mean-value map on a circle, or under constraints the `lscm()` map} \cgalParamNEnd
 ///   \cgalParamNBegin{maximum_iterations} \cgalParamDefault{200} \cgalParamNEnd
 ///   \cgalParamNBegin{tolerance}
 ///     \cgalParamDescription{stop when an iteration decreases the energy by less than this
