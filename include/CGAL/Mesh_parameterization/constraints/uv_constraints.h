@@ -38,7 +38,7 @@ namespace Mesh_parameterization {
 /// (Lévy 2001), \f$w\f$ = `weight`: the larger the weight, the closer the point lands to its
 /// target. The energies of `lscm()` and `discrete_conformal_map()` are in units of uv area and
 /// the term in squared uv lengths, so the weight has no unit; so does it in `minimize_distortion()`,
-/// whose energies $\sum_T |T| f_T$ are in units of 3D area with their minimum at the scale
+/// whose energies \f$\sum_T |T| f_T\f$ are in units of 3D area with their minimum at the scale
 /// of the surface, where uv lengths are 3D lengths. Build constraints with
 /// `at_vertex()` and `in_face()`, and make them soft with `soft()`:
 /// \code
