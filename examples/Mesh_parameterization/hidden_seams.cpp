@@ -1,7 +1,7 @@
 // Seams where nobody looks (Seamster, Sheffer & Hart 2002): cut_graph() opens the cow into a
 // disk, vertex_visibility() says how much of the world sees each vertex, and seamster_cut()
-// joins the cut to the most curved vertices by paths weighed by that visibility, so that the
-// seams run through the folds (between the legs, under the belly) rather than over the back.
+// joins the cut to the most curved vertices by paths weighed by that visibility; the program
+// prints the mean visibility along the seams without and with the weighing.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Mesh_parameterization/cutting/cut_graph.h>

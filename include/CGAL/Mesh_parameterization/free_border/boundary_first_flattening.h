@@ -12,7 +12,7 @@
 #include <CGAL/Mesh_parameterization/border/border_map.h>
 #include <CGAL/Mesh_parameterization/border/border_shapes.h>
 #include <CGAL/Mesh_parameterization/concepts.h>
-#include <CGAL/Mesh_parameterization/free_border/internal/cotangent_laplacian.h>
+#include <CGAL/Mesh_parameterization/internal/cotangent_laplacian.h>
 #include <CGAL/Mesh_parameterization/internal/mollified_lengths.h>
 #include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
 #include <CGAL/Mesh_parameterization/metrics/quality_verdict.h>

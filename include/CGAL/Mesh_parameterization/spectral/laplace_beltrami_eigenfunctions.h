@@ -9,6 +9,7 @@
 /// Vallet & Lévy 2008; course §8.3).
 
 #include <CGAL/Mesh_parameterization/concepts.h>
+#include <CGAL/Mesh_parameterization/internal/cotangent_laplacian.h>
 #include <CGAL/Mesh_parameterization/internal/mollified_lengths.h>
 #include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
 #include <CGAL/Mesh_parameterization/parameters.h>
@@ -81,39 +82,27 @@ constexpr Eigen::Index dense_eigenproblem_size = 400;
 
 // The cotangent Laplacian L (L_ij = -(cot a + cot b) / 2, rows summing to 0) and the lumped
 // (barycentric) mass M (a third of the area of each face at each of its corners) of the
-// vertices numbered by `index`, from the edge lengths lengthened by `offset`. False if a face
-// has no finite cotangent (zero area without mollification).
+// vertices `numbered` (their ranks in `index`), from the edge lengths lengthened by `offset`.
+// False if a face has no finite cotangent or no area (zero area without mollification).
 template <typename TM, typename VPM, typename VertexIndex>
-bool assemble_laplacian_and_mass(const TM& tm, const VPM& vpm, const VertexIndex& index, Eigen::Index n, double offset,
-                                 Sparse_matrix& L, Eigen::VectorXd& mass)
+bool assemble_laplacian_and_mass(const TM& tm, const VPM& vpm,
+                                 const std::vector<typename boost::graph_traits<TM>::vertex_descriptor>& numbered,
+                                 const VertexIndex& index, double offset, Sparse_matrix& L, Eigen::VectorXd& mass)
 {
-  std::vector<Eigen::Triplet<double, int>> entries;
-  entries.reserve(12 * std::size_t(num_faces(tm)));
-  mass = Eigen::VectorXd::Zero(n);
+  Cotangent_weights<TM> w;
+  if(!cotangent_weights(tm, vpm, offset, w)) return false;
+  L = laplacian_block(tm, numbered, index, w);
+  mass = Eigen::VectorXd::Zero(Eigen::Index(numbered.size()));
   for(auto f : faces(tm)) {
     const auto h = halfedge(f, tm);
-    const std::array<int, 3> v = {get(index, source(h, tm)), get(index, target(h, tm)), get(index, target(next(h, tm), tm))};
     const std::array<std::array<double, 3>, 3> p = {to_array(get(vpm, source(h, tm))), to_array(get(vpm, target(h, tm))),
                                                     to_array(get(vpm, target(next(h, tm), tm)))};
-    // l[c]: the length of the edge opposite corner c
-    std::array<double, 3> l;
+    std::array<double, 3> l; // l[c]: the length of the edge opposite corner c
     for(int c = 0; c < 3; ++c) l[std::size_t(c)] = distance(p[std::size_t((c + 1) % 3)], p[std::size_t((c + 2) % 3)]) + offset;
     const double area = 0.25 * four_area_from_lengths(l[0], l[1], l[2]);
     if(!(area > 0)) return false;
-    for(int c = 0; c < 3; ++c) {
-      const std::size_t a = std::size_t(c), b = std::size_t((c + 1) % 3), d = std::size_t((c + 2) % 3);
-      const double w = 0.5 * cot_from_lengths(l[a], l[b], l[d]); // the edge opposite corner c
-      if(!std::isfinite(w)) return false;
-      const int i = v[b], j = v[d];
-      entries.emplace_back(i, j, -w);
-      entries.emplace_back(j, i, -w);
-      entries.emplace_back(i, i, w);
-      entries.emplace_back(j, j, w);
-      mass(v[a]) += area / 3;
-    }
+    for(auto v : {source(h, tm), target(h, tm), target(next(h, tm), tm)}) mass(get(index, v)) += area / 3;
   }
-  L.resize(n, n);
-  L.setFromTriplets(entries.begin(), entries.end());
   return true;
 }
 
@@ -205,7 +194,7 @@ Eigenfunctions_result laplace_beltrami_eigenfunctions(const TriangleMesh& tm, in
 
   Sparse_matrix L;
   Eigen::VectorXd mass;
-  if(!internal::assemble_laplacian_and_mass(tm, vpm, index, n, r.mollification_offset, L, mass))
+  if(!internal::assemble_laplacian_and_mass(tm, vpm, numbered, index, r.mollification_offset, L, mass))
     return r.fail(Status::Degenerate_face, "a face has zero area");
   r.unknowns = std::size_t(n);
   r.shift = 1e-6 * L.diagonal().sum() / mass.sum();

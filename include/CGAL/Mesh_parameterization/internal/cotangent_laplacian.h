@@ -1,13 +1,14 @@
 // Copyright (c) 2026 CGAL Mesh Parameterization contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-#ifndef CGAL_MESH_PARAMETERIZATION_FREE_BORDER_INTERNAL_COTANGENT_LAPLACIAN_H
-#define CGAL_MESH_PARAMETERIZATION_FREE_BORDER_INTERNAL_COTANGENT_LAPLACIAN_H
+#ifndef CGAL_MESH_PARAMETERIZATION_INTERNAL_COTANGENT_LAPLACIAN_H
+#define CGAL_MESH_PARAMETERIZATION_INTERNAL_COTANGENT_LAPLACIAN_H
 
 // The cotangent Laplacian of a mesh as scalar edge weights and angle sums, of the mollified edge
 // lengths (mollified_lengths.h), and its blocks as compressed-column matrices over a numbering
-// of some of the vertices (the interior ones, or all but one): boundary_first_flattening() solves
-// Dirichlet problems on the interior block and Neumann problems on the grounded full matrix.
+// of some of the vertices (the interior ones, all but one, or all): boundary_first_flattening()
+// solves Dirichlet problems on the interior block and Neumann problems on the grounded full
+// matrix, laplace_beltrami_eigenfunctions() takes the full matrix.
 
 #include <CGAL/Mesh_parameterization/internal/mollified_lengths.h>
 #include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
@@ -113,4 +114,4 @@ Sparse_matrix laplacian_block(const TM& tm, const std::vector<typename boost::gr
 } // namespace Mesh_parameterization
 } // namespace CGAL
 
-#endif // CGAL_MESH_PARAMETERIZATION_FREE_BORDER_INTERNAL_COTANGENT_LAPLACIAN_H
+#endif // CGAL_MESH_PARAMETERIZATION_INTERNAL_COTANGENT_LAPLACIAN_H
