@@ -5,6 +5,7 @@
 
 #include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
 #include <CGAL/Mesh_parameterization/global/homology_basis.h>
+#include <CGAL/Mesh_parameterization/global/seamlessness.h>
 #include <CGAL/Mesh_parameterization/spectral/isomap_map.h>
 #include <CGAL/Mesh_parameterization/spectral/laplace_beltrami_eigenfunctions.h>
 
@@ -482,6 +483,179 @@ BOOST_AUTO_TEST_CASE(isomap_refuses_what_is_not_a_disk)
   torus.collect_garbage();
   Uv torus_uv = fresh_uv(torus);
   BOOST_TEST(MP::isomap_map(torus, torus_uv).status() == MP::Status::Not_a_disk);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+namespace {
+
+using Corner_uv = Mesh::Property_map<halfedge_descriptor, Point_2>;
+
+// The torus of make_grid(nx, ny, ..., true) with its grid uv (i / nx, j / ny) per corner: one
+// chart, the unit square, whose sides are glued by the translations (1, 0) and (0, 1).
+Corner_uv torus_grid_uv(Mesh& m, int nx, int ny)
+{
+  Corner_uv uv = m.add_property_map<halfedge_descriptor, Point_2>("h:uv", Point_2(0, 0)).first;
+  for(face_descriptor f : faces(m)) {
+    std::vector<std::array<int, 2>> ij;
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m), m))
+      ij.push_back({int(target(h, m)) % nx, int(target(h, m)) / nx});
+    std::size_t k = 0;
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m), m)) {
+      std::array<int, 2> c = ij[k++];
+      for(int d = 0; d < 2; ++d) {
+        const int n = d == 0 ? nx : ny;
+        for(const auto& o : ij)
+          if(c[std::size_t(d)] == 0 && o[std::size_t(d)] == n - 1) c[std::size_t(d)] = n;
+      }
+      put(uv, h, Point_2(double(c[0]) / nx, double(c[1]) / ny));
+    }
+  }
+  return uv;
+}
+
+// The unit cube's surface, each side split into s by s squares of two triangles, and the uv of
+// each side its own unit square: the transitions between sides are quarter turns and integer
+// translations, and the eight corners are cones of index 1/4.
+Mesh cube_with_side_uv(int s, Corner_uv& uv)
+{
+  Mesh m;
+  std::map<std::array<int, 3>, vertex_descriptor> at;
+  auto vertex = [&](std::array<int, 3> p) {
+    auto [it, added] = at.try_emplace(p);
+    if(added) it->second = m.add_vertex(Point_3(double(p[0]) / s, double(p[1]) / s, double(p[2]) / s));
+    return it->second;
+  };
+  struct Corner
+  {
+    vertex_descriptor v;
+    Point_2 uv;
+  };
+  std::vector<std::pair<face_descriptor, std::array<Corner, 3>>> corners;
+  // the side at corner c spanned by u and v (u x v the outward normal)
+  auto side = [&](std::array<int, 3> c, std::array<int, 3> u, std::array<int, 3> v) {
+    for(int a = 0; a < s; ++a)
+      for(int b = 0; b < s; ++b) {
+        auto p = [&](int da, int db) {
+          std::array<int, 3> q;
+          for(std::size_t k = 0; k < 3; ++k) q[k] = s * c[k] + (a + da) * u[k] + (b + db) * v[k];
+          return Corner{vertex(q), Point_2(double(a + da) / s, double(b + db) / s)};
+        };
+        for(const std::array<Corner, 3>& t : {std::array<Corner, 3>{p(0, 0), p(1, 0), p(1, 1)},
+                                              std::array<Corner, 3>{p(0, 0), p(1, 1), p(0, 1)}})
+          corners.push_back({m.add_face(t[0].v, t[1].v, t[2].v), t});
+      }
+  };
+  side({0, 0, 1}, {1, 0, 0}, {0, 1, 0});  // z = 1
+  side({0, 1, 0}, {1, 0, 0}, {0, -1, 0}); // z = 0
+  side({1, 0, 0}, {0, 1, 0}, {0, 0, 1});  // x = 1
+  side({0, 1, 0}, {0, -1, 0}, {0, 0, 1}); // x = 0
+  side({1, 1, 0}, {-1, 0, 0}, {0, 0, 1}); // y = 1
+  side({0, 0, 0}, {1, 0, 0}, {0, 0, 1});  // y = 0
+  uv = m.add_property_map<halfedge_descriptor, Point_2>("h:uv", Point_2(0, 0)).first;
+  for(const auto& [f, t] : corners)
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m), m))
+      for(const Corner& c : t)
+        if(c.v == target(h, m)) put(uv, h, c.uv);
+  return m;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(seamlessness)
+
+BOOST_AUTO_TEST_CASE(torus_grid_is_seamless_by_integer_translations)
+{
+  Mesh m = make_grid(12, 8, [](int, int) { return false; }, true);
+  const Corner_uv uv = torus_grid_uv(m, 12, 8);
+  const auto r = MP::check_seamlessness(m, uv);
+  BOOST_TEST_REQUIRE(bool(r), r.message());
+  BOOST_TEST(r.seamless);
+  // the seams are the circles i = 0 (8 edges) and j = 0 (12 edges), plus nothing else
+  BOOST_TEST(r.seam_edges == std::size_t(20));
+  BOOST_TEST(r.quarter_turns[0] == r.seam_edges);
+  BOOST_TEST(r.largest_residual < 1e-12);
+  BOOST_TEST(r.largest_integer_offset < 1e-12);
+  BOOST_TEST(r.singularities.empty());
+}
+
+BOOST_AUTO_TEST_CASE(cube_sides_are_seamless_with_eight_cones_of_a_quarter)
+{
+  Corner_uv uv;
+  Mesh m = cube_with_side_uv(3, uv);
+  BOOST_TEST_REQUIRE(CGAL::is_closed(m));
+  const auto r = MP::check_seamlessness(m, uv);
+  BOOST_TEST_REQUIRE(bool(r), r.message());
+  BOOST_TEST(r.seamless);
+  BOOST_TEST(r.seam_edges == std::size_t(12 * 3)); // the cube's 12 edges, 3 mesh edges each
+  BOOST_TEST(r.quarter_turns[1] + r.quarter_turns[2] + r.quarter_turns[3] > std::size_t(0));
+  BOOST_TEST(r.largest_residual < 1e-12);
+  BOOST_TEST(r.largest_integer_offset < 1e-12);
+  BOOST_TEST_REQUIRE(r.singularities.size() == std::size_t(8));
+  double sum = 0;
+  for(const auto& c : r.singularities) {
+    BOOST_TEST(c.index == 0.25, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(c.angle_sum == 1.5 * CGAL_PI, boost::test_tools::tolerance(1e-12));
+    sum += c.index;
+  }
+  BOOST_TEST(sum == 2., boost::test_tools::tolerance(1e-12)); // the Euler characteristic
+}
+
+BOOST_AUTO_TEST_CASE(moved_corner_and_scaled_side_are_not_seamless)
+{
+  Corner_uv uv;
+  Mesh m = cube_with_side_uv(2, uv);
+  // one corner uv of one face on the border of its side moved by 1e-3
+  for(halfedge_descriptor h : halfedges(m)) {
+    if(is_border(h, m)) continue;
+    const Point_2 p = get(uv, h);
+    if(p.x() == 0 && p.y() == 0.5) {
+      put(uv, h, Point_2(1e-3, 0.5));
+      break;
+    }
+  }
+  const auto moved = MP::check_seamlessness(m, uv);
+  BOOST_TEST_REQUIRE(bool(moved));
+  BOOST_TEST(!moved.seamless);
+  BOOST_TEST(moved.largest_residual > 0.5e-3);
+  BOOST_TEST(moved.largest_residual < 2e-3);
+
+  // the side z = 1 (the first 8 faces) drawn twice as large: its transitions scale
+  Corner_uv uv2;
+  Mesh m2 = cube_with_side_uv(2, uv2);
+  std::size_t k = 0;
+  for(face_descriptor f : faces(m2)) {
+    if(k++ == 8) break;
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m2), m2))
+      put(uv2, h, Point_2(2 * get(uv2, h).x(), 2 * get(uv2, h).y()));
+  }
+  const auto scaled = MP::check_seamlessness(m2, uv2);
+  BOOST_TEST(!scaled.seamless);
+  BOOST_TEST(scaled.largest_residual > 0.4);
+}
+
+BOOST_AUTO_TEST_CASE(vertex_uv_of_a_disk_has_no_seam_and_no_cone)
+{
+  Mesh m = make_planar_grid(6);
+  Uv uv = fresh_uv(m);
+  for(vertex_descriptor v : vertices(m)) put(uv, v, Point_2(m.point(v).x(), m.point(v).y()));
+  const auto r = MP::check_seamlessness(m, uv);
+  BOOST_TEST_REQUIRE(bool(r));
+  BOOST_TEST(r.seamless);
+  BOOST_TEST(r.seam_edges == std::size_t(0));
+  BOOST_TEST(r.singularities.empty());
+}
+
+BOOST_AUTO_TEST_CASE(bad_inputs_get_statuses)
+{
+  Mesh empty;
+  Uv e_uv = fresh_uv(empty);
+  BOOST_TEST(MP::check_seamlessness(empty, e_uv).status() == MP::Status::Empty_mesh);
+  Corner_uv uv;
+  Mesh m = cube_with_side_uv(1, uv);
+  BOOST_TEST(MP::check_seamlessness(m, uv, CGAL::parameters::tolerance(0.)).status() == MP::Status::Invalid_option);
+  put(uv, *halfedges(m).begin(), Point_2(std::nan(""), 0));
+  BOOST_TEST(MP::check_seamlessness(m, uv).status() == MP::Status::Non_finite_coordinates);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
