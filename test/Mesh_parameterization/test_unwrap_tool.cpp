@@ -16,6 +16,7 @@
 #include <CGAL/Mesh_parameterization/free_border/boundary_first_flattening.h>
 #include <CGAL/Mesh_parameterization/free_border/lscm.h>
 #include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
+#include <CGAL/Mesh_parameterization/spectral/laplace_beltrami_eigenfunctions.h>
 #include <CGAL/Mesh_parameterization/sphere/spherical_validity.h>
 #include <CGAL/Mesh_parameterization/validity/uv_validity.h>
 
@@ -193,13 +194,30 @@ void check_mesh_classes(const std::vector<Mesh_case>& cases, std::string (*path)
 
 } // namespace
 
+// Every key of the report's object `t`, found at `path`, has a row in tools/unwrap/report_schema.md;
+// the keys of the library's phases under `<phases>.seconds` are documented as `<phase>`.
+void check_keys_documented(const pt::ptree& t, const std::string& path)
+{
+  static const std::string doc = slurp(std::string(MP_TEST_DATA_DIR) + "/../tools/unwrap/report_schema.md");
+  for(const auto& [key, child] : t) {
+    if(key.empty()) { // an array: the keys of its objects are documented as `path[].key`
+      for(const auto& [k, v] : child) BOOST_TEST(doc.find("| `" + path + "[]." + k + "` |") != std::string::npos, k);
+      return;
+    }
+    const bool phase = path.ends_with(".seconds");
+    const std::string name = phase ? path + ".<phase>" : path + "." + key;
+    BOOST_TEST(doc.find("| `" + name + "` |") != std::string::npos, name);
+    if(!phase) check_keys_documented(child, name);
+  }
+}
+
 BOOST_AUTO_TEST_SUITE(unwrap_tool)
 
 BOOST_AUTO_TEST_CASE(help_lists_every_registered_method)
 {
   const std::vector<std::string> names = registered_methods();
   for(const char* expected : {"tutte", "chord", "wachspress", "harmonic", "mvc", "shape-preserving", "lscm", "dcp",
-                              "spectral-conformal", "bff", "evaluate"})
+                              "spectral-conformal", "bff", "isomap", "evaluate"})
     BOOST_TEST((std::find(names.begin(), names.end(), expected) != names.end()), expected);
   const Run help = unwrap("--help");
   BOOST_TEST(help.code == 0);
@@ -1358,6 +1376,55 @@ BOOST_AUTO_TEST_CASE(sphere_domain_maps_a_closed_genus_0_mesh)
     else if(!words.empty() && words.back() != ' ') words += ' ';
   BOOST_TEST(words.find("the default is stereographic") != std::string::npos);
   BOOST_TEST(words.find("gauss-seidel, barycentric") != std::string::npos);
+}
+
+// --eigenfunctions K: the eigenvalues of the library in the report, every key documented, one row
+// of two views per eigenfunction in the PNG, and the options that need a map refused.
+BOOST_AUTO_TEST_CASE(eigenfunctions_pictures_and_report)
+{
+  const std::filesystem::path dir = output_dir("eigenfunctions");
+  const std::string input = data_file("cow.off");
+  const Run r = unwrap("-q --eigenfunctions 3 -d " + shell_arg(dir) + " " + shell_arg(input));
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  std::vector<std::string> written;
+  for(const auto& e : std::filesystem::directory_iterator(dir)) written.push_back(e.path().filename().string());
+  std::sort(written.begin(), written.end());
+  BOOST_TEST(written == (std::vector<std::string>{"cow_eigenfunctions.png", "cow_report.json"}), dir);
+  const pt::ptree report = read_json((dir / "cow_report.json").string());
+  BOOST_TEST(report.get<std::string>("status") == "success");
+  std::vector<double> eigenvalues;
+  for(const auto& [k, v] : report.get_child("eigenfunctions.eigenvalues")) eigenvalues.push_back(v.get_value<double>());
+  BOOST_TEST_REQUIRE(eigenvalues.size() == 4u);
+  BOOST_TEST(std::is_sorted(eigenvalues.begin(), eigenvalues.end()));
+  BOOST_TEST(std::abs(eigenvalues[0]) < 1e-8 * eigenvalues[1]);
+  const Mesh mesh = read_mesh(input);
+  auto phi = get(CGAL::dynamic_vertex_property_t<std::vector<double>>(), mesh);
+  const MP::Eigenfunctions_result lib = MP::laplace_beltrami_eigenfunctions(mesh, 4, phi);
+  BOOST_TEST_REQUIRE(bool(lib));
+  for(std::size_t i = 1; i < 4; ++i) BOOST_TEST(eigenvalues[i] == lib.eigenvalues[i], boost::test_tools::tolerance(1e-9));
+  check_keys_documented(report.get_child("eigenfunctions"), "eigenfunctions");
+  check_keys_documented(report.get_child("seconds"), "seconds");
+  const Png_image image = decode_png((dir / "cow_eigenfunctions.png").string());
+  BOOST_TEST(image.width == 2 * 384);
+  BOOST_TEST(image.height == 3 * 384);
+  // the views are drawn in the colours of the functions: some pixels red, some blue
+  std::size_t red = 0, blue = 0;
+  for(int y = 0; y < image.height; ++y)
+    for(int x = 0; x < image.width; ++x) {
+      const auto p = image.pixel(x, y);
+      red += p[0] > p[2] + 60;
+      blue += p[2] > p[0] + 60;
+    }
+  BOOST_TEST(red > 1000u);
+  BOOST_TEST(blue > 1000u);
+
+  for(const std::string& bad : {"--eigenfunctions 0", "--eigenfunctions 17", "--eigenfunctions 2.5",
+                                "--eigenfunctions 3 --method lscm", "--eigenfunctions 3 -o x.obj",
+                                "--eigenfunctions 3 --atlas", "--eigenfunctions 3 --domain sphere"})
+    BOOST_TEST(unwrap(bad + " " + shell_arg(input)).code == 1, bad);
+  const Run quads = unwrap("--eigenfunctions 2 " + shell_arg(data_file("cube_quad.off")));
+  BOOST_TEST(quads.code == 3);
+  BOOST_TEST(unwrap("--help").out.find("--eigenfunctions") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

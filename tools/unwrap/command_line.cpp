@@ -158,6 +158,16 @@ void print_charts(std::ostream& os)
                                       "bounded by sharp features) or default (vsa for now)");
 }
 
+void print_eigenfunctions(std::ostream& os)
+{
+  os << "\nEigenfunctions (instead of a map):\n";
+  print_entry(os, "      --eigenfunctions K", "the first K (1 to 16) non-constant eigenfunctions of the Laplace-Beltrami "
+                                              "operator (manifold harmonics: the cotangent Laplacian and the lumped "
+                                              "mass) of any mesh: --png draws each, blue to red through white with "
+                                              "level lines, two views a row; --report gives the eigenvalues and "
+                                              "residuals; no uv map");
+}
+
 void print_atlas(std::ostream& os)
 {
   os << "\nAtlas (any mesh: closed, any genus, several components):\n";
@@ -223,6 +233,7 @@ void print_help(std::ostream& os)
   print_outputs(os);
   print_cutting(os);
   print_charts(os);
+  print_eigenfunctions(os);
   print_atlas(os);
   print_sphere(os);
   os << "\nMethod options (each method reads some of them and refuses the others; see --help METHOD):\n";
@@ -354,6 +365,11 @@ bool read_run_option(const std::string& a, const Value& value, Command_line& cl)
     cl.charts = value();
     check_choice("--charts", cl.charts, {"vsa", "dcharts", "features", "default"});
   } else if(a == "--atlas") cl.atlas = true;
+  else if(a == "--eigenfunctions") {
+    const double k = parse_double(a, value());
+    if(k != std::floor(k) || k < 1 || k > 16) fail(exit_usage, "--eigenfunctions needs a whole number from 1 to 16");
+    cl.eigenfunctions = int(k);
+  }
   else if(a == "--repair") cl.repair = true;
   else if(a == "--domain") {
     cl.domain = value();
@@ -468,8 +484,9 @@ void check_sphere_command_line(const Command_line& cl)
   if(!cl.method_options_given.empty())
     fail(exit_usage, "--domain sphere reads none of the method options (given: " +
                        option_list({cl.method_options_given.begin(), cl.method_options_given.end()}) + ")");
-  if(cl.atlas || !cl.charts.empty() || cl.cut != "none")
-    fail(exit_usage, "--domain sphere maps the closed mesh without a cut: --atlas, --charts and --cut do not apply");
+  if(cl.atlas || !cl.charts.empty() || cl.cut != "none" || cl.eigenfunctions > 0)
+    fail(exit_usage, "--domain sphere maps the closed mesh without a cut: --atlas, --charts, --eigenfunctions and "
+                     "--cut do not apply");
   if(cl.raw_uv) fail(exit_usage, "--raw-uv does not apply to --domain sphere, whose uv are in the unit square already");
 }
 
@@ -503,6 +520,15 @@ void check_command_line(const Command_line& cl)
     if(cl.raw_uv) fail(exit_usage, "--raw-uv does not apply to --atlas, whose uv are in the unit square already");
   } else if(cl.packing_given)
     fail(exit_usage, "--packing, --resolution, --gutter and --no-merge are options of --atlas");
+  if(cl.eigenfunctions > 0) {
+    if(cl.atlas || !cl.charts.empty() || cl.method_given || !cl.method_options_given.empty() || cl.cut != "none" ||
+       cl.repair)
+      fail(exit_usage, "--eigenfunctions computes no map: --atlas, --charts, --method, --cut, --repair and the method "
+                       "options do not apply");
+    if(!cl.output.empty() || !cl.svg.empty() || cl.raw_uv || cl.allow_invalid || cl.color_by_given)
+      fail(exit_usage, "--eigenfunctions writes --png and --report only: -o, --svg, --raw-uv, --allow-invalid and "
+                       "--color-by need a map");
+  }
   if(!cl.charts.empty() && !cl.atlas) {
     if(cl.method_given || !cl.method_options_given.empty() || cl.cut != "none")
       fail(exit_usage, "--charts segments the mesh and computes no map: --method, --cut and the method options do "

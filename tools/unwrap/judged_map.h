@@ -91,6 +91,11 @@ void write_report_stdout(const Json& report);
 /// that were asked for (charts.cpp); returns the exit code. The read phase is in run.seconds.
 int unwrap_charts(const Command_line& cl, const Output_paths& paths, Judged_map& run, const Progress& progress);
 
+/// --eigenfunctions K: the first K non-constant Laplace-Beltrami eigenfunctions of run.mesh (read),
+/// the PNG that draws them and the report that were asked for (eigenfunctions.cpp); returns the
+/// exit code.
+int unwrap_eigenfunctions(const Command_line& cl, const Output_paths& paths, Judged_map& run, const Progress& progress);
+
 /// --atlas: computes the atlas of run.mesh into run.corner_uv and its figures into run.atlas
 /// (atlas.cpp); returns the library's result, which the caller turns into an exit code when it
 /// failed.
@@ -105,6 +110,11 @@ void unwrap_sphere(const Command_line& cl, Judged_map& run, const Progress& prog
 /// --sphere: writes run.mesh with the vertices at run.sphere_points, same faces, the vertices in
 /// the file's order (sphere.cpp); false if a write fails.
 bool write_sphere_obj(const std::string& path, const Judged_map& run);
+
+/// The JSON report of a run that computes no map but the figures of `section` (report.cpp): the
+/// status of `outcome`, the input, `section` under `key`, the tool's seconds and the outputs.
+Json section_report_json(const Judged_map& run, const Command_line& cl, const MP::Outcome& outcome,
+                         const std::string& key, Json section, const Json& outputs);
 
 /// The JSON report of --charts (report.cpp): the input, the segmentation and its charts.
 Json charts_report_json(const Judged_map& run, const Command_line& cl, const MP::Segmentation_result& r,

@@ -441,6 +441,10 @@ int run(int argc, char** argv)
     create_output_dir(cl.output_dir);
     return unwrap_charts(cl, paths, run, progress);
   }
+  if(cl.eigenfunctions > 0) {
+    create_output_dir(cl.output_dir);
+    return unwrap_eigenfunctions(cl, paths, run, progress);
+  }
   if(cl.atlas) compute_atlas_map(cl, run, progress, clock);
   else if(cl.domain == "sphere") {
     unwrap_sphere(cl, run, progress);

@@ -3,11 +3,13 @@
 //
 // The linear free-border methods of the unwrap tool (course 4.3): LSCM, the discrete conformal
 // map with its intrinsic family, and the spectral conformal map, which take any connected mesh
-// with a border, several border loops included; and boundary first flattening, on a disk.
+// with a border, several border loops included; boundary first flattening, on a disk; and the
+// ISOMAP map of a disk (spectral, course 8.3), which the same disks take.
 
 #include "unwrap.h"
 
 #include <CGAL/Mesh_parameterization/free_border.h>
+#include <CGAL/Mesh_parameterization/spectral/isomap_map.h>
 
 namespace unwrap {
 namespace {
@@ -89,6 +91,21 @@ const Register_method bff{{
     if(!o.border_given) return MP::boundary_first_flattening(mesh, uv, no_check);
     // --border projected is refused by the method, with its message
     return MP::boundary_first_flattening(mesh, uv, no_check.border_shape(border_shape_of(o)).corners(o.corners));
+  }}};
+
+const Register_method isomap{{
+  .name = "isomap",
+  .summary = "ISOMAP, Zigelman et al. 2002: the uv whose distances match the geodesic ones (course 8.3)",
+  .details = "Classical multidimensional scaling of the shortest-path distances along the edges, in its landmark "
+             "form: 64 landmarks by farthest-point sampling, a Dijkstra search from each, every vertex placed by "
+             "its distances to them. Nearly an isometry on a developable disk; on a curved one no map is, and "
+             "this one may fold where the surface is far from developable (the judge says so).",
+  .needs = Needs::disk,
+  .options = {},
+  .order = 104,
+  .run = [](const Mesh& mesh, Vertex_uv_map uv, const Method_options&, const Progress& p) -> Method_result {
+    p.phase("landmark multidimensional scaling");
+    return MP::isomap_map(mesh, uv, MP::parameters::check_validity(MP::Validity_check::none));
   }}};
 
 } // namespace

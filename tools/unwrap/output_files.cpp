@@ -23,9 +23,13 @@ Output_paths output_paths(const Command_line& cl)
     const fs::path dir(cl.output_dir);
     const std::string stem = fs::path(cl.input).stem().string();
     const bool segmentation_only = !cl.charts.empty() && !cl.atlas;
-    if(p.obj.empty() && !segmentation_only) p.obj = (dir / (stem + ".obj")).string(); // --charts: no map
-    if(p.svg.empty() && !segmentation_only) p.svg = (dir / (stem + "_uv.svg")).string();
-    if(p.png.empty()) p.png = (dir / (stem + (segmentation_only ? "_charts.png" : "_views.png"))).string();
+    const bool no_map = segmentation_only || cl.eigenfunctions > 0; // --charts, --eigenfunctions
+    if(p.obj.empty() && !no_map) p.obj = (dir / (stem + ".obj")).string();
+    if(p.svg.empty() && !no_map) p.svg = (dir / (stem + "_uv.svg")).string();
+    if(p.png.empty())
+      p.png = (dir / (stem + (segmentation_only     ? "_charts.png"
+                              : cl.eigenfunctions > 0 ? "_eigenfunctions.png"
+                                                      : "_views.png"))).string();
     if(p.report.empty()) p.report = (dir / (stem + "_report.json")).string();
     if(p.sphere.empty() && cl.domain == "sphere") p.sphere = (dir / (stem + "_sphere.obj")).string();
   }

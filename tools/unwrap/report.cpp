@@ -243,6 +243,20 @@ Json report_json(const Judged_map& run, const Command_line& cl, const Method& me
   return j;
 }
 
+Json section_report_json(const Judged_map& run, const Command_line& cl, const MP::Outcome& outcome,
+                         const std::string& key, Json section, const Json& outputs)
+{
+  Json j = Json::object();
+  j.add("schema_version", schema_version);
+  j.add("tool", tool_json());
+  j.add("status", std::string(MP::to_string(outcome.status()))).add("message", outcome.message()).add("exit_code", 0);
+  j.add("input", input_json(run, cl));
+  j.add(key, std::move(section));
+  add_seconds(j, run.seconds);
+  j.add("outputs", outputs);
+  return j;
+}
+
 Json charts_report_json(const Judged_map& run, const Command_line& cl, const MP::Segmentation_result& r,
                         const Json& outputs)
 {

@@ -61,6 +61,7 @@ struct Command_line
   std::string charts;  // --charts: segment into charts instead of computing a map (empty: not asked);
                        // with --atlas, the segmentation of the atlas
   bool atlas = false;  // --atlas: a packed atlas of charts instead of one map
+  int eigenfunctions = 0; // --eigenfunctions K: the first K non-constant eigenfunctions instead of a map
   bool repair = false; // --repair: the input's polygon soup repaired before the mesh is built
   std::string domain = "plane"; // --domain: "sphere" maps a closed genus-0 mesh onto the sphere
   std::string sphere;           // --sphere FILE.obj, for --domain sphere

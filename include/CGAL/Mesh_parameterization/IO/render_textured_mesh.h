@@ -64,7 +64,23 @@ struct Render_triangle
   bool marked = false;
   bool flat = false;                ///< drawn in `color` instead of the checkerboard
   std::array<double, 3> color{};
+  bool valued = false;              ///< drawn in the colour of `value` (in [-1, 1]) at each sample
+  std::array<double, 3> value{};
 };
+
+// The colour of a value in [-1, 1]: blue through white to red, with a dark line at every tenth of
+// the range (the level sets of the function, to read its shape where the shading is flat).
+inline std::array<double, 3> diverging_color(double t)
+{
+  t = std::clamp(t, -1., 1.);
+  const double a = std::abs(t);
+  std::array<double, 3> c = t < 0 ? std::array<double, 3>{255 * (1 - 0.8 * a), 255 * (1 - 0.6 * a), 255}
+                                   : std::array<double, 3>{255, 255 * (1 - 0.75 * a), 255 * (1 - 0.8 * a)};
+  const double band = (t + 1) * 10, f = band - std::floor(band);
+  if(f < 0.03 || f > 0.97)
+    for(double& x : c) x *= 0.45;
+  return c;
+}
 
 // An orthonormal frame of an orthographic camera: `toward` points from the mesh to the viewer.
 struct Camera
@@ -187,6 +203,8 @@ inline void draw_triangle(Sample_buffer& buf, const Render_triangle& tri, const 
       std::array<double, 3> c{150, 150, 150}; // untextured grey
       if(tri.flat)
         c = tri.color;
+      else if(tri.valued)
+        c = diverging_color(w0 * tri.value[0] + w1 * tri.value[1] + w2 * tri.value[2]);
       else if(tri.textured) {
         const double s = w0 * tri.st[0][0] + w1 * tri.st[1][0] + w2 * tri.st[2][0];
         const double t = w0 * tri.st[0][1] + w1 * tri.st[1][1] + w2 * tri.st[2][1];
@@ -247,11 +265,11 @@ std::vector<Render_triangle> render_triangles(const TriangleMesh& tm, const UvMa
   return tris;
 }
 
-// The two views of the triangles `tris` of `tm`, written to `filename` (see
-// write_textured_views_png()).
+// The two views of the triangles `tris` of `tm` side by side (see write_textured_views_png()),
+// RGB, 2 view_size pixels wide and view_size high.
 template <typename TriangleMesh, typename VertexPointMap>
-bool write_views_png(const std::string& filename, const TriangleMesh& tm, const VertexPointMap& vpm,
-                     std::vector<Render_triangle>& tris, const Render_options& options)
+std::vector<unsigned char> render_views(const TriangleMesh& tm, const VertexPointMap& vpm,
+                                        std::vector<Render_triangle>& tris, const Render_options& options)
 {
   const int n = options.view_size, ss = std::clamp(options.supersampling, 1, 8);
   // The bounding sphere, around the centre of the bounding box. Everything is moved into the
@@ -299,7 +317,15 @@ bool write_views_png(const std::string& filename, const TriangleMesh& tm, const 
           image[3 * pixel + k] = static_cast<unsigned char>((sum + ss * ss / 2) / (ss * ss));
         }
   }
-  return write_png(filename, 2 * n, n, image);
+  return image;
+}
+
+// The two views of the triangles `tris` of `tm`, written to `filename`.
+template <typename TriangleMesh, typename VertexPointMap>
+bool write_views_png(const std::string& filename, const TriangleMesh& tm, const VertexPointMap& vpm,
+                     std::vector<Render_triangle>& tris, const Render_options& options)
+{
+  return write_png(filename, 2 * options.view_size, options.view_size, render_views(tm, vpm, tris, options));
 }
 
 } // namespace internal
@@ -384,6 +410,59 @@ bool write_chart_views_png(const std::string& filename, const TriangleMesh& tm, 
     }
   }
   return internal::write_views_png(filename, tm, vpm, tris, options);
+}
+
+/// \ingroup PkgMeshParameterizationIO
+/// Writes to the PNG file `filename` the two views of `write_textured_views_png()` of `tm` once
+/// for each function of `functions`, one pair of views under the other (`2 view_size` pixels wide
+/// and `functions.size() view_size` high), each face coloured by the values of the function at its
+/// vertices, interpolated: blue for negative values, white for zero, red for positive ones, scaled
+/// by the largest absolute finite value of that function, with dark level lines at every tenth of
+/// its range. It shows the eigenfunctions of `laplace_beltrami_eigenfunctions()`, or any scalar
+/// field on the vertices (a distance, a curvature). Faces with a non-finite point are left out,
+/// faces with a non-finite value drawn in grey. Returns `false` if `options.view_size` is not
+/// positive, `functions` is empty, or the file cannot be written.
+///
+/// \tparam TriangleMesh a model of `Triangle_face_graph`
+/// \tparam VertexValueMap a readable vertex property map whose values convert to `double`
+/// \tparam VertexPointMap a model of `Vertex_point_map`
+template <Triangle_face_graph TriangleMesh, typename VertexValueMap, typename VertexPointMap>
+  requires Vertex_point_map<VertexPointMap, TriangleMesh>
+bool write_vertex_function_views_png(const std::string& filename, const TriangleMesh& tm,
+                                     const std::vector<VertexValueMap>& functions, const VertexPointMap& vpm,
+                                     const Render_options& options = {})
+{
+  if(options.view_size <= 0 || functions.empty()) return false;
+  std::vector<unsigned char> image;
+  for(const VertexValueMap& values : functions) {
+    double largest = 0;
+    for(auto v : vertices(tm))
+      if(const double x = double(get(values, v)); std::isfinite(x)) largest = std::max(largest, std::abs(x));
+    const double scale = largest > 0 ? 1 / largest : 1.;
+    std::vector<internal::Render_triangle> tris;
+    for(auto f : faces(tm)) {
+      std::vector<Eigen::Vector3d> p;
+      std::vector<double> value;
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
+        const auto x = Mesh_parameterization::internal::to_array(get(vpm, target(h, tm)));
+        p.emplace_back(x[0], x[1], x[2]);
+        value.push_back(double(get(values, target(h, tm))) * scale);
+      }
+      if(std::any_of(p.begin(), p.end(), [](const auto& x) { return !x.allFinite(); })) continue;
+      const bool finite = std::all_of(value.begin(), value.end(), [](double x) { return std::isfinite(x); });
+      for(std::size_t k = 1; k + 1 < p.size(); ++k) {
+        internal::Render_triangle t;
+        t.p = {p[0], p[k], p[k + 1]};
+        t.textured = false;
+        t.valued = finite;
+        t.value = {finite ? value[0] : 0., finite ? value[k] : 0., finite ? value[k + 1] : 0.};
+        tris.push_back(t);
+      }
+    }
+    const std::vector<unsigned char> views = internal::render_views(tm, vpm, tris, options);
+    image.insert(image.end(), views.begin(), views.end());
+  }
+  return write_png(filename, 2 * options.view_size, int(functions.size()) * options.view_size, image);
 }
 
 } // namespace IO
