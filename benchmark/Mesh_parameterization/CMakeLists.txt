@@ -16,6 +16,7 @@
 #                            energy's curvature along them
 #   sphere_benchmark       : spherical_map() by each method on the shared closed genus-0 meshes
 #   spectral_benchmark     : laplace_beltrami_eigenfunctions() (k = 20, 50) and homology_basis()
+#   base_complex_benchmark : maps_base_complex() (MAPS) on igea.off, against CGAL's plain edge_collapse()
 # All but judges_benchmark, cutting_benchmark, constraints_benchmark, angle_space_benchmark,
 # non_linear_benchmark and newton_curvature_study need SuiteSparse (CHOLMOD, UMFPACK) for
 # their bare solves, independently of how the library itself was configured.
@@ -44,6 +45,12 @@ target_compile_definitions(angle_space_benchmark PRIVATE
 add_executable(sphere_benchmark sphere_benchmark.cpp)
 target_link_libraries(sphere_benchmark PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(sphere_benchmark PRIVATE
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
+
+# The MAPS base complex on the shared meshes (igea.off by default); CGAL only.
+add_executable(base_complex_benchmark base_complex_benchmark.cpp)
+target_link_libraries(base_complex_benchmark PRIVATE CGAL::Mesh_parameterization)
+target_compile_definitions(base_complex_benchmark PRIVATE
   MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
 
 # The Laplace-Beltrami eigenfunctions and the homology basis on the shared meshes; CGAL and Eigen

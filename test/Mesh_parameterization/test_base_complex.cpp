@@ -9,11 +9,18 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -118,6 +125,19 @@ MP::Base_complex_result judged_base_complex(Mesh& m, std::size_t n, const std::s
                           << ", largest offset " << off << " of the diagonal, " << r.rejected_collapses
                           << " collapses refused, " << r.total_time() << " s");
   return r;
+}
+
+// Runs the unwrap tool with `args`; its exit code and stderr.
+std::pair<int, std::string> unwrap(const std::string& args)
+{
+  const std::filesystem::path err = std::filesystem::path(MP_TEST_OUTPUT_DIR) / "base_complex_tool.err";
+  std::filesystem::create_directories(MP_TEST_OUTPUT_DIR);
+  const int status = std::system(("\"" MP_UNWRAP_TOOL "\" " + args + " 2>\"" + err.string() + "\" </dev/null").c_str());
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  BOOST_TEST_MESSAGE("unwrap " << args << " -> " << status << "; " << ss.str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
 }
 
 } // namespace
@@ -249,6 +269,62 @@ BOOST_AUTO_TEST_CASE(bad_inputs_get_a_clear_status)
     CGAL::copy_face_graph(other, two);
   }
   BOOST_TEST(status(two, 12) == MP::Status::Several_components);
+}
+
+// unwrap --base-complex: the base mesh read back, a line of locations per input vertex naming a
+// face of it and its corners, coordinates in [0, 1] summing to 1, base vertices at their corner.
+BOOST_AUTO_TEST_CASE(tool_writes_the_base_mesh_and_the_locations)
+{
+  const std::filesystem::path dir = std::filesystem::path(MP_TEST_OUTPUT_DIR) / "base_complex_tool";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string base_path = (dir / "base.obj").string();
+  const auto [code, err] = unwrap("--base-complex 50 -o \"" + base_path + "\" \"" + data_file("cow.off") + "\"");
+  BOOST_TEST_REQUIRE(code == 0, err);
+  BOOST_TEST(err.find("base complex of 50 vertices") != std::string::npos, err);
+  Mesh input = read_mesh(data_file("cow.off")), base;
+  BOOST_TEST_REQUIRE(CGAL::IO::read_polygon_mesh(base_path, base));
+  BOOST_TEST(num_vertices(base) == 50u);
+  std::ifstream in(dir / "base_locations.txt");
+  BOOST_TEST_REQUIRE(bool(in));
+  std::vector<std::array<double, 7>> lines;
+  for(std::string line; std::getline(in, line);) {
+    if(line.empty() || line[0] == '#') continue;
+    std::istringstream is(line);
+    std::array<double, 7> x{};
+    for(double& d : x) is >> d;
+    BOOST_TEST_REQUIRE(!is.fail(), line);
+    lines.push_back(x);
+  }
+  BOOST_TEST_REQUIRE(lines.size() == num_vertices(input));
+  std::size_t at_own_corner = 0;
+  for(std::size_t i = 0; i < lines.size(); ++i) {
+    const auto& x = lines[i];
+    BOOST_TEST_REQUIRE(x[0] >= 0);
+    BOOST_TEST_REQUIRE(x[0] < double(num_faces(base)));
+    std::set<std::size_t> corners, named{std::size_t(x[1]), std::size_t(x[2]), std::size_t(x[3])};
+    const Mesh::Face_index f(Mesh::size_type(x[0]));
+    for(auto v : CGAL::vertices_around_face(halfedge(f, base), base)) corners.insert(std::size_t(v));
+    BOOST_TEST(corners == named, i);
+    BOOST_TEST(std::abs(x[4] + x[5] + x[6] - 1) < 1e-12, i);
+    for(int k = 4; k < 7; ++k) BOOST_TEST((x[std::size_t(k)] >= 0 && x[std::size_t(k)] <= 1), i);
+    for(int k = 1; k < 4; ++k)
+      if(x[std::size_t(k + 3)] == 1 && base.point(Mesh::Vertex_index(Mesh::size_type(x[std::size_t(k)]))) ==
+                                         input.point(Mesh::Vertex_index(Mesh::size_type(i))))
+        ++at_own_corner;
+  }
+  BOOST_TEST(at_own_corner == 50u); // the base vertices, and they only (the cow repeats no point)
+
+  // bad command lines and inputs
+  BOOST_TEST(unwrap("--base-complex 3 -o \"" + base_path + "\" \"" + data_file("cow.off") + "\"").first == 1);
+  BOOST_TEST(unwrap("--base-complex 50 \"" + data_file("cow.off") + "\"").first == 1);
+  BOOST_TEST(unwrap("--base-complex 50 -o \"" + (dir / "base.svg").string() + "\" \"" + data_file("cow.off") + "\"").first == 1);
+  BOOST_TEST(unwrap("--base-complex 50 --method lscm -o \"" + base_path + "\" \"" + data_file("cow.off") + "\"").first == 1);
+  BOOST_TEST(unwrap("--locations x.txt \"" + data_file("cow.off") + "\"").first == 1);
+  BOOST_TEST(unwrap("--base-complex 4 -o \"" + base_path + "\" \"" + data_file("cube_quad.off") + "\"").first == 3);
+  const auto [torus_code, torus_err] = unwrap("--base-complex 4 -q -o \"" + base_path + "\" \"" + data_file("torus.obj") + "\"");
+  BOOST_TEST(torus_code == 0);
+  BOOST_TEST(torus_err.find("warning") != std::string::npos, torus_err);
 }
 
 // The closed meshes of the shared set (MANIFEST.md): genus 0 down to a tetrahedron, higher genus

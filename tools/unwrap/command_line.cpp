@@ -225,6 +225,9 @@ void print_help(std::ostream& os)
   print_charts(os);
   print_atlas(os);
   print_sphere(os);
+  os << "\nBase complex (no uv map):\n";
+  print_entry(os, "      --base-complex N", base_complex_help());
+  print_entry(os, "      --locations FILE", "where --base-complex writes the locations");
   os << "\nMethod options (each method reads some of them and refuses the others; see --help METHOD):\n";
   for(const Option_help& o : method_option_help()) print_entry(os, "      " + o.usage, o.text);
   os << "\nOther:\n";
@@ -359,6 +362,11 @@ bool read_run_option(const std::string& a, const Value& value, Command_line& cl)
     cl.domain = value();
     check_choice("--domain", cl.domain, {"plane", "sphere"});
   } else if(a == "--sphere") cl.sphere = value();
+  else if(a == "--base-complex") {
+    const double n = parse_double(a, value());
+    if(n != std::floor(n) || n < 1 || n > 1e15) fail(exit_usage, "--base-complex needs a whole number of base vertices");
+    cl.base_complex = std::size_t(n);
+  } else if(a == "--locations") cl.locations = value();
   else if(a == "--pole") cl.pole = value();
   else if(a == "--packing") {
     cl.packing = value();
@@ -476,6 +484,8 @@ void check_sphere_command_line(const Command_line& cl)
 // What the options say together, once they are all read.
 void check_command_line(const Command_line& cl)
 {
+  if(cl.base_complex) return check_base_complex_command_line(cl);
+  if(!cl.locations.empty()) fail(exit_usage, "--locations is for --base-complex");
   if(!cl.sphere.empty() && cl.domain != "sphere") fail(exit_usage, "--sphere is for --domain sphere");
   if(!cl.pole.empty() && (cl.domain != "sphere" || cl.method != "stereographic"))
     fail(exit_usage, "--pole is for --domain sphere --method stereographic");

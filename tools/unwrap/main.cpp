@@ -426,6 +426,7 @@ void create_output_dir(const std::string& dir)
 int run(int argc, char** argv)
 {
   Command_line cl = parse_command_line(argc, argv);
+  if(cl.base_complex) return unwrap_base_complex(cl);
   const Method& method = cl.domain == "sphere" ? *find_sphere_method(cl.method) : *find_method(cl.method);
   const Output_paths paths = output_paths(cl);
   check_output_paths(cl.input, paths);

@@ -70,6 +70,8 @@ struct Command_line
   double gutter = 2;              // --gutter, for --atlas
   bool merge_charts = true;       // off with --no-merge, for --atlas
   bool packing_given = false;     // --packing, --resolution, --gutter or --no-merge on the command line
+  std::size_t base_complex = 0;   // --base-complex N: the MAPS base complex of N vertices (0: not asked)
+  std::string locations;          // --locations FILE, for --base-complex
   bool method_given = false;
   bool raw_uv = false, allow_invalid = false, quiet = false;
 };
@@ -82,6 +84,12 @@ Command_line parse_command_line(int argc, char** argv);
 /// planar maps of a disk; find_sphere_method() is null for another name.
 const std::vector<Method>& sphere_methods();
 const Method* find_sphere_method(const std::string& name);
+
+/// --base-complex (base_complex.cpp): the text of its --help entry, the checks of its command
+/// line (fails with exit_usage), and the run, which returns the exit code.
+std::string base_complex_help();
+void check_base_complex_command_line(const Command_line& cl);
+int unwrap_base_complex(const Command_line& cl);
 
 /// The values of --color-by other than "none" (outputs.cpp, which knows what each one draws).
 const std::vector<std::string>& color_by_names();
