@@ -303,7 +303,7 @@ BOOST_AUTO_TEST_CASE(tool_writes_the_base_mesh_and_the_locations)
     BOOST_TEST_REQUIRE(x[0] >= 0);
     BOOST_TEST_REQUIRE(x[0] < double(num_faces(base)));
     std::set<std::size_t> corners, named{std::size_t(x[1]), std::size_t(x[2]), std::size_t(x[3])};
-    const Mesh::Face_index f(Mesh::size_type(x[0]));
+    const Mesh::Face_index f{Mesh::size_type(x[0])};
     for(auto v : CGAL::vertices_around_face(halfedge(f, base), base)) corners.insert(std::size_t(v));
     BOOST_TEST(corners == named, i);
     BOOST_TEST(std::abs(x[4] + x[5] + x[6] - 1) < 1e-12, i);
