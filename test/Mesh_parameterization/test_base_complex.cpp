@@ -7,6 +7,10 @@
 
 #include <CGAL/Mesh_parameterization/base_complex/maps_base_complex.h>
 
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <boost/property_map/property_map.hpp>
+
 #include <boost/test/unit_test.hpp>
 
 #include <sys/wait.h>
@@ -169,6 +173,22 @@ BOOST_AUTO_TEST_CASE(all_vertices_are_base_vertices_when_none_is_removed)
   BOOST_TEST(largest_offset(m, base, loc) == 0);
 }
 
+BOOST_AUTO_TEST_CASE(isolated_vertices_get_the_null_face)
+{
+  Mesh m = icosphere(2); // 162 vertices
+  const auto lone = m.add_vertex(Point_3(5, 5, 5));
+  Mesh base;
+  Location_map loc = fresh_location_map(m);
+  const MP::Base_complex_result r = MP::maps_base_complex(m, 20, base, loc);
+  BOOST_TEST(r.status() == MP::Status::Success, r.outcome);
+  BOOST_TEST(r.input_vertices == 162u);
+  BOOST_TEST(loc[lone].first == Mesh::null_face());
+  const MP::Base_location_check c = MP::check_base_locations(m, base, loc);
+  BOOST_TEST(c.checked_vertices == 162u);
+  BOOST_TEST(c.is_valid());
+  BOOST_TEST(MP::maps_base_complex(m, 163, base, loc).status() == MP::Status::Invalid_option);
+}
+
 BOOST_AUTO_TEST_CASE(meshes_of_data_closed_open_and_of_higher_genus)
 {
   struct Case
@@ -325,6 +345,23 @@ BOOST_AUTO_TEST_CASE(tool_writes_the_base_mesh_and_the_locations)
   const auto [torus_code, torus_err] = unwrap("--base-complex 4 -q -o \"" + base_path + "\" \"" + data_file("torus.obj") + "\"");
   BOOST_TEST(torus_code == 0);
   BOOST_TEST(torus_err.find("warning") != std::string::npos, torus_err);
+}
+
+// Any face graph: a Polyhedron_3 input onto a Polyhedron_3 base mesh, the locations in a
+// std::map; the same base vertex count and valid locations as with Surface_mesh.
+BOOST_AUTO_TEST_CASE(polyhedron_input_and_base_mesh)
+{
+  using Polyhedron = CGAL::Polyhedron_3<Kernel>;
+  using P_vertex = boost::graph_traits<Polyhedron>::vertex_descriptor;
+  Polyhedron p, base;
+  CGAL::copy_face_graph(read_mesh(data_file("cow.off")), p);
+  std::map<P_vertex, MP::Base_location<Polyhedron>> locations;
+  auto loc = boost::make_assoc_property_map(locations);
+  const MP::Base_complex_result r = MP::maps_base_complex(p, 60, base, loc);
+  BOOST_TEST(r.status() == MP::Status::Success, r.outcome);
+  BOOST_TEST(num_vertices(base) == 60u);
+  BOOST_TEST(locations.size() == num_vertices(p));
+  BOOST_TEST(MP::check_base_locations(p, base, loc).is_valid());
 }
 
 // The closed meshes of the shared set (MANIFEST.md): genus 0 down to a tetrahedron, higher genus
