@@ -182,7 +182,7 @@ BOOST_AUTO_TEST_CASE(isolated_vertices_get_the_null_face)
   const MP::Base_complex_result r = MP::maps_base_complex(m, 20, base, loc);
   BOOST_TEST(r.status() == MP::Status::Success, r.outcome);
   BOOST_TEST(r.input_vertices == 162u);
-  BOOST_TEST(loc[lone].first == Mesh::null_face());
+  BOOST_TEST((loc[lone].first == Mesh::null_face()));
   const MP::Base_location_check c = MP::check_base_locations(m, base, loc);
   BOOST_TEST(c.checked_vertices == 162u);
   BOOST_TEST(c.is_valid());
