@@ -172,6 +172,10 @@ void print_atlas(std::ostream& os)
   print_entry(os, "      --resolution N", "texels along a side of the atlas, 8 to 16384 (default 1024)");
   print_entry(os, "      --gutter G", "texels kept free between charts (default 2)");
   print_entry(os, "      --no-merge", "keep the charts of the segmentation and of the splits, unmerged");
+  print_entry(os, "      --bounded-distortion B", "instead of --atlas: cut and flatten the charts at once so "
+                                                  "that no direction of any face is stretched or shrunk by more "
+                                                  "than B > 1 (Sorkine et al. 2002), then pack them as --atlas "
+                                                  "(--packing, --resolution, --gutter)");
 }
 
 void print_sphere(std::ostream& os)
@@ -354,6 +358,13 @@ bool read_run_option(const std::string& a, const Value& value, Command_line& cl)
     cl.charts = value();
     check_choice("--charts", cl.charts, {"vsa", "dcharts", "features", "default"});
   } else if(a == "--atlas") cl.atlas = true;
+  else if(a == "--bounded-distortion") {
+    const std::string v = value();
+    char* end = nullptr;
+    cl.bounded_distortion = std::strtod(v.c_str(), &end);
+    if(v.empty() || *end != '\0' || !std::isfinite(cl.bounded_distortion) || !(cl.bounded_distortion > 1))
+      fail(exit_usage, "--bounded-distortion must be a number above 1, not '" + v + "'");
+  }
   else if(a == "--repair") cl.repair = true;
   else if(a == "--domain") {
     cl.domain = value();
@@ -493,7 +504,15 @@ void check_command_line(const Command_line& cl)
      std::find(color_by_names().begin(), color_by_names().end(), cl.color_by) == color_by_names().end())
     fail(exit_usage, "unknown --color-by '" + cl.color_by + "' (see --help)");
   if(cl.pin_indices.size() == 1) fail(exit_usage, "one --pin is not enough: give at least two");
-  if(cl.atlas) {
+  if(cl.bounded_distortion > 0) {
+    if(cl.atlas || !cl.charts.empty() || cl.method_given || !cl.merge_charts)
+      fail(exit_usage, "--bounded-distortion makes its own charts and maps: --atlas, --charts, --method and "
+                       "--no-merge do not apply");
+    if(!cl.method_options_given.empty() || cl.cut != "none" || !cl.pin_indices.empty() || !cl.corner_indices.empty() ||
+       !cl.constraints_file.empty() || cl.raw_uv)
+      fail(exit_usage, "--bounded-distortion cuts the mesh itself and packs its uv into the unit square: --cut, "
+                       "--pin, --corners, --constraints, --raw-uv and the method options do not apply");
+  } else if(cl.atlas) {
     if(cl.method_given && cl.method != "abf++" && cl.method != "lscm")
       fail(exit_usage, "--atlas maps its charts with --method abf++ (the default) or lscm, not " + cl.method);
     if(!cl.method_options_given.empty() || cl.cut != "none")
@@ -557,6 +576,7 @@ Command_line parse_command_line(int argc, char** argv)
   if(cl.domain == "sphere" && !cl.method_given) cl.method = sphere_methods().front().name;
   check_command_line(cl);
   if(cl.domain == "sphere") cl.raw_uv = true; // the unfolding is in the unit square already
+  if(cl.bounded_distortion > 0) cl.atlas = true; // the atlas's outputs, with its own charts
   if(cl.atlas) {
     if(!cl.method_given) cl.method = "abf++";
     cl.raw_uv = true; // the packed uv are the texture's already

@@ -96,6 +96,11 @@ int unwrap_charts(const Command_line& cl, const Output_paths& paths, Judged_map&
 /// failed.
 MP::Atlas_result unwrap_atlas(const Command_line& cl, Judged_map& run, const Progress& progress);
 
+/// --bounded-distortion B: cuts and flattens run.mesh into charts under the bound B, packs them
+/// into run.corner_uv and writes their figures into run.atlas (bounded_distortion.cpp); returns
+/// the library's outcome, which the caller turns into an exit code when it failed.
+MP::Outcome unwrap_bounded_distortion(const Command_line& cl, Judged_map& run, const Progress& progress);
+
 /// --domain sphere (sphere.cpp): maps run.mesh onto the unit sphere by the sphere method
 /// cl.method into run.sphere_points, its octahedral unfolding into run.corner_uv, its figures
 /// into run.result and run.sphere; fails with exit_unsupported (what to try) on a mesh that is

@@ -348,6 +348,14 @@ void compute_map(const Command_line& cl, const Method& method, Judged_map& run, 
 // the tool's judge after it
 void compute_atlas_map(const Command_line& cl, Judged_map& run, const Progress& progress, Phase_clock& clock)
 {
+  if(cl.bounded_distortion > 0) { // --bounded-distortion: charts and their flattening at once
+    const MP::Outcome o = unwrap_bounded_distortion(cl, run, progress);
+    if(!o) fail_with_status(o.status(), o.message(), false, run, cl.input);
+    run.result = MP::Result(o);
+    run.result.method = "atlas: " + o.message() + " (bounded distortion, Sorkine et al. 2002)";
+    clock.split("cut", 0, "method");
+    return;
+  }
   const MP::Atlas_result r = unwrap_atlas(cl, run, progress);
   if(r.status() != MP::Status::Success && r.status() != MP::Status::Invalid_map)
     fail_with_status(r.status(), r.message(), false, run, cl.input);

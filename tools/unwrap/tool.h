@@ -61,6 +61,8 @@ struct Command_line
   std::string charts;  // --charts: segment into charts instead of computing a map (empty: not asked);
                        // with --atlas, the segmentation of the atlas
   bool atlas = false;  // --atlas: a packed atlas of charts instead of one map
+  double bounded_distortion = 0; // --bounded-distortion B: an atlas whose charts are cut and flattened
+                                 // under the bound B (sets atlas; 0: not asked)
   bool repair = false; // --repair: the input's polygon soup repaired before the mesh is built
   std::string domain = "plane"; // --domain: "sphere" maps a closed genus-0 mesh onto the sphere
   std::string sphere;           // --sphere FILE.obj, for --domain sphere
