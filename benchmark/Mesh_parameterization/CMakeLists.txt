@@ -16,6 +16,7 @@
 #                            energy's curvature along them
 #   sphere_benchmark       : spherical_map() by each method on the shared closed genus-0 meshes
 #   spectral_benchmark     : laplace_beltrami_eigenfunctions() (k = 20, 50) and homology_basis()
+#   bounded_distortion_benchmark : bounded_distortion_charts() (Sorkine et al. 2002) on kitten, bunny, igea
 # All but judges_benchmark, cutting_benchmark, constraints_benchmark, angle_space_benchmark,
 # non_linear_benchmark and newton_curvature_study need SuiteSparse (CHOLMOD, UMFPACK) for
 # their bare solves, independently of how the library itself was configured.
@@ -58,6 +59,12 @@ target_compile_definitions(spectral_benchmark PRIVATE
 add_executable(non_linear_benchmark non_linear_benchmark.cpp)
 target_link_libraries(non_linear_benchmark PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(non_linear_benchmark PRIVATE
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
+
+# bounded_distortion_charts() on the shared meshes: time, charts, seams; CGAL and Eigen only.
+add_executable(bounded_distortion_benchmark bounded_distortion_benchmark.cpp)
+target_link_libraries(bounded_distortion_benchmark PRIVATE CGAL::Mesh_parameterization)
+target_compile_definitions(bounded_distortion_benchmark PRIVATE
   MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
 
 # The projected Newton steps of minimize_distortion() against the exact curvature of the energy

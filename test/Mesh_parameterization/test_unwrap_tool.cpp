@@ -1132,6 +1132,59 @@ BOOST_AUTO_TEST_CASE(atlas_of_a_closed_mesh)
   }
 }
 
+// --bounded-distortion B: charts cut and flattened at once under the bound (Sorkine et al. 2002),
+// packed as an atlas. The packing scales every chart alike, so the distortion bound holds up to
+// that one scale: the report's figures are before it, and the tool's judge finds the whole
+// packed atlas bijective. The report's keys are in the schema; options that do not apply exit 1.
+BOOST_AUTO_TEST_CASE(bounded_distortion_atlas)
+{
+  const std::filesystem::path dir = output_dir("bounded_distortion");
+  const std::string obj = (dir / "cow.obj").string(), json = (dir / "cow.json").string();
+  const Run r = unwrap("-q --bounded-distortion 1.5 -o " + shell_arg(obj) + " --report " + shell_arg(json) + " " +
+                       shell_arg(data_file("cow.off")));
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  const pt::ptree report = read_json(json);
+  BOOST_TEST(report.get<std::string>("status") == "success");
+  BOOST_TEST(report.get<std::string>("atlas.strategy") == "bounded-distortion");
+  BOOST_TEST(report.get<double>("atlas.distortion_bound") == 1.5);
+  BOOST_TEST(report.get<double>("atlas.worst_distortion") <= 1.5);
+  const std::size_t n = report.get<std::size_t>("atlas.number_of_charts");
+  BOOST_TEST(n >= 2u);
+  std::size_t faces = 0, charts = 0;
+  for(const auto& [key, c] : report.get_child("atlas.per_chart")) {
+    ++charts;
+    faces += c.get<std::size_t>("faces");
+    BOOST_TEST(c.get<double>("worst_distortion") <= 1.5);
+    BOOST_TEST(c.get<double>("mean_distortion") >= 1.);
+  }
+  BOOST_TEST(charts == n);
+  const Mesh cow = read_mesh(data_file("cow.off"));
+  BOOST_TEST(faces == num_faces(cow));
+  const auto [back, uv] = read_back(obj);
+  BOOST_TEST_REQUIRE(back.number_of_vertices() == cow.number_of_vertices());
+  std::size_t outside = 0;
+  for(auto h : back.halfedges())
+    if(!back.is_border(h)) {
+      const Point_2& p = get(uv, h);
+      outside += !(p.x() >= 0 && p.x() <= 1 && p.y() >= 0 && p.y() <= 1);
+    }
+  BOOST_TEST(outside == 0u);
+  BOOST_TEST(MP::check_uv_validity(back, uv).is_bijective());
+
+  const std::string doc = slurp(std::string(MP_TEST_DATA_DIR) + "/../tools/unwrap/report_schema.md");
+  for(const auto& [key, child] : report.get_child("atlas"))
+    BOOST_TEST(doc.find("| `atlas." + key + "` |") != std::string::npos, key);
+  for(const auto& [key, child] : report.get_child("atlas.per_chart").begin()->second)
+    BOOST_TEST(doc.find("| `atlas.per_chart[]." + key + "` |") != std::string::npos, key);
+
+  for(const std::string bad : {"--bounded-distortion 1", "--bounded-distortion x", "--bounded-distortion 2 --atlas",
+                               "--bounded-distortion 2 --method lscm", "--bounded-distortion 2 --cut tree",
+                               "--bounded-distortion 2 --charts vsa", "--bounded-distortion 2 --raw-uv"}) {
+    const Run b = unwrap("-q " + bad + " " + shell_arg(data_file("cow.off")));
+    BOOST_TEST(b.code == 1, bad << ": " << b.err);
+  }
+}
+
 // The octahedral unfolding of a point of the unit sphere (Praun & Hoppe 2003), written again
 // here from its definition: q = p / |p|_1 on the octahedron; its upper half is the inner diamond
 // (q_x, q_y), a point of its lower half is folded out to its corner, ((1 - |q_y|) sign q_x,

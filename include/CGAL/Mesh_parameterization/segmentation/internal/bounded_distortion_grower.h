@@ -84,8 +84,15 @@ public:
 
   Bounded_distortion_grower(const Indexed_triangles& m, double bound)
     : m_(m), bound_(bound), predicates_(Kernel()), chart_of_(m.tri.size(), -1), placed_in_(m.point.size(), -1),
-      pos_(m.point.size(), Uv{0, 0}), version_(m.point.size(), 0), plans_(m.point.size()), seen_(m.tri.size(), 0)
+      pos_(m.point.size(), Uv{0, 0}), version_(m.point.size(), 0), plans_(m.point.size()), seen_(m.tri.size(), 0),
+      frame_(m.tri.size(), {0, 0, 0})
   {
+    // each face's corners in its own orthonormal frame, as face_jacobian() computes them
+    for(std::size_t f = 0; f < m.tri.size(); ++f) {
+      const auto& t = m.tri[f];
+      if(!local_frame(m.point[t[0]], m.point[t[1]], m.point[t[2]], frame_[f][0], frame_[f][1], frame_[f][2]))
+        frame_[f] = {0, 0, 0};
+    }
     double total = 0;
     std::size_t n = 0;
     for(const auto& t : m.tri)
@@ -150,10 +157,25 @@ private:
   // the distortion of face f with vertex v (or none) at p and the others at their chart uv
   double distortion(std::uint32_t f, std::int64_t v, const Uv& p) const
   {
+    // the arithmetic of face_jacobian(), with the face's frame computed once
     const auto& t = m_.tri[f];
+    const auto& [x1, x2, y2] = frame_[f];
+    if(!(x1 > 0)) return std::numeric_limits<double>::infinity();
     std::array<Uv, 3> q;
     for(int i = 0; i < 3; ++i) q[i] = std::int64_t(t[i]) == v ? p : pos_[t[i]];
-    return sorkine_distortion_of(face_jacobian(m_.point[t[0]], m_.point[t[1]], m_.point[t[2]], q[0], q[1], q[2]));
+    Face_jacobian fj;
+    const double d1u = q[1][0] - q[0][0], d1v = q[1][1] - q[0][1];
+    const double d2u = q[2][0] - q[0][0], d2v = q[2][1] - q[0][1];
+    fj.uv_area = 0.5 * (d1u * d2v - d1v * d2u);
+    fj.area = 0.5 * x1 * y2;
+    fj.J(0, 0) = d1u / x1;
+    fj.J(1, 0) = d1v / x1;
+    fj.J(0, 1) = (d2u - x2 * fj.J(0, 0)) / y2;
+    fj.J(1, 1) = (d2v - x2 * fj.J(1, 0)) / y2;
+    const auto sv = singular_values_2x2(fj.J);
+    fj.sigma1 = sv[0];
+    fj.sigma2 = sv[1];
+    return sorkine_distortion_of(fj);
   }
 
   std::array<Uv, 3> uv_triangle(std::uint32_t f, std::int64_t v, const Uv& p) const
@@ -433,6 +455,7 @@ private:
   std::vector<std::uint32_t> version_;
   std::vector<Plan> plans_;
   std::vector<std::uint32_t> seen_;
+  std::vector<std::array<double, 3>> frame_; // x1, x2, y2 of local_frame(), x1 = 0 for a zero-area face
   std::uint32_t stamp_ = 0;
   std::int64_t chart_ = -1;
   std::size_t charts_ = 0;
