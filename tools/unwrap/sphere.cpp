@@ -46,7 +46,13 @@ const std::vector<Method>& methods()
      .details = "every point the mean of its neighbours up to a radial part, the spherical Tutte "
                 "embedding: Newton's method from the two hemispheres, along a path of weights from the mean "
                 "value ones (the package's solver, not Saba et al.'s); where the path folds, the last "
-                "solution reached, reported not converged; not Mobius-normalized"}};
+                "solution reached, reported not converged; not Mobius-normalized"},
+    {.name = "praun-hoppe",
+     .summary = "multiresolution stretch-minimizing embedding (Praun & Hoppe 2003)",
+     .details = "the mesh coarsened by half-edge collapses to a tetrahedron, the vertices inserted back "
+                "inside the spherical kernels of their one-rings, the L2 stretch relaxed inside the kernels "
+                "at each level: bijective at every step, low stretch where the conformal maps shrink "
+                "protrusions; not Mobius-normalized"}};
   return m;
 }
 
@@ -55,6 +61,7 @@ MP::Sphere_method library_method(const std::string& name)
   return name == "gauss-seidel"  ? MP::Sphere_method::gauss_seidel
          : name == "hemispheres" ? MP::Sphere_method::two_hemispheres
          : name == "barycentric" ? MP::Sphere_method::spherical_barycentric
+         : name == "praun-hoppe" ? MP::Sphere_method::praun_hoppe
                                  : MP::Sphere_method::stereographic;
 }
 
@@ -184,7 +191,8 @@ Json distortion_json(const MP::Spherical_distortion& d)
     .add("mean_conformal_distortion", d.mean_conformal_distortion)
     .add("max_conformal_distortion", d.max_conformal_distortion)
     .add("mean_area_distortion", d.mean_area_distortion)
-    .add("max_area_distortion", d.max_area_distortion);
+    .add("max_area_distortion", d.max_area_distortion)
+    .add("l2_stretch", d.l2_stretch);
 }
 
 Json rotation_json(const Eigen::Matrix3d& m)
@@ -226,6 +234,7 @@ void unwrap_sphere(const Command_line& cl, Judged_map& run, const Progress& prog
   // the uniform weights of the same method give a Tutte-like embedding instead
   std::string weights = method == MP::Sphere_method::stereographic     ? "cotangent"
                         : method == MP::Sphere_method::two_hemispheres ? "mean value"
+                        : method == MP::Sphere_method::praun_hoppe     ? "none (L2 stretch)"
                                                                        : "uniform";
   if(method == MP::Sphere_method::spherical_barycentric && r.status() == MP::Status::Not_converged)
     weights = "between mean value and uniform"; // the path of weights stopped short of the uniform ones

@@ -31,7 +31,7 @@ Spherical_distortion spherical_distortion(const TM& tm, const VPM& vpm, const In
 {
   Spherical_distortion d;
   const double inf = std::numeric_limits<double>::infinity();
-  double weight = 0;
+  double weight = 0, stretch = 0, chord_area = 0;
   for(std::size_t f = 0; f < m.faces.size(); ++f) {
     const auto& t = m.faces[f];
     std::array<std::array<double, 3>, 3> p;
@@ -52,9 +52,12 @@ Spherical_distortion spherical_distortion(const TM& tm, const VPM& vpm, const In
     // on the frame
     double u1, u2, v2;
     double conformal = inf, area_distortion = inf;
-    if(local_frame(q[0], q[1], q[2], u1, u2, v2)) {
+    if(!local_frame(q[0], q[1], q[2], u1, u2, v2)) stretch = inf;
+    else {
       const Face_jacobian j = face_jacobian(p[0], p[1], p[2], {0., 0.}, {u1, 0.}, {u2, v2});
       if(j.sigma2 > 0) conformal = j.sigma1 / j.sigma2;
+      stretch += j.sigma2 > 0 ? area * (1 / (j.sigma1 * j.sigma1) + 1 / (j.sigma2 * j.sigma2)) / 2 : inf;
+      chord_area += 0.5 * u1 * v2;
       const double sphere_fraction = std::abs(signed_spherical_area(q[0], q[1], q[2])) / (4 * CGAL_PI);
       const double surface_fraction = area / m.total_area;
       const double ratio = sphere_fraction / surface_fraction;
@@ -70,6 +73,7 @@ Spherical_distortion spherical_distortion(const TM& tm, const VPM& vpm, const In
   if(weight > 0) {
     d.mean_conformal_distortion /= weight;
     d.mean_area_distortion /= weight;
+    d.l2_stretch = std::sqrt(stretch / weight * chord_area / weight);
   }
   return d;
 }

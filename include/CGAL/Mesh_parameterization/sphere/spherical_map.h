@@ -9,6 +9,7 @@
 /// named parameter `sphere_method` names.
 
 #include <CGAL/Mesh_parameterization/sphere/gauss_seidel_sphere_map.h>
+#include <CGAL/Mesh_parameterization/sphere/praun_hoppe_map.h>
 #include <CGAL/Mesh_parameterization/sphere/spherical_barycentric_map.h>
 #include <CGAL/Mesh_parameterization/sphere/spherical_result.h>
 #include <CGAL/Mesh_parameterization/sphere/stereographic_map.h>
@@ -24,8 +25,9 @@ namespace Mesh_parameterization {
 /// verdict is in the result). The method is the named parameter `sphere_method`:
 /// `Sphere_method::stereographic` (the default, `stereographic_spherical_map()`),
 /// `Sphere_method::gauss_seidel` (`gauss_seidel_spherical_map()`),
-/// `Sphere_method::two_hemispheres` (`two_hemispheres_spherical_map()`) or
-/// `Sphere_method::spherical_barycentric` (`spherical_barycentric_map()`); the other named
+/// `Sphere_method::two_hemispheres` (`two_hemispheres_spherical_map()`),
+/// `Sphere_method::spherical_barycentric` (`spherical_barycentric_map()`) or
+/// `Sphere_method::praun_hoppe` (`praun_hoppe_spherical_map()`); the other named
 /// parameters are those of the method. The stereographic map is the default: one sparse solve and a few
 /// Möbius steps, conformal up to discretization error, where the relaxation takes many sweeps
 /// and can collapse (see benchmark/Mesh_parameterization/results.md for both on the meshes of
@@ -63,6 +65,7 @@ Spherical_result spherical_map(const TriangleMesh& tm, SpherePointMap sphere_poi
     case Sphere_method::gauss_seidel: return gauss_seidel_spherical_map(tm, sphere_points, np);
     case Sphere_method::two_hemispheres: return two_hemispheres_spherical_map(tm, sphere_points, np);
     case Sphere_method::spherical_barycentric: return spherical_barycentric_map(tm, sphere_points, np);
+    case Sphere_method::praun_hoppe: return praun_hoppe_spherical_map(tm, sphere_points, np);
     case Sphere_method::stereographic: break;
   }
   return stereographic_spherical_map(tm, sphere_points, np);

@@ -25,12 +25,13 @@ enum class Sphere_method {
   stereographic,  ///< a planar conformal map plus stereographic projection, `stereographic_spherical_map()`
   gauss_seidel,   ///< projected Gauss-Seidel relaxation, `gauss_seidel_spherical_map()`
   two_hemispheres, ///< two disks mapped onto the two hemispheres, `two_hemispheres_spherical_map()`
-  spherical_barycentric ///< spherical barycentric coordinates, `spherical_barycentric_map()`
+  spherical_barycentric, ///< spherical barycentric coordinates, `spherical_barycentric_map()`
+  praun_hoppe ///< multiresolution stretch-minimizing embedding, `praun_hoppe_spherical_map()`
 };
 
 /// \ingroup PkgMeshParameterizationSphere
 /// A short, stable name of a method (`"stereographic"`, `"gauss-seidel"`, `"hemispheres"`,
-/// `"barycentric"`), used in reports and by the `unwrap` tool.
+/// `"barycentric"`, `"praun-hoppe"`), used in reports and by the `unwrap` tool.
 inline std::string_view to_string(Sphere_method m)
 {
   switch(m) {
@@ -38,6 +39,7 @@ inline std::string_view to_string(Sphere_method m)
     case Sphere_method::gauss_seidel: return "gauss-seidel";
     case Sphere_method::two_hemispheres: return "hemispheres";
     case Sphere_method::spherical_barycentric: return "barycentric";
+    case Sphere_method::praun_hoppe: return "praun-hoppe";
   }
   return "unknown";
 }
@@ -59,6 +61,12 @@ struct Spherical_distortion
   /// surface area the face has
   double mean_area_distortion = 0;
   double max_area_distortion = 0; ///< largest area distortion of a face
+  /// the L2 stretch of Sander et al. 2001 of the map from the chord triangles on the sphere to the
+  /// 3D faces, \f$\sqrt{\sum_T A_T (\Gamma_T^2 + \gamma_T^2)/2 \,/\, \sum_T A_T}\f$ with
+  /// \f$\Gamma_T \ge \gamma_T\f$ the singular values of that map on face \f$T\f$ and \f$A_T\f$
+  /// its 3D area, the surface scaled to the total area of the chord triangles: 1 when every face
+  /// keeps its shape and its share of the area, larger otherwise
+  double l2_stretch = 0;
 };
 
 /// \ingroup PkgMeshParameterizationSphere
