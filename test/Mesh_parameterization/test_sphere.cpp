@@ -1,6 +1,6 @@
 // Spherical maps of closed genus-0 meshes (course §8.1): the exact spherical judge on made maps,
 // the conformality of the stereographic map on a round sphere, the Möbius normalization, the two
-// hemispheres on round spheres and the cow, the methods on the repository's cow and on the
+// hemispheres on round spheres and the cow, the multiresolution map of Praun & Hoppe, the methods on the repository's cow and on the
 // shared closed genus-0 meshes, and the status of the meshes that are not spheres.
 #include "analytic_meshes.h"
 
@@ -498,6 +498,62 @@ BOOST_AUTO_TEST_CASE(spherical_barycentric_map_of_the_shared_closed_meshes,
   }
 }
 
+// Praun & Hoppe 2003: the coarsening to a tetrahedron and the insertions inside the kernels
+// give a bijection at every level, on the round sphere and on the cow; on the cow, whose legs
+// and horns the conformal maps shrink, its L2 stretch is far below the stereographic map's
+// (measured 1.00006 on icosphere(3), 1.64 against 256 with uniform weights on the cow).
+BOOST_AUTO_TEST_CASE(praun_hoppe_map_is_bijective_with_low_stretch)
+{
+  const auto praun_hoppe = MP::parameters::sphere_method(MP::Sphere_method::praun_hoppe);
+  Mesh ico = icosphere(3);
+  Sphere_map s = fresh_sphere_map(ico);
+  const MP::Spherical_result round = MP::spherical_map(ico, s, praun_hoppe);
+  BOOST_TEST(round.status() == MP::Status::Success, round.outcome);
+  BOOST_TEST(round.is_bijective());
+  BOOST_TEST(MP::check_spherical_validity(ico, s).is_bijective());
+  BOOST_TEST(round.iterations > 0u);
+  BOOST_TEST_MESSAGE("icosphere(3): Praun-Hoppe L2 stretch " << round.distortion.l2_stretch);
+  BOOST_TEST(round.distortion.l2_stretch >= 1.0);
+  BOOST_TEST(round.distortion.l2_stretch <= 1.001);
+
+  Mesh cow = read_mesh(data_file("cow.off"));
+  BOOST_TEST_REQUIRE(num_faces(cow) == 5804u);
+  Sphere_map c = fresh_sphere_map(cow);
+  const MP::Spherical_result stereographic = MP::spherical_map(cow, c, MP::parameters::weights(MP::Uniform_weights{}));
+  BOOST_TEST_REQUIRE(stereographic.is_bijective());
+  const MP::Spherical_result r = MP::praun_hoppe_spherical_map(cow, c);
+  BOOST_TEST(agrees_with_verdict(r));
+  BOOST_TEST(r.status() == MP::Status::Success, r.outcome);
+  BOOST_TEST(MP::check_spherical_validity(cow, c).is_bijective());
+  BOOST_TEST(r.method.find("Praun-Hoppe") != std::string::npos);
+  BOOST_TEST_MESSAGE("cow: L2 stretch Praun-Hoppe " << r.distortion.l2_stretch << ", stereographic (uniform) "
+                                                  << stereographic.distortion.l2_stretch);
+  BOOST_TEST(r.distortion.l2_stretch <= 1.7);
+  BOOST_TEST(r.distortion.l2_stretch * 50 < stereographic.distortion.l2_stretch);
+  // the stretch agrees with spherical_distortion() on the written map
+  BOOST_TEST(MP::spherical_distortion(cow, c).l2_stretch == r.distortion.l2_stretch, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(MP::to_string(MP::Sphere_method::praun_hoppe) == "praun-hoppe");
+}
+
+// The shared closed genus-0 meshes: bijective, with a stretch below the stereographic map's
+// (measured 1.21 against 190 on the bunny, 1.18 against 7.4 on spot, 1.22 against 6.4 on bear).
+BOOST_AUTO_TEST_CASE(praun_hoppe_map_of_the_shared_closed_meshes, *boost::unit_test::precondition(shared_set_present{}))
+{
+  for(const std::string name : {"bunny.off", "spot.obj", "bear.off"}) {
+    Mesh m = read_mesh(shared_file(name));
+    BOOST_TEST_REQUIRE(num_faces(m) > 0u, name);
+    Sphere_map s = fresh_sphere_map(m);
+    const MP::Spherical_result stereographic = MP::spherical_map(m, s);
+    const MP::Spherical_result r = MP::praun_hoppe_spherical_map(m, s);
+    BOOST_TEST(agrees_with_verdict(r), name);
+    BOOST_TEST(r.status() == MP::Status::Success, name << ": " << r.outcome);
+    BOOST_TEST_MESSAGE(name << ": L2 stretch Praun-Hoppe " << r.distortion.l2_stretch << ", stereographic "
+                            << stereographic.distortion.l2_stretch);
+    BOOST_TEST(r.distortion.l2_stretch < stereographic.distortion.l2_stretch, name);
+    BOOST_TEST(r.distortion.l2_stretch <= 2.0, name);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(meshes_that_are_not_spheres_get_not_a_sphere)
 {
   for(const std::string name : {"torus.obj", "hemisphere.obj"}) {
@@ -506,7 +562,7 @@ BOOST_AUTO_TEST_CASE(meshes_that_are_not_spheres_get_not_a_sphere)
     Sphere_map s = fresh_sphere_map(m);
     for(MP::Sphere_method method :
         {MP::Sphere_method::stereographic, MP::Sphere_method::gauss_seidel, MP::Sphere_method::two_hemispheres,
-         MP::Sphere_method::spherical_barycentric}) {
+         MP::Sphere_method::spherical_barycentric, MP::Sphere_method::praun_hoppe}) {
       const MP::Spherical_result r = MP::spherical_map(m, s, MP::parameters::sphere_method(method));
       BOOST_TEST(r.status() == MP::Status::Not_a_sphere, name << ": " << r.outcome);
       BOOST_TEST(r.message().find(name == "torus.obj" ? "genus 1" : "border") != std::string::npos, r.message());
