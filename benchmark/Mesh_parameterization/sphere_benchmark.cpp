@@ -3,10 +3,13 @@
 // unit sphere): the stereographic map with cotangent and with uniform weights and the two
 // hemispheres (best of `reps` runs, with their phases), the Gauss-Seidel relaxation and the
 // spherical barycentric map (one run each; `--no-relaxation` leaves the relaxation out), with the
-// spherical judge's verdict and the distortion of each map.
-//   ./sphere_benchmark [reps [--no-relaxation] [MESH...]]
+// spherical judge's verdict and the distortion of each map, and the multiresolution map of Praun &
+// Hoppe (best of `reps`). `--pair` runs only the stereographic map (cotangent weights) and Praun &
+// Hoppe's; `loop:FILE` is the mesh of FILE Loop-subdivided once (four times the faces).
+//   ./sphere_benchmark [reps [--no-relaxation] [--pair] [MESH...]]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/subdivision_method_3.h>
 #include <CGAL/Mesh_parameterization/sphere.h>
 #include <CGAL/Mesh_parameterization/fixed_border/weights/uniform_weights.h>
 
@@ -34,9 +37,10 @@ void measure(const std::string& name, const std::string& what, int reps, Run run
     MP::Spherical_result r = run();
     if(r.total_time() < best_time) best_time = r.total_time(), best = r;
   }
-  std::printf("| %s | %s | %.3f | %s | %zu | %.4f | %.4g | %.3g | %zu/%zu |", name.c_str(), what.c_str(), best_time,
+  std::printf("| %s | %s | %.3f | %s | %zu | %.4f | %.4g | %.4g | %.3g | %zu/%zu |", name.c_str(), what.c_str(), best_time,
               std::string(MP::to_string(best.status())).c_str(), best.flipped_faces, best.distortion.mean_conformal_distortion,
-              best.distortion.mean_area_distortion, best.centroid_norm, best.mobius_iterations, best.iterations);
+              best.distortion.mean_area_distortion, best.distortion.l2_stretch, best.centroid_norm,
+              best.mobius_iterations, best.iterations);
   for(const auto& [phase, seconds] : best.outcome.timings) std::printf(" %s %.3f;", phase.c_str(), seconds);
   std::printf("\n");
   std::fflush(stdout);
@@ -82,26 +86,35 @@ int main(int argc, char** argv)
 {
   const int reps = argc > 1 ? std::atoi(argv[1]) : 3;
   std::vector<std::string> files;
-  bool relaxation = true;
+  bool relaxation = true, pair = false;
   for(int i = 2; i < argc; ++i) {
     if(std::string(argv[i]) == "--no-relaxation") relaxation = false;
+    else if(std::string(argv[i]) == "--pair") pair = true;
     else files.push_back(argv[i]);
   }
   if(files.empty())
     for(const char* name : {"cow.off", "bunny.off", "spot.obj", "bear.off", "nefertiti_100k.obj"})
       files.push_back(std::string(MP_SHARED_MESH_DIR) + "/" + name);
-  std::printf("| mesh | method | s | status | flipped | conformal mean | area mean | centroid | Möbius/sweeps | phases (s) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| mesh | method | s | status | flipped | conformal mean | area mean | L2 stretch | centroid | Möbius/sweeps | phases (s) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for(const std::string& file : files) {
     Mesh mesh;
+    const bool loop = file.rfind("loop:", 0) == 0;
+    const std::string path = loop ? file.substr(5) : file;
     if(file.rfind("icosphere:", 0) == 0) mesh = icosphere(std::atoi(file.c_str() + 10));
-    else if(!CGAL::IO::read_polygon_mesh(file, mesh)) {
-      std::cerr << "cannot read " << file << '\n';
+    else if(!CGAL::IO::read_polygon_mesh(path, mesh)) {
+      std::cerr << "cannot read " << path << '\n';
       continue;
     }
-    const std::string name = file.substr(file.find_last_of('/') + 1) + " (" + std::to_string(num_faces(mesh)) + " F)";
+    if(loop) CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(1));
+    const std::string name = (loop ? "Loop of " : "") + path.substr(path.find_last_of('/') + 1) + " (" +
+                             std::to_string(num_faces(mesh)) + " F)";
     auto sphere = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_3>("v:sphere").first;
     measure(name, "stereographic, cotangent", reps, [&] { return MP::spherical_map(mesh, sphere); });
+    measure(name, "Praun-Hoppe", reps, [&] {
+      return MP::spherical_map(mesh, sphere, MP::parameters::sphere_method(MP::Sphere_method::praun_hoppe));
+    });
+    if(pair) continue;
     measure(name, "stereographic, uniform", reps,
             [&] { return MP::spherical_map(mesh, sphere, MP::parameters::weights(MP::Uniform_weights{})); });
     measure(name, "two hemispheres, mean value", reps, [&] {

@@ -1,7 +1,7 @@
 // A closed genus-0 mesh mapped onto the unit sphere: the stereographic map (conformal, the
 // default), then, when its cotangent weights fold it, the same map with uniform weights, the
-// Gauss-Seidel relaxation, the two hemispheres and spherical barycentric coordinates; each judged
-// by the spherical judge. The first bijective map is written as an OFF file of the same faces
+// Gauss-Seidel relaxation, the two hemispheres, spherical barycentric coordinates and the
+// multiresolution stretch-minimizing map of Praun & Hoppe; each judged by the spherical judge. The first bijective map is written as an OFF file of the same faces
 // with the vertices on the sphere.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -22,7 +22,7 @@ void print(const std::string& what, const MP::Spherical_result& r)
             << r.covering_degree << ", Möbius steps " << r.mobius_iterations << ", sweeps " << r.iterations
             << ", area centroid " << r.centroid_norm << "\n  conformal distortion mean "
             << r.distortion.mean_conformal_distortion << ", area distortion mean " << r.distortion.mean_area_distortion
-            << '\n';
+            << ", L2 stretch " << r.distortion.l2_stretch << '\n';
 }
 
 int main(int argc, char** argv)
@@ -56,5 +56,8 @@ int main(int argc, char** argv)
         MP::spherical_map(mesh, hemispheres, MP::parameters::sphere_method(MP::Sphere_method::two_hemispheres)));
   print("spherical barycentric, uniform weights",
         MP::spherical_map(mesh, hemispheres, MP::parameters::sphere_method(MP::Sphere_method::spherical_barycentric)));
+  auto stretch_sphere = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_3>("v:praun_hoppe").first;
+  print("Praun-Hoppe, multiresolution L2 stretch",
+        MP::spherical_map(mesh, stretch_sphere, MP::parameters::sphere_method(MP::Sphere_method::praun_hoppe)));
   return bijective ? 0 : 1;
 }

@@ -10,6 +10,7 @@
 
 #include <CGAL/Mesh_parameterization/sphere/gauss_seidel_sphere_map.h>
 #include <CGAL/Mesh_parameterization/sphere/mobius_centering.h>
+#include <CGAL/Mesh_parameterization/sphere/praun_hoppe_map.h>
 #include <CGAL/Mesh_parameterization/sphere/spherical_barycentric_map.h>
 #include <CGAL/Mesh_parameterization/sphere/spherical_distortion.h>
 #include <CGAL/Mesh_parameterization/sphere/spherical_map.h>

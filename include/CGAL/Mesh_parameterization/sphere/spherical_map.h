@@ -45,7 +45,7 @@ namespace Mesh_parameterization {
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{mobius_normalization}
 ///     \cgalParamDescription{a `bool`: whether the map is Möbius-normalized, see
-///       `stereographic_spherical_map()`; the relaxation does not read it}
+///       `stereographic_spherical_map()`; the relaxation and the Praun-Hoppe map do not read it}
 ///     \cgalParamDefault{`true` for the stereographic map and the two hemispheres, `false` for the
 ///       spherical barycentric map, whose equations the normalization would leave}
 ///   \cgalParamNEnd
