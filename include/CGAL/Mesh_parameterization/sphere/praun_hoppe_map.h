@@ -18,8 +18,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
+#include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -40,8 +41,13 @@ namespace Mesh_parameterization {
 /// (Sander et al. 2001: \f$\sum_T A_T (\Gamma_T^2 + \gamma_T^2)/2\f$, \f$\Gamma_T \ge \gamma_T\f$
 /// the singular values of the map from the chord triangle of the face on the sphere to its 3D
 /// triangle, \f$A_T\f$ the 3D area), by a diagonal Newton step with central differences in the
-/// tangent plane, bounded by the kernel and halved until the stretch decreases. The finest level
-/// is relaxed for `maximum_iterations` sweeps, or until no vertex moved more than `tolerance`.
+/// tangent plane, bounded by the kernel and halved until the stretch decreases (a vertex that
+/// moved less than `tolerance` is left until a neighbour moves more). The chord area of a face is
+/// taken times the distance of its plane from the centre, so that the stretch grows without
+/// bound as a face nears the centre, and the 3D triangles of the coarse levels, which may be
+/// flat, are blended with equilateral ones (a tenth of their mean squared edge length) so that
+/// none can collapse. The finest level is relaxed for `maximum_iterations` sweeps, or until no
+/// vertex moved more than `tolerance`.
 ///
 /// \tparam TriangleMesh a model of `Triangle_face_graph`
 /// \tparam SpherePointMap a model of `Sphere_point_map`
@@ -180,6 +186,10 @@ Spherical_result praun_hoppe_spherical_map(const TriangleMesh& tm, SpherePointMa
     return moved ? move : 0.;
   };
   std::size_t relaxed_size = 4;
+  std::vector<char> quiet(n, 0); // vertices that moved by less than `tolerance`, nor did their neighbours since
+  std::vector<internal::Vertex_stretch::Face> cache;
+  std::vector<std::size_t> cache_start(n, 0);
+
   bool kernel_failure = false;
   for(std::size_t round = seq.round_ends.size(); round-- > 0 && !kernel_failure;) {
     const std::size_t begin = round == 0 ? 0 : seq.round_ends[round - 1];
@@ -204,9 +214,9 @@ Spherical_result praun_hoppe_spherical_map(const TriangleMesh& tm, SpherePointMa
         if(stretch.inside(z)) y = z;
       }
       x[std::size_t(v)] = y;
-      // the new vertex and its ring, whose faces around the vertex it was merged into are thin
+      // the new vertex and the one it was merged into, whose faces towards it are thin
       relax(v);
-      for(std::size_t k = 0; k < rec.size; ++k) relax(ring[k]);
+      relax(ring[0]);
       relax(v);
       active.push_back(v);
     }
@@ -216,9 +226,28 @@ Spherical_result praun_hoppe_spherical_map(const TriangleMesh& tm, SpherePointMa
     relaxed_size = active.size();
     // the coarse levels are cheap: more sweeps there
     const std::size_t sweeps = finest ? maximum_iterations : std::clamp<std::size_t>(20000 / active.size(), 2, 50);
+    // the 3D data of the faces of the level, computed once for its sweeps
+    cache.clear();
+    for(int i : active) {
+      quiet[std::size_t(i)] = 0;
+      cache_start[std::size_t(i)] = cache.size();
+      stretch.set_geometry(i, mesh.ring[std::size_t(i)], p);
+      cache.insert(cache.end(), stretch.faces.begin(), stretch.faces.end());
+    }
     for(std::size_t s = 0; s < sweeps; ++s) {
       double largest = 0;
-      for(int i : active) largest = std::max(largest, relax(i));
+      for(int i : active) {
+        if(quiet[std::size_t(i)]) continue;
+        const auto begin = cache.begin() + std::ptrdiff_t(cache_start[std::size_t(i)]);
+        stretch.faces.assign(begin, begin + std::ptrdiff_t(mesh.ring[std::size_t(i)].size()));
+        stretch.set_normals(x);
+        Eigen::Vector3d y = x[std::size_t(i)];
+        const double move = internal::stretch_step(stretch, y, x) ? (y - x[std::size_t(i)]).norm() : 0.;
+        x[std::size_t(i)] = y;
+        largest = std::max(largest, move);
+        if(move <= tolerance) quiet[std::size_t(i)] = 1;
+        else for(int w : mesh.ring[std::size_t(i)]) quiet[std::size_t(w)] = 0;
+      }
       if(finest) {
         ++r.iterations;
         if(largest <= tolerance) break;

@@ -12,9 +12,11 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -163,9 +165,24 @@ struct Vertex_stretch
   template <typename P3>
   void set(int i, const std::vector<int>& ring, const P3& p, const std::vector<Eigen::Vector3d>& x)
   {
+    set_geometry(i, ring, p);
+    set_normals(x);
+  }
+
+  // the kernel of the ring at the current points
+  void set_normals(const std::vector<Eigen::Vector3d>& x)
+  {
+    normals.resize(faces.size());
+    for(std::size_t k = 0; k < faces.size(); ++k)
+      normals[k] = x[std::size_t(faces[k].j)].cross(x[std::size_t(faces[k].k)]);
+  }
+
+  // the 3D data of the faces around i
+  template <typename P3>
+  void set_geometry(int i, const std::vector<int>& ring, const P3& p)
+  {
     const std::size_t d = ring.size();
     faces.resize(d);
-    normals.resize(d);
     for(std::size_t k = 0; k < d; ++k) {
       const int j = ring[k], l = ring[(k + 1) % d];
       const Eigen::Vector3d e1 = p[std::size_t(j)] - p[std::size_t(i)], e2 = p[std::size_t(l)] - p[std::size_t(i)];
@@ -176,7 +193,6 @@ struct Vertex_stretch
       const double sq = regularization * (e1.squaredNorm() + e2.squaredNorm() + e3.squaredNorm()) / 3;
       faces[k] = {j, l, 0.5 * e1.cross(e2).norm() + std::sqrt(3.) / 4 * sq, e1.dot(e2) + sq / 2,
                   -e1.dot(e3) + sq / 2, e2.dot(e3) + sq / 2};
-      normals[k] = x[std::size_t(j)].cross(x[std::size_t(l)]);
     }
   }
 
@@ -242,11 +258,11 @@ inline bool stretch_step(const Vertex_stretch& s, Eigen::Vector3d& y, const std:
     if(attempt == 20) return false;
     h /= 4;
   }
-  const double gn = std::hypot(g[0], g[1]);
+  const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1]);
   if(!(gn > 0)) return false;
   double step[2];
   for(int k = 0; k < 2; ++k) step[k] = H[k] > 0 ? -g[k] / H[k] : -g[k] / gn * 0.25 * length;
-  const double sn = std::hypot(step[0], step[1]), cap = 0.5 * length;
+  const double sn = std::sqrt(step[0] * step[0] + step[1] * step[1]), cap = 0.5 * length;
   if(sn > cap) step[0] *= cap / sn, step[1] *= cap / sn;
   // the Newton step, else the mean of the ring: the latter pulls a vertex off a thin kernel
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
