@@ -680,7 +680,7 @@ BOOST_AUTO_TEST_CASE(help_fits_100_columns_with_a_line_per_method)
   BOOST_TEST(help.out.find("invalid-map") != std::string::npos);
   BOOST_TEST(help.out.find("--help METHOD") != std::string::npos);
   // the methods of --domain sphere have their --help too
-  for(const std::string name : {"stereographic", "hemispheres", "gauss-seidel", "barycentric"}) {
+  for(const std::string name : {"stereographic", "hemispheres", "gauss-seidel", "barycentric", "praun-hoppe"}) {
     const Run sphere = unwrap("--help " + name);
     BOOST_TEST(sphere.code == 0, name);
     BOOST_TEST(sphere.out.find("unwrap --domain sphere --method " + name) == 0u, name << ": " << sphere.out);
@@ -1278,6 +1278,18 @@ BOOST_AUTO_TEST_CASE(sphere_domain_maps_a_closed_genus_0_mesh)
   BOOST_TEST(br.get<std::size_t>("sphere.sweeps") > 0u);
   BOOST_TEST(br.get<std::size_t>("sphere.mobius_iterations") == 0u);
   BOOST_TEST(br.get<std::string>("method.status") == "success");
+
+  // Praun & Hoppe's multiresolution map: bijective on the cow, with a low L2 stretch (1.63
+  // measured), not Möbius-normalized
+  const std::string praun_hoppe = (dir / "praun_hoppe.json").string();
+  const Run ph = unwrap("-q --domain sphere --method praun-hoppe --report " + shell_arg(praun_hoppe) + " " + shell_arg(input));
+  BOOST_TEST(ph.code == 0, ph.err);
+  const pt::ptree pr = read_json(praun_hoppe);
+  BOOST_TEST(pr.get<std::string>("sphere.method") == "praun-hoppe");
+  BOOST_TEST(pr.get<bool>("sphere.bijective"));
+  BOOST_TEST(pr.get<std::size_t>("sphere.mobius_iterations") == 0u);
+  BOOST_TEST(pr.get<double>("sphere.distortion.l2_stretch") <= 1.7);
+  BOOST_TEST(pr.get<std::string>("method.status") == "success");
 
   // --pole: the stereographic map with its pole in the given face, another map than the default's
   // (bijective with face 1000; not with every face: 0, 17 and 4000 flip a face, exit 5)
