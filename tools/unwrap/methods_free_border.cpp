@@ -95,7 +95,7 @@ const Register_method bff{{
 
 const Register_method isomap{{
   .name = "isomap",
-  .summary = "ISOMAP, Zigelman et al. 2002: the uv whose distances match the geodesic ones (course 8.3)",
+  .summary = "ISOMAP, Zigelman et al. 2002: scaling of geodesic distances (course 8.3)",
   .details = "Classical multidimensional scaling of the shortest-path distances along the edges, in its landmark "
              "form: 64 landmarks by farthest-point sampling, a Dijkstra search from each, every vertex placed by "
              "its distances to them. Nearly an isometry on a developable disk; on a curved one no map is, and "
