@@ -1164,6 +1164,7 @@ BOOST_AUTO_TEST_CASE(bounded_distortion_atlas)
   const pt::ptree report = read_json(json);
   BOOST_TEST(report.get<std::string>("status") == "success");
   BOOST_TEST(report.get<std::string>("atlas.strategy") == "bounded-distortion");
+  BOOST_TEST(report.get<std::string>("method.name") == "bounded-distortion");
   BOOST_TEST(report.get<double>("atlas.distortion_bound") == 1.5);
   BOOST_TEST(report.get<double>("atlas.worst_distortion") <= 1.5);
   const std::size_t n = report.get<std::size_t>("atlas.number_of_charts");

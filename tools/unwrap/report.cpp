@@ -133,7 +133,8 @@ Json phases_json(const std::vector<std::pair<std::string, double>>& timings)
 Json method_json(const Judged_map& run, const Command_line& cl, const Method& method)
 {
   const MP::Result& r = run.result;
-  return Json(Json::Object{{"name", method.name},
+  // --bounded-distortion cuts and maps at once: no method of the registry ran
+  return Json(Json::Object{{"name", cl.bounded_distortion > 0 ? std::string("bounded-distortion") : method.name},
                            {"description", r.method},
                            {"status", std::string(MP::to_string(r.status()))},
                            {"message", r.message()},
