@@ -9,7 +9,7 @@ set(MP_TEST_SOURCES test_main.cpp test_border.cpp test_barycentric_map.cpp test_
     test_metrics.cpp test_validity.cpp test_free_border.cpp test_io_png.cpp test_io_svg.cpp
     test_unwrap_tool.cpp test_cutting.cpp test_angle_space.cpp test_distortion.cpp
     test_border_barrier.cpp test_vertex_relaxation.cpp test_io_read.cpp test_solvers.cpp
-    test_degenerate.cpp test_segmentation.cpp test_chart_strategies.cpp test_packing.cpp
+    test_degenerate.cpp test_segmentation.cpp test_chart_strategies.cpp test_iso_charts.cpp test_packing.cpp
     test_atlas.cpp test_sphere.cpp test_constraints.cpp test_spectral.cpp
     test_boundary_first_flattening.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_genericity.cpp)

@@ -155,7 +155,9 @@ void print_charts(std::ostream& os)
                                       "(--png coloured by chart, --report with each chart's area, border and "
                                       "error; no uv map): vsa (planar charts, variational shape approximation), "
                                       "dcharts (quasi-developable charts, D-charts), features (charts "
-                                      "bounded by sharp features) or default (vsa for now)");
+                                      "bounded by sharp features), isocharts (charts split until the L2 "
+                                      "stretch of each one's LSCM map is at most 1.1, Iso-charts) or default "
+                                      "(vsa for now)");
 }
 
 void print_atlas(std::ostream& os)
@@ -352,7 +354,7 @@ bool read_run_option(const std::string& a, const Value& value, Command_line& cl)
     cl.method_given = true;
   } else if(a == "--charts") {
     cl.charts = value();
-    check_choice("--charts", cl.charts, {"vsa", "dcharts", "features", "default"});
+    check_choice("--charts", cl.charts, {"vsa", "dcharts", "features", "isocharts", "default"});
   } else if(a == "--atlas") cl.atlas = true;
   else if(a == "--repair") cl.repair = true;
   else if(a == "--domain") {

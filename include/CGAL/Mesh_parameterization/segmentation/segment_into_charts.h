@@ -15,6 +15,7 @@
 #include <CGAL/Mesh_parameterization/segmentation/feature_charts.h>
 #include <CGAL/Mesh_parameterization/segmentation/internal/chart_partition.h>
 #include <CGAL/Mesh_parameterization/segmentation/internal/face_area_vector.h>
+#include <CGAL/Mesh_parameterization/segmentation/iso_charts.h>
 #include <CGAL/Mesh_parameterization/segmentation/segmentation_result.h>
 #include <CGAL/Mesh_parameterization/segmentation/vsa_charts.h>
 #include <CGAL/Mesh_parameterization/validity/check_input_mesh.h>
@@ -95,6 +96,9 @@ namespace Mesh_parameterization {
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{compactness_weight} \cgalParamDescription{see `d_charts()`} \cgalParamNEnd
 ///   \cgalParamNBegin{feature_angle} \cgalParamDescription{see `feature_charts()`} \cgalParamNEnd
+///   \cgalParamNBegin{stretch_bound} \cgalParamDescription{for `iso_charts`: the largest
+///     \f$L^2\f$ stretch of a chart's LSCM map, at least 1 (see `iso_charts()`)}
+///     \cgalParamDefault{1.1} \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
 ///   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the vertex points} \cgalParamNEnd
 /// \cgalNamedParamsEnd
@@ -134,6 +138,9 @@ Segmentation_result segment_into_charts(const TriangleMesh& tm, FaceChartMap fac
     if(!(e > 0) || !std::isfinite(e))
       return refuse(Status::Invalid_option, "maximum_fitting_error must be positive and finite");
   }
+  if constexpr(internal::has_parameter<NamedParameters, CGAL::internal_np::stretch_bound_t>())
+    if(strategy == Segmentation_strategy::iso_charts && !(internal::stretch_bound(np) >= 1))
+      return refuse(Status::Invalid_option, "stretch_bound must be at least 1 (the L2 stretch of an isometry)");
   {
     Outcome checked = check_input_mesh(tm, Topology_requirement::Any, np);
     // several components are segmented one by one: the check stops there after all the others
@@ -152,6 +159,7 @@ Segmentation_result segment_into_charts(const TriangleMesh& tm, FaceChartMap fac
       break;
     case Segmentation_strategy::d_charts: result.raw_charts = d_charts(tm, raw, np); break;
     case Segmentation_strategy::features: result.raw_charts = feature_charts(tm, raw, np); break;
+    case Segmentation_strategy::iso_charts: result.raw_charts = iso_charts(tm, raw, np); break;
   }
   timer.lap(result.strategy);
 

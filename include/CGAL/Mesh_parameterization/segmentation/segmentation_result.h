@@ -26,11 +26,13 @@ namespace Mesh_parameterization {
 enum class Segmentation_strategy {
   vsa,      ///< planar charts by variational shape approximation, `vsa_charts()`
   d_charts, ///< quasi-developable charts, `d_charts()`
-  features  ///< charts bounded by sharp features, `feature_charts()`
+  features, ///< charts bounded by sharp features, `feature_charts()`
+  iso_charts ///< charts split until their map meets a stretch bound, `iso_charts()`
 };
 
 /// \ingroup PkgMeshParameterizationSegmentation
-/// A short, stable name of a strategy (`"vsa"`, `"dcharts"`, `"features"`), used in reports
+/// A short, stable name of a strategy (`"vsa"`, `"dcharts"`, `"features"`,
+/// `"isocharts"`), used in reports
 /// and by the `unwrap` tool's `--charts`.
 inline std::string_view to_string(Segmentation_strategy s)
 {
@@ -38,6 +40,7 @@ inline std::string_view to_string(Segmentation_strategy s)
     case Segmentation_strategy::vsa: return "vsa";
     case Segmentation_strategy::d_charts: return "dcharts";
     case Segmentation_strategy::features: return "features";
+    case Segmentation_strategy::iso_charts: return "isocharts";
   }
   return "unknown";
 }

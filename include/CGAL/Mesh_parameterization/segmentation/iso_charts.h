@@ -1,0 +1,370 @@
+// Copyright (c) 2026 CGAL Mesh Parameterization contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_MESH_PARAMETERIZATION_SEGMENTATION_ISO_CHARTS_H
+#define CGAL_MESH_PARAMETERIZATION_SEGMENTATION_ISO_CHARTS_H
+
+/// \file iso_charts.h
+/// Iso-charts (Zhou, Snyder, Guo & Shum 2004; course §6.1.1): charts split recursively, from
+/// seeds at the extremes of an isometric embedding, until the map of each is stretched by less
+/// than a bound, their borders moved by a graph cut.
+
+#include <CGAL/Mesh_parameterization/concepts.h>
+#include <CGAL/Mesh_parameterization/free_border/lscm.h>
+#include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
+#include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
+#include <CGAL/Mesh_parameterization/parameters.h>
+#include <CGAL/Mesh_parameterization/segmentation/face_chart_map.h>
+#include <CGAL/Mesh_parameterization/segmentation/internal/chart_border_cut.h>
+#include <CGAL/Mesh_parameterization/segmentation/internal/face_data.h>
+#include <CGAL/Mesh_parameterization/segmentation/internal/grow_charts.h>
+#include <CGAL/Mesh_parameterization/solvers/eigen_solvers.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_parameterization {
+namespace internal {
+
+// a face index → local index table, reused from chart to chart (entries are checked against
+// the chart's members before they are trusted)
+inline std::vector<std::size_t>& local_index_workspace(std::size_t faces)
+{
+  thread_local std::vector<std::size_t> local;
+  if(local.size() < faces) local.assign(faces, std::size_t(-1));
+  return local;
+}
+
+// The dual graph of the chart made of the faces `members`, in a local numbering.
+template <typename D>
+Local_chart_graph local_chart_graph(const D& d, const std::vector<std::size_t>& members)
+{
+  Local_chart_graph g;
+  g.face = members;
+  std::vector<std::size_t>& local = local_index_workspace(d.size());
+  for(std::size_t i = 0; i < members.size(); ++i) local[members[i]] = i;
+  g.offset.assign(members.size() + 1, 0);
+  for(std::size_t i = 0; i < members.size(); ++i) {
+    const std::size_t f = members[i];
+    for(std::size_t k = d.offset[f]; k < d.offset[f + 1]; ++k) {
+      const std::size_t h = d.neighbour[k];
+      const std::size_t j = local[h];
+      if(j >= members.size() || members[j] != h) continue;
+      g.neighbour.push_back(j);
+      g.edge_length.push_back(d.edge_length[k]);
+      g.step.push_back(point_distance(d.centroid[f], d.centroid[h]));
+      g.angular.push_back(d.degenerate(f) || d.degenerate(h) ? 0. : 1 - dot3(d.normal[f], d.normal[h]));
+    }
+    g.offset[i + 1] = g.neighbour.size();
+  }
+  return g;
+}
+
+// Distances from `sources` along the dual graph (centroid to centroid), Dijkstra's algorithm.
+inline void local_distances(const Local_chart_graph& g, const std::vector<std::size_t>& sources, std::vector<double>& dist)
+{
+  dist.assign(g.size(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for(std::size_t s : sources) {
+    dist[s] = 0;
+    queue.emplace(0., s);
+  }
+  while(!queue.empty()) {
+    const auto [di, i] = queue.top();
+    queue.pop();
+    if(di > dist[i]) continue;
+    for(std::size_t k = g.offset[i]; k < g.offset[i + 1]; ++k)
+      if(const double dj = di + g.step[k]; dj < dist[g.neighbour[k]]) {
+        dist[g.neighbour[k]] = dj;
+        queue.emplace(dj, g.neighbour[k]);
+      }
+  }
+}
+
+// The landmark MDS embedding of a chart's faces (as in isomap_map()): `landmarks` faces by
+// farthest-point sampling, classical MDS of their distances, every face placed by its squared
+// distances to them. Returns the coordinates (rows: dimensions with a positive eigenvalue, at
+// most `dimensions`; columns: faces), empty when the distances have no positive eigenvalue.
+inline Dense_matrix landmark_embedding(const Local_chart_graph& g, std::size_t landmarks, Eigen::Index dimensions)
+{
+  const std::size_t n = g.size();
+  const std::size_t count = std::min(landmarks, n);
+  Dense_matrix squared = Dense_matrix::Zero(Eigen::Index(count), Eigen::Index(n));
+  std::vector<std::size_t> chosen;
+  std::vector<double> dist, nearest;
+  local_distances(g, {0}, nearest);
+  for(std::size_t l = 0; l < count; ++l) {
+    std::size_t farthest = 0;
+    for(std::size_t i = 0; i < n; ++i)
+      if(nearest[i] > nearest[farthest] || (std::isinf(nearest[i]) && !std::isinf(nearest[farthest]))) farthest = i;
+    chosen.push_back(farthest);
+    local_distances(g, {farthest}, dist);
+    for(std::size_t i = 0; i < n; ++i) {
+      squared(Eigen::Index(l), Eigen::Index(i)) = dist[i] * dist[i];
+      nearest[i] = l == 0 ? dist[i] : std::min(nearest[i], dist[i]);
+    }
+  }
+  const Eigen::Index L = Eigen::Index(count);
+  Dense_matrix D2(L, L);
+  for(Eigen::Index a = 0; a < L; ++a)
+    for(Eigen::Index b = 0; b < L; ++b) D2(a, b) = squared(a, Eigen::Index(chosen[std::size_t(b)]));
+  D2 = (0.5 * (D2 + D2.transpose())).eval();
+  const Eigen::VectorXd mean = D2.rowwise().mean();
+  Dense_matrix B = D2;
+  B.rowwise() -= D2.colwise().mean();
+  B.colwise() -= D2.rowwise().mean();
+  B.array() += D2.mean();
+  B *= -0.5;
+  const Eigen::SelfAdjointEigenSolver<Dense_matrix> mds(B);
+  if(mds.info() != Eigen::Success || !B.allFinite()) return Dense_matrix();
+  Eigen::Index k = 0;
+  while(k < std::min(dimensions, L) && mds.eigenvalues()(L - 1 - k) > 1e-12 * std::abs(mds.eigenvalues()(L - 1))) ++k;
+  if(k == 0) return Dense_matrix();
+  Dense_matrix project(k, L);
+  for(Eigen::Index i = 0; i < k; ++i)
+    project.row(i) = mds.eigenvectors().col(L - 1 - i).transpose() / std::sqrt(mds.eigenvalues()(L - 1 - i));
+  return -0.5 * project * (squared.colwise() - mean);
+}
+
+// The seeds of a split (Zhou et al. §4.2): farthest-point sampling in the embedding, the first
+// the face farthest from its centre; of up to `most` candidates, the first k are kept, k >= 2
+// the count after which the distance of the next candidate to the seeds drops the most.
+inline std::vector<std::size_t> embedding_seeds(const Dense_matrix& X, std::size_t most)
+{
+  const Eigen::Index n = X.cols();
+  const Eigen::VectorXd centre = X.rowwise().mean();
+  std::vector<std::size_t> seeds;
+  std::vector<double> radius;
+  Eigen::VectorXd nearest = (X.colwise() - centre).colwise().norm().transpose();
+  for(std::size_t s = 0; s < std::min<std::size_t>(most, std::size_t(n)); ++s) {
+    Eigen::Index far = 0;
+    const double r = nearest.maxCoeff(&far);
+    if(s > 0 && !(r > 0)) break;
+    seeds.push_back(std::size_t(far));
+    radius.push_back(r);
+    nearest = nearest.cwiseMin((X.colwise() - X.col(far)).colwise().norm().transpose());
+  }
+  std::size_t keep = std::min<std::size_t>(2, seeds.size());
+  double best = 0;
+  for(std::size_t k = 2; k + 1 <= radius.size(); ++k) {
+    const double drop = k < radius.size() ? radius[k - 1] / std::max(radius[k], 1e-300) : 0.;
+    if(drop > best) best = drop, keep = k;
+  }
+  seeds.resize(keep);
+  return seeds;
+}
+
+using Iso_chart_kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Iso_chart_mesh = CGAL::Surface_mesh<Iso_chart_kernel::Point_3>;
+
+// The chart's faces copied into a mesh of their own; `false` when they do not make a
+// topological disk (a face could not be added, or V - E + F != 1).
+template <typename TM, typename VPM, typename D>
+bool copy_chart(const TM& tm, const VPM& vpm, const D& d, const std::vector<std::size_t>& members, Iso_chart_mesh& m)
+{
+  using vertex_descriptor = typename boost::graph_traits<TM>::vertex_descriptor;
+  auto copy_of = vertex_map<Iso_chart_mesh::Vertex_index>(tm, Iso_chart_mesh::null_vertex());
+  std::vector<vertex_descriptor> touched;
+  bool ok = true;
+  for(const std::size_t f : members) {
+    std::array<Iso_chart_mesh::Vertex_index, 3> v;
+    int k = 0;
+    for(auto h : CGAL::halfedges_around_face(halfedge(d.face[f], tm), tm)) {
+      const auto w = target(h, tm);
+      if(get(copy_of, w) == Iso_chart_mesh::null_vertex()) {
+        const auto p = to_array(get(vpm, w));
+        put(copy_of, w, m.add_vertex(Iso_chart_kernel::Point_3(p[0], p[1], p[2])));
+      }
+      v[k++] = get(copy_of, w);
+    }
+    if(m.add_face(v[0], v[1], v[2]) == Iso_chart_mesh::null_face()) {
+      ok = false;
+      break;
+    }
+  }
+  return ok && long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces()) == 1;
+}
+
+// The L2 stretch (area-weighted root mean square, as distortion_metrics()) of the chart's LSCM
+// map, infinite when the chart is not a disk or its map is not locally injective.
+template <typename TM, typename VPM, typename D>
+double chart_lscm_stretch(const TM& tm, const VPM& vpm, const D& d, const std::vector<std::size_t>& members)
+{
+  Iso_chart_mesh m;
+  if(!copy_chart(tm, vpm, d, members, m)) return std::numeric_limits<double>::infinity();
+  auto uv = m.add_property_map<Iso_chart_mesh::Vertex_index, Iso_chart_kernel::Point_2>("v:uv").first;
+  const Result r = lscm(m, uv, CGAL::parameters::check_validity(Validity_check::local));
+  if(!r) return std::numeric_limits<double>::infinity();
+  const double s = distortion_metrics(m, uv, CGAL::parameters::histogram_bins(0)).l2_stretch.rms;
+  return std::isfinite(s) ? s : std::numeric_limits<double>::infinity();
+}
+
+} // namespace internal
+
+/// \ingroup PkgMeshParameterizationSegmentation
+/// Segments `tm` into Iso-charts (Zhou, Snyder, Guo & Shum 2004, "Iso-charts: Stretch-driven
+/// Mesh Parameterization using Spectral Analysis", §4): each connected component is a chart to
+/// begin with, and a chart is split again and again until the \f$L^2\f$ stretch of its map is
+/// at most `stretch_bound`:
+/// 1. the chart is mapped by `lscm()`; it is kept when it is a topological disk (the
+///    faces make a mesh of Euler characteristic 1), the map is locally injective and its
+///    \f$L^2\f$ stretch \f$\sqrt{\sum_f |f| \, (\sigma_1'^2 + \sigma_2'^2)/2 \,/ \sum_f |f|}\f$
+///    (the root mean square of `Distortion_metrics::l2_stretch`, the uv area scaled to the 3D
+///    area) is at most the bound; a chart of one face is always kept;
+/// 2. otherwise, the geodesic distances between its faces (Dijkstra's shortest paths along the
+///    dual graph, centroid to centroid) from 16 landmarks are embedded by landmark MDS, as in
+///    `isomap_map()`, into up to three dimensions;
+/// 3. seeds are taken at the farthest points of the embedding (farthest-point sampling, the
+///    first the face farthest from the centre); of up to six, the first \f$k \ge 2\f$ are kept,
+///    \f$k\f$ the count after which the distance of the next one to the seeds drops the most;
+/// 4. each face goes to the seed nearest along the surface (the same shortest paths), which
+///    grows the charts together from their seeds;
+/// 5. the border between every two new neighbouring charts A and B is moved by a minimum cut
+///    (Boost.Graph's `boykov_kolmogorov_max_flow()`) over the band of faces \f$f\f$ with
+///    \f$|d_A(f) - d_B(f)| < 0.3 (d_A(f) + d_B(f))\f$, \f$d_A, d_B\f$ the distances to the two
+///    seeds: an edge between faces \f$f, g\f$ of the band costs its length times
+///    \f$\frac12 \, c_{ang} + \frac12 \, c_{geo}\f$, with the angular term
+///    \f$c_{ang} = 1 / (1 + d_{ang}(f, g) / \bar d_{ang})\f$, \f$d_{ang} = 1 - n_f \cdot n_g\f$
+///    (low where the surface bends, so that borders follow creases) and the geodesic term
+///    \f$c_{geo} = (|d_A(f) - d_B(f)| + |d_A(g) - d_B(g)|) / (2 \overline{|d_A - d_B|})\f$ (low
+///    midway between the seeds); the seeds stay in their charts;
+/// 6. each edge-connected part of a new chart is a chart, checked again from step 1.
+///
+/// Every chart is thus edge-connected and a disk, and its LSCM map meets the bound (but for
+/// single faces, which are isometric to their map unless they are degenerate). The paper maps
+/// each chart by its isometric embedding and measures stretch on it; LSCM is used here, the map
+/// a texture atlas of this package starts from. The cost is an LSCM solve of every chart of every
+/// level of the recursion, \f$O(F \log F)\f$ a level on F faces. The result is deterministic.
+///
+/// \tparam TriangleMesh a model of `Triangle_face_graph`
+/// \tparam FaceChartMap a `Face_chart_map`
+/// \param tm a triangle mesh (any number of components, borders and handles); not modified
+/// \param face_chart_map receives the chart of each face, 0 to n - 1
+/// \param np optional named parameters
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{stretch_bound} \cgalParamDescription{the largest \f$L^2\f$ stretch of a
+///     chart's LSCM map, at least 1} \cgalParamDefault{1.1} \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`get(CGAL::vertex_point, tm)`} \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map} \cgalParamDescription{numbers the faces, which orders the
+///     choices between equal distances} \cgalParamDefault{`get_initialized_face_index_map(tm, np)`}
+///     \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \return the number of charts n; 0 for a mesh without faces or a `stretch_bound` below 1 (then
+///   nothing is written)
+template <Triangle_face_graph TriangleMesh, Face_chart_map<TriangleMesh> FaceChartMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+std::size_t iso_charts(const TriangleMesh& tm, FaceChartMap face_chart_map,
+                       const NamedParameters& np = parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using internal::no_chart;
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const double bound = double(choose_parameter(get_parameter(np, internal_np::stretch_bound), 1.1));
+  if(!(bound >= 1)) return 0;
+  const auto d = internal::read_face_graph(tm, vpm, np);
+  const std::size_t F = d.size();
+  if(F == 0) return 0;
+
+  std::vector<std::size_t> label;
+  std::vector<std::vector<std::size_t>> members;
+  {
+    const std::size_t n = internal::face_components(d, label);
+    members.resize(n);
+    for(std::size_t f = 0; f < F; ++f) members[label[f]].push_back(f);
+  }
+  std::vector<std::size_t> todo(members.size());
+  for(std::size_t c = 0; c < todo.size(); ++c) todo[c] = todo.size() - 1 - c;
+  std::vector<double> distance;
+  while(!todo.empty()) {
+    const std::size_t c = todo.back();
+    todo.pop_back();
+    if(members[c].size() < 2 || internal::chart_lscm_stretch(tm, vpm, d, members[c]) <= bound) continue;
+
+    // 2-4. seeds at the extremes of the embedding, each face to the nearest seed
+    const internal::Local_chart_graph g = internal::local_chart_graph(d, members[c]);
+    const std::size_t n = g.size();
+    const Dense_matrix X = internal::landmark_embedding(g, 16, 3);
+    std::vector<std::size_t> seeds;
+    if(X.cols() == Eigen::Index(n)) seeds = internal::embedding_seeds(X, 6);
+    if(seeds.size() < 2) { // no embedding (all distances zero): the two ends of a sweep
+      internal::local_distances(g, {0}, distance);
+      const std::size_t a = std::size_t(std::max_element(distance.begin(), distance.end()) - distance.begin());
+      internal::local_distances(g, {a}, distance);
+      std::size_t b = std::size_t(std::max_element(distance.begin(), distance.end()) - distance.begin());
+      if(b == a) b = (a + 1) % n;
+      seeds = {a, b};
+    }
+    std::vector<std::vector<double>> to_seed(seeds.size());
+    for(std::size_t s = 0; s < seeds.size(); ++s) internal::local_distances(g, {seeds[s]}, to_seed[s]);
+    std::vector<std::size_t> side(n, 0);
+    for(std::size_t i = 0; i < n; ++i)
+      for(std::size_t s = 1; s < seeds.size(); ++s)
+        if(to_seed[s][i] < to_seed[side[i]][i]) side[i] = s;
+    for(std::size_t s = 0; s < seeds.size(); ++s) side[seeds[s]] = s;
+
+    // 5. the borders of neighbouring new charts moved by a graph cut
+    for(std::size_t a = 0; a < seeds.size(); ++a)
+      for(std::size_t b = a + 1; b < seeds.size(); ++b) {
+        bool adjacent = false;
+        for(std::size_t i = 0; i < n && !adjacent; ++i)
+          if(side[i] == a)
+            for(std::size_t k = g.offset[i]; k < g.offset[i + 1]; ++k)
+              if(side[g.neighbour[k]] == b) adjacent = true;
+        if(adjacent)
+          internal::cut_chart_border(g, side, a, b, to_seed[a], to_seed[b], seeds[a], seeds[b], 0.3, 0.5);
+      }
+
+    // 6. each connected part a chart
+    std::vector<std::size_t> part(n, no_chart);
+    bool first = true;
+    for(std::size_t s = 0; s < n; ++s) {
+      if(part[s] != no_chart) continue;
+      const std::size_t chart = first ? c : members.size();
+      if(!first) members.emplace_back();
+      first = false;
+      std::vector<std::size_t> stack{s}, faces;
+      part[s] = chart;
+      while(!stack.empty()) {
+        const std::size_t i = stack.back();
+        stack.pop_back();
+        faces.push_back(g.face[i]);
+        for(std::size_t k = g.offset[i]; k < g.offset[i + 1]; ++k)
+          if(const std::size_t j = g.neighbour[k]; part[j] == no_chart && side[j] == side[i]) {
+            part[j] = chart;
+            stack.push_back(j);
+          }
+      }
+      std::sort(faces.begin(), faces.end());
+      for(const std::size_t f : faces) label[f] = chart;
+      members[chart] = std::move(faces);
+      todo.push_back(chart);
+    }
+  }
+
+  const std::size_t n = internal::compact_labels(label);
+  using Value = typename boost::property_traits<FaceChartMap>::value_type;
+  for(std::size_t f = 0; f < F; ++f) put(face_chart_map, d.face[f], static_cast<Value>(label[f]));
+  return n;
+}
+
+} // namespace Mesh_parameterization
+} // namespace CGAL
+
+#endif
