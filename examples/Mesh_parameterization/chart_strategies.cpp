@@ -1,11 +1,14 @@
-// Two chart strategies of the segmentation into charts (course §6.1.1) on a closed mesh:
+// Three chart strategies of the segmentation into charts (course §6.1.1) on a closed mesh:
 // d_charts() (Julius et al. 2005) cuts it into nearly developable charts, with a bound on how far
 // each face's normal is from its chart's cone of constant slope; feature_charts() (Lévy et al.
-// 2002) cuts it along its sharp features. Each writes a chart id per face and returns the count.
+// 2002) cuts it along its sharp features; iso_charts() (Zhou et al. 2004) splits it until the LSCM
+// map of every chart has an L2 stretch within a bound. Each writes a chart id per face and
+// returns the count.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Mesh_parameterization/segmentation/d_charts.h>
 #include <CGAL/Mesh_parameterization/segmentation/feature_charts.h>
+#include <CGAL/Mesh_parameterization/segmentation/iso_charts.h>
 
 #include <algorithm>
 #include <iostream>
@@ -49,5 +52,11 @@ int main(int argc, char** argv)
   n = MP::feature_charts(mesh, chart, MP::parameters::feature_angle(0.6).minimum_chart_size(100));
   std::cout << "feature charts, edges sharper than 0.6 rad, at least 100 faces a chart: " << n << " charts";
   print_sizes(mesh, chart, n);
+
+  for(const double bound : {1.1, 1.3}) {
+    n = MP::iso_charts(mesh, chart, MP::parameters::stretch_bound(bound));
+    std::cout << "iso-charts, L2 stretch of each chart's LSCM map at most " << bound << ": " << n << " charts";
+    print_sizes(mesh, chart, n);
+  }
   return n > 0 ? 0 : 1;
 }

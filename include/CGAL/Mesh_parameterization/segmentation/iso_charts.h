@@ -31,6 +31,7 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <queue>
 #include <utility>
@@ -243,13 +244,20 @@ double chart_lscm_stretch(const TM& tm, const VPM& vpm, const D& d, const std::v
 ///    (low where the surface bends, so that borders follow creases) and the geodesic term
 ///    \f$c_{geo} = (|d_A(f) - d_B(f)| + |d_A(g) - d_B(g)|) / (2 \overline{|d_A - d_B|})\f$ (low
 ///    midway between the seeds); the seeds stay in their charts;
-/// 6. each edge-connected part of a new chart is a chart, checked again from step 1.
+/// 6. each edge-connected part of a new chart is a chart, checked again from step 1;
+/// 7. when no chart is left to split, two neighbouring charts are merged, the smallest union
+///    first, while their union is a disk whose LSCM map meets the bound (the splits of a large
+///    chart cut several pieces at once, some of which would have fitted together; this step is
+///    not in the paper's §4).
 ///
 /// Every chart is thus edge-connected and a disk, and its LSCM map meets the bound (but for
 /// single faces, which are isometric to their map unless they are degenerate). The paper maps
 /// each chart by its isometric embedding and measures stretch on it; LSCM is used here, the map
-/// a texture atlas of this package starts from. The cost is an LSCM solve of every chart of every
-/// level of the recursion, \f$O(F \log F)\f$ a level on F faces. The result is deterministic.
+/// a texture atlas of this package starts from. The bound holds for LSCM with its default pins
+/// on the chart copied face by face in the order of the face index, its vertices in the order
+/// they are met; other pins can give a few percent more. The cost is an LSCM solve of every chart
+/// of every level of the recursion, \f$O(F \log F)\f$ a level on F faces, and one of the union
+/// of every two neighbouring charts at the end. The result is deterministic.
 ///
 /// \tparam TriangleMesh a model of `Triangle_face_graph`
 /// \tparam FaceChartMap a `Face_chart_map`
@@ -356,6 +364,26 @@ std::size_t iso_charts(const TriangleMesh& tm, FaceChartMap face_chart_map,
       members[chart] = std::move(faces);
       todo.push_back(chart);
     }
+  }
+
+  // 7. merging: two neighbouring charts whose union is a disk whose LSCM map meets the bound,
+  // the smallest union first
+  {
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<std::size_t> merged;
+    auto cost = [&](std::size_t a, std::size_t b) {
+      if(a > b) return inf; // each pair priced once
+      merged.clear();
+      std::merge(members[a].begin(), members[a].end(), members[b].begin(), members[b].end(), std::back_inserter(merged));
+      return internal::chart_lscm_stretch(tm, vpm, d, merged) <= bound ? double(merged.size()) : inf;
+    };
+    auto merge = [&](std::size_t a, std::size_t b) {
+      merged.clear();
+      std::merge(members[a].begin(), members[a].end(), members[b].begin(), members[b].end(), std::back_inserter(merged));
+      members[a].swap(merged);
+      std::vector<std::size_t>().swap(members[b]);
+    };
+    internal::merge_adjacent_charts(d, label, members.size(), cost, merge);
   }
 
   const std::size_t n = internal::compact_labels(label);
