@@ -978,7 +978,7 @@ BOOST_AUTO_TEST_CASE(charts_mode_writes_the_segmentation)
   BOOST_TEST(read_json((d / "eight_report.json").string()).get<std::string>("charts.strategy") == "default");
 
   // the other strategies: their charts partition the faces too
-  for(const std::string strategy : {"dcharts", "features"}) {
+  for(const std::string strategy : {"dcharts", "features", "isocharts"}) {
     const std::string out = (dir / ("torus_" + strategy + ".json")).string();
     const Run s = unwrap("-q --charts " + strategy + " --report " + shell_arg(out) + " " + shell_arg(data_file("torus.obj")));
     BOOST_TEST_REQUIRE(s.code == 0, strategy << ": " << s.err);
