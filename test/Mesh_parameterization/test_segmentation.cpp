@@ -224,7 +224,8 @@ BOOST_AUTO_TEST_CASE(a_closed_genus_5_plate_gets_disks)
 {
   const Mesh plate = make_plate_with_holes(5);
   using MP::Segmentation_strategy;
-  for(const auto strategy : {Segmentation_strategy::vsa, Segmentation_strategy::d_charts, Segmentation_strategy::features}) {
+  for(const auto strategy : {Segmentation_strategy::vsa, Segmentation_strategy::d_charts, Segmentation_strategy::features,
+                              Segmentation_strategy::iso_charts}) {
     const std::string s(MP::to_string(strategy));
     const auto r = check_segmentation(plate, "genus-5 plate, " + s, MP::parameters::segmentation_strategy(strategy));
     // a surface of genus 5 needs charts: at least two, and the flat sides make many more
@@ -236,11 +237,11 @@ BOOST_AUTO_TEST_CASE(a_closed_genus_5_plate_gets_disks)
   BOOST_TEST(f.number_of_charts >= 2u + 4 * 5u + 4u);
 }
 
-// D-charts and feature charts through the framework: their labels become disks too
+// D-charts, feature charts and iso-charts through the framework: their labels become disks too
 BOOST_AUTO_TEST_CASE(every_strategy_gives_disks)
 {
   using MP::Segmentation_strategy;
-  for(const auto strategy : {Segmentation_strategy::d_charts, Segmentation_strategy::features}) {
+  for(const auto strategy : {Segmentation_strategy::d_charts, Segmentation_strategy::features, Segmentation_strategy::iso_charts}) {
     const std::string s(MP::to_string(strategy));
     for(const char* name : {"cow.off", "double-torus-example.off", "eight.off", "torus.obj",
                             "elephant-with-holes.off", "head_3_borders.off"}) {

@@ -58,9 +58,10 @@ MP::Atlas_result unwrap_atlas(const Command_line& cl, Judged_map& run, const Pro
 {
   progress.phase("computing the atlas");
   auto chart = run.mesh.add_property_map<Mesh::Face_index, std::size_t>("f:atlas_chart", 0).first;
-  const MP::Segmentation_strategy strategy = cl.charts == "vsa"        ? MP::Segmentation_strategy::vsa
-                                             : cl.charts == "features" ? MP::Segmentation_strategy::features
-                                                                       : MP::Segmentation_strategy::d_charts;
+  const MP::Segmentation_strategy strategy = cl.charts == "vsa"         ? MP::Segmentation_strategy::vsa
+                                             : cl.charts == "features"  ? MP::Segmentation_strategy::features
+                                             : cl.charts == "isocharts" ? MP::Segmentation_strategy::iso_charts
+                                                                        : MP::Segmentation_strategy::d_charts;
   const auto np = MP::parameters::segmentation_strategy(strategy)
                     .chart_method(cl.method == "lscm" ? MP::Chart_method::lscm : MP::Chart_method::abf_plus_plus)
                     .packing_strategy(cl.packing == "tetris" ? MP::Packing_strategy::tetris : MP::Packing_strategy::raster)
