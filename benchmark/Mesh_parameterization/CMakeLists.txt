@@ -18,6 +18,8 @@
 #   spectral_benchmark     : laplace_beltrami_eigenfunctions() (k = 20, 50) and homology_basis()
 #   base_complex_benchmark : maps_base_complex() (MAPS) on igea.off, against CGAL's plain edge_collapse()
 #   bounded_distortion_benchmark : bounded_distortion_charts() (Sorkine et al. 2002) on kitten, bunny, igea
+#   pins_study             : minimize_distortion() under k hard vertex constraints, at the lscm() map's
+#                            places and at the unconstrained minimizer's
 # All but judges_benchmark, cutting_benchmark, constraints_benchmark, angle_space_benchmark,
 # non_linear_benchmark and newton_curvature_study need SuiteSparse (CHOLMOD, UMFPACK) for
 # their bare solves, independently of how the library itself was configured.
@@ -80,6 +82,10 @@ add_executable(newton_curvature_study newton_curvature_study.cpp)
 target_link_libraries(newton_curvature_study PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(newton_curvature_study PRIVATE
   MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
+
+# What hard vertex constraints do to minimize_distortion()'s iterations (results.md, issue 34).
+add_executable(pins_study pins_study.cpp)
+target_link_libraries(pins_study PRIVATE CGAL::Mesh_parameterization)
 
 # The mesh readers (read_mesh.h) and the OBJ writer (write_uv.h) against CGAL's readers, on the
 # shared kitten.obj written in every format; CGAL only.

@@ -270,6 +270,38 @@ BOOST_AUTO_TEST_CASE(one_soft_constraint_keeps_the_default_pins)
   BOOST_TEST(MP::constraint_residuals(n.m, uv, c)[0] < MP::constraint_residuals(n.m, n.uv0, c)[0]);
 }
 
+// A single hard constraint fixes the position of the map, not its rotation and size: the map
+// is the plain one translated onto it (with both default pins beside it, the map was held at
+// three places and folded); minimize_distortion() starts from it and keeps the point.
+BOOST_AUTO_TEST_CASE(one_hard_constraint_translates_the_plain_map)
+{
+  Mesh m = read_mesh(data_file("cat_head.obj"));
+  Uv plain = fresh_uv(m, "v:plain");
+  BOOST_REQUIRE(MP::lscm(m, plain));
+  const double size = layout_size(m, plain);
+  for(const Constraint& c : {Constraint::at_vertex(nth_vertex(m, 60), {5., 7.}),
+                             Constraint::in_face(nth_face(m, 30), {0.2, 0.3, 0.5}, {-3., 2.})}) {
+    Uv uv = fresh_uv(m);
+    const std::vector<Constraint> one = {c};
+    const MP::Result r = MP::lscm(m, uv, MP::parameters::constraints(one));
+    BOOST_REQUIRE_MESSAGE(r, r.message());
+    BOOST_TEST((r.validity && r.validity->is_bijective()));
+    BOOST_TEST(MP::constraint_residuals(m, uv, one)[0] <= 1e-9 * size);
+    // uv - plain is one translation
+    const vertex_descriptor p = nth_vertex(m, 0);
+    const double tu = get(uv, p).x() - get(plain, p).x(), tv = get(uv, p).y() - get(plain, p).y();
+    double worst = 0;
+    for(vertex_descriptor v : vertices(m))
+      worst = std::max(worst, std::hypot(get(uv, v).x() - get(plain, v).x() - tu, get(uv, v).y() - get(plain, v).y() - tv));
+    BOOST_TEST(worst <= 1e-9 * size);
+    // the non-linear optimizer starts from that map and keeps the point
+    Uv md = fresh_uv(m, "v:md");
+    const MP::Distortion_result d = MP::minimize_distortion(m, md, MP::parameters::constraints(one));
+    BOOST_TEST(d.status() == MP::Status::Success, d.message());
+    BOOST_TEST(MP::constraint_residuals(m, md, one)[0] <= 1e-9 * layout_size(m, md));
+  }
+}
+
 BOOST_AUTO_TEST_CASE(constraints_on_a_polyhedron)
 {
   using Polyhedron = CGAL::Polyhedron_3<Kernel>;

@@ -117,7 +117,10 @@ Result add_lscm_energy(const TM& tm, const VPM& vpm, const VertexIndex& index,
 /// dense \f$k \times k\f$ system, so that hard points are cheap when they are few. The default
 /// pins are taken only when no pin is given and the constraints do not fix the similarity: when
 /// two constraints (or a pin and a constraint) are at distinct places with distinct targets, no
-/// default pin is added, and the targets set the position, orientation and size of the map. Soft
+/// default pin is added, and the targets set the position, orientation and size of the map. A
+/// single hard constraint (and no pin) sets the position only: the map is the one of the default
+/// pins, translated so that the constraint holds (pinning the default pins beside it would hold
+/// the map at three places and fold it). Soft
 /// constraints alone then compete with the energy for the size: with small weights, the map
 /// shrinks towards its targets' centre. A constraint set that the connectivity cannot meet
 /// without folding gives `Status::Constraints_fold` (the message names the constraints nearest

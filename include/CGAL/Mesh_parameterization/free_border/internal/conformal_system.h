@@ -38,6 +38,7 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -455,6 +456,19 @@ void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool conformal, F
     }
     if(Result c = read_constraints(tm, index, np, constraints); !c) { r.fail(c.status(), c.message()); return; }
   }
+  // A single hard constraint fixes the position of the map but not its rotation and size: with
+  // the default pins beside it the map would be pinned at three places, two in the default frame
+  // and one in the caller's, and fold. The map is then the one of the default pins, translated
+  // so that the constraint holds (the default pins are not moved: their frame is the map's).
+  std::optional<Constraint_row<TM>> lone_hard;
+  const std::vector<Constraint_row<TM>> all_constraints = constraints;
+  bool pins_given = false;
+  if constexpr(has_parameter<NP, internal_np::pins_t>())
+    pins_given = !std::empty(CGAL::parameters::get_parameter_reference(np, internal_np::pins));
+  if(constraints.size() == 1 && constraints.front().hard && !pins_given) {
+    lone_hard = constraints.front();
+    constraints.clear();
+  }
   std::vector<std::pair<int, std::array<double, 2>>> pins;
   if(Result p = read_pins(tm, vpm, index, np, pins, constraints); !p) { r.fail(p.status(), p.message()); return; }
   if(Result f = fill(S, index, offsets, vpm, r.mollification_offset); !f) { r.fail(f.status(), f.message()); return; }
@@ -515,13 +529,21 @@ void solve_pinned_system(const TM& tm, UvMap uv, const NP& np, bool conformal, F
     }
   }
   timer.lap("solve");
+  if(lone_hard) {
+    double landing[2] = {0., 0.};
+    for(int k = 0; k < lone_hard->count; ++k)
+      for(int a = 0; a < 2; ++a)
+        landing[a] += lone_hard->coefficient[std::size_t(k)] * X(Eigen::Index(2 * lone_hard->vertex[std::size_t(k)] + a), 0);
+    for(Eigen::Index i = 0; i + 1 < X.rows(); i += 2)
+      for(int a = 0; a < 2; ++a) X(i + a, 0) += lone_hard->target[std::size_t(a)] - landing[a];
+  }
   for(std::size_t i = 0; i < S.vertices.size(); ++i)
     put(uv, S.vertices[i], Uv_point(X(Eigen::Index(2 * i), 0), X(Eigen::Index(2 * i + 1), 0)));
   record_quality(r, tm, uv, np);
   record_validity(r, tm, uv, np);
-  if(!constraints.empty()) {
+  if(!all_constraints.empty()) {
     conclude_validity(r);
-    conclude_constraints(r, tm, uv, np, constraints, S.vertices);
+    conclude_constraints(r, tm, uv, np, all_constraints, S.vertices);
   }
   if(r.validity) timer.lap("validity");
 }
