@@ -993,7 +993,9 @@ BOOST_AUTO_TEST_CASE(charts_mode_writes_the_segmentation)
   for(const auto& e : std::filesystem::directory_iterator(d)) written.push_back(e.path().filename().string());
   std::sort(written.begin(), written.end());
   BOOST_TEST(written == (std::vector<std::string>{"eight_charts.png", "eight_report.json"}), std::filesystem::path(d));
-  BOOST_TEST(read_json((d / "eight_report.json").string()).get<std::string>("charts.strategy") == "default");
+  const pt::ptree defaults = read_json((d / "eight_report.json").string());
+  BOOST_TEST(defaults.get<std::string>("charts.strategy") == "default");
+  BOOST_TEST(defaults.get<std::string>("charts.library_strategy") == "isocharts"); // the stretch-bounded default
 
   // the other strategies: their charts partition the faces too
   for(const std::string strategy : {"dcharts", "features", "isocharts"}) {

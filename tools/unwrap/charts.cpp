@@ -26,11 +26,12 @@ int unwrap_charts(const Command_line& cl, const Output_paths& paths, Judged_map&
   };
   progress.phase("segmenting into charts");
   auto chart = run.mesh.add_property_map<Mesh::Face_index, std::size_t>("f:unwrap_chart", 0).first;
-  // "default" is VSA until the stretch-bounded default of issue 32 is chosen
-  const MP::Segmentation_strategy strategy = cl.charts == "dcharts"     ? MP::Segmentation_strategy::d_charts
-                                             : cl.charts == "features"  ? MP::Segmentation_strategy::features
-                                             : cl.charts == "isocharts" ? MP::Segmentation_strategy::iso_charts
-                                                                        : MP::Segmentation_strategy::vsa;
+  // "default" is the stretch-bounded default for texturing: Iso-charts, which gave the fewest
+  // charts under the bound on every shared closed mesh (manual, "Chart segmentation")
+  const MP::Segmentation_strategy strategy = cl.charts == "dcharts"    ? MP::Segmentation_strategy::d_charts
+                                             : cl.charts == "features" ? MP::Segmentation_strategy::features
+                                             : cl.charts == "vsa"      ? MP::Segmentation_strategy::vsa
+                                                                       : MP::Segmentation_strategy::iso_charts;
   const MP::Segmentation_result r =
     MP::segment_into_charts(run.mesh, chart, MP::parameters::segmentation_strategy(strategy));
   progress.done();

@@ -157,7 +157,7 @@ void print_charts(std::ostream& os)
                                       "dcharts (quasi-developable charts, D-charts), features (charts "
                                       "bounded by sharp features), isocharts (charts split until the L2 "
                                       "stretch of each one's LSCM map is at most 1.1, Iso-charts) or default "
-                                      "(vsa for now)");
+                                      "(isocharts: the fewest charts under the bound)");
 }
 
 void print_eigenfunctions(std::ostream& os)
