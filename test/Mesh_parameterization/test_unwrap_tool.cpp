@@ -1491,7 +1491,8 @@ BOOST_AUTO_TEST_CASE(eigenfunctions_pictures_and_report)
 
   for(const std::string& bad : {"--eigenfunctions 0", "--eigenfunctions 17", "--eigenfunctions 2.5",
                                 "--eigenfunctions 3 --method lscm", "--eigenfunctions 3 -o x.obj",
-                                "--eigenfunctions 3 --atlas", "--eigenfunctions 3 --domain sphere"})
+                                "--eigenfunctions 3 --atlas", "--eigenfunctions 3 --domain sphere",
+                                "--eigenfunctions 3 --bounded-distortion 2", "--eigenfunctions 3 --base-complex 10 -o b.obj"})
     BOOST_TEST(unwrap(bad + " " + shell_arg(input)).code == 1, bad);
   const Run quads = unwrap("--eigenfunctions 2 " + shell_arg(data_file("cube_quad.off")));
   BOOST_TEST(quads.code == 3);

@@ -56,7 +56,8 @@ void check_base_complex_command_line(const Command_line& cl)
   if(cl.method_given || !cl.method_options_given.empty() || cl.cut != "none" || cl.atlas || !cl.charts.empty() ||
      cl.domain != "plane" || !cl.svg.empty() || !cl.png.empty() || !cl.report.empty() || cl.repair || cl.raw_uv ||
      cl.allow_invalid || cl.color_by_given || !cl.pin_indices.empty() || !cl.corner_indices.empty() ||
-     !cl.constraints_file.empty() || !cl.output_dir.empty() || cl.packing_given)
+     !cl.constraints_file.empty() || !cl.output_dir.empty() || cl.packing_given || cl.eigenfunctions > 0 ||
+     cl.bounded_distortion > 0)
     fail(exit_usage, "--base-complex computes no uv map: it reads -o, --locations and -q only");
 }
 

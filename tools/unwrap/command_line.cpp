@@ -553,9 +553,9 @@ void check_command_line(const Command_line& cl)
     fail(exit_usage, "--packing, --resolution, --gutter and --no-merge are options of --atlas");
   if(cl.eigenfunctions > 0) {
     if(cl.atlas || !cl.charts.empty() || cl.method_given || !cl.method_options_given.empty() || cl.cut != "none" ||
-       cl.repair)
-      fail(exit_usage, "--eigenfunctions computes no map: --atlas, --charts, --method, --cut, --repair and the method "
-                       "options do not apply");
+       cl.repair || cl.bounded_distortion > 0)
+      fail(exit_usage, "--eigenfunctions computes no map: --atlas, --bounded-distortion, --charts, --method, --cut, "
+                       "--repair and the method options do not apply");
     if(!cl.output.empty() || !cl.svg.empty() || cl.raw_uv || cl.allow_invalid || cl.color_by_given)
       fail(exit_usage, "--eigenfunctions writes --png and --report only: -o, --svg, --raw-uv, --allow-invalid and "
                        "--color-by need a map");
