@@ -255,7 +255,7 @@ double chart_lscm_stretch(const TM& tm, const VPM& vpm, const D& d, const std::v
 /// each chart by its isometric embedding and measures stretch on it; LSCM is used here, the map
 /// a texture atlas of this package starts from. The bound holds for LSCM with its default pins
 /// on the chart copied face by face in the order of the face index, its vertices in the order
-/// they are met; other pins can give a few percent more. The cost is an LSCM solve of every chart
+/// they are met; other pins give another map, which may exceed it. The cost is an LSCM solve of every chart
 /// of every level of the recursion, \f$O(F \log F)\f$ a level on F faces, and one of the union
 /// of every two neighbouring charts at the end. The result is deterministic.
 ///

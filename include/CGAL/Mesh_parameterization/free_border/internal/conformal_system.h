@@ -35,10 +35,10 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
-#include <optional>
 #include <vector>
 
 namespace CGAL {
