@@ -2,11 +2,15 @@
 // map is as conformal as LSCM's and bijective on the repository's disks; a circle target puts
 // the border on a circle, a polygon target gives straight sides and the polygon's corner angles;
 // a flat disk is reproduced up to a rigid motion; bad inputs and options get their statuses.
+// With cones (place_cones(), cut_through_cones(), boundary_first_flattening_with_cones()): a
+// cube with its eight corners as cones unfolds isometrically, and the maps are seamless up to
+// rotation along the cut; bad cones get their statuses.
 #include "analytic_meshes.h"
 #include "test_utils.h"
 
 #include <CGAL/Mesh_parameterization/constraints/uv_constraints.h>
 #include <CGAL/Mesh_parameterization/free_border.h>
+#include <CGAL/Mesh_parameterization/global/seamlessness.h>
 #include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
 
 #include <Eigen/QR>
@@ -125,6 +129,68 @@ void check_polygon(const Mesh& m, const Uv& uv, const std::vector<vertex_descrip
                                                          << worst_offset / size);
   BOOST_TEST(worst_angle < 1e-6);
   BOOST_TEST(worst_offset < 1e-10 * size);
+}
+
+
+using Corner_uv = Mesh::Property_map<Mesh::Halfedge_index, Point_2>;
+using Cones = std::vector<std::pair<vertex_descriptor, double>>;
+
+Corner_uv fresh_corner_uv(Mesh& m, const std::string& name = "h:uv")
+{
+  auto uv = m.add_property_map<Mesh::Halfedge_index, Point_2>(name, Point_2(0, 0)).first;
+  for(auto h : halfedges(m)) put(uv, h, Point_2(0, 0));
+  return uv;
+}
+
+// The largest |uv length / 3D length - 1| over the edges of the faces, each side of a seam on its own.
+double corner_length_change(const Mesh& m, const Corner_uv& uv)
+{
+  double worst = 0;
+  for(auto f : faces(m))
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m)) {
+      const double l3 = std::sqrt(CGAL::squared_distance(m.point(source(h, m)), m.point(target(h, m))));
+      const double l2 = std::sqrt(CGAL::squared_distance(get(uv, prev(h, m)), get(uv, h)));
+      worst = std::max(worst, std::abs(l2 / l3 - 1));
+    }
+  return worst;
+}
+
+// A map with cones: written, seamless up to rotation (the two copies of each seam edge of one
+// length, the uv angle sums 2 pi off the cones and the cone angles at them, to rounding), no
+// flipped face, and the seams those of cut_through_cones().
+void check_cone_map(Mesh& m, const Cones& cones, const Corner_uv& uv, const MP::Cone_flattening_result& r)
+{
+  BOOST_TEST_MESSAGE(r.outcome << "; " << r.cut_edges << " seam edges, seam residual " << r.seam_residual
+                               << " (uv diagonal " << r.uv_diagonal << "), cone angle residual " << r.cone_angle_residual);
+  BOOST_REQUIRE(uv_written(r));
+  BOOST_TEST(r.cones == cones.size());
+  BOOST_TEST(r.seam_residual < 1e-9 * r.uv_diagonal);
+  BOOST_TEST(r.cone_angle_residual < 1e-9);
+  BOOST_REQUIRE(r.validity.has_value());
+  BOOST_TEST(r.validity->flipped_faces == 0u);
+  BOOST_TEST(r.validity->degenerate_uv_faces == 0u);
+  // the seam edges are those of the cut, and no other edge has two copies
+  auto seams = m.add_property_map<Mesh::Edge_index, bool>("e:cone_seams", false).first;
+  std::vector<vertex_descriptor> at;
+  for(const auto& c : cones) at.push_back(c.first);
+  BOOST_REQUIRE(MP::cut_through_cones(m, at, seams));
+  const auto judged = MP::check_seamlessness(m, uv);
+  std::size_t cut = 0;
+  for(auto e : edges(m)) cut += get(seams, e) && !is_border(e, m);
+  BOOST_TEST(judged.seam_edges == cut);
+  BOOST_TEST(r.cut_edges == cut);
+}
+
+// The eight corners of make_grid_cube(n), cones of angle 3 pi / 2.
+Cones cube_corners(const Mesh& m, int n)
+{
+  Cones cones;
+  for(auto v : vertices(m)) {
+    const auto& p = m.point(v);
+    auto end = [&](double x) { return x == 0 || x == n; };
+    if(end(p.x()) && end(p.y()) && end(p.z())) cones.emplace_back(v, 1.5 * std::numbers::pi);
+  }
+  return cones;
 }
 
 } // namespace
@@ -325,6 +391,149 @@ BOOST_AUTO_TEST_CASE(bad_inputs_and_options_get_their_statuses)
              MP::Status::Invalid_option);
   // nothing was written by the refused calls
   for(auto v : vertices(m)) BOOST_TEST_REQUIRE(get(uv, v) == Point_2(0, 0));
+}
+
+BOOST_AUTO_TEST_CASE(cube_with_right_angle_cones_unfolds_isometrically_and_seamlessly)
+{
+  const int n = 4;
+  Mesh m = make_grid_cube(n);
+  const Cones corners = cube_corners(m, n);
+  BOOST_REQUIRE(corners.size() == 8u);
+  Corner_uv uv = fresh_corner_uv(m);
+  const MP::Cone_flattening_result r = MP::boundary_first_flattening_with_cones(m, corners, uv);
+  check_cone_map(m, corners, uv, r);
+  BOOST_TEST(corner_length_change(m, uv) < 1e-9); // the cube's net
+  // seamless in the sense of global parameterizations: quarter turns across the seams, the
+  // eight corners cones of index 1/4
+  const auto s = MP::check_seamlessness(m, uv);
+  BOOST_TEST_MESSAGE(s.outcome);
+  BOOST_TEST(s.largest_residual < 1e-9 * s.uv_diagonal);
+  BOOST_TEST(s.singularities.size() == 8u);
+  for(const auto& c : s.singularities) BOOST_TEST(std::abs(c.index - 0.25) < 1e-9);
+  // the greedy placement finds the corners (largest scale factor), with the angle they have
+  Cones placed;
+  const MP::Cone_placement_result p = MP::place_cones(m, 8, std::back_inserter(placed));
+  BOOST_REQUIRE_MESSAGE(bool(p), p.message());
+  BOOST_TEST(p.cones == 8u);
+  BOOST_TEST(p.largest_scale_factor < 1e-9);
+  for(const auto& c : placed) {
+    const bool is_corner =
+      std::find_if(corners.begin(), corners.end(), [&](const auto& k) { return k.first == c.first; }) != corners.end();
+    BOOST_TEST(is_corner);
+    BOOST_TEST(std::abs(c.second - 1.5 * std::numbers::pi) < 1e-9);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(placed_cones_give_seamless_maps_on_closed_meshes_and_disks)
+{
+  {
+    // the cow (closed, genus 0): the cone curvatures sum to 4 pi; the map is seamless
+    Mesh m = read_mesh(data_file("cow.off"));
+    BOOST_REQUIRE(!is_empty(m));
+    Cones cones;
+    const MP::Cone_placement_result p = MP::place_cones(m, 8, std::back_inserter(cones));
+    BOOST_REQUIRE_MESSAGE(bool(p), p.message());
+    BOOST_TEST(cones.size() == 8u);
+    BOOST_TEST(std::abs(p.total_curvature - 4 * std::numbers::pi) < 1e-12);
+    Corner_uv uv = fresh_corner_uv(m);
+    const MP::Cone_flattening_result r = MP::boundary_first_flattening_with_cones(m, cones, uv);
+    BOOST_TEST_MESSAGE("cow: " << r.outcome);
+    BOOST_REQUIRE(uv_written(r));
+    BOOST_TEST(r.seam_residual < 1e-9 * r.uv_diagonal);
+  }
+  {
+    // an icosphere: seamless and bijective
+    Mesh m = icosphere(3);
+    Cones cones;
+    BOOST_REQUIRE(MP::place_cones(m, 6, std::back_inserter(cones)));
+    Corner_uv uv = fresh_corner_uv(m);
+    const MP::Cone_flattening_result r = MP::boundary_first_flattening_with_cones(m, cones, uv);
+    check_cone_map(m, cones, uv, r);
+    BOOST_TEST(r.is_bijective());
+  }
+  for(const char* name : {"hemisphere.obj", "nefertiti.off"}) {
+    // a disk with cones inside: cut to the border, which keeps its lengths (u = 0 there) up to
+    // the closure of the curve
+    BOOST_TEST_CONTEXT(name)
+    {
+      Mesh m = read_mesh(data_file(name));
+      BOOST_REQUIRE(!is_empty(m));
+      Cones cones;
+      BOOST_REQUIRE(MP::place_cones(m, 3, std::back_inserter(cones)));
+      Corner_uv uv = fresh_corner_uv(m);
+      const MP::Cone_flattening_result r = MP::boundary_first_flattening_with_cones(m, cones, uv);
+      check_cone_map(m, cones, uv, r);
+      BOOST_TEST(r.is_bijective());
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(placed_cones_on_shared_closed_meshes_are_seamless,
+                     *boost::unit_test::precondition(shared_set_present{}))
+{
+  for(const char* name : {"bunny.off", "spot.obj"})
+    BOOST_TEST_CONTEXT(name)
+    {
+      Mesh m = read_mesh(shared_file(name));
+      BOOST_REQUIRE(!is_empty(m));
+      Cones cones;
+      BOOST_REQUIRE(MP::place_cones(m, 8, std::back_inserter(cones)));
+      Corner_uv uv = fresh_corner_uv(m);
+      const MP::Cone_flattening_result r = MP::boundary_first_flattening_with_cones(m, cones, uv);
+      check_cone_map(m, cones, uv, r);
+      BOOST_TEST(r.is_bijective());
+    }
+}
+
+BOOST_AUTO_TEST_CASE(bad_cones_get_their_statuses)
+{
+  const int n = 3;
+  Mesh cube = make_grid_cube(n);
+  Corner_uv uv = fresh_corner_uv(cube);
+  Cones corners = cube_corners(cube, n);
+  auto status = [&](const Mesh& m, const Cones& c) { return MP::boundary_first_flattening_with_cones(m, c, uv).status(); };
+  // Gauss-Bonnet: the curvatures must sum to 4 pi
+  Cones wrong = corners;
+  wrong[0].second = std::numbers::pi;
+  BOOST_TEST(status(cube, wrong) == MP::Status::Invalid_option);
+  BOOST_TEST(status(cube, Cones(corners.begin(), corners.begin() + 2)) == MP::Status::Invalid_option);
+  wrong = corners;
+  wrong[0].second = -1, wrong[1].second += 1 + 1.5 * std::numbers::pi; // the sum is right, an angle is not
+  BOOST_TEST(status(cube, wrong) == MP::Status::Invalid_option);
+  wrong = corners;
+  wrong[0].second = std::numeric_limits<double>::quiet_NaN();
+  BOOST_TEST(status(cube, wrong) == MP::Status::Invalid_option);
+  wrong = corners;
+  wrong.push_back({corners[0].first, 2 * std::numbers::pi}); // twice, with no curvature
+  BOOST_TEST(status(cube, wrong) == MP::Status::Invalid_option);
+  const MP::Cone_flattening_result constrained = MP::boundary_first_flattening_with_cones(
+    cube, corners, uv, MP::parameters::constraints(std::vector<MP::Uv_constraint<Mesh>>{MP::Uv_constraint<Mesh>::at_vertex(corners[0].first, {0, 0})}));
+  BOOST_TEST(constrained.status() == MP::Status::Invalid_option);
+  Cones placed;
+  BOOST_TEST(MP::place_cones(cube, 2, std::back_inserter(placed)).status() == MP::Status::Invalid_option);
+  BOOST_TEST(MP::place_cones(cube, num_vertices(cube), std::back_inserter(placed)).status() == MP::Status::Invalid_option);
+  BOOST_TEST(placed.empty());
+  // a cone on the border of a disk
+  Mesh disk = read_mesh(data_file("nefertiti.off"));
+  Corner_uv disk_uv = fresh_corner_uv(disk);
+  const vertex_descriptor on_border = border_of(disk).front();
+  BOOST_TEST(MP::boundary_first_flattening_with_cones(disk, Cones{{on_border, std::numbers::pi}}, disk_uv).status() ==
+             MP::Status::Invalid_option);
+  auto seams = disk.add_property_map<Mesh::Edge_index, bool>("e:seams", false).first;
+  BOOST_TEST(MP::cut_through_cones(disk, std::vector<vertex_descriptor>{on_border}, seams).status() ==
+             MP::Status::Invalid_option);
+  BOOST_TEST(MP::place_cones(disk, num_vertices(disk), std::back_inserter(placed)).status() == MP::Status::Invalid_option);
+  // the wrong topology: a torus, a mesh with three borders
+  Mesh torus = read_mesh(data_file("torus.obj"));
+  Corner_uv torus_uv = fresh_corner_uv(torus);
+  BOOST_TEST(MP::boundary_first_flattening_with_cones(torus, Cones{}, torus_uv).status() == MP::Status::Not_a_sphere);
+  BOOST_TEST(MP::place_cones(torus, 8, std::back_inserter(placed)).status() == MP::Status::Not_a_sphere);
+  Mesh head = read_mesh(data_file("head_3_borders.off"));
+  Corner_uv head_uv = fresh_corner_uv(head);
+  BOOST_TEST(MP::boundary_first_flattening_with_cones(head, Cones{}, head_uv).status() == MP::Status::Several_borders);
+  // nothing was written by the refused calls
+  for(auto h : halfedges(cube)) BOOST_TEST_REQUIRE(get(uv, h) == Point_2(0, 0));
+  for(auto h : halfedges(disk)) BOOST_TEST_REQUIRE(get(disk_uv, h) == Point_2(0, 0));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -9,9 +9,11 @@
 /// `discrete_conformal_map()` and `spectral_conformal_map()`, and `boundary_first_flattening()`
 /// (Sawhney & Crane 2017), with the solvers.
 
+#include <CGAL/Mesh_parameterization/free_border/bff_cones.h>
 #include <CGAL/Mesh_parameterization/free_border/boundary_first_flattening.h>
 #include <CGAL/Mesh_parameterization/free_border/discrete_conformal_map.h>
 #include <CGAL/Mesh_parameterization/free_border/lscm.h>
+#include <CGAL/Mesh_parameterization/free_border/place_cones.h>
 #include <CGAL/Mesh_parameterization/free_border/spectral_conformal_map.h>
 #include <CGAL/Mesh_parameterization/solvers/default_solver.h>
 

@@ -8,6 +8,7 @@
 /// The quality verdict that every method gives with its map (`Result::quality`): the faces
 /// whose stretch exceeds a bound.
 
+#include <CGAL/Mesh_parameterization/internal/corner_uv.h>
 #include <CGAL/Mesh_parameterization/internal/named_parameters_helpers.h>
 #include <CGAL/Mesh_parameterization/metrics/face_jacobian.h>
 #include <CGAL/Mesh_parameterization/parameters.h>
@@ -51,12 +52,9 @@ Quality_verdict quality_verdict(const TM& tm, const UvMap& uv, const NP& np)
   for(auto f : faces(tm)) {
     const auto h = halfedge(f, tm);
     const auto a = source(h, tm), b = target(h, tm), c = target(next(h, tm), tm);
-    auto uv_of = [&](auto v) {
-      const auto p = get(uv, v);
-      return std::array<double, 2>{CGAL::to_double(p.x()), CGAL::to_double(p.y())};
-    };
+    const auto t = face_uv(tm, uv, h); // a vertex or a corner map
     const Face_jacobian fj = face_jacobian(to_array(get(vpm, a)), to_array(get(vpm, b)), to_array(get(vpm, c)),
-                                           uv_of(a), uv_of(b), uv_of(c));
+                                           t[0], t[1], t[2]);
     if(!(fj.area > 0)) {
       ++q.unmeasured_faces;
       continue;
