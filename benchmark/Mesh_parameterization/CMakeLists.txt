@@ -20,6 +20,8 @@
 #   bounded_distortion_benchmark : bounded_distortion_charts() (Sorkine et al. 2002) on kitten, bunny, igea
 #   pins_study             : minimize_distortion() under k hard vertex constraints, at the lscm() map's
 #                            places and at the unconstrained minimizer's
+#   bff_cones_benchmark    : place_cones() and boundary_first_flattening_with_cones() (8, 16 cones) on
+#                            the shared closed genus-0 meshes and bunny.off subdivided
 # All but judges_benchmark, cutting_benchmark, constraints_benchmark, angle_space_benchmark,
 # non_linear_benchmark and newton_curvature_study need SuiteSparse (CHOLMOD, UMFPACK) for
 # their bare solves, independently of how the library itself was configured.
@@ -61,6 +63,12 @@ target_compile_definitions(base_complex_benchmark PRIVATE
 add_executable(spectral_benchmark spectral_benchmark.cpp)
 target_link_libraries(spectral_benchmark PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(spectral_benchmark PRIVATE
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
+
+# Cone singularities (place_cones, boundary_first_flattening_with_cones) on the shared closed meshes.
+add_executable(bff_cones_benchmark bff_cones_benchmark.cpp)
+target_link_libraries(bff_cones_benchmark PRIVATE CGAL::Mesh_parameterization)
+target_compile_definitions(bff_cones_benchmark PRIVATE
   MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
 
 # The non-linear free-border methods (minimize_distortion) on the shared open disks; CGAL and Eigen
