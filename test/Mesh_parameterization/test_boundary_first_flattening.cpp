@@ -464,6 +464,16 @@ BOOST_AUTO_TEST_CASE(placed_cones_give_seamless_maps_on_closed_meshes_and_disks)
       const MP::Cone_flattening_result r = MP::boundary_first_flattening_with_cones(m, cones, uv);
       check_cone_map(m, cones, uv, r);
       BOOST_TEST(r.is_bijective());
+      // with no cone, the free border of boundary_first_flattening(), up to a rigid motion
+      Uv plain = fresh_uv(m, "v:plain");
+      BOOST_REQUIRE(MP::boundary_first_flattening(m, plain));
+      BOOST_REQUIRE(MP::boundary_first_flattening_with_cones(m, Cones{}, uv));
+      double worst = 0;
+      for(auto h : halfedges(m))
+        if(!is_border(h, m))
+          worst = std::max(worst, std::abs(std::sqrt(CGAL::squared_distance(get(uv, prev(h, m)), get(uv, h))) -
+                                           std::sqrt(CGAL::squared_distance(get(plain, source(h, m)), get(plain, target(h, m))))));
+      BOOST_TEST(worst < 1e-9);
     }
   }
 }

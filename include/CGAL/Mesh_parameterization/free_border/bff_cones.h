@@ -169,7 +169,7 @@ void measure_cone_map(const TM& tm, const SeamMap& seams, const UvMap& uv, const
 
 /// \ingroup PkgMeshParameterizationFreeBorder
 /// Computes the boundary first flattening of `tm` with the cone singularities `cones`
-/// (Sawhney & Crane 2017, §6.4; Ben-Chen, Gotsman & Bunin 2008): a conformal map, flat
+/// (Sawhney & Crane 2017, its cone singularities; Ben-Chen, Gotsman & Bunin 2008): a conformal map, flat
 /// everywhere but at the cones, of the mesh cut through them, seamless up to rotation along the
 /// cut. With the cotangent Laplacian \f$A\f$ and the angle defects \f$K\f$ of the (mollified)
 /// mesh and the target curvature \f$\tilde K_v = 2\pi - \Theta_v\f$ at a cone of angle

@@ -49,7 +49,7 @@ struct Cone_placement_result : Outcome_accessors<Cone_placement_result>
 
 /// \ingroup PkgMeshParameterizationFreeBorder
 /// Places `number_of_cones` cone singularities on `tm`, greedily, as Ben-Chen, Gotsman & Bunin
-/// 2008 (§4, "Conformal flattening by curvature prescription and metric scaling") and the
+/// 2008 ("Conformal flattening by curvature prescription and metric scaling") and the
 /// implementation of boundary first flattening (Sawhney & Crane 2017) do. With \f$A\f$ the
 /// cotangent Laplacian and \f$K\f$ the angle defects of the (mollified) mesh, and a set \f$S\f$
 /// of fixed vertices, the log scale factor \f$u\f$ that flattens every other vertex solves

@@ -8,7 +8,7 @@
 // numbered with their angle defects, the cotangent Laplacian of all of them, and the log scale
 // factors u of the conformal change of metric that gives the free vertices a target curvature
 // while u = 0 at the fixed ones (the discrete Yamabe equation, linearized: (A u)_v = K~_v - K_v,
-// Ben-Chen, Gotsman & Bunin 2008, eq. 6; Sawhney & Crane 2017, §2.3).
+// Ben-Chen, Gotsman & Bunin 2008; Sawhney & Crane 2017).
 
 #include <CGAL/Mesh_parameterization/concepts.h>
 #include <CGAL/Mesh_parameterization/internal/cotangent_laplacian.h>
