@@ -1,9 +1,11 @@
-// The homology basis (tree-cotree, Erickson & Whittlesey 2005) and the Laplace-Beltrami
-// eigenfunctions (manifold harmonics, course §8.3): the loops' topology checked independently of
-// their construction, the eigenpairs against the spectra of the round sphere and the flat square.
+// The homology basis (tree-cotree, Erickson & Whittlesey 2005), Gu & Yau's global conformal map
+// and the Laplace-Beltrami eigenfunctions (manifold harmonics, course §8.3): the loops' topology
+// checked independently of their construction, the one-forms against their defining equations
+// written again here, the eigenpairs against the spectra of the round sphere and the flat square.
 #include "analytic_meshes.h"
 
 #include <CGAL/Mesh_parameterization/cutting/cut_graph.h>
+#include <CGAL/Mesh_parameterization/global/global_conformal_map.h>
 #include <CGAL/Mesh_parameterization/global/homology_basis.h>
 #include <CGAL/Mesh_parameterization/global/seamlessness.h>
 #include <CGAL/Mesh_parameterization/spectral/isomap_map.h>
@@ -15,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <deque>
 #include <map>
 #include <set>
@@ -656,6 +659,237 @@ BOOST_AUTO_TEST_CASE(bad_inputs_get_statuses)
   BOOST_TEST(MP::check_seamlessness(m, uv, CGAL::parameters::tolerance(0.)).status() == MP::Status::Invalid_option);
   put(uv, *halfedges(m).begin(), Point_2(std::nan(""), 0));
   BOOST_TEST(MP::check_seamlessness(m, uv).status() == MP::Status::Non_finite_coordinates);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+namespace {
+
+// The value of a one-form of Global_conformal_result along h (the forms are given on
+// halfedge(e) of the i-th edge e; on a Surface_mesh without garbage that is halfedge 2i).
+double form_value(const std::vector<double>& form, halfedge_descriptor h)
+{
+  const double x = form[std::size_t(h.idx() / 2)];
+  return h.idx() % 2 == 0 ? x : -x;
+}
+
+// The checks of a global conformal map of a closed mesh of genus g, each against the definition:
+// the basis forms closed (sum around each face) and co-closed (cotangent-weighted divergence at
+// each vertex, the weights of `operators()` above) to 1e-9, their periods on the loops
+// delta_jk; the uv the integral of the chosen form (the corners of each face differ by its
+// values, the periods are its integrals on the loops); the seams translations to 1e-9; 2g - 2
+// zeros; flipped faces only next to a zero, at most `flip_bound` of them (measured).
+void check_global_conformal_map(const Mesh& m, std::size_t genus, std::size_t flip_bound, const std::string& name)
+{
+  Mesh copy = m;
+  auto uv = copy.add_property_map<halfedge_descriptor, Point_2>("h:gc_uv", Point_2(0, 0)).first;
+  const auto r = MP::global_conformal_map(copy, uv);
+  BOOST_TEST_REQUIRE(bool(r), r.outcome);
+  BOOST_TEST_MESSAGE(name << ": " << r.message() << "; closed " << r.closedness_residual << ", co-closed "
+                          << r.coclosedness_residual << ", conjugate residual " << r.conjugate_residual
+                          << ", area distortion " << r.area_distortion << ", " << r.seam_edges << " seam edges, "
+                          << r.total_time() << " s");
+  BOOST_TEST(r.genus == genus);
+  const std::size_t n = 2 * genus;
+  BOOST_TEST_REQUIRE(r.loops.size() == n);
+  BOOST_TEST_REQUIRE(r.harmonic_forms.size() == n);
+  BOOST_TEST_REQUIRE(r.coefficients.size() == n);
+  BOOST_TEST_REQUIRE(r.conjugate_coefficients.size() == n);
+  BOOST_TEST_REQUIRE(r.periods.size() == n);
+  const Operators o = operators(copy);
+  double closed = 0, coclosed = 0;
+  for(const auto& form : r.harmonic_forms) {
+    BOOST_TEST_REQUIRE(form.size() == num_edges(copy));
+    for(face_descriptor f : faces(copy)) {
+      double sum = 0;
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, copy), copy)) sum += form_value(form, h);
+      closed = std::max(closed, std::abs(sum));
+    }
+    for(vertex_descriptor v : vertices(copy)) {
+      double div = 0;
+      for(halfedge_descriptor h : CGAL::halfedges_around_source(v, copy))
+        div += -o.L[v].at(std::size_t(target(h, copy))) * form_value(form, h);
+      coclosed = std::max(coclosed, std::abs(div));
+    }
+  }
+  BOOST_TEST(closed <= 1e-9);
+  BOOST_TEST(coclosed <= 1e-9);
+  BOOST_TEST(r.closedness_residual <= 1e-9);
+  BOOST_TEST(r.coclosedness_residual <= 1e-9);
+  // the periods: delta_jk for the basis, a_j + i b_j for the chosen form
+  double period_error = 0;
+  for(std::size_t j = 0; j < n; ++j) {
+    for(std::size_t k = 0; k < n; ++k) {
+      double p = 0;
+      for(halfedge_descriptor h : r.loops[j]) p += form_value(r.harmonic_forms[k], h);
+      period_error = std::max(period_error, std::abs(p - (j == k ? 1. : 0.)));
+    }
+    BOOST_TEST(std::abs(r.periods[j] - std::complex<double>(r.coefficients[j], r.conjugate_coefficients[j])) <=
+               1e-9 * std::abs(r.periods[j]));
+  }
+  BOOST_TEST(period_error <= 1e-9);
+  // the uv: the integral of the chosen form in every face; its scale is the mesh's
+  const double scale = std::sqrt(CGAL::Polygon_mesh_processing::area(copy));
+  double integration_error = 0;
+  std::size_t flipped = 0, flipped_away = 0;
+  std::set<vertex_descriptor> near_zero;
+  for(const auto& z : r.zeros) {
+    near_zero.insert(z.vertex);
+    for(vertex_descriptor w : CGAL::vertices_around_target(z.vertex, copy)) near_zero.insert(w);
+  }
+  for(face_descriptor f : faces(copy)) {
+    bool near = false;
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, copy), copy)) {
+      double du = 0, dv = 0;
+      for(std::size_t k = 0; k < n; ++k) {
+        du += r.coefficients[k] * form_value(r.harmonic_forms[k], h);
+        dv += r.conjugate_coefficients[k] * form_value(r.harmonic_forms[k], h);
+      }
+      const Point_2 a = get(uv, prev(h, copy)), b = get(uv, h);
+      integration_error = std::max(integration_error, std::hypot(b.x() - a.x() - du, b.y() - a.y() - dv));
+      near = near || near_zero.count(target(h, copy)) > 0;
+    }
+    const halfedge_descriptor h = halfedge(f, copy);
+    if(CGAL::orientation(get(uv, prev(h, copy)), get(uv, h), get(uv, next(h, copy))) != CGAL::LEFT_TURN) {
+      ++flipped;
+      if(!near) ++flipped_away;
+    }
+  }
+  BOOST_TEST(integration_error <= 1e-9 * scale);
+  BOOST_TEST(flipped == r.flipped_faces);
+  BOOST_TEST(flipped_away == 0u);
+  BOOST_TEST(flipped <= flip_bound);
+  // the seams: translations
+  const auto seams = MP::check_seamlessness(copy, uv);
+  BOOST_TEST_REQUIRE(bool(seams));
+  BOOST_TEST(seams.seam_edges > 0u);
+  BOOST_TEST(seams.quarter_turns[0] == seams.seam_edges);
+  BOOST_TEST(seams.largest_residual < 1e-9);
+  BOOST_TEST(r.seam_residual == seams.largest_residual);
+  // the zeros: 2g - 2 with their orders, saddles of the real part
+  BOOST_TEST(r.number_of_zeros == 2 * genus - 2);
+  BOOST_TEST(r.poles == 0u);
+  std::size_t orders = 0;
+  for(const auto& z : r.zeros) orders += z.order;
+  BOOST_TEST(orders == r.number_of_zeros);
+  // the mean conformal factor is 1: the uv area is about the 3D area
+  double uv_area = 0;
+  for(face_descriptor f : faces(copy)) {
+    const halfedge_descriptor h = halfedge(f, copy);
+    uv_area += CGAL::area(get(uv, prev(h, copy)), get(uv, h), get(uv, next(h, copy)));
+  }
+  BOOST_TEST_MESSAGE(name << ": uv area / 3D area " << uv_area / (scale * scale) << ", " << flipped << " flipped faces");
+  BOOST_TEST(std::abs(uv_area / (scale * scale) - 1) <= 0.5);
+}
+
+// The conformal modulus of the periods (p, q): q / p brought to the fundamental domain of the
+// modular group (|Re| <= 1/2, |tau| >= 1, Im > 0).
+std::complex<double> reduced_modulus(std::complex<double> p, std::complex<double> q)
+{
+  std::complex<double> tau = q / p;
+  if(tau.imag() < 0) tau = -tau;
+  for(int i = 0; i < 100; ++i) {
+    tau -= std::round(tau.real());
+    if(std::abs(tau) >= 1 - 1e-12) break;
+    tau = -1. / tau;
+  }
+  return tau;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(global_conformal_map)
+
+// data/torus.obj is the torus of revolution of radii R = 1, r = 0.25 (48 x 48 vertices): it is
+// conformal to the rectangle of sides 2 pi and 2 pi r / sqrt(R^2 - r^2), of modulus
+// sqrt(R^2 - r^2) / r = 3.873; the map's periods give it within 1 % (measured: 0.3 %).
+BOOST_AUTO_TEST_CASE(torus_is_seamless_with_the_modulus_of_the_torus_of_revolution)
+{
+  const Mesh m = read_mesh(data_file("torus.obj"));
+  check_global_conformal_map(m, 1, 0, "torus.obj");
+  Mesh copy = m;
+  auto uv = copy.add_property_map<halfedge_descriptor, Point_2>("h:gc_uv", Point_2(0, 0)).first;
+  const auto r = MP::global_conformal_map(copy, uv);
+  BOOST_TEST_REQUIRE(bool(r));
+  BOOST_TEST(r.zeros.empty());
+  const std::complex<double> tau = reduced_modulus(r.periods[0], r.periods[1]);
+  const double exact = std::sqrt(1 - 0.25 * 0.25) / 0.25;
+  BOOST_TEST_MESSAGE("torus modulus " << tau << ", exact " << exact << " i");
+  BOOST_TEST(std::abs(tau.real()) <= 0.01);
+  BOOST_TEST(std::abs(tau.imag() - exact) <= 0.01 * exact);
+  // the conjugation is nearly a complex structure: S^2 = -1 up to the discretization
+  const auto& S = r.conjugate;
+  double worst = 0;
+  for(std::size_t i = 0; i < 2; ++i)
+    for(std::size_t j = 0; j < 2; ++j) {
+      const double s2 = S[0][i] * S[j][0] + S[1][i] * S[j][1]; // (S S)(i, j), S(l, k) = conjugate[k][l]
+      worst = std::max(worst, std::abs(s2 + (i == j ? 1. : 0.)));
+    }
+  BOOST_TEST_MESSAGE("torus |S^2 + 1| " << worst);
+  BOOST_TEST(worst <= 0.01);
+}
+
+BOOST_AUTO_TEST_CASE(double_torus_has_two_zeros)
+{
+  check_global_conformal_map(read_mesh(data_file("double-torus-example.off")), 2, 3, "double-torus-example.off");
+}
+
+BOOST_AUTO_TEST_CASE(eight_has_two_zeros)
+{
+  check_global_conformal_map(read_mesh(data_file("eight.off")), 2, 2, "eight.off");
+}
+
+BOOST_AUTO_TEST_CASE(fertility_has_six_zeros, *boost::unit_test::precondition(shared_set_present{}))
+{
+  check_global_conformal_map(read_mesh(shared_file("fertility.off")), 4, 7, "fertility.off");
+}
+
+// The user's form: the coefficients are used as given, and are the real parts of the periods.
+BOOST_AUTO_TEST_CASE(user_coefficients_are_the_real_periods)
+{
+  Mesh m = read_mesh(data_file("eight.off"));
+  auto uv = m.add_property_map<halfedge_descriptor, Point_2>("h:gc_uv", Point_2(0, 0)).first;
+  const std::vector<double> a = {1, 0, -2, 0.5};
+  const auto r = MP::global_conformal_map(m, uv, a);
+  BOOST_TEST_REQUIRE(bool(r), r.outcome);
+  BOOST_TEST(r.coefficients == a);
+  for(std::size_t j = 0; j < 4; ++j) BOOST_TEST(std::abs(r.periods[j].real() - a[j]) <= 1e-9);
+  BOOST_TEST(r.seam_residual < 1e-9);
+  // the default form distorts areas less than this one
+  Mesh m2 = read_mesh(data_file("eight.off"));
+  auto uv2 = m2.add_property_map<halfedge_descriptor, Point_2>("h:gc_uv", Point_2(0, 0)).first;
+  const auto d = MP::global_conformal_map(m2, uv2);
+  BOOST_TEST_REQUIRE(bool(d));
+  BOOST_TEST(d.area_distortion <= r.area_distortion);
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_gets_its_status)
+{
+  auto status = [](Mesh m, const std::vector<double>& a = {}) {
+    auto uv = m.add_property_map<halfedge_descriptor, Point_2>("h:gc_uv", Point_2(7, 7)).first;
+    const auto r = MP::global_conformal_map(m, uv, a);
+    for(halfedge_descriptor h : halfedges(m)) BOOST_TEST(get(uv, h) == Point_2(7, 7)); // not written
+    BOOST_TEST_MESSAGE(r.outcome);
+    return r.status();
+  };
+  BOOST_TEST(status(icosphere(2)) == MP::Status::Invalid_option); // genus 0
+  Mesh open = read_mesh(data_file("torus.obj"));
+  CGAL::Euler::remove_face(halfedge(*faces(open).begin(), open), open);
+  open.collect_garbage();
+  BOOST_TEST(status(open) == MP::Status::Invalid_option);
+  BOOST_TEST(status(pinched_mesh()) == MP::Status::Non_manifold_vertex);
+  BOOST_TEST(status(two_spheres()) == MP::Status::Several_components);
+  BOOST_TEST(status(Mesh()) == MP::Status::Empty_mesh);
+  BOOST_TEST(status(read_mesh(data_file("torus.obj")), {1, 0, 0}) == MP::Status::Invalid_option);
+  BOOST_TEST(status(read_mesh(data_file("torus.obj")), {0, 0}) == MP::Status::Invalid_option);
+  BOOST_TEST(status(read_mesh(data_file("torus.obj")), {std::nan(""), 1}) == MP::Status::Invalid_option);
+  // a torus with a vertex moved onto its neighbour, without mollification
+  Mesh flat = read_mesh(data_file("torus.obj"));
+  const halfedge_descriptor h = halfedge(*faces(flat).begin(), flat);
+  flat.point(target(h, flat)) = flat.point(source(h, flat));
+  auto uv = flat.add_property_map<halfedge_descriptor, Point_2>("h:gc_uv", Point_2(0, 0)).first;
+  BOOST_TEST(MP::global_conformal_map(flat, uv, MP::parameters::mollification_factor(0.)).status() ==
+             MP::Status::Degenerate_face);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
