@@ -22,6 +22,7 @@
 #                            places and at the unconstrained minimizer's
 #   bff_cones_benchmark    : place_cones() and boundary_first_flattening_with_cones() (8, 16 cones) on
 #                            the shared closed genus-0 meshes and bunny.off subdivided
+#   global_conformal_benchmark : global_conformal_map() (Gu & Yau 2003) on the shared genus > 0 meshes
 # All but judges_benchmark, cutting_benchmark, constraints_benchmark, angle_space_benchmark,
 # non_linear_benchmark and newton_curvature_study need SuiteSparse (CHOLMOD, UMFPACK) for
 # their bare solves, independently of how the library itself was configured.
@@ -69,6 +70,13 @@ target_compile_definitions(spectral_benchmark PRIVATE
 add_executable(bff_cones_benchmark bff_cones_benchmark.cpp)
 target_link_libraries(bff_cones_benchmark PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(bff_cones_benchmark PRIVATE
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
+
+# Gu & Yau's global conformal map on the shared meshes of genus > 0; CGAL and Eigen only (the
+# library's own CHOLMOD when it was configured with it).
+add_executable(global_conformal_benchmark global_conformal_benchmark.cpp)
+target_link_libraries(global_conformal_benchmark PRIVATE CGAL::Mesh_parameterization)
+target_compile_definitions(global_conformal_benchmark PRIVATE
   MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
 
 # The non-linear free-border methods (minimize_distortion) on the shared open disks; CGAL and Eigen

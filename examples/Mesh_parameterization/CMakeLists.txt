@@ -8,7 +8,7 @@ set(MP_EXAMPLES tutte_circle chord_square harmonic_circle wachspress_projected m
     uv_map_pictures abf_plus_plus abf minimize_distortion cut_closed_mesh segment_into_charts
     chart_strategies pack_charts compute_atlas spherical_map lscm_constraints hidden_seams homology_basis
     laplace_beltrami_eigenfunctions boundary_first_flattening bff_cones maps_base_complex
-    bounded_distortion_charts)
+    bounded_distortion_charts global_conformal_map)
 foreach(example ${MP_EXAMPLES})
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE CGAL::Mesh_parameterization)

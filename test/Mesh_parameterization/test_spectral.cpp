@@ -863,6 +863,19 @@ BOOST_AUTO_TEST_CASE(user_coefficients_are_the_real_periods)
   BOOST_TEST(d.area_distortion <= r.area_distortion);
 }
 
+// A vertex with no face is left out (check_input_mesh() ignores it).
+BOOST_AUTO_TEST_CASE(isolated_vertex_is_ignored)
+{
+  Mesh m = read_mesh(data_file("eight.off"));
+  m.add_vertex(Point_3(5, 5, 5));
+  auto uv = m.add_property_map<halfedge_descriptor, Point_2>("h:gc_uv", Point_2(0, 0)).first;
+  const auto r = MP::global_conformal_map(m, uv);
+  BOOST_TEST_REQUIRE(bool(r), r.outcome);
+  BOOST_TEST(r.number_of_zeros == 2u);
+  BOOST_TEST(r.coclosedness_residual <= 1e-9);
+  BOOST_TEST(r.seam_residual < 1e-9);
+}
+
 BOOST_AUTO_TEST_CASE(bad_input_gets_its_status)
 {
   auto status = [](Mesh m, const std::vector<double>& a = {}) {

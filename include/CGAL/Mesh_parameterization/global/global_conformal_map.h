@@ -29,7 +29,6 @@
 #include <complex>
 #include <cstddef>
 #include <iterator>
-#include <numbers>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -39,8 +38,10 @@ namespace CGAL {
 namespace Mesh_parameterization {
 
 /// \ingroup PkgMeshParameterizationGlobal
-/// A zero of the holomorphic one-form of `global_conformal_map()`: a vertex where the uv angle
-/// sum is \f$2\pi(k + 1)\f$, \f$k \ge 1\f$ its order (the map winds \f$k + 1\f$ times around it).
+/// A zero of the holomorphic one-form \f$\phi = du + i\,dv\f$ of `global_conformal_map()`: a
+/// vertex where the gradient field of u (a vector per face) has index \f$-k\f$, \f$k \ge 1\f$
+/// the order of the zero: a saddle, around which the map winds \f$k + 1\f$ times (its uv angle
+/// sum is \f$2\pi(k + 1)\f$ when none of its faces is flipped).
 template <typename VertexDescriptor>
 struct Holomorphic_zero
 {
@@ -140,8 +141,11 @@ struct Global_conformal_result : Outcome_accessors<Global_conformal_result<Trian
 ///    of one wedge (the corners around a vertex between two seams) are equal, so the map is
 ///    continuous off the seams, and the two sides of a seam differ by a translation, a period of
 ///    \f$\phi\f$ (`check_seamlessness()` measures the residual);
-/// 6. the zeros of \f$\phi\f$: the vertices whose uv angle sum is \f$2\pi(k + 1)\f$, \f$k \ge 1\f$;
-///    \f$2g - 2\f$ of them counted with their order when no face is flipped (none on a torus).
+/// 6. the zeros of \f$\phi\f$: the vertices where the gradient of u, one vector per face, has a
+///    negative index \f$-k\f$ (its rotation around the vertex through the faces laid out flat,
+///    plus the angle defect, over \f$2\pi\f$; the indices sum to the Euler characteristic
+///    \f$2 - 2g\f$ whatever the form): \f$2g - 2\f$ zeros counted with their order \f$k\f$
+///    (none on a torus) when no vertex has a positive index (`poles`).
 ///
 /// Faces next to a zero may be flipped (the discrete form is only nearly holomorphic there);
 /// `flipped_faces` counts them, and the status stays `Status::Success`.
@@ -187,7 +191,6 @@ Global_conformal_result<TriangleMesh> global_conformal_map(const TriangleMesh& t
   using Solver = std::remove_cv_t<decltype(solver)>;
   static_assert(Sparse_solver_traits<Solver>, "the `solver` named parameter must be a model of Sparse_solver_traits");
   if constexpr(requires { solver.set_symmetric(true); }) solver.set_symmetric(true);
-  constexpr double pi = std::numbers::pi;
 
   R r;
   internal::Phase_timer timer(r.outcome);

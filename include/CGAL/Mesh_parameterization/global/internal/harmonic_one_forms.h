@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstddef>
 #include <deque>
+#include <numbers>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -129,8 +130,9 @@ bool make_harmonic(const TM& tm, const Cotangent_weights<TM>& w, Solver& solver,
                    std::string& message)
 {
   using vertex_descriptor = typename boost::graph_traits<TM>::vertex_descriptor;
-  std::vector<vertex_descriptor> grounded;
-  for(auto v : vertices(tm)) grounded.push_back(v);
+  std::vector<vertex_descriptor> grounded; // the vertices with a face (isolated ones are left out)
+  for(auto v : vertices(tm))
+    if(halfedge(v, tm) != boost::graph_traits<TM>::null_halfedge()) grounded.push_back(v);
   grounded.pop_back();
   auto number = vertex_map<int>(tm, -1);
   for(std::size_t i = 0; i < grounded.size(); ++i) put(number, grounded[i], int(i));
@@ -178,9 +180,10 @@ double closedness_residual(const TM& tm, const Edge_forms<TM>& forms)
 template <typename TM>
 double coclosedness_residual(const TM& tm, const Cotangent_weights<TM>& w, const Edge_forms<TM>& forms)
 {
-  auto number = vertex_map<int>(tm, 0);
+  auto number = vertex_map<int>(tm, -1);
   int i = 0;
-  for(auto v : vertices(tm)) put(number, v, i++);
+  for(auto v : vertices(tm))
+    if(halfedge(v, tm) != boost::graph_traits<TM>::null_halfedge()) put(number, v, i++);
   Eigen::MatrixXd div(i, forms.values.cols());
   codifferential(tm, w, forms, number, div);
   return div.size() == 0 ? 0. : div.cwiseAbs().maxCoeff();
@@ -318,7 +321,7 @@ struct Face_gradients
   // holomorphic form is a saddle of index -k of the gradient of its real part.
   std::vector<int> indices(const TM& tm, const Eigen::VectorXd& a) const
   {
-    constexpr double pi = 3.14159265358979323846;
+    constexpr double pi = std::numbers::pi;
     const Eigen::VectorXd y = M * a;
     auto face_number = face_map<int>(tm, 0);
     int fi = 0;
@@ -327,6 +330,10 @@ struct Face_gradients
     std::vector<int> result;
     for(auto v : vertices(tm)) {
       const auto start = halfedge(v, tm);
+      if(start == boost::graph_traits<TM>::null_halfedge()) { // isolated
+        result.push_back(0);
+        continue;
+      }
       double sum_alpha = 0, turn = 0, first = 0, last = 0;
       bool is_first = true;
       auto h = start;
@@ -371,6 +378,7 @@ auto integrate_on_cut_mesh(const TM& tm, const SeamEdgeMap& seams, const Edge_fo
   auto is_seam = [&](halfedge_descriptor h) { return bool(get(seams, edge(h, tm))); };
   for(auto v : vertices(tm)) {
     const halfedge_descriptor hv = halfedge(v, tm);
+    if(hv == boost::graph_traits<TM>::null_halfedge()) continue; // isolated
     std::vector<halfedge_descriptor> starts;
     for(auto h : CGAL::halfedges_around_target(hv, tm))
       if(is_seam(h)) starts.push_back(h);
