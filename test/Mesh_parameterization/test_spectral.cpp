@@ -896,6 +896,12 @@ BOOST_AUTO_TEST_CASE(bad_input_gets_its_status)
   BOOST_TEST(status(read_mesh(data_file("torus.obj")), {1, 0, 0}) == MP::Status::Invalid_option);
   BOOST_TEST(status(read_mesh(data_file("torus.obj")), {0, 0}) == MP::Status::Invalid_option);
   BOOST_TEST(status(read_mesh(data_file("torus.obj")), {std::nan(""), 1}) == MP::Status::Invalid_option);
+  {
+    Mesh m = read_mesh(data_file("eight.off"));
+    auto uv = m.add_property_map<halfedge_descriptor, Point_2>("h:gc_uv", Point_2(0, 0)).first;
+    BOOST_TEST(MP::global_conformal_map(m, uv, MP::parameters::solver(Failing_solver{})).status() ==
+               MP::Status::Solver_failure);
+  }
   // a torus with a vertex moved onto its neighbour, without mollification
   Mesh flat = read_mesh(data_file("torus.obj"));
   const halfedge_descriptor h = halfedge(*faces(flat).begin(), flat);
