@@ -15,6 +15,8 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -728,6 +730,21 @@ void check_global_conformal_map(const Mesh& m, std::size_t genus, std::size_t fl
                1e-9 * std::abs(r.periods[j]));
   }
   BOOST_TEST(period_error <= 1e-9);
+  // Topology alone: the forms are cohomologous to integer cocycles (their periods on an integer
+  // basis are 0 and 1), so the wedge products int omega_j ^ omega_k, which on a face are
+  // (a1 b2 - a2 b1) / 2 of the values on two of its edges, are integers, and unimodular
+  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(Eigen::Index(n), Eigen::Index(n));
+  for(face_descriptor f : faces(copy)) {
+    const halfedge_descriptor h0 = halfedge(f, copy), h1 = next(h0, copy);
+    for(std::size_t j = 0; j < n; ++j)
+      for(std::size_t k = 0; k < n; ++k) {
+        const double a1 = form_value(r.harmonic_forms[j], h0), a2 = a1 + form_value(r.harmonic_forms[j], h1);
+        const double b1 = form_value(r.harmonic_forms[k], h0), b2 = b1 + form_value(r.harmonic_forms[k], h1);
+        W(Eigen::Index(j), Eigen::Index(k)) += 0.5 * (a1 * b2 - a2 * b1);
+      }
+  }
+  BOOST_TEST((W - W.array().round().matrix()).cwiseAbs().maxCoeff() <= 1e-9);
+  BOOST_TEST(std::abs(std::abs(W.determinant()) - 1) <= 1e-9);
   // the uv: the integral of the chosen form in every face; its scale is the mesh's
   const double scale = std::sqrt(CGAL::Polygon_mesh_processing::area(copy));
   double integration_error = 0;
@@ -827,6 +844,21 @@ BOOST_AUTO_TEST_CASE(torus_is_seamless_with_the_modulus_of_the_torus_of_revoluti
     }
   BOOST_TEST_MESSAGE("torus |S^2 + 1| " << worst);
   BOOST_TEST(worst <= 0.01);
+  // each seam's translation is a combination of the two periods with integer coefficients
+  const std::complex<double> p = r.periods[0], q = r.periods[1];
+  const double det = p.real() * q.imag() - p.imag() * q.real();
+  double off_integer = 0;
+  std::size_t translated = 0;
+  for(edge_descriptor e : edges(copy)) {
+    const halfedge_descriptor h = halfedge(e, copy), o = opposite(h, copy);
+    const Point_2 a = get(uv, prev(h, copy)), a2 = get(uv, o); // source(h) on each side
+    const double tx = a2.x() - a.x(), ty = a2.y() - a.y();
+    const double n1 = (tx * q.imag() - ty * q.real()) / det, n2 = (p.real() * ty - p.imag() * tx) / det;
+    off_integer = std::max({off_integer, std::abs(n1 - std::round(n1)), std::abs(n2 - std::round(n2))});
+    translated += std::round(n1) != 0 || std::round(n2) != 0;
+  }
+  BOOST_TEST(off_integer <= 1e-9);
+  BOOST_TEST(translated > 0u);
 }
 
 BOOST_AUTO_TEST_CASE(double_torus_has_two_zeros)
