@@ -35,6 +35,20 @@ function(mp_precompile_headers target)
   endif()
 endfunction()
 
+# The examples and the tests run once, on small meshes: their compile time is the budget of the
+# test command, and most of it is the optimizer's at -O3 (benchmark/.../results.md, "Compile cost:
+# the optimization level of the checks"). They compile at a lower level unless this is off; the
+# tool, the benchmarks and a user's own programs keep the build type's flags.
+option(MESH_PARAMETERIZATION_FAST_COMPILED_CHECKS
+       "Compile the examples at -O1 and the tests at -O2 (GCC, Clang) whatever the build type's level" ON)
+# mp_check_optimization(TARGET LEVEL): TARGET, an example or a test, compiles at -O<LEVEL>
+# (given after the build type's flags, so it wins) in the optimized build types.
+function(mp_check_optimization target level)
+  if(MESH_PARAMETERIZATION_FAST_COMPILED_CHECKS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O${level}>)
+  endif()
+endfunction()
+
 option(MESH_PARAMETERIZATION_BUILD_EXAMPLES "Build the examples" ON)
 option(MESH_PARAMETERIZATION_BUILD_TESTS "Build the tests" ON)
 option(MESH_PARAMETERIZATION_BUILD_BENCHMARKS "Build the benchmarks" OFF)

@@ -14,6 +14,7 @@ foreach(example ${MP_EXAMPLES})
   target_link_libraries(${example} PRIVATE CGAL::Mesh_parameterization)
   target_compile_definitions(${example} PRIVATE MP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   add_test(NAME example_${example} COMMAND ${example})
+  mp_check_optimization(${example} 1)
   # the examples have the same compile options: one precompiled header for all
   if(example STREQUAL tutte_circle)
     mp_precompile_headers(${example})

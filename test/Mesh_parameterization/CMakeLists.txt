@@ -20,6 +20,7 @@ add_executable(mesh_parameterization_tests ${MP_TEST_SOURCES})
 target_link_libraries(mesh_parameterization_tests PRIVATE CGAL::Mesh_parameterization
                       Boost::unit_test_framework PNG::PNG)
 mp_precompile_headers(mesh_parameterization_tests EXTRA <boost/test/unit_test.hpp>)
+mp_check_optimization(mesh_parameterization_tests 2)
 # test_main.cpp defines BOOST_TEST_MODULE before it includes Boost.Test, which then writes main()
 set_source_files_properties(test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # the end-to-end tests of the unwrap tool run it
@@ -73,6 +74,7 @@ add_test(NAME downstream_install
 add_test(NAME downstream_configure
   COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/downstream -B ${CMAKE_CURRENT_BINARY_DIR}/downstream
           -DCMAKE_PREFIX_PATH=${CMAKE_CURRENT_BINARY_DIR}/install -DCMAKE_BUILD_TYPE=Release
+          "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" # the config is what is tested, not the optimizer
           -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
 add_test(NAME downstream_build COMMAND ${CMAKE_COMMAND} --build ${CMAKE_CURRENT_BINARY_DIR}/downstream)
 add_test(NAME downstream_run
