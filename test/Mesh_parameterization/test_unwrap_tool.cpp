@@ -15,6 +15,7 @@
 #include <CGAL/Mesh_parameterization/fixed_border.h>
 #include <CGAL/Mesh_parameterization/free_border/boundary_first_flattening.h>
 #include <CGAL/Mesh_parameterization/free_border/lscm.h>
+#include <CGAL/Mesh_parameterization/global/seamlessness.h>
 #include <CGAL/Mesh_parameterization/metrics/distortion_metrics.h>
 #include <CGAL/Mesh_parameterization/spectral/laplace_beltrami_eigenfunctions.h>
 #include <CGAL/Mesh_parameterization/sphere/spherical_validity.h>
@@ -1497,6 +1498,58 @@ BOOST_AUTO_TEST_CASE(eigenfunctions_pictures_and_report)
   const Run quads = unwrap("--eigenfunctions 2 " + shell_arg(data_file("cube_quad.off")));
   BOOST_TEST(quads.code == 3);
   BOOST_TEST(unwrap("--help").out.find("--eigenfunctions") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(global_conformal_map_of_a_torus_and_a_double_torus)
+{
+  const std::filesystem::path dir = output_dir("global");
+  // the torus: no zero, a fundamental domain whose seams match by translation, bijective
+  const std::string torus = data_file("torus.obj"), obj = (dir / "torus.obj").string(),
+                    json = (dir / "torus.json").string();
+  const Run r = unwrap("-q --global conformal --raw-uv -o " + shell_arg(obj) + " --report " + shell_arg(json) + " " +
+                       shell_arg(torus));
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  const pt::ptree report = read_json(json);
+  BOOST_TEST(report.get<std::string>("status") == "success");
+  BOOST_TEST(report.get<std::string>("method.name") == "global-conformal");
+  BOOST_TEST(report.get<std::size_t>("global.genus") == 1u);
+  BOOST_TEST(report.get<std::size_t>("global.homology_loops") == 2u);
+  BOOST_TEST(report.get_child("global.periods").size() == 2u);
+  BOOST_TEST(report.get<std::size_t>("global.number_of_zeros") == 0u);
+  BOOST_TEST(report.get<double>("global.seam_residual") <= 1e-9);
+  BOOST_TEST(report.get<std::size_t>("global.flipped_faces_away_from_zeros") == 0u);
+  BOOST_TEST(report.get<bool>("validity.bijective"));
+  check_keys_documented(report.get_child("global"), "global");
+  // the OBJ read back, its vt per corner: every seam edge's two copies differ by a translation
+  const auto [back, uv] = read_back(obj);
+  BOOST_TEST_REQUIRE(back.number_of_faces() == read_mesh(torus).number_of_faces());
+  const auto seams = MP::check_seamlessness(back, uv);
+  BOOST_TEST_REQUIRE(bool(seams.outcome), seams.outcome.message());
+  BOOST_TEST(seams.seam_edges == report.get<std::size_t>("global.seam_edges"));
+  BOOST_TEST(seams.seam_edges > 0u);
+  BOOST_TEST(seams.quarter_turns[0] == seams.seam_edges);
+  BOOST_TEST(seams.largest_residual <= 1e-9 * seams.uv_diagonal);
+
+  // the double torus: two zeros, the faces flipped next to them only: a valid global map
+  const std::string two = (dir / "double_torus.json").string();
+  const Run d = unwrap("-q --global conformal --report " + shell_arg(two) + " " +
+                       shell_arg(data_file("double-torus-example.off")));
+  BOOST_TEST_REQUIRE(d.code == 0, d.err);
+  const pt::ptree double_torus = read_json(two);
+  BOOST_TEST(double_torus.get<std::string>("status") == "success");
+  BOOST_TEST(double_torus.get<std::size_t>("global.genus") == 2u);
+  BOOST_TEST(double_torus.get<std::size_t>("global.number_of_zeros") == 2u);
+  BOOST_TEST(double_torus.get_child("global.zeros").size() >= 1u);
+  BOOST_TEST(double_torus.get<std::size_t>("global.flipped_faces_away_from_zeros") == 0u);
+  BOOST_TEST(double_torus.get<double>("global.seam_residual") <= 1e-9);
+
+  // the meshes it does not take, and the options it does not read
+  BOOST_TEST(unwrap("-q --global conformal " + shell_arg(data_file("cow.off"))).code == 3); // genus 0
+  BOOST_TEST(unwrap("-q --global conformal " + shell_arg(data_file("nefertiti.off"))).code == 3); // a border
+  BOOST_TEST(unwrap("-q --global conformal --cut tree " + shell_arg(torus)).code == 1);
+  BOOST_TEST(unwrap("-q --global conformal --method lscm " + shell_arg(torus)).code == 1);
+  BOOST_TEST(unwrap("-q --global conformal --domain sphere " + shell_arg(torus)).code == 1);
+  BOOST_TEST(unwrap("-q --global tong " + shell_arg(torus)).code == 1);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -242,6 +242,13 @@ void print_help(std::ostream& os)
   print_eigenfunctions(os);
   print_atlas(os);
   print_sphere(os);
+  os << "\nGlobal maps (closed meshes of genus 1 or more, no cut):\n";
+  print_entry(os, "      --global conformal", "Gu & Yau's global conformal map (2003): a holomorphic one-form "
+                                              "integrated on the mesh cut along its homology loops; -o writes a "
+                                              "vt per corner, the two sides of each seam differing by a "
+                                              "translation; the report gives the periods, the 2g - 2 zeros of the "
+                                              "form and the seam residual. Valid when no face away from a zero "
+                                              "is flipped (the map winds around the zeros)");
   os << "\nBase complex (no uv map):\n";
   print_entry(os, "      --base-complex N", base_complex_help());
   print_entry(os, "      --locations FILE", "where --base-complex writes the locations");
@@ -387,7 +394,10 @@ bool read_run_option(const std::string& a, const Value& value, Command_line& cl)
       fail(exit_usage, "--bounded-distortion must be a number above 1, not '" + v + "'");
   }
   else if(a == "--repair") cl.repair = true;
-  else if(a == "--domain") {
+  else if(a == "--global") {
+    cl.global = value();
+    check_choice("--global", cl.global, {"conformal"});
+  } else if(a == "--domain") {
     cl.domain = value();
     check_choice("--domain", cl.domain, {"plane", "sphere"});
   } else if(a == "--sphere") cl.sphere = value();
@@ -519,7 +529,17 @@ void check_command_line(const Command_line& cl)
   if(!cl.sphere.empty() && cl.domain != "sphere") fail(exit_usage, "--sphere is for --domain sphere");
   if(!cl.pole.empty() && (cl.domain != "sphere" || cl.method != "stereographic"))
     fail(exit_usage, "--pole is for --domain sphere --method stereographic");
-  if(cl.domain == "sphere") return check_sphere_command_line(cl);
+  if(cl.domain == "sphere") {
+    if(!cl.global.empty()) fail(exit_usage, "--global maps surfaces of genus 1 or more, --domain sphere those of genus 0");
+    return check_sphere_command_line(cl);
+  }
+  if(!cl.global.empty()) {
+    if(cl.atlas || !cl.charts.empty() || cl.eigenfunctions > 0 || cl.bounded_distortion > 0 || cl.cut != "none" ||
+       cl.method_given || !cl.method_options_given.empty() || cl.packing_given)
+      fail(exit_usage, "--global cuts the closed mesh along its homology loops and computes its own map: --atlas, "
+                       "--bounded-distortion, --charts, --eigenfunctions, --cut, --method and the method and "
+                       "packing options do not apply");
+  }
   const Method* m = find_method(cl.method);
   if(!m) fail(exit_usage, "unknown method '" + cl.method + "'; the methods are listed by --help");
   for(const auto& given : cl.method_options_given)

@@ -50,13 +50,22 @@ struct Judged_map
   Json sphere = Json::object(); // the figures of --domain sphere, empty without it
   std::optional<Sphere_point_map> sphere_points; // --domain sphere: the point of each vertex on the sphere
   bool sphere_bijective = true; // --domain sphere: the spherical judge's verdict
+  Json global = Json::object(); // the figures of --global, empty without it
+  std::vector<Vertex> global_zeros; // --global: the zeros of the holomorphic form
+  std::optional<std::size_t> global_flips_away_from_zeros; // --global: the verdict's count
   MP::Uv_validity<Mesh> validity;  // the exact check, in full (overlaps included)
   MP::Distortion_metrics metrics;
   Face_distortion_map face_distortion;
   std::vector<Mesh::Face_index> marked; // the faces at fault, red in the pictures
   std::vector<std::pair<std::string, double>> seconds; // the tool's phases, in order
 
-  bool valid() const { return validity.is_bijective() && sphere_bijective; }
+  // a global map winds around the zeros of its form: valid when no face away from them is
+  // flipped or degenerate (overlaps are its nature)
+  bool valid() const
+  {
+    if(global_flips_away_from_zeros) return *global_flips_away_from_zeros == 0 && validity.degenerate_faces.empty();
+    return validity.is_bijective() && sphere_bijective;
+  }
 };
 
 /// The status the report gives and the exit code that goes with it, which always agree:
@@ -111,6 +120,15 @@ MP::Outcome unwrap_bounded_distortion(const Command_line& cl, Judged_map& run, c
 /// into run.result and run.sphere; fails with exit_unsupported (what to try) on a mesh that is
 /// not a closed surface of genus 0.
 void unwrap_sphere(const Command_line& cl, Judged_map& run, const Progress& progress);
+
+/// --global conformal (global.cpp): Gu & Yau's global conformal map of run.mesh into
+/// run.corner_uv, its figures into run.result and run.global; fails with exit_unsupported on a
+/// mesh with a border or of genus 0.
+void unwrap_global(const Command_line& cl, Judged_map& run, const Progress& progress);
+
+/// --global, once the map is judged: counts the flipped faces that touch no zero of the form
+/// (the verdict of a global map) into run.
+void judge_global_map(Judged_map& run);
 
 /// --sphere: writes run.mesh with the vertices at run.sphere_points, same faces, the vertices in
 /// the file's order (sphere.cpp); false if a write fails.

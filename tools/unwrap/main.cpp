@@ -458,8 +458,12 @@ int run(int argc, char** argv)
   else if(cl.domain == "sphere") {
     unwrap_sphere(cl, run, progress);
     clock.split("cut", 0, "method");
+  } else if(!cl.global.empty()) {
+    unwrap_global(cl, run, progress);
+    clock.split("cut", 0, "method");
   } else compute_map(cl, method, run, progress, clock);
   judge_map(run, progress, clock);
+  if(!cl.global.empty()) judge_global_map(run);
 
   progress.phase("writing the outputs");
   create_output_dir(cl.output_dir);
@@ -485,6 +489,11 @@ int run(int argc, char** argv)
 Verdict verdict_of(const Judged_map& run, bool allow_invalid)
 {
   if(run.valid()) return {run.result.status(), run.result.message(), exit_success};
+  if(run.global_flips_away_from_zeros) // --global: flips away from the zeros of the form
+    return {MP::Status::Invalid_map,
+            "the global map is not valid: " + plural(*run.global_flips_away_from_zeros, "flipped face") +
+              " away from the zeros of the form, " + plural(run.validity.degenerate_faces.size(), "degenerate face"),
+            allow_invalid ? exit_success : exit_invalid_result};
   if(!run.sphere_bijective) // --domain sphere: the map onto the sphere is not valid
     return {MP::Status::Invalid_map, run.result.message(), allow_invalid ? exit_success : exit_invalid_result};
   const MP::Uv_validity<Mesh>& v = run.validity;

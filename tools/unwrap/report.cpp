@@ -85,6 +85,7 @@ Json options_json(const Command_line& cl, const Method& m)
 {
   const Method_options& o = cl.options;
   Json j = Json::object();
+  if(!cl.global.empty()) return j; // --global reads no method option
   for(const auto& name : m.options) {
     if(name == "border") j.add("border", o.border_given || m.name != "bff" ? o.border : std::string("free"));
     else if(name == "polygon" && !o.polygon.empty()) {
@@ -134,7 +135,8 @@ Json method_json(const Judged_map& run, const Command_line& cl, const Method& me
 {
   const MP::Result& r = run.result;
   // --bounded-distortion cuts and maps at once: no method of the registry ran
-  return Json(Json::Object{{"name", cl.bounded_distortion > 0 ? std::string("bounded-distortion") : method.name},
+  return Json(Json::Object{{"name", cl.bounded_distortion > 0 ? std::string("bounded-distortion")
+                                                           : !cl.global.empty() ? "global-" + cl.global : method.name},
                            {"description", r.method},
                            {"status", std::string(MP::to_string(r.status()))},
                            {"message", r.message()},
@@ -237,6 +239,7 @@ Json report_json(const Judged_map& run, const Command_line& cl, const Method& me
   j.add("cut", run.cut);
   j.add("atlas", run.atlas);
   j.add("sphere", run.sphere);
+  j.add("global", run.global);
   add_seconds(j, run.seconds);
   j.add("validity", validity_json(run.validity));
   j.add("distortion", metrics_json(run.metrics));

@@ -65,6 +65,7 @@ struct Command_line
   double bounded_distortion = 0; // --bounded-distortion B: an atlas whose charts are cut and flattened
                                  // under the bound B (sets atlas; 0: not asked)
   bool repair = false; // --repair: the input's polygon soup repaired before the mesh is built
+  std::string global;            // --global conformal: Gu & Yau's map of a closed surface of genus >= 1
   std::string domain = "plane"; // --domain: "sphere" maps a closed genus-0 mesh onto the sphere
   std::string sphere;           // --sphere FILE.obj, for --domain sphere
   std::string pole;             // --pole FACE (0-based, file order), for --domain sphere --method stereographic
