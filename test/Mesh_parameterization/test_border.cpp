@@ -5,8 +5,10 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace MP = CGAL::Mesh_parameterization;
 using namespace mp_test;
@@ -129,6 +131,52 @@ BOOST_AUTO_TEST_CASE(square_border_honours_given_corners)
   const std::array<vertex_descriptor, 3> three{c[0], c[1], c[2]};
   BOOST_TEST(MP::map_border(mesh, uv, MP::parameters::border_shape(MP::Square_border{}).corners(three)).status() ==
              MP::Status::Invalid_option);
+}
+
+BOOST_AUTO_TEST_CASE(rectangle_border_has_its_aspect_ratio_and_four_corners)
+{
+  const double a = 2.5;
+  BOOST_REQUIRE(MP::map_border(mesh, uv, MP::parameters::border_shape(MP::Rectangle_border{a})));
+  int corners = 0;
+  double xmax = 0, ymax = 0;
+  for(auto v : loop) {
+    const Point_2& p = uv[v];
+    BOOST_TEST((p.x() == 0 || p.x() == a || p.y() == 0 || p.y() == 1));
+    BOOST_TEST((p.x() >= 0 && p.x() <= a && p.y() >= 0 && p.y() <= 1));
+    corners += ((p.x() == 0 || p.x() == a) && (p.y() == 0 || p.y() == 1));
+    xmax = std::max(xmax, p.x()), ymax = std::max(ymax, p.y());
+  }
+  BOOST_TEST(corners == 4);
+  BOOST_TEST(xmax == a);
+  BOOST_TEST(ymax == 1.);
+  BOOST_TEST(signed_area() == a, boost::test_tools::tolerance(1e-12));
+  // the default corners are at the fractions of the rectangle's perimeter: with the chord
+  // length distribution, each side takes about its share of the border's length
+  double total = 0, bottom = 0;
+  for(std::size_t i = 0; i < loop.size(); ++i) {
+    const double l = length(loop[i], loop[(i + 1) % loop.size()]);
+    total += l;
+    if(uv[loop[i]].y() == 0 && uv[loop[(i + 1) % loop.size()]].y() == 0) bottom += l;
+  }
+  BOOST_TEST(std::abs(bottom / total - a / (2 * a + 2)) < 0.05);
+  // aspect 1 is the square, corners given are honoured
+  auto square = mesh.add_property_map<vertex_descriptor, Point_2>("v:square", Point_2(7, 7)).first;
+  BOOST_REQUIRE(MP::map_border(mesh, uv, MP::parameters::border_shape(MP::Rectangle_border{1.})));
+  BOOST_REQUIRE(MP::map_border(mesh, square, MP::parameters::border_shape(MP::Square_border{})));
+  for(auto v : loop) BOOST_TEST(uv[v] == square[v]);
+  const std::size_t n = loop.size();
+  const std::array<vertex_descriptor, 4> c{loop[3], loop[n / 3], loop[n / 2], loop[n - 2]};
+  BOOST_REQUIRE(MP::map_border(mesh, uv, MP::parameters::border_shape(MP::Rectangle_border{0.5}).corners(c)));
+  BOOST_TEST(uv[c[0]] == Point_2(0, 0));
+  BOOST_TEST(uv[c[1]] == Point_2(0.5, 0));
+  BOOST_TEST(uv[c[2]] == Point_2(0.5, 1));
+  BOOST_TEST(uv[c[3]] == Point_2(0, 1));
+  // an aspect that is not positive and finite is refused
+  for(double bad : {0., -1., std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()})
+    BOOST_TEST(MP::map_border(mesh, uv, MP::parameters::border_shape(MP::Rectangle_border{bad})).status() ==
+                 MP::Status::Invalid_option, bad);
+  // and the barycentric map onto it is a bijection, as onto the square
+  BOOST_TEST(MP::barycentric_map(mesh, uv, MP::parameters::border_shape(MP::Rectangle_border{a})).is_bijective());
 }
 
 BOOST_AUTO_TEST_CASE(convex_polygon_border_accepts_either_orientation)

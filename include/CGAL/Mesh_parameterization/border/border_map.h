@@ -137,11 +137,12 @@ inline std::vector<std::size_t> default_corners(const std::vector<std::array<dou
   return c;
 }
 
-// The polygon of a polygonal border shape (`Square_border` or `Convex_polygon_border`),
-// counterclockwise, and the indices in `loop` of the vertices at its corners (strictly
-// increasing; poly[j] is the place of loop[corner_index[j]]): those of the `corners` named
-// parameter, or the default ones for the border parameters `t` (border_parameters()). A failed
-// Result on a polygon that is not strictly convex or corners that do not fit.
+// The polygon of a polygonal border shape (`Square_border`, `Rectangle_border` or
+// `Convex_polygon_border`), counterclockwise, and the indices in `loop` of the vertices at its
+// corners (strictly increasing; poly[j] is the place of loop[corner_index[j]]): those of the
+// `corners` named parameter, or the default ones for the border parameters `t`
+// (border_parameters()). A failed Result on a polygon that is not strictly convex or corners
+// that do not fit.
 template <typename TM, typename GT, typename Shape, typename NP>
 Result polygon_and_corners(const std::vector<typename boost::graph_traits<TM>::vertex_descriptor>& loop,
                            const GT& gt, const Shape& shape, const std::vector<double>& t, const NP& np,
@@ -152,9 +153,14 @@ Result polygon_and_corners(const std::vector<typename boost::graph_traits<TM>::v
   corner_index.clear();
   if constexpr(std::is_same_v<Shape, Square_border>) {
     poly = {{{0., 0.}}, {{1., 0.}}, {{1., 1.}}, {{0., 1.}}};
+  } else if constexpr(std::is_same_v<Shape, Rectangle_border>) {
+    if(!(shape.aspect > 0) || !std::isfinite(shape.aspect))
+      return Result(Status::Invalid_option, "the aspect ratio of a rectangle border must be positive and finite, not " +
+                                              std::to_string(shape.aspect));
+    poly = {{{0., 0.}}, {{shape.aspect, 0.}}, {{shape.aspect, 1.}}, {{0., 1.}}};
   } else {
     static_assert(std::is_same_v<Shape, Convex_polygon_border>,
-                  "border_shape must be Circle_border, Square_border, Convex_polygon_border or "
+                  "border_shape must be Circle_border, Square_border, Rectangle_border, Convex_polygon_border or "
                   "Projected_border");
     poly = shape.corners;
     for(const auto& c : poly)
@@ -312,8 +318,9 @@ Result choose_border_halfedge(const TM& tm, const VPM& vpm, const NP& np,
 ///     \cgalParamDefault{a border halfedge of the longest loop (3D length)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{border_shape}
-///     \cgalParamDescription{`Circle_border`, `Square_border`, `Convex_polygon_border` or
-///       `Projected_border`, or a `std::variant` of some of them, to choose at run time}
+///     \cgalParamDescription{`Circle_border`, `Square_border`, `Rectangle_border`,
+///       `Convex_polygon_border` or `Projected_border`, or a `std::variant` of some of them, to
+///       choose at run time}
 ///     \cgalParamDefault{`Circle_border`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{border_distribution}

@@ -28,6 +28,20 @@ struct Circle_border {};
 struct Square_border {};
 
 /// \ingroup PkgMeshParameterizationBorder
+/// The border is mapped onto the rectangle \f$[0,a]\times[0,1]\f$ of aspect ratio (width over
+/// height) \f$a\f$ = `aspect`, counterclockwise from (0,0); `aspect` 1 is `Square_border`. Four
+/// border vertices go to the corners, chosen as for the square: the ones given with the
+/// `corners` named parameter, in the order of the border, or by default the vertices nearest to
+/// the corners' fractions of the rectangle's perimeter. An aspect that is not positive and finite
+/// is rejected with `Status::Invalid_option`. Convex, as the square: with positive weights the
+/// barycentric map is a bijection.
+struct Rectangle_border
+{
+  /// the width over the height of the rectangle, positive
+  double aspect = 1;
+};
+
+/// \ingroup PkgMeshParameterizationBorder
 /// The border is mapped onto a strictly convex polygon given by its corners, in counterclockwise
 /// or clockwise order (a clockwise polygon is reversed). A polygon that is not strictly convex is
 /// rejected with `Status::Non_convex_polygon`. As with `Square_border`, border vertices go to the
