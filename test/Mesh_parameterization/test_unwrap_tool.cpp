@@ -6,6 +6,7 @@
 // judges the uv of an OBJ file written by the tool or by another tool; no output overwrites the
 // input or another output, a failed write leaves nothing behind, the report's status agrees
 // with the exit code, its keys are documented and --help fits 100 columns.
+#include "analytic_meshes.h"
 #include "obj_lines.h"
 #include "png_decode.h"
 #include "test_utils.h"
@@ -1497,6 +1498,195 @@ BOOST_AUTO_TEST_CASE(eigenfunctions_pictures_and_report)
   const Run quads = unwrap("--eigenfunctions 2 " + shell_arg(data_file("cube_quad.off")));
   BOOST_TEST(quads.code == 3);
   BOOST_TEST(unwrap("--help").out.find("--eigenfunctions") != std::string::npos);
+}
+
+// The largest difference of the uv lengths of the two copies of an edge of `m` between two faces,
+// and the number of such edges whose copies differ (the seams of a corner map).
+std::pair<double, std::size_t> seam_length_residual(const Mesh& m, Corner_map uv)
+{
+  double worst = 0;
+  std::size_t seams = 0;
+  for(auto e : edges(m)) {
+    const auto h = m.halfedge(e), o = m.opposite(h);
+    if(m.is_border(h) || m.is_border(o)) continue;
+    // the copy in face(h), from source(h) to target(h), and that in face(o)
+    const Point_2 a = get(uv, m.prev(h)), b = get(uv, h), a2 = get(uv, o), b2 = get(uv, m.prev(o));
+    if(a == a2 && b == b2) continue;
+    ++seams;
+    worst = std::max(worst, std::abs(std::sqrt(CGAL::squared_distance(a, b)) - std::sqrt(CGAL::squared_distance(a2, b2))));
+  }
+  return {worst, seams};
+}
+
+// --cones: boundary first flattening with cones on a closed genus-0 mesh, no --cut: the OBJ keeps
+// the input's vertices in order and its corner uv are seamless up to rotation (the two copies of
+// every seam edge of one length), the SVG marks every copy of every cone, the report gives the
+// cones and the residuals; the same cones read from a file give the same map. Cones on the cow
+// leave a few flipped faces where its hooves are needles (examples/.../bff_cones.cpp), hence
+// --allow-invalid; on an icosphere the map is bijective.
+BOOST_AUTO_TEST_CASE(bff_with_cones_on_a_closed_mesh)
+{
+  const std::filesystem::path dir = output_dir("cones");
+  const std::string input = data_file("cow.off");
+  const Mesh mesh = read_mesh(input);
+  const Run r = unwrap("-q --method bff --cones auto --allow-invalid -d " + shell_arg(dir) + " " + shell_arg(input));
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  check_outputs_parse(dir, "cow", mesh.number_of_faces());
+  const pt::ptree report = read_json((dir / "cow_report.json").string());
+  BOOST_TEST(report.get<std::string>("cones.source") == "auto");
+  BOOST_TEST(report.get<std::size_t>("cones.count") == 8u);
+  BOOST_TEST(report.get_child("cones.cones").size() == 8u);
+  BOOST_TEST(report.get<std::string>("method.name") == "bff");
+  const double diagonal = report.get<double>("cones.uv_diagonal");
+  BOOST_TEST(report.get<double>("cones.seam_residual") < 1e-9 * diagonal);
+  BOOST_TEST(std::abs(report.get<double>("cones.placement.total_curvature") - 4 * 3.14159265358979323846) < 1e-9);
+  BOOST_TEST(report.get<double>("seconds.cut") > 0.);
+  BOOST_TEST(report.get<std::size_t>("validity.flipped_faces") < 20u); // a few, at the hooves
+  check_keys_documented(report.get_child("cones"), "cones");
+  check_keys_documented(report.get_child("seconds"), "seconds");
+
+  // the OBJ: the input's vertices in its order, more vt than v, seamless up to rotation
+  const std::string obj = (dir / "cow.obj").string();
+  const Obj_lines lines = read_obj_lines(obj);
+  BOOST_TEST_REQUIRE(lines.v.size() == mesh.number_of_vertices());
+  std::size_t moved = 0;
+  for(auto v : vertices(mesh)) {
+    const auto& p = lines.v[std::size_t(v)];
+    moved += p != std::array<double, 3>{mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()};
+  }
+  BOOST_TEST(moved == 0u);
+  BOOST_TEST(lines.vt.size() > lines.v.size());
+  auto [back, uv] = read_back(obj);
+  const auto [residual, seams] = seam_length_residual(back, uv);
+  BOOST_TEST(seams == report.get<std::size_t>("cones.seam_edges"));
+  BOOST_TEST(seams > 0u);
+  BOOST_TEST(residual < 1e-9, residual); // the OBJ's uv are in the unit square
+
+  // the SVG: a dot on each copy of each cone, at least one per cone
+  const std::string svg = slurp((dir / "cow_uv.svg").string());
+  const std::size_t group = svg.find("<g id=\"cones\"");
+  BOOST_TEST_REQUIRE(group != std::string::npos);
+  const std::string dots = svg.substr(group, svg.find("</g>", group) - group);
+  std::size_t circles = 0;
+  for(std::size_t at = dots.find("<circle"); at != std::string::npos; at = dots.find("<circle", at + 1)) ++circles;
+  BOOST_TEST(circles >= 8u);
+  // each dot is on a corner of a drawn face: the points of the polygons, in the same pixels
+  std::set<std::pair<std::string, std::string>> corners;
+  for(std::size_t at = svg.find("points=\""); at != std::string::npos; at = svg.find("points=\"", at + 1)) {
+    std::istringstream points(svg.substr(at + 8, svg.find('"', at + 8) - at - 8));
+    for(std::string p; points >> p;) corners.emplace(p.substr(0, p.find(',')), p.substr(p.find(',') + 1));
+  }
+  auto attribute = [&](std::size_t at, const std::string& name) {
+    const std::size_t start = dots.find(name + "=\"", at) + name.size() + 2;
+    return dots.substr(start, dots.find('"', start) - start);
+  };
+  for(std::size_t at = dots.find("<circle"); at != std::string::npos; at = dots.find("<circle", at + 1))
+    BOOST_TEST(corners.count({attribute(at, "cx"), attribute(at, "cy")}) == 1u, dots.substr(at, 60));
+  pt::ptree xml;
+  BOOST_CHECK_NO_THROW(pt::read_xml((dir / "cow_uv.svg").string(), xml));
+
+  // the same cones from a file (comments and blank lines skipped) give the same seams
+  const std::filesystem::path cone_file = dir / "cones.txt";
+  {
+    std::ofstream out(cone_file);
+    out << "# the cones of --cones auto\n\n";
+    out.precision(17);
+    for(const auto& [key, c] : report.get_child("cones.cones"))
+      out << c.get<std::size_t>("vertex") << ' ' << c.get<double>("angle") << "  # a cone\n";
+  }
+  const Run from_file = unwrap("-q --cones " + shell_arg(cone_file) + " --allow-invalid --report " +
+                               shell_arg(dir / "file.json") + " " + shell_arg(input));
+  BOOST_TEST_REQUIRE(from_file.code == 0, from_file.err);
+  const pt::ptree file_report = read_json((dir / "file.json").string());
+  BOOST_TEST(file_report.get<std::string>("cones.source") == "file");
+  BOOST_TEST(file_report.get<std::size_t>("cones.seam_edges") == report.get<std::size_t>("cones.seam_edges"));
+  BOOST_TEST(file_report.get_child("cones.placement").empty());
+
+  // an icosphere with 6 cones: bijective, and the cone angles met
+  Mesh sphere = icosphere(3);
+  BOOST_REQUIRE(CGAL::IO::write_polygon_mesh((dir / "icosphere.off").string(), sphere, CGAL::parameters::stream_precision(17)));
+  const Run ico = unwrap("-q --cones 6 --svg " + shell_arg(dir / "ico.svg") + " --report " + shell_arg(dir / "ico.json") +
+                         " " + shell_arg(dir / "icosphere.off"));
+  BOOST_TEST_REQUIRE(ico.code == 0, ico.err);
+  const pt::ptree ico_report = read_json((dir / "ico.json").string());
+  BOOST_TEST(ico_report.get<bool>("validity.bijective"));
+  BOOST_TEST(ico_report.get<std::string>("cones.source") == "count");
+  BOOST_TEST(ico_report.get<std::size_t>("cones.count") == 6u);
+  BOOST_TEST(ico_report.get<double>("cones.cone_angle_residual") < 1e-9);
+  BOOST_TEST(ico_report.get<double>("cones.seam_residual") < 1e-9 * ico_report.get<double>("cones.uv_diagonal"));
+}
+
+// --cones refused: a bad file (named by its line), another method, --atlas, --cut, --domain
+// sphere, a count a closed mesh cannot take; a mesh with handles exits 3 with what to try.
+BOOST_AUTO_TEST_CASE(bad_cones_are_refused)
+{
+  const std::filesystem::path dir = output_dir("bad_cones");
+  const std::string input = shell_arg(data_file("cow.off"));
+  auto file_with = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return shell_arg(dir / name);
+  };
+  const std::vector<std::pair<std::string, std::string>> bad{
+    {"--cones " + file_with("word.txt", "0 1.5\n12 abc\n") + " " + input, "word.txt:2:"},
+    {"--cones " + file_with("three.txt", "0 1.5 7\n") + " " + input, "three.txt:1:"},
+    {"--cones " + file_with("range.txt", "# far\n999999 1.5\n") + " " + input, "range.txt:2:"},
+    {"--cones " + file_with("negative.txt", "4 -1\n") + " " + input, "negative.txt:1:"},
+    {"--cones " + file_with("index.txt", "-4 1\n") + " " + input, "index.txt:1:"},
+    {"--cones " + shell_arg(dir / "missing.txt") + " " + input, "cannot read"},
+    {"--cones " + file_with("gauss.txt", "0 1\n1 1\n2 1\n") + " " + input, "Gauss-Bonnet"}, // curvatures not 4 pi
+    {"--cones auto --method lscm " + input, "--method bff"},
+    {"--cones auto --atlas " + input, "--atlas"},
+    {"--cones auto --cut tree " + input, "--cut"},
+    {"--cones auto --domain sphere " + input, "--domain"},
+    {"--cones auto --border circle " + input, "--border"},
+    {"--cones 2 " + input, "cones"}, // a closed mesh takes 3 or more
+    {"--cones " + input, "no input mesh"}, // the mesh taken as the value of --cones
+  };
+  for(const auto& [args, says] : bad) {
+    const Run r = unwrap(args);
+    BOOST_TEST(r.code == 1, args << " -> " << r.code << ": " << r.err);
+    BOOST_TEST(r.err.find("unwrap: ") == 0u, args);
+    BOOST_TEST(r.err.find(says) != std::string::npos, args << ": " << r.err);
+  }
+  const Run torus = unwrap("--cones auto " + shell_arg(data_file("torus.obj")));
+  BOOST_TEST(torus.code == 3, torus.err);
+  BOOST_TEST(torus.err.find("--cut tree") != std::string::npos, torus.err);
+  const Run help = unwrap("--help");
+  BOOST_TEST(help.out.find("--cones auto|N|FILE") != std::string::npos);
+  BOOST_TEST(unwrap("--help bff").out.find("--cones") != std::string::npos);
+}
+
+// --border rectangle --aspect A: the border box of the raw uv is A by 1, corners included; the
+// report gives the aspect; --aspect without a rectangle or for a free-border method is refused.
+BOOST_AUTO_TEST_CASE(rectangle_border_has_its_aspect)
+{
+  const std::filesystem::path dir = output_dir("rectangle");
+  const std::string input = data_file("nefertiti.off");
+  const Run r = unwrap("-q --method mvc --border rectangle --aspect 2 --raw-uv -o " + shell_arg(dir / "r.obj") +
+                       " --report " + shell_arg(dir / "r.json") + " " + shell_arg(input));
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  const Obj_lines lines = read_obj_lines((dir / "r.obj").string());
+  double xmin = 1e9, ymin = 1e9, xmax = -1e9, ymax = -1e9;
+  for(const auto& q : lines.vt) xmin = std::min(xmin, q[0]), xmax = std::max(xmax, q[0]), ymin = std::min(ymin, q[1]), ymax = std::max(ymax, q[1]);
+  BOOST_TEST(xmin == 0.);
+  BOOST_TEST(ymin == 0.);
+  BOOST_TEST(xmax == 2.);
+  BOOST_TEST(ymax == 1.);
+  const pt::ptree report = read_json((dir / "r.json").string());
+  BOOST_TEST(report.get<std::string>("method.options.border") == "rectangle");
+  BOOST_TEST(report.get<double>("method.options.aspect") == 2.);
+  BOOST_TEST(report.get<bool>("validity.bijective"));
+  // the fitted uv of -o keep the shape: a box of 1 by 1/2
+  const Run fitted = unwrap("-q --border rectangle --aspect 2 -o " + shell_arg(dir / "f.obj") + " " + shell_arg(input));
+  BOOST_TEST_REQUIRE(fitted.code == 0, fitted.err);
+  double fx = 0, fy = 0;
+  for(const auto& q : read_obj_lines((dir / "f.obj").string()).vt) fx = std::max(fx, q[0]), fy = std::max(fy, q[1]);
+  BOOST_TEST(fx / fy == 2., boost::test_tools::tolerance(1e-12));
+  for(const std::string& bad : {"--aspect 2", "--border square --aspect 2", "--border rectangle --aspect 0",
+                                "--border rectangle --aspect -1", "--border rectangle --aspect x",
+                                "--method lscm --aspect 2", "--method bff --border rectangle --aspect 2"})
+    BOOST_TEST(unwrap(bad + " " + shell_arg(input)).code == 1, bad);
+  BOOST_TEST(unwrap("--help mvc").out.find("--aspect A") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -79,10 +79,14 @@ struct Option_help
 const std::vector<Option_help>& method_option_help()
 {
   static const std::vector<Option_help> h{
-    {"border", "--border S", "circle (default), square, polygon, projected: the shape of the fixed border"},
+    {"border", "--border S",
+     "circle (default), square, rectangle (of --aspect; not bff), polygon, projected: the shape of the fixed "
+     "border"},
     {"polygon", "--polygon x,y,...", "corners of the convex polygon of --border polygon"},
+    {"aspect", "--aspect A", "width over height of --border rectangle, A > 0 (default 1, the square)"},
     {"distribution", "--distribution D", "chord (default), uniform, centripetal: border vertex spacing"},
-    {"corners", "--corners i,j,...", "vertices (0-based, file order) at the corners of a square or polygon"},
+    {"corners", "--corners i,j,...",
+     "vertices (0-based, file order) at the corners of a square, rectangle or polygon"},
     {"pin", "--pin i:u,v", "pin vertex i at (u, v); repeat, at least twice (default: two far apart border vertices)"},
     {"constraints", "--constraints FILE",
      "positional constraints, a line each: 'v INDEX U V [soft W]' or 'p FACE B0 B1 B2 U V [soft W]' (0-based, "
@@ -146,6 +150,17 @@ void print_cutting(std::ostream& os)
   print_entry(os, "      --cut seamster", "the tree cut, then joined to the most curved vertices (Sheffer & Hart 2002)");
   print_entry(os, "      --cut hidden", "the Seamster cut with its paths weighed by visibility (rays from each "
                                         "vertex): the seams move into folds and hollows, where they are least seen");
+}
+
+void print_cones(std::ostream& os)
+{
+  os << "\nCones (--method bff, the default with --cones; a closed genus-0 mesh or a disk, no --cut):\n";
+  print_entry(os, "      --cones auto|N|FILE", "boundary first flattening with cone singularities: N cones placed "
+                                              "where the conformal scale factor is largest (auto: 8, fewer on a "
+                                              "tiny mesh), or those of FILE, a line each: VERTEX_INDEX "
+                                              "ANGLE_RADIANS (0-based, file order; '#' comments); the mesh is cut "
+                                              "through its cones, the map is seamless up to rotation along the "
+                                              "cut, and the SVG marks each copy of a cone");
 }
 
 void print_charts(std::ostream& os)
@@ -238,6 +253,7 @@ void print_help(std::ostream& os)
   print_methods(os);
   print_outputs(os);
   print_cutting(os);
+  print_cones(os);
   print_charts(os);
   print_eigenfunctions(os);
   print_atlas(os);
@@ -397,6 +413,10 @@ bool read_run_option(const std::string& a, const Value& value, Command_line& cl)
     cl.base_complex = std::size_t(n);
   } else if(a == "--locations") cl.locations = value();
   else if(a == "--pole") cl.pole = value();
+  else if(a == "--cones") {
+    cl.cones = value();
+    if(cl.cones.empty()) fail(exit_usage, "--cones needs auto, a number of cones or a file");
+  }
   else if(a == "--packing") {
     cl.packing = value();
     check_choice("--packing", cl.packing, {"raster", "tetris"});
@@ -446,12 +466,15 @@ bool read_placement_option(const std::string& a, const Value& value, Command_lin
   if(a == "--border") {
     o.border = value();
     o.border_given = true;
-    check_choice("--border", o.border, {"circle", "square", "polygon", "projected"});
+    check_choice("--border", o.border, {"circle", "square", "rectangle", "polygon", "projected"});
   } else if(a == "--polygon") {
     const auto parts = split(value(), ',');
     if(parts.size() < 6 || parts.size() % 2 != 0) fail(exit_usage, "--polygon needs x,y pairs of at least three corners");
     for(std::size_t k = 0; k < parts.size(); k += 2)
       o.polygon.push_back({parse_double("--polygon", parts[k]), parse_double("--polygon", parts[k + 1])});
+  } else if(a == "--aspect") {
+    o.aspect = parse_double(a, value());
+    if(!(o.aspect > 0)) fail(exit_usage, "--aspect must be positive (the width over the height of the rectangle)");
   } else if(a == "--distribution") {
     o.distribution = value();
     check_choice("--distribution", o.distribution, {"chord", "uniform", "centripetal"});
@@ -511,9 +534,31 @@ void check_sphere_command_line(const Command_line& cl)
   if(cl.raw_uv) fail(exit_usage, "--raw-uv does not apply to --domain sphere, whose uv are in the unit square already");
 }
 
+// --cones: boundary first flattening with cones, which cuts the mesh itself.
+void check_cones_command_line(const Command_line& cl)
+{
+  if(cl.atlas || !cl.charts.empty() || cl.domain != "plane" || cl.eigenfunctions > 0 || cl.bounded_distortion > 0 ||
+     cl.base_complex)
+    fail(exit_usage, "--cones computes one map of the mesh cut through its cones: --atlas, --charts, --domain, "
+                     "--eigenfunctions, --bounded-distortion and --base-complex do not apply");
+  if(cl.method != "bff")
+    fail(exit_usage, "--cones is for --method bff (boundary first flattening with cones), not " + cl.method);
+  const bool from_file = cl.cones != "auto" && cl.cones.find_first_not_of("0123456789") != std::string::npos;
+  if(from_file && cl.repair)
+    fail(exit_usage, "--cones FILE names vertices of the file, which --repair may merge or copy; they cannot be used "
+                     "with --repair");
+  if(cl.cut != "none")
+    fail(exit_usage, "--cones cuts the mesh through its cones itself: --cut does not apply");
+  if(!cl.method_options_given.empty() || !cl.pin_indices.empty() || !cl.corner_indices.empty() ||
+     !cl.constraints_file.empty())
+    fail(exit_usage, "--cones maps with a free border: --border, --polygon, --corners, --pin, --constraints and the "
+                     "method options do not apply");
+}
+
 // What the options say together, once they are all read.
 void check_command_line(const Command_line& cl)
 {
+  if(!cl.cones.empty()) check_cones_command_line(cl);
   if(cl.base_complex) return check_base_complex_command_line(cl);
   if(!cl.locations.empty()) fail(exit_usage, "--locations is for --base-complex");
   if(!cl.sphere.empty() && cl.domain != "sphere") fail(exit_usage, "--sphere is for --domain sphere");
@@ -529,6 +574,8 @@ void check_command_line(const Command_line& cl)
   if(cl.options.border == "polygon" && cl.options.polygon.empty())
     fail(exit_usage, "--border polygon needs --polygon x,y,x,y,...");
   if(!cl.options.polygon.empty() && cl.options.border != "polygon") fail(exit_usage, "--polygon is for --border polygon");
+  if(cl.method_options_given.count("aspect") && cl.options.border != "rectangle")
+    fail(exit_usage, "--aspect is for --border rectangle");
   if(cl.color_by != "none" &&
      std::find(color_by_names().begin(), color_by_names().end(), cl.color_by) == color_by_names().end())
     fail(exit_usage, "unknown --color-by '" + cl.color_by + "' (see --help)");
@@ -612,6 +659,7 @@ Command_line parse_command_line(int argc, char** argv)
     fail(exit_usage, positional.empty() ? "no input mesh given" : "more than one input mesh given");
   cl.input = positional.front();
   if(cl.domain == "sphere" && !cl.method_given) cl.method = sphere_methods().front().name;
+  if(!cl.cones.empty() && !cl.method_given) cl.method = "bff"; // the method of the cones
   check_command_line(cl);
   if(cl.domain == "sphere") cl.raw_uv = true; // the unfolding is in the unit square already
   if(cl.bounded_distortion > 0) cl.atlas = true; // the atlas's outputs, with its own charts

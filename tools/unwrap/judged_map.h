@@ -50,6 +50,8 @@ struct Judged_map
   Json sphere = Json::object(); // the figures of --domain sphere, empty without it
   std::optional<Sphere_point_map> sphere_points; // --domain sphere: the point of each vertex on the sphere
   bool sphere_bijective = true; // --domain sphere: the spherical judge's verdict
+  Json cones = Json::object(); // the figures of --cones, empty without it
+  std::vector<Vertex> cone_vertices; // --cones: the cones, marked in the SVG
   MP::Uv_validity<Mesh> validity;  // the exact check, in full (overlaps included)
   MP::Distortion_metrics metrics;
   Face_distortion_map face_distortion;
@@ -111,6 +113,13 @@ MP::Outcome unwrap_bounded_distortion(const Command_line& cl, Judged_map& run, c
 /// into run.result and run.sphere; fails with exit_unsupported (what to try) on a mesh that is
 /// not a closed surface of genus 0.
 void unwrap_sphere(const Command_line& cl, Judged_map& run, const Progress& progress);
+
+/// --cones (methods_free_border.cpp): the cones of cl.cones (placed by place_cones(), or read
+/// from a file) on run.mesh, a closed genus-0 mesh or a disk, the mesh cut through them and
+/// mapped by boundary_first_flattening_with_cones() into run.corner_uv, its figures into
+/// run.result and run.cones; fails with the exit code of the failure (exit_usage for a bad file
+/// or count, exit_unsupported for a mesh it does not take).
+void unwrap_cones(const Command_line& cl, Judged_map& run, const Progress& progress);
 
 /// --sphere: writes run.mesh with the vertices at run.sphere_points, same faces, the vertices in
 /// the file's order (sphere.cpp); false if a write fails.

@@ -458,6 +458,12 @@ int run(int argc, char** argv)
   else if(cl.domain == "sphere") {
     unwrap_sphere(cl, run, progress);
     clock.split("cut", 0, "method");
+  } else if(!cl.cones.empty()) { // the cut through the cones is the library's phase "cut"
+    unwrap_cones(cl, run, progress);
+    double cut_seconds = 0;
+    for(const auto& [phase, seconds] : run.result.outcome.timings)
+      if(phase == "cut") cut_seconds += seconds;
+    clock.split("cut", cut_seconds, "method");
   } else compute_map(cl, method, run, progress, clock);
   judge_map(run, progress, clock);
 

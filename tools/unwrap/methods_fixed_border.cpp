@@ -37,7 +37,7 @@ MP::Result run_barycentric(const Mesh& mesh, Vertex_uv_map uv, const Method_opti
                                .check_validity(MP::Validity_check::none));
 }
 
-const std::vector<std::string> border_options{"border", "polygon", "distribution", "corners"};
+const std::vector<std::string> border_options{"border", "polygon", "aspect", "distribution", "corners"};
 
 // A barycentric map with the weights Weights{} (default-constructible weight families).
 template <typename Weights>

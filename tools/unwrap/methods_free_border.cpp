@@ -4,12 +4,23 @@
 // The linear free-border methods of the unwrap tool (course 4.3): LSCM, the discrete conformal
 // map with its intrinsic family, and the spectral conformal map, which take any connected mesh
 // with a border, several border loops included; boundary first flattening, on a disk; and the
-// ISOMAP map of a disk (spectral, course 8.3), which the same disks take.
+// ISOMAP map of a disk (spectral, course 8.3), which the same disks take. And --cones, boundary
+// first flattening with cone singularities: the cones placed (place_cones()) or read from a file
+// (read_cones_file() gives the format), the mesh cut through them and mapped per corner.
 
-#include "unwrap.h"
+#include "judged_map.h"
 
 #include <CGAL/Mesh_parameterization/free_border.h>
 #include <CGAL/Mesh_parameterization/spectral/isomap_map.h>
+
+#include <CGAL/boost/graph/helpers.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 
 namespace unwrap {
 namespace {
@@ -81,7 +92,9 @@ const Register_method bff{{
              "--corners), the polygon's angles at the corner vertices and straight sides, whose lengths the "
              "conformal map gives. One Cholesky factorization of the interior cotangent Laplacian, and one of "
              "the grounded full one for a circle or a polygon; the interior is the harmonic extension of the "
-             "border curve.",
+             "border curve. --cones auto|N|FILE adds cone singularities (closed genus-0 meshes and disks, no "
+             "--cut): the mesh is cut through its cones and the map, one uv per corner, is seamless up to "
+             "rotation along the cut.",
   .needs = Needs::disk,
   .options = {"border", "polygon", "corners"},
   .order = 103,
@@ -108,5 +121,131 @@ const Register_method isomap{{
     return MP::isomap_map(mesh, uv, MP::parameters::check_validity(MP::Validity_check::none));
   }}};
 
+using Cone_list = std::vector<std::pair<Vertex, double>>;
+
+// --cones auto: 8 cones (as the example bff_cones.cpp), fewer on a mesh too small for them: a
+// closed mesh takes 3 to n - 1, a disk at most its interior vertices.
+std::size_t default_cone_count(const Mesh& mesh, bool closed)
+{
+  std::size_t vertices = 0, interior = 0;
+  for(auto v : mesh.vertices())
+    if(!mesh.is_isolated(v)) ++vertices, interior += !CGAL::is_border(v, mesh);
+  if(closed) return std::max<std::size_t>(3, std::min<std::size_t>(8, vertices > 0 ? vertices - 1 : 0));
+  return std::min<std::size_t>(8, interior);
+}
+
+// --cones FILE: one cone a line, `VERTEX_INDEX ANGLE_RADIANS` (the vertex 0-based, in the file's
+// order; the angle positive, radians); `#` starts a comment, blank lines are skipped. Fails with
+// exit_usage, naming the line, on a line that is not right.
+Cone_list read_cones_file(const std::string& path, const Mesh& mesh)
+{
+  std::ifstream in(path);
+  if(!in) fail(exit_usage, "--cones: cannot read the file '" + path + "' (--cones takes auto, a number of cones or a file)");
+  Cone_list cones;
+  std::string line;
+  for(std::size_t number = 1; std::getline(in, line); ++number) {
+    std::istringstream words(line.substr(0, line.find('#')));
+    std::vector<std::string> w;
+    for(std::string word; words >> word;) w.push_back(word);
+    if(w.empty()) continue;
+    auto refuse = [&](const std::string& why) {
+      fail(exit_usage, "--cones: " + path + ":" + std::to_string(number) + ": " + why);
+    };
+    if(w.size() != 2) refuse("expected 'VERTEX_INDEX ANGLE_RADIANS'");
+    if(w[0].find_first_not_of("0123456789") != std::string::npos)
+      refuse("the vertex index '" + w[0] + "' is not a non-negative integer");
+    if(w[0].size() > 18 || std::stoull(w[0]) >= mesh.number_of_vertices())
+      refuse("vertex " + w[0] + " does not exist (the mesh has " + std::to_string(mesh.number_of_vertices()) +
+             " vertices)");
+    char* end = nullptr;
+    errno = 0;
+    const double angle = std::strtod(w[1].c_str(), &end);
+    if(*end != '\0' || errno == ERANGE || !std::isfinite(angle))
+      refuse("the cone angle '" + w[1] + "' is not a finite number (radians)");
+    if(!(angle > 0)) refuse("the cone angle " + w[1] + " is not positive");
+    cones.emplace_back(Vertex(static_cast<Mesh::size_type>(std::stoull(w[0]))), angle);
+  }
+  return cones;
+}
+
+// The exit code and the message of a failure of the cone placement or of the map; the cones of
+// the command line (a count or a file) make an Invalid_option the user's.
+[[noreturn]] void fail_cones(const MP::Outcome& o, bool cones_given, const std::string& input)
+{
+  int code = exit_unsupported;
+  std::string hint;
+  switch(o.status()) {
+    case MP::Status::Invalid_option: code = cones_given ? exit_usage : exit_unsupported; break;
+    case MP::Status::Solver_failure:
+    case MP::Status::Solver_not_applicable:
+      code = exit_solver_failure;
+      hint = "the mesh may have degenerate or nearly degenerate faces";
+      break;
+    case MP::Status::Not_a_sphere:
+    case MP::Status::Not_a_disk:
+    case MP::Status::Several_borders:
+      hint = "--cones takes a closed genus-0 mesh or a disk; for another mesh, cut it (--cut tree, without --cones) "
+             "or make an atlas (--atlas)";
+      break;
+    case MP::Status::Not_triangle_mesh: hint = "triangulate it first (CGAL::Polygon_mesh_processing::triangulate_faces)"; break;
+    default: break;
+  }
+  fail(code, input + ": " + o.message() + (hint.empty() ? "" : "; " + hint));
+}
+
 } // namespace
+
+void unwrap_cones(const Command_line& cl, Judged_map& run, const Progress& progress)
+{
+  const Mesh& mesh = run.mesh;
+  if(run.stats.components > 1)
+    fail(exit_unsupported, cl.input + ": the mesh has " + std::to_string(run.stats.components) +
+                             " connected components; --cones takes one, a closed genus-0 mesh or a disk (try --atlas)");
+  const bool placed = cl.cones == "auto" || cl.cones.find_first_not_of("0123456789") == std::string::npos;
+  Cone_list cones;
+  Json placement = Json::object();
+  std::vector<std::pair<std::string, double>> placement_timings;
+  if(placed) {
+    std::size_t count = 0;
+    if(cl.cones == "auto") count = default_cone_count(mesh, run.stats.border_loops == 0);
+    else if(cl.cones.size() > 9) fail(exit_usage, "--cones " + cl.cones + ": too many cones");
+    else count = std::stoul(cl.cones);
+    progress.phase("placing " + std::to_string(count) + " cones");
+    const MP::Cone_placement_result p = MP::place_cones(mesh, count, std::back_inserter(cones));
+    if(!p) fail_cones(p.outcome, cl.cones != "auto", cl.input);
+    placement.add("solves", p.solves)
+      .add("largest_scale_factor", p.largest_scale_factor)
+      .add("total_curvature", p.total_curvature);
+    for(const auto& [phase, seconds] : p.outcome.timings) placement_timings.emplace_back("placement " + phase, seconds);
+  } else {
+    cones = read_cones_file(cl.cones, mesh);
+  }
+  progress.phase("boundary first flattening with " + std::to_string(cones.size()) + " cones");
+  // the tool judges the map itself, on the corners it writes
+  const MP::Cone_flattening_result r = MP::boundary_first_flattening_with_cones(
+    mesh, cones, run.corner_uv, MP::parameters::check_validity(MP::Validity_check::none));
+  progress.done();
+  if(r.status() != MP::Status::Success && r.status() != MP::Status::Invalid_map) fail_cones(r.outcome, true, cl.input);
+
+  run.result = r;
+  run.result.outcome.timings.insert(run.result.outcome.timings.begin(), placement_timings.begin(), placement_timings.end());
+  for(const auto& [name, value] : Method_result(r).figures) run.method_figures.add(name, value);
+  Json list = Json::array();
+  run.cone_vertices.clear();
+  for(const auto& [v, angle] : cones) {
+    list.push(Json(Json::Object{{"vertex", std::size_t(v)}, {"angle", angle}}));
+    run.cone_vertices.push_back(v);
+  }
+  run.cones = Json::object()
+                .add("source", placed ? (cl.cones == "auto" ? "auto" : "count") : "file")
+                .add("count", r.cones)
+                .add("cones", list)
+                .add("seam_edges", r.cut_edges)
+                .add("seam_length", r.cut_length)
+                .add("seam_residual", r.seam_residual)
+                .add("cone_angle_residual", r.cone_angle_residual)
+                .add("uv_diagonal", r.uv_diagonal)
+                .add("placement", placement);
+}
+
 } // namespace unwrap

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <sstream>
 
 namespace unwrap {
 
@@ -91,6 +92,60 @@ std::string plural(std::size_t n, const std::string& one)
   return std::to_string(n) + " " + one + (n == 1 ? "" : "s");
 }
 
+// --cones: a dot on each copy of each cone (the distinct uv of its corners) in the SVG of the
+// layout, in the frame write_uv_svg() drew the layout in (that of its default size and of
+// `title`), as the group "cones" before the legend; each dot's tooltip names the cone. False if
+// the file cannot be read back or written.
+bool add_cone_marks(const std::string& svg, const Judged_map& run, const std::string& title)
+{
+  namespace SVG = MP::IO::internal;
+  const Mesh& mesh = run.mesh;
+  SVG::Svg_settings settings;
+  settings.title = title;
+  auto faces = SVG::svg_collect_faces(mesh, run.corner_uv, false, [](Mesh::Face_index) { return 0.; },
+                                      std::vector<Mesh::Face_index>{}, settings.ideal_value);
+  const SVG::Svg_frame frame = SVG::svg_frame(settings, faces);
+  std::string marks = "<g id=\"cones\" fill=\"#00a651\" stroke=\"#000000\" stroke-width=\"" +
+                      std::to_string(0.5 * frame.thick) + "\">\n";
+  std::size_t k = 0;
+  for(Vertex v : run.cone_vertices) {
+    const std::string name = "cone " + std::to_string(k++) + ": vertex " + std::to_string(std::size_t(v));
+    std::vector<Point_2> copies;
+    for(auto h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
+      if(mesh.is_border(h)) continue;
+      const Point_2& q = get(run.corner_uv, h);
+      if(!std::isfinite(q.x()) || !std::isfinite(q.y())) continue;
+      if(std::find(copies.begin(), copies.end(), q) == copies.end()) copies.push_back(q);
+    }
+    for(const Point_2& q : copies) {
+      std::string circle = "<circle cx=\"";
+      SVG::svg_number(circle, frame.x({q.x(), q.y()}));
+      circle += "\" cy=\"";
+      SVG::svg_number(circle, frame.y({q.x(), q.y()}));
+      circle += "\" r=\"";
+      SVG::svg_number(circle, 4 * frame.thick);
+      marks += circle + "\"><title>" + name + "</title></circle>\n";
+    }
+  }
+  marks += "</g>\n";
+  std::string text;
+  {
+    std::ifstream in(svg);
+    if(!in) return false;
+    std::ostringstream all;
+    all << in.rdbuf();
+    text = all.str();
+  }
+  std::size_t at = text.find("<g id=\"legend\"");
+  if(at == std::string::npos) at = text.rfind("</svg>");
+  if(at == std::string::npos) return false;
+  text.insert(at, marks);
+  std::ofstream out(svg);
+  out << text;
+  out.close();
+  return !out.fail();
+}
+
 void write_layout_svg(Judged_map& run, const Command_line& cl, const Method& method, const std::string& path,
                       Output_files& files)
 {
@@ -105,6 +160,7 @@ void write_layout_svg(Judged_map& run, const Command_line& cl, const Method& met
   const std::string staged = files.stage(path);
   if(cl.color_by == "none") {
     write_or_fail(MP::IO::write_uv_svg(staged, run.mesh, run.corner_uv, common), path);
+    if(!run.cone_vertices.empty()) write_or_fail(add_cone_marks(staged, run, title), path);
     return;
   }
   const Color_quantity& q = *std::find_if(color_quantities().begin(), color_quantities().end(),
@@ -115,6 +171,7 @@ void write_layout_svg(Judged_map& run, const Command_line& cl, const Method& met
                                        common.face_value_map(value).value_name(q.label).ideal_value(q.ideal));
   run.mesh.remove_property_map(value);
   write_or_fail(ok, path);
+  if(!run.cone_vertices.empty()) write_or_fail(add_cone_marks(staged, run, title), path);
 }
 
 } // namespace

@@ -91,7 +91,8 @@ Json options_json(const Command_line& cl, const Method& m)
       Json p = Json::array();
       for(const auto& c : o.polygon) p.push(Json(Json::Array{c[0], c[1]}));
       j.add("polygon", p);
-    } else if(name == "distribution") j.add("distribution", o.distribution);
+    } else if(name == "aspect" && o.border == "rectangle") j.add("aspect", o.aspect);
+    else if(name == "distribution") j.add("distribution", o.distribution);
     else if(name == "corners") {
       Json c = Json::array();
       for(auto v : o.corners) c.push(std::size_t(v));
@@ -237,6 +238,7 @@ Json report_json(const Judged_map& run, const Command_line& cl, const Method& me
   j.add("cut", run.cut);
   j.add("atlas", run.atlas);
   j.add("sphere", run.sphere);
+  j.add("cones", run.cones);
   add_seconds(j, run.seconds);
   j.add("validity", validity_json(run.validity));
   j.add("distortion", metrics_json(run.metrics));

@@ -75,6 +75,7 @@ struct Command_line
   bool packing_given = false;     // --packing, --resolution, --gutter or --no-merge on the command line
   std::size_t base_complex = 0;   // --base-complex N: the MAPS base complex of N vertices (0: not asked)
   std::string locations;          // --locations FILE, for --base-complex
+  std::string cones;              // --cones auto|N|FILE, for --method bff (empty: not asked)
   bool method_given = false;
   bool raw_uv = false, allow_invalid = false, quiet = false;
 };

@@ -43,9 +43,10 @@ using Vertex_uv_map = Mesh::Property_map<Vertex, Point_2>;
 /// Method::options); the others must not be given.
 struct Method_options
 {
-  std::string border = "circle";        // --border circle|square|polygon|projected
+  std::string border = "circle";        // --border circle|square|rectangle|polygon|projected
   bool border_given = false;            // --border was given (bff: a free border without)
   std::vector<std::array<double, 2>> polygon; // --polygon x,y,x,y,... (for --border polygon)
+  double aspect = 1;                    // --aspect A: width over height (for --border rectangle)
   std::string distribution = "chord";   // --distribution uniform|chord|centripetal
   std::vector<Vertex> corners;          // --corners i,j,k,...
   std::vector<std::pair<Vertex, Point_2>> pins; // --pin i:u,v (repeated)
@@ -62,15 +63,17 @@ struct Method_options
 };
 
 /// The border shapes of --border, chosen at run time.
-using Border_shape = std::variant<MP::Circle_border, MP::Square_border, MP::Convex_polygon_border, MP::Projected_border>;
+using Border_shape = std::variant<MP::Circle_border, MP::Square_border, MP::Rectangle_border, MP::Convex_polygon_border,
+                                  MP::Projected_border>;
 
-/// The shape of --border (and --polygon).
+/// The shape of --border (and --polygon, --aspect).
 inline Border_shape border_shape_of(const Method_options& o)
 {
   if(o.border == "square") return MP::Square_border{};
+  if(o.border == "rectangle") return MP::Rectangle_border{o.aspect};
   if(o.border == "polygon") return MP::Convex_polygon_border(o.polygon);
   if(o.border == "projected") return MP::Projected_border{};
-  return MP::Circle_border{}; // the option parser accepts only these four names
+  return MP::Circle_border{}; // the option parser accepts only these five names
 }
 
 /// Reads the file of --constraints into `o.constraints` (constraints.cpp, which gives the
