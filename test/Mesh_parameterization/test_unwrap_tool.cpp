@@ -1614,6 +1614,14 @@ BOOST_AUTO_TEST_CASE(bff_with_cones_on_a_closed_mesh)
   BOOST_TEST(ico_report.get<std::size_t>("cones.count") == 6u);
   BOOST_TEST(ico_report.get<double>("cones.cone_angle_residual") < 1e-9);
   BOOST_TEST(ico_report.get<double>("cones.seam_residual") < 1e-9 * ico_report.get<double>("cones.uv_diagonal"));
+
+  // a disk: --cones auto places 3, cut to the border; the map is bijective
+  const Run disk = unwrap("-q --cones auto --report " + shell_arg(dir / "disk.json") + " " + shell_arg(data_file("nefertiti.off")));
+  BOOST_TEST_REQUIRE(disk.code == 0, disk.err);
+  const pt::ptree disk_report = read_json((dir / "disk.json").string());
+  BOOST_TEST(disk_report.get<std::size_t>("cones.count") == 3u);
+  BOOST_TEST(disk_report.get<std::size_t>("cones.seam_edges") > 0u);
+  BOOST_TEST(disk_report.get<bool>("validity.bijective"));
 }
 
 // --cones refused: a bad file (named by its line), another method, --atlas, --cut, --domain

@@ -156,8 +156,8 @@ void print_cones(std::ostream& os)
 {
   os << "\nCones (--method bff, the default with --cones; a closed genus-0 mesh or a disk, no --cut):\n";
   print_entry(os, "      --cones auto|N|FILE", "boundary first flattening with cone singularities: N cones placed "
-                                              "where the conformal scale factor is largest (auto: 8, fewer on a "
-                                              "tiny mesh), or those of FILE, a line each: VERTEX_INDEX "
+                                              "where the conformal scale factor is largest (auto: 8 on a closed "
+                                              "mesh, 3 on a disk), or those of FILE, a line each: VERTEX_INDEX "
                                               "ANGLE_RADIANS (0-based, file order; '#' comments); the mesh is cut "
                                               "through its cones, the map is seamless up to rotation along the "
                                               "cut, and the SVG marks each copy of a cone");

@@ -123,15 +123,17 @@ const Register_method isomap{{
 
 using Cone_list = std::vector<std::pair<Vertex, double>>;
 
-// --cones auto: 8 cones (as the example bff_cones.cpp), fewer on a mesh too small for them: a
-// closed mesh takes 3 to n - 1, a disk at most its interior vertices.
+// --cones auto: 8 cones on a closed mesh (as the example bff_cones.cpp), where the cones take all
+// of its curvature, 3 on a disk, whose free border takes a part of it (8 cones fold the map of
+// data/nefertiti.off, 3 do not); fewer on a mesh too small for them: a closed mesh takes 3 to
+// n - 1 cones, a disk at most its interior vertices.
 std::size_t default_cone_count(const Mesh& mesh, bool closed)
 {
   std::size_t vertices = 0, interior = 0;
   for(auto v : mesh.vertices())
     if(!mesh.is_isolated(v)) ++vertices, interior += !CGAL::is_border(v, mesh);
   if(closed) return std::max<std::size_t>(3, std::min<std::size_t>(8, vertices > 0 ? vertices - 1 : 0));
-  return std::min<std::size_t>(8, interior);
+  return std::min<std::size_t>(3, interior);
 }
 
 // --cones FILE: one cone a line, `VERTEX_INDEX ANGLE_RADIANS` (the vertex 0-based, in the file's
