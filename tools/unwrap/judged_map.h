@@ -53,6 +53,8 @@ struct Judged_map
   Json global = Json::object(); // the figures of --global, empty without it
   std::vector<Vertex> global_zeros; // --global: the zeros of the holomorphic form
   std::optional<std::size_t> global_flips_away_from_zeros; // --global: the verdict's count
+  Json cones = Json::object(); // the figures of --cones, empty without it
+  std::vector<Vertex> cone_vertices; // --cones: the cones, marked in the SVG
   MP::Uv_validity<Mesh> validity;  // the exact check, in full (overlaps included)
   MP::Distortion_metrics metrics;
   Face_distortion_map face_distortion;
@@ -129,6 +131,12 @@ void unwrap_global(const Command_line& cl, Judged_map& run, const Progress& prog
 /// --global, once the map is judged: counts the flipped faces that touch no zero of the form
 /// (the verdict of a global map) into run.
 void judge_global_map(Judged_map& run);
+/// --cones (methods_free_border.cpp): the cones of cl.cones (placed by place_cones(), or read
+/// from a file) on run.mesh, a closed genus-0 mesh or a disk, the mesh cut through them and
+/// mapped by boundary_first_flattening_with_cones() into run.corner_uv, its figures into
+/// run.result and run.cones; fails with the exit code of the failure (exit_usage for a bad file
+/// or count, exit_unsupported for a mesh it does not take).
+void unwrap_cones(const Command_line& cl, Judged_map& run, const Progress& progress);
 
 /// --sphere: writes run.mesh with the vertices at run.sphere_points, same faces, the vertices in
 /// the file's order (sphere.cpp); false if a write fails.
