@@ -41,7 +41,7 @@ void unwrap_global(const Command_line& cl, Judged_map& run, const Progress& prog
     zeros.push(Json(Json::Object{{"vertex", std::size_t(z.vertex)}, {"order", z.order}, {"angle_sum", z.angle_sum}}));
   }
   Json periods = Json::array();
-  for(const auto& p : r.periods) periods.push(Json(Json::Array{Json(p.real()), Json(p.imag())}));
+  for(const auto& p : r.periods) periods.push(Json(Json::Object{{"u", p.real()}, {"v", p.imag()}}));
   run.global = Json(Json::Object{{"form", cl.global},
                                  {"genus", r.genus},
                                  {"homology_loops", r.loops.size()},
@@ -60,14 +60,17 @@ void unwrap_global(const Command_line& cl, Judged_map& run, const Progress& prog
 void judge_global_map(Judged_map& run)
 {
   const std::set<Vertex> zeros(run.global_zeros.begin(), run.global_zeros.end());
-  std::size_t away = 0;
+  // red in the pictures: the faces at fault only, not those that overlap as the layout winds
+  // around a zero, nor those flipped at a zero
+  run.marked.clear();
   for(const Mesh::Face_index f : run.validity.flipped_faces) {
     bool at_zero = false;
     for(const Vertex v : vertices_around_face(halfedge(f, run.mesh), run.mesh)) at_zero = at_zero || zeros.count(v) > 0;
-    if(!at_zero) ++away;
+    if(!at_zero) run.marked.push_back(f);
   }
-  run.global_flips_away_from_zeros = away;
-  run.global.add("flipped_faces_away_from_zeros", away);
+  run.global_flips_away_from_zeros = run.marked.size();
+  run.global.add("flipped_faces_away_from_zeros", run.marked.size());
+  run.marked.insert(run.marked.end(), run.validity.degenerate_faces.begin(), run.validity.degenerate_faces.end());
 }
 
 } // namespace unwrap
