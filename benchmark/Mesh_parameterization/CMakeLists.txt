@@ -18,6 +18,7 @@
 #   spectral_benchmark     : laplace_beltrami_eigenfunctions() (k = 20, 50) and homology_basis()
 #   base_complex_benchmark : maps_base_complex() (MAPS) on igea.off, against CGAL's plain edge_collapse()
 #   bounded_distortion_benchmark : bounded_distortion_charts() (Sorkine et al. 2002) on kitten, bunny, igea
+#   iso_charts_benchmark   : iso_charts() (the default segmentation) on kitten, igea, bunny, cow
 #   pins_study             : minimize_distortion() under k hard vertex constraints, at the lscm() map's
 #                            places and at the unconstrained minimizer's
 #   bff_cones_benchmark    : place_cones() and boundary_first_flattening_with_cones() (8, 16 cones) on
@@ -90,6 +91,13 @@ target_compile_definitions(non_linear_benchmark PRIVATE
 add_executable(bounded_distortion_benchmark bounded_distortion_benchmark.cpp)
 target_link_libraries(bounded_distortion_benchmark PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(bounded_distortion_benchmark PRIVATE
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
+
+# iso_charts() (the default segmentation) on kitten, igea, bunny, cow: best time, charts, border,
+# and each chart's LSCM stretch checked again; CGAL and Eigen only.
+add_executable(iso_charts_benchmark iso_charts_benchmark.cpp)
+target_link_libraries(iso_charts_benchmark PRIVATE CGAL::Mesh_parameterization)
+target_compile_definitions(iso_charts_benchmark PRIVATE
   MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
 
 # The projected Newton steps of minimize_distortion() against the exact curvature of the energy

@@ -101,19 +101,24 @@ inline void local_distances(const Local_chart_graph& g, const std::vector<std::s
 // farthest-point sampling, classical MDS of their distances, every face placed by its squared
 // distances to them. Returns the coordinates (rows: dimensions with a positive eigenvalue, at
 // most `dimensions`; columns: faces), empty when the distances have no positive eigenvalue.
-inline Dense_matrix landmark_embedding(const Local_chart_graph& g, std::size_t landmarks, Eigen::Index dimensions)
+// `chosen` and `rows` get the landmarks and their distances (the seeds of the split are often
+// landmarks: their distances are not computed again).
+inline Dense_matrix landmark_embedding(const Local_chart_graph& g, std::size_t landmarks, Eigen::Index dimensions,
+                                       std::vector<std::size_t>& chosen, std::vector<std::vector<double>>& rows)
 {
   const std::size_t n = g.size();
   const std::size_t count = std::min(landmarks, n);
   Dense_matrix squared = Dense_matrix::Zero(Eigen::Index(count), Eigen::Index(n));
-  std::vector<std::size_t> chosen;
-  std::vector<double> dist, nearest;
+  chosen.clear();
+  rows.assign(count, std::vector<double>());
+  std::vector<double> nearest;
   local_distances(g, {0}, nearest);
   for(std::size_t l = 0; l < count; ++l) {
     std::size_t farthest = 0;
     for(std::size_t i = 0; i < n; ++i)
       if(nearest[i] > nearest[farthest] || (std::isinf(nearest[i]) && !std::isinf(nearest[farthest]))) farthest = i;
     chosen.push_back(farthest);
+    std::vector<double>& dist = rows[l];
     local_distances(g, {farthest}, dist);
     for(std::size_t i = 0; i < n; ++i) {
       squared(Eigen::Index(l), Eigen::Index(i)) = dist[i] * dist[i];
@@ -173,46 +178,116 @@ inline std::vector<std::size_t> embedding_seeds(const Dense_matrix& X, std::size
 using Iso_chart_kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Iso_chart_mesh = CGAL::Surface_mesh<Iso_chart_kernel::Point_3>;
 
-// The chart's faces copied into a mesh of their own; `false` when they do not make a
-// topological disk (a face could not be added, or V - E + F != 1).
-template <typename TM, typename VPM, typename D>
-bool copy_chart(const TM& tm, const VPM& vpm, const D& d, const std::vector<std::size_t>& members, Iso_chart_mesh& m)
+// The corners of the faces as dense vertex indices, and the points of those vertices: what a
+// chart's copy needs of the mesh, read once (the copies of the merges and of every split level
+// then cost the chart's size, not the mesh's).
+struct Iso_chart_faces
 {
-  using vertex_descriptor = typename boost::graph_traits<TM>::vertex_descriptor;
-  auto copy_of = vertex_map<Iso_chart_mesh::Vertex_index>(tm, Iso_chart_mesh::null_vertex());
-  std::vector<vertex_descriptor> touched;
+  std::vector<std::array<std::size_t, 3>> corner; // by dense face index, the targets of
+                                                  // halfedges_around_face(halfedge(f))
+  std::vector<Iso_chart_kernel::Point_3> point;   // by dense vertex index
+  std::vector<std::size_t> offset, neighbour;     // the dual graph, as in Face_graph_data
+  std::vector<Iso_chart_mesh::Vertex_index> copy; // workspace: a vertex's copy, or null_vertex()
+  std::vector<char> member;                       // workspace: a face is in the chart
+
+  template <typename TM, typename VPM, typename D>
+  Iso_chart_faces(const TM& tm, const VPM& vpm, const D& d)
+  {
+    auto index = vertex_map<std::size_t>(tm, std::size_t(-1));
+    corner.resize(d.size());
+    for(std::size_t f = 0; f < d.size(); ++f) {
+      int k = 0;
+      for(auto h : CGAL::halfedges_around_face(halfedge(d.face[f], tm), tm)) {
+        const auto w = target(h, tm);
+        if(get(index, w) == std::size_t(-1)) {
+          put(index, w, point.size());
+          const auto p = to_array(get(vpm, w));
+          point.emplace_back(p[0], p[1], p[2]);
+        }
+        corner[f][std::size_t(k++)] = get(index, w);
+      }
+    }
+    copy.assign(point.size(), Iso_chart_mesh::null_vertex());
+    offset = d.offset;
+    neighbour = d.neighbour;
+    member.assign(d.size(), 0);
+  }
+
+  // V - E + F of the chart counted on the mesh (E from the sides of its faces: a side next to
+  // another face of the chart is half an edge), without copying it: a chart that is not 1 is no
+  // disk (a closed component, a chart with a handle or several border loops), and its copy
+  // would be refused.
+  long euler_characteristic(const std::vector<std::size_t>& members)
+  {
+    long vertices = 0, sides = 0, inner = 0;
+    for(const std::size_t f : members) member[f] = 1;
+    for(const std::size_t f : members) {
+      for(const std::size_t w : corner[f])
+        if(copy[w] == Iso_chart_mesh::null_vertex()) {
+          copy[w] = Iso_chart_mesh::Vertex_index(0);
+          ++vertices;
+        }
+      sides += 3;
+      for(std::size_t k = offset[f]; k < offset[f + 1]; ++k) inner += member[neighbour[k]];
+    }
+    for(const std::size_t f : members) {
+      member[f] = 0;
+      for(const std::size_t w : corner[f]) copy[w] = Iso_chart_mesh::null_vertex();
+    }
+    // sides = 2 inner edges + border edges; inner counts each inner edge twice
+    const long edges = (sides - inner) + inner / 2;
+    return vertices - edges + long(members.size());
+  }
+};
+
+// The chart's faces copied into a mesh of their own, in the order of `members`, each vertex
+// added when it is first met; `false` when they do not make a topological disk (a face could
+// not be added, or V - E + F != 1).
+inline bool copy_chart(Iso_chart_faces& faces, const std::vector<std::size_t>& members, Iso_chart_mesh& m)
+{
+  m.reserve(Iso_chart_mesh::size_type(members.size() + 2), Iso_chart_mesh::size_type(2 * members.size() + 1),
+            Iso_chart_mesh::size_type(members.size()));
+  std::vector<std::size_t> touched;
   bool ok = true;
   for(const std::size_t f : members) {
     std::array<Iso_chart_mesh::Vertex_index, 3> v;
-    int k = 0;
-    for(auto h : CGAL::halfedges_around_face(halfedge(d.face[f], tm), tm)) {
-      const auto w = target(h, tm);
-      if(get(copy_of, w) == Iso_chart_mesh::null_vertex()) {
-        const auto p = to_array(get(vpm, w));
-        put(copy_of, w, m.add_vertex(Iso_chart_kernel::Point_3(p[0], p[1], p[2])));
+    for(std::size_t k = 0; k < 3; ++k) {
+      const std::size_t w = faces.corner[f][k];
+      if(faces.copy[w] == Iso_chart_mesh::null_vertex()) {
+        faces.copy[w] = m.add_vertex(faces.point[w]);
+        touched.push_back(w);
       }
-      v[k++] = get(copy_of, w);
+      v[k] = faces.copy[w];
     }
     if(m.add_face(v[0], v[1], v[2]) == Iso_chart_mesh::null_face()) {
       ok = false;
       break;
     }
   }
+  for(const std::size_t w : touched) faces.copy[w] = Iso_chart_mesh::null_vertex();
   return ok && long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces()) == 1;
 }
 
 // The L2 stretch (area-weighted root mean square, as distortion_metrics()) of the chart's LSCM
 // map, infinite when the chart is not a disk or its map is not locally injective.
-template <typename TM, typename VPM, typename D>
-double chart_lscm_stretch(const TM& tm, const VPM& vpm, const D& d, const std::vector<std::size_t>& members)
+inline double chart_lscm_stretch(Iso_chart_faces& faces, const std::vector<std::size_t>& members)
 {
   Iso_chart_mesh m;
-  if(!copy_chart(tm, vpm, d, members, m)) return std::numeric_limits<double>::infinity();
+  if(faces.euler_characteristic(members) != 1 || !copy_chart(faces, members, m))
+    return std::numeric_limits<double>::infinity();
   auto uv = m.add_property_map<Iso_chart_mesh::Vertex_index, Iso_chart_kernel::Point_2>("v:uv").first;
   const Result r = lscm(m, uv, CGAL::parameters::check_validity(Validity_check::local));
   if(!r) return std::numeric_limits<double>::infinity();
   const double s = distortion_metrics(m, uv, CGAL::parameters::histogram_bins(0)).l2_stretch.rms;
   return std::isfinite(s) ? s : std::numeric_limits<double>::infinity();
+}
+
+// The same for one chart of `tm` read into `d` (the faces read again: for a check of the result).
+template <typename TM, typename VPM, typename D>
+double chart_lscm_stretch(const TM& tm, const VPM& vpm, const D& d, const std::vector<std::size_t>& members)
+{
+  Iso_chart_faces faces(tm, vpm, d);
+  return chart_lscm_stretch(faces, members);
 }
 
 } // namespace internal
@@ -248,7 +323,9 @@ double chart_lscm_stretch(const TM& tm, const VPM& vpm, const D& d, const std::v
 /// 7. when no chart is left to split, two neighbouring charts are merged, the smallest union
 ///    first, while their union is a disk whose LSCM map meets the bound (the splits of a large
 ///    chart cut several pieces at once, some of which would have fitted together; this step is
-///    not in the paper's §4).
+///    not in the paper's §4): the pairs are queued by the size of their union, and a union is
+///    mapped only when it comes first with both charts as they were queued; a pair refused is
+///    tried again only when one of its charts gains, by a merge, a neighbour of the other.
 ///
 /// Every chart is thus edge-connected and a disk, and its LSCM map meets the bound (but for
 /// single faces, which are isometric to their map unless they are degenerate). The paper maps
@@ -256,8 +333,9 @@ double chart_lscm_stretch(const TM& tm, const VPM& vpm, const D& d, const std::v
 /// a texture atlas of this package starts from. The bound holds for LSCM with its default pins
 /// on the chart copied face by face in the order of the face index, its vertices in the order
 /// they are met; other pins give another map, which may exceed it. The cost is an LSCM solve of every chart
-/// of every level of the recursion, \f$O(F \log F)\f$ a level on F faces, and one of the union
-/// of every two neighbouring charts at the end. The result is deterministic.
+/// of every level of the recursion that is a disk (\f$V - E + F = 1\f$, counted before the chart
+/// is copied), \f$O(F \log F)\f$ a level on F faces, and one of the union of each merge made or
+/// refused at the end. The result is deterministic.
 ///
 /// \tparam TriangleMesh a model of `Triangle_face_graph`
 /// \tparam FaceChartMap a `Face_chart_map`
@@ -289,6 +367,7 @@ std::size_t iso_charts(const TriangleMesh& tm, FaceChartMap face_chart_map,
   const auto d = internal::read_face_graph(tm, vpm, np);
   const std::size_t F = d.size();
   if(F == 0) return 0;
+  internal::Iso_chart_faces copies(tm, vpm, d);
 
   std::vector<std::size_t> label;
   std::vector<std::vector<std::size_t>> members;
@@ -303,12 +382,14 @@ std::size_t iso_charts(const TriangleMesh& tm, FaceChartMap face_chart_map,
   while(!todo.empty()) {
     const std::size_t c = todo.back();
     todo.pop_back();
-    if(members[c].size() < 2 || internal::chart_lscm_stretch(tm, vpm, d, members[c]) <= bound) continue;
+    if(members[c].size() < 2 || internal::chart_lscm_stretch(copies, members[c]) <= bound) continue;
 
     // 2-4. seeds at the extremes of the embedding, each face to the nearest seed
     const internal::Local_chart_graph g = internal::local_chart_graph(d, members[c]);
     const std::size_t n = g.size();
-    const Dense_matrix X = internal::landmark_embedding(g, 16, 3);
+    std::vector<std::size_t> landmarks;
+    std::vector<std::vector<double>> landmark_distance;
+    const Dense_matrix X = internal::landmark_embedding(g, 16, 3, landmarks, landmark_distance);
     std::vector<std::size_t> seeds;
     if(X.cols() == Eigen::Index(n)) seeds = internal::embedding_seeds(X, 6);
     if(seeds.size() < 2) { // no embedding (all distances zero): the two ends of a sweep
@@ -320,7 +401,11 @@ std::size_t iso_charts(const TriangleMesh& tm, FaceChartMap face_chart_map,
       seeds = {a, b};
     }
     std::vector<std::vector<double>> to_seed(seeds.size());
-    for(std::size_t s = 0; s < seeds.size(); ++s) internal::local_distances(g, {seeds[s]}, to_seed[s]);
+    for(std::size_t s = 0; s < seeds.size(); ++s) {
+      const auto l = std::find(landmarks.begin(), landmarks.end(), seeds[s]);
+      if(l != landmarks.end()) to_seed[s] = landmark_distance[std::size_t(l - landmarks.begin())];
+      else internal::local_distances(g, {seeds[s]}, to_seed[s]);
+    }
     std::vector<std::size_t> side(n, 0);
     for(std::size_t i = 0; i < n; ++i)
       for(std::size_t s = 1; s < seeds.size(); ++s)
@@ -371,11 +456,15 @@ std::size_t iso_charts(const TriangleMesh& tm, FaceChartMap face_chart_map,
   {
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<std::size_t> merged;
+    // the price is the union's size; its LSCM map is solved only when the pair comes out of the
+    // queue with both charts as they were priced, i.e. when the merge is about to be made
     auto cost = [&](std::size_t a, std::size_t b) {
-      if(a > b) return inf; // each pair priced once
+      return a > b ? inf : double(members[a].size() + members[b].size()); // each pair priced once
+    };
+    auto accept = [&](std::size_t a, std::size_t b) {
       merged.clear();
       std::merge(members[a].begin(), members[a].end(), members[b].begin(), members[b].end(), std::back_inserter(merged));
-      return internal::chart_lscm_stretch(tm, vpm, d, merged) <= bound ? double(merged.size()) : inf;
+      return internal::chart_lscm_stretch(copies, merged) <= bound;
     };
     auto merge = [&](std::size_t a, std::size_t b) {
       merged.clear();
@@ -383,7 +472,7 @@ std::size_t iso_charts(const TriangleMesh& tm, FaceChartMap face_chart_map,
       members[a].swap(merged);
       std::vector<std::size_t>().swap(members[b]);
     };
-    internal::merge_adjacent_charts(d, label, members.size(), cost, merge);
+    internal::merge_adjacent_charts(d, label, members.size(), cost, merge, accept);
   }
 
   const std::size_t n = internal::compact_labels(label);

@@ -11,11 +11,13 @@
 // Both are O(F log F) and deterministic: ties are broken by face and chart index.
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <numeric>
 #include <queue>
+#include <set>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -107,9 +109,14 @@ void grow_charts(const D& d, const std::vector<std::pair<std::size_t, std::size_
 // the same reason the neighbours of a merged chart are the two lists joined, the shorter into the
 // longer, their entries (which may name charts merged since) resolved when read. `label` gets the surviving ids
 // (not compact: see compact_labels()).
-template <typename D, typename Cost, typename Merge>
+// `accept(a, b)`, when given, is asked only of the candidate that comes out of the queue with its
+// charts unchanged since it was priced: false drops it (it is tried again only if one of the two
+// charts gains a neighbour of the other by a merge). An expensive test whose outcome does not
+// change the price (iso_charts(): the union's LSCM map) is thus run on the merges about to be made
+// only, not on every candidate at every change of its charts.
+template <typename D, typename Cost, typename Merge, typename Accept>
 void merge_adjacent_charts(const D& d, std::vector<std::size_t>& label, std::size_t charts,
-                           Cost cost, Merge merge)
+                           Cost cost, Merge merge, Accept accept)
 {
   std::vector<std::vector<std::size_t>> adjacent(charts);
   for(std::size_t f = 0; f < d.size(); ++f)
@@ -134,6 +141,7 @@ void merge_adjacent_charts(const D& d, std::vector<std::size_t>& label, std::siz
     return std::tie(a.cost, a.into, a.from) > std::tie(b.cost, b.into, b.from);
   };
   std::priority_queue<Candidate, std::vector<Candidate>, decltype(later)> queue(later);
+  std::set<std::array<std::size_t, 4>> asked; // (into, from, their versions) given to accept()
   auto consider = [&](std::size_t a, std::size_t b) {
     const double c = cost(a, b);
     if(c < std::numeric_limits<double>::infinity()) queue.push(Candidate{c, a, b, version[a], version[b]});
@@ -148,6 +156,9 @@ void merge_adjacent_charts(const D& d, std::vector<std::size_t>& label, std::siz
       consider(m.into, m.from); // priced again, from the charts as they are now
       continue;
     }
+    // a pair can be queued twice at the same versions (once as a neighbour gained by a merge,
+    // once priced again): it is asked only once
+    if(!asked.insert({m.into, m.from, m.version_into, m.version_from}).second || !accept(m.into, m.from)) continue;
     merge(m.into, m.from);
     parent[m.from] = m.into;
     ++version[m.into];
@@ -171,6 +182,13 @@ void merge_adjacent_charts(const D& d, std::vector<std::size_t>& label, std::siz
     }
   }
   for(auto& l : label) l = find(l);
+}
+
+template <typename D, typename Cost, typename Merge>
+void merge_adjacent_charts(const D& d, std::vector<std::size_t>& label, std::size_t charts,
+                           Cost cost, Merge merge)
+{
+  merge_adjacent_charts(d, label, charts, cost, merge, [](std::size_t, std::size_t) { return true; });
 }
 
 // Renumbers the labels 0..n-1 in the order of their lowest face index; returns n.
