@@ -36,9 +36,10 @@ function(mp_precompile_headers target)
 endfunction()
 
 # The examples and the tests run once, on small meshes: their compile time is the budget of the
-# test command, and most of it is the optimizer's at -O3 (benchmark/.../results.md, "Compile cost:
-# the optimization level of the checks"). They compile at a lower level unless this is off; the
-# tool, the benchmarks and a user's own programs keep the build type's flags.
+# test command, and in the examples a third of it is the optimizer's at -O3 (benchmark/.../
+# results.md, "Compile cost: the optimization level of the checks"). They compile at a lower
+# level unless this is off; the tool, the benchmarks and a user's own programs keep the build
+# type's flags.
 option(MESH_PARAMETERIZATION_FAST_COMPILED_CHECKS
        "Compile the examples at -O1 and the tests at -O2 (GCC, Clang) whatever the build type's level" ON)
 # mp_check_optimization(TARGET LEVEL): TARGET, an example or a test, compiles at -O<LEVEL>
