@@ -41,7 +41,7 @@ endfunction()
 # level unless this is off; the tool, the benchmarks and a user's own programs keep the build
 # type's flags.
 option(MESH_PARAMETERIZATION_FAST_COMPILED_CHECKS
-       "Compile the examples at -O1 and the tests at -O2 (GCC, Clang) whatever the build type's level" ON)
+       "Compile the examples and the tests at -O1 (GCC, Clang) whatever the build type's level" ON)
 # mp_check_optimization(TARGET LEVEL): TARGET, an example or a test, compiles at -O<LEVEL>
 # (given after the build type's flags, so it wins) in the optimized build types.
 function(mp_check_optimization target level)

@@ -20,7 +20,7 @@ add_executable(mesh_parameterization_tests ${MP_TEST_SOURCES})
 target_link_libraries(mesh_parameterization_tests PRIVATE CGAL::Mesh_parameterization
                       Boost::unit_test_framework PNG::PNG)
 mp_precompile_headers(mesh_parameterization_tests EXTRA <boost/test/unit_test.hpp>)
-mp_check_optimization(mesh_parameterization_tests 2)
+mp_check_optimization(mesh_parameterization_tests 1)
 # test_main.cpp defines BOOST_TEST_MODULE before it includes Boost.Test, which then writes main()
 set_source_files_properties(test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # the end-to-end tests of the unwrap tool run it

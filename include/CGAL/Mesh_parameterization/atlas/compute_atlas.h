@@ -274,11 +274,14 @@ Atlas_result compute_atlas(const TriangleMesh& tm, FaceChartMap face_chart_map, 
 
   // 1. the segmentation
   auto segment = internal::face_map<std::size_t>(tm, 0);
-  if constexpr(internal::has_parameter<NamedParameters, internal_np::segmentation_strategy_t>())
-    result.segmentation = segment_into_charts(tm, segment, np);
-  else
+  {
+    // the segmentation's own options only: calls that differ in others share its instantiation
+    const auto segmentation_np = internal::segmentation_parameters(np);
+    const Segmentation_strategy strategy =
+      choose_parameter(get_parameter(np, internal_np::segmentation_strategy), Segmentation_strategy::d_charts);
     result.segmentation = segment_into_charts(
-      tm, segment, internal::with_parameter<internal_np::segmentation_strategy_t>(np, Segmentation_strategy::d_charts));
+      tm, segment, internal::with_parameter<internal_np::segmentation_strategy_t>(segmentation_np, strategy));
+  }
   if(!result.segmentation)
     return refuse(result.segmentation.status(), "segmentation: " + result.segmentation.message());
   timer.lap("segmentation");

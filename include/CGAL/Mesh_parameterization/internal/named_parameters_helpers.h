@@ -44,6 +44,33 @@ CGAL::Named_function_parameters<T, Tag, NP> with_parameter(const NP& np, const T
   return CGAL::Named_function_parameters<T, Tag, NP>(value, np);
 }
 
+// The named parameters of `np` that `Tags` name, in a chain of their own (np's others dropped):
+// a function that passes its caller's parameters on to a heavy template that reads only a few
+// of them passes these instead, so that calls with other options share one instantiation of it.
+template <typename NP, typename Selected>
+auto select_parameters_into(const NP&, const Selected& selected)
+{
+  return selected;
+}
+
+template <typename Tag, typename... Tags, typename NP, typename Selected>
+auto select_parameters_into(const NP& np, const Selected& selected)
+{
+  if constexpr(has_parameter<NP, Tag>()) {
+    using T = typename CGAL::internal_np::Lookup_named_param_def<Tag, NP, CGAL::internal_np::Param_not_found>::type;
+    return select_parameters_into<Tags...>(
+      np, CGAL::Named_function_parameters<T, Tag, Selected>(CGAL::parameters::get_parameter(np, Tag{}), selected));
+  } else {
+    return select_parameters_into<Tags...>(np, selected);
+  }
+}
+
+template <typename... Tags, typename NP>
+auto select_parameters(const NP& np)
+{
+  return select_parameters_into<Tags...>(np, CGAL::parameters::default_values());
+}
+
 // Dynamic property maps filled with an initial value (CGAL 5.5 has no such overload of get()).
 template <typename T, typename G>
 auto vertex_map(const G& g, const T& init)

@@ -32,6 +32,107 @@
 namespace CGAL {
 namespace Mesh_parameterization {
 
+namespace internal {
+
+// The body of segment_into_charts(), the raw charts drawn by `draw_raw_charts(raw)`, which
+// labels every face 0..n-1 in `raw` and returns n. segment_into_charts() passes its run-time
+// switch over every strategy; a caller that needs one strategy only (the atlas's splits, by VSA)
+// passes that one and so does not instantiate the others, the largest templates of the package.
+template <typename TriangleMesh, typename FaceChartMap, typename NamedParameters, typename DrawRawCharts>
+Segmentation_result segment_into_charts_by(const TriangleMesh& tm, FaceChartMap face_chart_map,
+                                           const NamedParameters& np, Segmentation_strategy strategy,
+                                           DrawRawCharts draw_raw_charts)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const std::size_t minimum_chart_size =
+    choose_parameter(get_parameter(np, CGAL::internal_np::minimum_chart_size), std::size_t(0));
+
+  Segmentation_result result;
+  result.strategy = std::string(to_string(strategy));
+  internal::Phase_timer timer(result.outcome);
+  const auto refuse = [&](Status status, std::string message) {
+    result.outcome.fail(status, std::move(message));
+    return result;
+  };
+
+  if constexpr(internal::has_parameter<NamedParameters, CGAL::internal_np::number_of_charts_t>())
+    if(std::size_t(get_parameter(np, CGAL::internal_np::number_of_charts)) == 0)
+      return refuse(Status::Invalid_option, "number_of_charts must be at least 1");
+  if constexpr(internal::has_parameter<NamedParameters, CGAL::internal_np::maximum_fitting_error_t>()) {
+    const double e = get_parameter(np, CGAL::internal_np::maximum_fitting_error);
+    if(strategy == Segmentation_strategy::vsa && !(e > 0 && e < 1))
+      return refuse(Status::Invalid_option,
+                    "maximum_fitting_error must be in (0, 1): it is relative to the error of one "
+                    "plane per connected component");
+    if(!(e > 0) || !std::isfinite(e))
+      return refuse(Status::Invalid_option, "maximum_fitting_error must be positive and finite");
+  }
+  if constexpr(internal::has_parameter<NamedParameters, CGAL::internal_np::stretch_bound_t>())
+    if(strategy == Segmentation_strategy::iso_charts && !(internal::stretch_bound(np) >= 1))
+      return refuse(Status::Invalid_option, "stretch_bound must be at least 1 (the L2 stretch of an isometry)");
+  {
+    Outcome checked = check_input_mesh(tm, Topology_requirement::Any, np);
+    // several components are segmented one by one: the check stops there after all the others
+    if(!checked && checked.status() != Status::Several_components)
+      return refuse(checked.status(), checked.message());
+  }
+  timer.lap("input checks");
+
+  auto raw = internal::face_map<std::size_t>(tm, 0);
+  result.raw_charts = draw_raw_charts(raw);
+  const bool has_l21_error = strategy == Segmentation_strategy::vsa;
+  timer.lap(result.strategy);
+
+  internal::Chart_partition<TriangleMesh, std::remove_const_t<decltype(vpm)>> partition(
+    tm, vpm, [&](auto f) { return get(raw, f); });
+  const std::size_t parts = partition.split_into_connected_parts();
+  result.disconnected_parts = parts > result.raw_charts ? parts - result.raw_charts : 0;
+  result.disk_splits = partition.split_until_disks();
+  if(minimum_chart_size > 1) result.merged_charts = partition.merge_small_charts(minimum_chart_size);
+  partition.renumber();
+  for(std::size_t i = 0; i < partition.number_of_faces(); ++i)
+    put(face_chart_map, partition.face_of(i), partition.label(i));
+  timer.lap("disk charts");
+
+  result.number_of_charts = partition.number_of_charts();
+  result.charts.resize(result.number_of_charts);
+  for(std::size_t c = 0; c < result.number_of_charts; ++c) {
+    Chart_statistics& s = result.charts[c];
+    s.faces = partition.chart(c).size();
+    s.border_length = partition.border_length(c);
+    std::array<double, 3> sum{0, 0, 0};
+    for(const std::size_t i : partition.chart(c)) {
+      const std::array<double, 3> n = internal::face_area_vector(tm, vpm, partition.face_of(i));
+      for(int k = 0; k < 3; ++k) sum[k] += n[k];
+      s.area += internal::norm(n);
+    }
+    if(has_l21_error) s.fitting_error = std::max(0., internal::l21_error(s.area, sum));
+  }
+  timer.lap("statistics");
+  result.outcome.fail(Status::Success,
+                      std::to_string(result.number_of_charts) + " charts, each a topological disk");
+  return result;
+}
+
+// The named parameters that segment_into_charts() and its strategies read, out of `np`, but the
+// strategy, which the caller sets: compute_atlas() segments with these, so that its calls that
+// differ in other options (the chart method, the packing's) instantiate the segmentation once.
+// A strategy that reads a new option must have it added here, or the atlas drops it.
+template <typename NamedParameters>
+auto segmentation_parameters(const NamedParameters& np)
+{
+  namespace np_ = CGAL::internal_np;
+  return select_parameters<np_::number_of_charts_t, np_::maximum_fitting_error_t,
+                           np_::minimum_chart_size_t, np_::compactness_weight_t, np_::feature_angle_t,
+                           np_::stretch_bound_t, np_::maximum_iterations_t, np_::vertex_point_t,
+                           np_::geom_traits_t, np_::face_index_t>(np);
+}
+
+} // namespace internal
+
 /// \ingroup PkgMeshParameterizationSegmentation
 /// Segments `tm` into charts (course §6.1): every face gets a chart id, and every chart is an
 /// edge-connected topological disk (one border loop, genus 0), so that each can be mapped on its
@@ -109,89 +210,17 @@ template <Triangle_face_graph TriangleMesh, Face_chart_map<TriangleMesh> FaceCha
 Segmentation_result segment_into_charts(const TriangleMesh& tm, FaceChartMap face_chart_map,
                                         const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
-  const Segmentation_strategy strategy =
-    choose_parameter(get_parameter(np, CGAL::internal_np::segmentation_strategy), Segmentation_strategy::vsa);
-  const std::size_t minimum_chart_size =
-    choose_parameter(get_parameter(np, CGAL::internal_np::minimum_chart_size), std::size_t(0));
-
-  Segmentation_result result;
-  result.strategy = std::string(to_string(strategy));
-  internal::Phase_timer timer(result.outcome);
-  const auto refuse = [&](Status status, std::string message) {
-    result.outcome.fail(status, std::move(message));
-    return result;
-  };
-
-  if constexpr(internal::has_parameter<NamedParameters, CGAL::internal_np::number_of_charts_t>())
-    if(std::size_t(get_parameter(np, CGAL::internal_np::number_of_charts)) == 0)
-      return refuse(Status::Invalid_option, "number_of_charts must be at least 1");
-  if constexpr(internal::has_parameter<NamedParameters, CGAL::internal_np::maximum_fitting_error_t>()) {
-    const double e = get_parameter(np, CGAL::internal_np::maximum_fitting_error);
-    if(strategy == Segmentation_strategy::vsa && !(e > 0 && e < 1))
-      return refuse(Status::Invalid_option,
-                    "maximum_fitting_error must be in (0, 1): it is relative to the error of one "
-                    "plane per connected component");
-    if(!(e > 0) || !std::isfinite(e))
-      return refuse(Status::Invalid_option, "maximum_fitting_error must be positive and finite");
-  }
-  if constexpr(internal::has_parameter<NamedParameters, CGAL::internal_np::stretch_bound_t>())
-    if(strategy == Segmentation_strategy::iso_charts && !(internal::stretch_bound(np) >= 1))
-      return refuse(Status::Invalid_option, "stretch_bound must be at least 1 (the L2 stretch of an isometry)");
-  {
-    Outcome checked = check_input_mesh(tm, Topology_requirement::Any, np);
-    // several components are segmented one by one: the check stops there after all the others
-    if(!checked && checked.status() != Status::Several_components)
-      return refuse(checked.status(), checked.message());
-  }
-  timer.lap("input checks");
-
-  auto raw = internal::face_map<std::size_t>(tm, 0);
-  bool has_l21_error = false;
-  // The strategies; each fills `raw` with labels 0..n-1.
-  switch(strategy) {
-    case Segmentation_strategy::vsa:
-      result.raw_charts = vsa_charts(tm, raw, np);
-      has_l21_error = true;
-      break;
-    case Segmentation_strategy::d_charts: result.raw_charts = d_charts(tm, raw, np); break;
-    case Segmentation_strategy::features: result.raw_charts = feature_charts(tm, raw, np); break;
-    case Segmentation_strategy::iso_charts: result.raw_charts = iso_charts(tm, raw, np); break;
-  }
-  timer.lap(result.strategy);
-
-  internal::Chart_partition<TriangleMesh, std::remove_const_t<decltype(vpm)>> partition(
-    tm, vpm, [&](auto f) { return get(raw, f); });
-  const std::size_t parts = partition.split_into_connected_parts();
-  result.disconnected_parts = parts > result.raw_charts ? parts - result.raw_charts : 0;
-  result.disk_splits = partition.split_until_disks();
-  if(minimum_chart_size > 1) result.merged_charts = partition.merge_small_charts(minimum_chart_size);
-  partition.renumber();
-  for(std::size_t i = 0; i < partition.number_of_faces(); ++i)
-    put(face_chart_map, partition.face_of(i), partition.label(i));
-  timer.lap("disk charts");
-
-  result.number_of_charts = partition.number_of_charts();
-  result.charts.resize(result.number_of_charts);
-  for(std::size_t c = 0; c < result.number_of_charts; ++c) {
-    Chart_statistics& s = result.charts[c];
-    s.faces = partition.chart(c).size();
-    s.border_length = partition.border_length(c);
-    std::array<double, 3> sum{0, 0, 0};
-    for(const std::size_t i : partition.chart(c)) {
-      const std::array<double, 3> n = internal::face_area_vector(tm, vpm, partition.face_of(i));
-      for(int k = 0; k < 3; ++k) sum[k] += n[k];
-      s.area += internal::norm(n);
+  const Segmentation_strategy strategy = CGAL::parameters::choose_parameter(
+    CGAL::parameters::get_parameter(np, CGAL::internal_np::segmentation_strategy), Segmentation_strategy::vsa);
+  return internal::segment_into_charts_by(tm, face_chart_map, np, strategy, [&](auto& raw) -> std::size_t {
+    switch(strategy) {
+      case Segmentation_strategy::vsa: return vsa_charts(tm, raw, np);
+      case Segmentation_strategy::d_charts: return d_charts(tm, raw, np);
+      case Segmentation_strategy::features: return feature_charts(tm, raw, np);
+      case Segmentation_strategy::iso_charts: return iso_charts(tm, raw, np);
     }
-    if(has_l21_error) s.fitting_error = std::max(0., internal::l21_error(s.area, sum));
-  }
-  timer.lap("statistics");
-  result.outcome.fail(Status::Success,
-                      std::to_string(result.number_of_charts) + " charts, each a topological disk");
-  return result;
+    return 0;
+  });
 }
 
 } // namespace Mesh_parameterization

@@ -53,8 +53,10 @@ inline bool split_piece(Chart_piece& piece, Piece_outcome& out)
 {
   Piece_mesh& m = piece.mesh;
   auto label = m.add_property_map<Piece_mesh::Face_index, std::size_t>("f:atlas_half", 0).first;
-  const Segmentation_result s = segment_into_charts(
-    m, label, CGAL::parameters::segmentation_strategy(Segmentation_strategy::vsa).number_of_charts(2));
+  // by VSA only: segment_into_charts() would instantiate every strategy for the piece's mesh
+  const auto two = CGAL::parameters::number_of_charts(2);
+  const Segmentation_result s = segment_into_charts_by(m, label, two, Segmentation_strategy::vsa,
+                                                       [&](auto& raw) { return vsa_charts(m, raw, two); });
   bool copied = false;
   if(s && s.number_of_charts >= 2) {
     copied = copy_into_pieces(
