@@ -716,6 +716,20 @@ BOOST_AUTO_TEST_CASE(help_fits_100_columns_with_a_line_per_method)
   const Run mvc = unwrap("--help mvc");
   BOOST_TEST(mvc.out.find("--border S") != std::string::npos);
   BOOST_TEST(mvc.out.find("--pin") == std::string::npos);
+  // a method's name is its help's topic even where a file of that name exists, and a mesh file
+  // after --help gets the general help
+  {
+    const std::filesystem::path dir = std::filesystem::path(MP_TEST_OUTPUT_DIR) / "help_topic_beside_a_file";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "lscm") << "not a mesh\n";
+    std::ofstream(dir / "a.off") << "OFF\n0 0 0\n";
+    const Run beside = unwrap_in(dir, "--help lscm");
+    BOOST_TEST(beside.code == 0);
+    BOOST_TEST(beside.out.find("unwrap --method lscm") == 0u, beside.out);
+    const Run mesh = unwrap_in(dir, "--help a.off");
+    BOOST_TEST(mesh.code == 0);
+    BOOST_TEST(mesh.out == help.out);
+  }
   // the general help still lists the exit codes and what is written
   BOOST_TEST(help.out.find("invalid-map") != std::string::npos);
   BOOST_TEST(help.out.find("--help METHOD") != std::string::npos);

@@ -343,7 +343,11 @@ void print_version(std::ostream& os)
 [[noreturn]] void help_and_exit(int argc, char** argv, int& i, bool has_inline, const std::string& inline_value)
 {
   std::string topic = has_inline ? inline_value : "";
-  if(!has_inline && i + 1 < argc && argv[i + 1][0] != '-' && !std::filesystem::exists(argv[i + 1])) topic = argv[i + 1];
+  // the next word is the topic when it names a method, even if a file of that name exists, or
+  // when it is not a file (then an unknown method is refused); a mesh file there gets the help
+  if(!has_inline && i + 1 < argc && argv[i + 1][0] != '-' &&
+     (find_method(argv[i + 1]) || find_sphere_method(argv[i + 1]) || !std::filesystem::exists(argv[i + 1])))
+    topic = argv[i + 1];
   if(topic.empty()) print_help(std::cout);
   else if(const Method* m = find_method(topic)) print_method_help(std::cout, *m);
   else if(const Method* sphere = find_sphere_method(topic)) print_sphere_method_help(std::cout, *sphere);
