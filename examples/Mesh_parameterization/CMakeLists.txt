@@ -7,7 +7,7 @@ set(MP_EXAMPLES tutte_circle chord_square harmonic_circle wachspress_projected m
     shape_preserving_square_corners judge_uv_map lscm_free_border discrete_conformal_free_border
     uv_map_pictures abf_plus_plus abf circle_patterns minimize_distortion cut_closed_mesh segment_into_charts
     chart_strategies pack_charts compute_atlas spherical_map lscm_constraints hidden_seams homology_basis
-    laplace_beltrami_eigenfunctions boundary_first_flattening bff_cones maps_base_complex
+    laplace_beltrami_eigenfunctions boundary_first_flattening bff_cones abf_cones maps_base_complex
     bounded_distortion_charts global_conformal_map)
 foreach(example ${MP_EXAMPLES})
   add_executable(${example} ${example}.cpp)

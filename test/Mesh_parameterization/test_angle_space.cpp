@@ -715,3 +715,180 @@ BOOST_AUTO_TEST_CASE(statuses)
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// ABF++ with cones (abf_plus_plus_with_cones()): the angles solved on the uncut mesh with the
+// cone angles in their sums, laid out on the mesh cut through the cones.
+namespace {
+
+using Corner_uv = Mesh::Property_map<Mesh::Halfedge_index, Point_2>;
+using Cones = std::vector<std::pair<Mesh::Vertex_index, double>>;
+
+Corner_uv fresh_corner_uv(Mesh& m, const std::string& name)
+{
+  auto uv = m.add_property_map<Mesh::Halfedge_index, Point_2>(name, Point_2(0, 0)).first;
+  for(auto h : halfedges(m)) put(uv, h, Point_2(0, 0));
+  return uv;
+}
+
+// The eight corners of make_grid_cube(n), cones of angle 3 pi / 2.
+Cones cube_corner_cones(const Mesh& m, int n)
+{
+  Cones cones;
+  for(auto v : vertices(m)) {
+    const auto& p = m.point(v);
+    auto end = [&](double x) { return x == 0 || x == n; };
+    if(end(p.x()) && end(p.y()) && end(p.z())) cones.emplace_back(v, 1.5 * std::numbers::pi);
+  }
+  return cones;
+}
+
+// The largest |uv corner angle - 3D corner angle| of a corner map.
+double corner_angle_change(const Mesh& m, const Corner_uv& uv)
+{
+  double worst = 0;
+  for(auto h : halfedges(m))
+    if(!is_border(h, m))
+      worst = std::max(worst, std::abs(angle_2(get(uv, h), get(uv, prev(h, m)), get(uv, next(h, m))) - corner_angle_3d(m, h)));
+  return worst;
+}
+
+// A map with cones: written, converged, constraints met, seamless up to rotation, no flipped face.
+void check_abf_cone_map(const Cones& cones, const MP::Cone_angle_space_result& r, double seam_bound)
+{
+  BOOST_TEST_MESSAGE(r.outcome << "; " << r.iterations << " iterations, " << r.cut_edges << " seam edges, seam residual "
+                               << r.seam_residual << " (uv diagonal " << r.uv_diagonal << "), cone angle residual "
+                               << r.cone_angle_residual << ", quarter-turn residual " << r.quarter_turn_residual);
+  BOOST_REQUIRE(uv_written(r));
+  BOOST_TEST(r.status() == MP::Status::Success);
+  BOOST_TEST(r.cones == cones.size());
+  BOOST_TEST(r.cut_edges > 0u);
+  BOOST_TEST(r.planarity_residual < 1e-8);
+  BOOST_TEST(r.reconstruction_residual < 1e-8);
+  BOOST_TEST(r.seam_residual < seam_bound * r.uv_diagonal);
+  BOOST_TEST(r.cone_angle_residual < 1e-6);
+  BOOST_REQUIRE(r.validity.has_value());
+  BOOST_TEST(r.validity->flipped_faces == 0u);
+  BOOST_TEST(r.validity->degenerate_uv_faces == 0u);
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(abf_plus_plus_with_cones)
+
+BOOST_AUTO_TEST_CASE(cube_with_right_angle_cones_unfolds_isometrically)
+{
+  const int n = 4;
+  Mesh m = make_grid_cube(n);
+  const Cones corners = cube_corner_cones(m, n);
+  BOOST_REQUIRE(corners.size() == 8u);
+  Corner_uv uv = fresh_corner_uv(m, "h:uv");
+  const MP::Cone_angle_space_result r = MP::abf_plus_plus_with_cones(m, corners, uv);
+  check_abf_cone_map(corners, r, 1e-9);
+  BOOST_TEST(r.cone_angle_residual < 1e-9);
+  BOOST_TEST(corner_angle_change(m, uv) < 1e-9); // the cube's net
+  // quarter turns across the seams, the eight corners cones of index 1/4
+  BOOST_TEST(r.quarter_turn_residual < 1e-9 * r.uv_diagonal);
+  const auto s = MP::check_seamlessness(m, uv);
+  BOOST_TEST(s.singularities.size() == 8u);
+  for(const auto& c : s.singularities) BOOST_TEST(std::abs(c.index - 0.25) < 1e-9);
+}
+
+BOOST_AUTO_TEST_CASE(placed_cones_on_a_closed_mesh_and_a_disk)
+{
+  {
+    // the cow, closed: with six cones the map is bijective (with eight, whose angles reach
+    // 15.5 radians at a vertex of valence 7, the iteration diverges)
+    Mesh m = read_mesh(data_file("cow.off"));
+    BOOST_REQUIRE(!is_empty(m));
+    Cones cones;
+    BOOST_REQUIRE(MP::place_cones(m, 6, std::back_inserter(cones)));
+    Corner_uv uv = fresh_corner_uv(m, "h:uv");
+    const MP::Cone_angle_space_result r = MP::abf_plus_plus_with_cones(m, cones, uv);
+    check_abf_cone_map(cones, r, 1e-9);
+    BOOST_TEST(r.is_bijective());
+  }
+  {
+    // a disk with cones inside, cut to its border
+    Mesh m = read_mesh(data_file("nefertiti.off"));
+    BOOST_REQUIRE(!is_empty(m));
+    Cones cones;
+    BOOST_REQUIRE(MP::place_cones(m, 3, std::back_inserter(cones)));
+    Corner_uv uv = fresh_corner_uv(m, "h:uv");
+    const MP::Cone_angle_space_result r = MP::abf_plus_plus_with_cones(m, cones, uv);
+    check_abf_cone_map(cones, r, 1e-9);
+    BOOST_TEST(r.is_bijective());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(placed_cones_on_shared_closed_meshes, *boost::unit_test::precondition(shared_set_present{}))
+{
+  for(const char* name : {"bunny.off", "spot.obj"})
+    BOOST_TEST_CONTEXT(name)
+    {
+      Mesh m = read_mesh(shared_file(name));
+      BOOST_REQUIRE(!is_empty(m));
+      Cones cones;
+      BOOST_REQUIRE(MP::place_cones(m, 8, std::back_inserter(cones)));
+      Corner_uv uv = fresh_corner_uv(m, "h:uv");
+      const MP::Cone_angle_space_result r = MP::abf_plus_plus_with_cones(m, cones, uv);
+      check_abf_cone_map(cones, r, 1e-9);
+      BOOST_TEST(r.is_bijective());
+    }
+}
+
+BOOST_AUTO_TEST_CASE(bad_cones_and_options_are_refused)
+{
+  const int n = 3;
+  Mesh cube = make_grid_cube(n);
+  Corner_uv uv = fresh_corner_uv(cube, "h:uv");
+  const Cones corners = cube_corner_cones(cube, n);
+  auto status = [&](const Mesh& m, const Cones& c) { return MP::abf_plus_plus_with_cones(m, c, uv).status(); };
+  Cones wrong = corners;
+  wrong[0].second = std::numbers::pi; // Gauss-Bonnet broken
+  BOOST_TEST(status(cube, wrong) == MP::Status::Invalid_option);
+  BOOST_TEST(status(cube, Cones(corners.begin(), corners.begin() + 2)) == MP::Status::Invalid_option);
+  wrong = corners;
+  wrong[0].second = -1, wrong[1].second += 1 + 1.5 * std::numbers::pi; // the sum is right, an angle is not
+  BOOST_TEST(status(cube, wrong) == MP::Status::Invalid_option);
+  wrong = corners;
+  wrong[0].second = std::numeric_limits<double>::quiet_NaN();
+  BOOST_TEST(status(cube, wrong) == MP::Status::Invalid_option);
+  wrong = corners;
+  wrong.push_back({corners[0].first, 2 * std::numbers::pi}); // twice
+  BOOST_TEST(status(cube, wrong) == MP::Status::Invalid_option);
+  wrong = corners; // an angle of more than pi per corner: 3 corners at a cube's corner
+  wrong[0].second = 3.5 * std::numbers::pi, wrong[1].second -= 2 * std::numbers::pi;
+  BOOST_TEST(status(cube, wrong) == MP::Status::Invalid_option);
+  BOOST_TEST(MP::abf_plus_plus_with_cones(cube, corners, uv, MP::parameters::convex_border(true)).status() ==
+             MP::Status::Invalid_option);
+  BOOST_TEST(MP::abf_plus_plus_with_cones(cube, corners, uv, MP::parameters::repair_flips(true)).status() ==
+             MP::Status::Invalid_option);
+  BOOST_TEST(MP::abf_plus_plus_with_cones(cube, corners, uv, MP::parameters::tolerance(0.)).status() ==
+             MP::Status::Invalid_option);
+  // a cone on the border of a disk
+  Mesh disk = read_mesh(data_file("nefertiti.off"));
+  Corner_uv disk_uv = fresh_corner_uv(disk, "h:uv");
+  Mesh::Vertex_index on_border;
+  for(auto v : vertices(disk))
+    if(is_border(v, disk)) on_border = v;
+  BOOST_TEST(MP::abf_plus_plus_with_cones(disk, Cones{{on_border, std::numbers::pi}}, disk_uv).status() ==
+             MP::Status::Invalid_option);
+  // the wrong topology: a torus, a mesh with three borders, quads
+  Mesh torus = read_mesh(data_file("torus.obj"));
+  Corner_uv torus_uv = fresh_corner_uv(torus, "h:uv");
+  BOOST_TEST(MP::abf_plus_plus_with_cones(torus, Cones{}, torus_uv).status() == MP::Status::Not_a_sphere);
+  Mesh head = read_mesh(data_file("head_3_borders.off"));
+  Corner_uv head_uv = fresh_corner_uv(head, "h:uv");
+  BOOST_TEST(MP::abf_plus_plus_with_cones(head, Cones{}, head_uv).status() == MP::Status::Several_borders);
+  Mesh quads = read_mesh(data_file("cube_quad.off"));
+  Corner_uv quads_uv = fresh_corner_uv(quads, "h:uv");
+  BOOST_TEST(MP::abf_plus_plus_with_cones(quads, Cones{}, quads_uv).status() == MP::Status::Not_triangle_mesh);
+  // nothing was written by the refused calls, and the input is unchanged
+  for(auto h : halfedges(cube)) BOOST_TEST_REQUIRE(get(uv, h) == Point_2(0, 0));
+  for(auto h : halfedges(disk)) BOOST_TEST_REQUIRE(get(disk_uv, h) == Point_2(0, 0));
+  const Mesh before = make_grid_cube(n);
+  BOOST_REQUIRE(MP::abf_plus_plus_with_cones(cube, corners, uv));
+  for(auto v : vertices(cube)) BOOST_TEST_REQUIRE(cube.point(v) == before.point(v));
+}
+
+BOOST_AUTO_TEST_SUITE_END()

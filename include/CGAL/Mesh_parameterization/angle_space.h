@@ -10,6 +10,7 @@
 
 #include <CGAL/Mesh_parameterization/angle_space/abf.h>
 #include <CGAL/Mesh_parameterization/angle_space/abf_plus_plus.h>
+#include <CGAL/Mesh_parameterization/angle_space/abf_plus_plus_with_cones.h>
 #include <CGAL/Mesh_parameterization/angle_space/angles_to_uv.h>
 #include <CGAL/Mesh_parameterization/angle_space/circle_patterns.h>
 #include <CGAL/Mesh_parameterization/solvers/default_solver.h>

@@ -131,9 +131,9 @@ inline bool closed_seamless_curve(const std::vector<double>& length, const std::
 
 // The seam and cone residuals of Cone_flattening_result for the corner map uv, the seams and the
 // target angle sum of every vertex (`target(v)`).
-template <typename TM, typename SeamMap, typename UvMap, typename Target>
-void measure_cone_map(const TM& tm, const SeamMap& seams, const UvMap& uv, const Target& target,
-                      Cone_flattening_result& r)
+// (r: a Cone_flattening_result, or a result with the same four fields)
+template <typename TM, typename SeamMap, typename UvMap, typename Target, typename ConeResult>
+void measure_cone_map(const TM& tm, const SeamMap& seams, const UvMap& uv, const Target& target, ConeResult& r)
 {
   using Point = std::array<double, 2>;
   double lo[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};

@@ -55,6 +55,13 @@ struct Angle_problem
   std::vector<double> beta, weight;                 // optimal angle and weight of each corner
   std::vector<vertex_descriptor> vertex_of;         // index -> vertex
   std::vector<char> interior;                       // the vertex is not on a border
+  std::vector<double> angle_sum;                    // the angle sum of an interior vertex: 2 pi, or
+                                                    // its cone angle (abf_plus_plus_with_cones())
+  // On a closed mesh, the interior vertex whose rows are implied by the others' (-1: none): the
+  // angle sums of the faces and of the other vertices give its sum (Gauss-Bonnet), and the log
+  // ratios of the sines of all the vertices sum to 0 identically, so its two rows would make the
+  // system singular.
+  int implied_vertex = -1;
   std::vector<char> on_convex_loop;                 // on the loop kept convex (convex_border)
   std::vector<char> convex_active;                  // its angle sum is constrained (active set)
   double convex_margin = 0;                         // the exterior angle of an active vertex
@@ -65,11 +72,14 @@ struct Angle_problem
 
   std::size_t corner_count() const { return 3 * face_count; }
   std::size_t vertex_count() const { return vertex_of.size(); }
-  int rows_of(int v) const { return interior[std::size_t(v)] ? 2 : convex_active[std::size_t(v)] ? 1 : 0; }
+  int rows_of(int v) const
+  {
+    return interior[std::size_t(v)] ? (v == implied_vertex ? 0 : 2) : convex_active[std::size_t(v)] ? 1 : 0;
+  }
   // the angle sum a row's vertex must reach
   double planarity_target(int v) const
   {
-    return interior[std::size_t(v)] ? 2 * std::numbers::pi : std::numbers::pi - convex_margin;
+    return interior[std::size_t(v)] ? angle_sum[std::size_t(v)] : std::numbers::pi - convex_margin;
   }
   void number_rows()
   {
@@ -90,13 +100,20 @@ struct Angle_state
   std::vector<double> alpha, tri, rows;
 };
 
+// The angle sum of every interior vertex in a plane map: 2 pi.
+struct Flat_angle_sum
+{
+  template <typename V>
+  double operator()(const V&) const { return 2 * std::numbers::pi; }
+};
+
 // Corners, optimal angles (the 3D angles, scaled at each interior vertex so that they sum to
-// 2 pi), weights, the loop kept convex. The mesh has been checked; the 3D angles are those of
-// the edge lengths lengthened by `length_offset` (intrinsic mollification), so that a zero-area
-// face has angles in (0, pi) too.
-template <typename TM, typename VPM, typename NP>
+// its target angle_sum(v), 2 pi but at cones), weights, the loop kept convex. The mesh has been
+// checked; the 3D angles are those of the edge lengths lengthened by `length_offset` (intrinsic
+// mollification), so that a zero-area face has angles in (0, pi) too.
+template <typename TM, typename VPM, typename NP, typename AngleSum = Flat_angle_sum>
 Result set_up_angle_problem(const TM& tm, const VPM& vpm, const NP& np, Angle_problem<TM>& P,
-                            double length_offset = 0)
+                            double length_offset = 0, const AngleSum& angle_sum = AngleSum())
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -109,6 +126,7 @@ Result set_up_angle_problem(const TM& tm, const VPM& vpm, const NP& np, Angle_pr
     put(index, v, int(P.vertex_of.size()));
     P.vertex_of.push_back(v);
     P.interior.push_back(is_border(v, tm) ? 0 : 1);
+    P.angle_sum.push_back(double(angle_sum(v)));
   }
   P.corner_halfedge.clear();
   P.corner_halfedge.reserve(3 * std::size_t(num_faces(tm)));
@@ -133,8 +151,42 @@ Result set_up_angle_problem(const TM& tm, const VPM& vpm, const NP& np, Angle_pr
     P.beta[c] = angle_at(point(target(h, tm)), point(source(h, tm)), point(target(next(h, tm), tm)), length_offset);
     sum[std::size_t(v)] += P.beta[c];
   }
+  // A vertex whose scaled angles would reach pi (a cone much wider than the 3D angles around it,
+  // or a needle's tip): its angles are scaled so as to sum to the target with none above 0.9 pi
+  // (or all at 0.9 pi, if that is short of the target; the constraints then take them there).
+  std::vector<std::vector<std::size_t>> capped_corners;
+  auto capped = vertex_map<int>(tm, -1);
+  for(std::size_t c = 0; c < P.corner_count(); ++c) {
+    const std::size_t v = std::size_t(P.corner_vertex[c]);
+    if(!P.interior[v]) continue;
+    if(P.beta[c] * P.angle_sum[v] / sum[v] < std::numbers::pi) continue;
+    if(get(capped, P.vertex_of[v]) < 0) {
+      put(capped, P.vertex_of[v], int(capped_corners.size()));
+      capped_corners.emplace_back();
+    }
+  }
+  if(!capped_corners.empty())
+    for(std::size_t c = 0; c < P.corner_count(); ++c)
+      if(const int k = get(capped, P.vertex_of[std::size_t(P.corner_vertex[c])]); k >= 0) capped_corners[std::size_t(k)].push_back(c);
   for(std::size_t c = 0; c < P.corner_count(); ++c)
-    if(P.interior[std::size_t(P.corner_vertex[c])]) P.beta[c] *= 2 * std::numbers::pi / sum[std::size_t(P.corner_vertex[c])];
+    if(const std::size_t v = std::size_t(P.corner_vertex[c]); P.interior[v] && get(capped, P.vertex_of[v]) < 0)
+      P.beta[c] *= P.angle_sum[v] / sum[v];
+  for(const auto& corners : capped_corners) {
+    const double cap = 0.9 * std::numbers::pi, target = P.angle_sum[std::size_t(P.corner_vertex[corners.front()])];
+    std::vector<char> at_cap(corners.size(), 0);
+    for(bool changed = true; changed;) {
+      changed = false;
+      double free_sum = 0, left = target;
+      for(std::size_t i = 0; i < corners.size(); ++i)
+        if(at_cap[i]) left -= cap;
+        else free_sum += P.beta[corners[i]];
+      const double factor = free_sum > 0 ? std::max(left, 0.) / free_sum : 0;
+      for(std::size_t i = 0; i < corners.size(); ++i)
+        if(!at_cap[i] && P.beta[corners[i]] * factor > cap) at_cap[i] = 1, changed = true;
+      if(!changed)
+        for(std::size_t i = 0; i < corners.size(); ++i) P.beta[corners[i]] = at_cap[i] ? cap : P.beta[corners[i]] * factor;
+    }
+  }
   P.weight.resize(P.corner_count());
   for(std::size_t c = 0; c < P.corner_count(); ++c) {
     if(!(P.beta[c] > 0) || !(P.beta[c] < std::numbers::pi))
@@ -218,13 +270,21 @@ void measure_angle_residuals(const Angle_problem<TM>& P, const std::vector<doubl
   r.reconstruction_residual = 0;
   for(std::size_t v = 0; v < P.vertex_count(); ++v)
     if(P.interior[v]) {
-      r.planarity_residual = std::max(r.planarity_residual, std::abs(sum[v] - 2 * std::numbers::pi));
+      r.planarity_residual = std::max(r.planarity_residual, std::abs(sum[v] - P.angle_sum[v]));
       r.reconstruction_residual = std::max(r.reconstruction_residual, std::abs(log_ratio[v]));
     }
   r.convex_border_constraints = std::size_t(std::count(P.convex_active.begin(), P.convex_active.end(), 1));
 }
 
-// A run of an angle-space method. `Method` is the iteration of ABF or ABF++:
+// How the iteration of an angle-space method ended.
+struct Angle_iteration_end
+{
+  bool converged = false, diverged = false;
+  double smallest_gradient = std::numeric_limits<double>::infinity();
+};
+
+// The iteration of an angle-space method from the state S of the problem P. `Method` is the
+// iteration of ABF or ABF++:
 //   void rows_changed(const Angle_problem&)       the constraint rows were renumbered
 //   double gradient(const Angle_problem&, const Angle_state&)
 //                                                  the norm of the gradient of the Lagrangian
@@ -232,11 +292,111 @@ void measure_angle_residuals(const Angle_problem<TM>& P, const std::vector<doubl
 //                                                  the (Gauss-)Newton step at the state of the
 //                                                  last gradient(); false: the solver failed
 //   std::string solver_name(), std::size_t system_size(), std::size_t system_nonzeros()
-// It comes in an optional, which is emptied after the last step: its matrices and factorization
-// are freed before the conversion to uv.
 // The iteration stops when the gradient norm is below `tolerance` or after
 // `maximum_iterations` steps; with `convex_border`, reflex border vertices are then constrained
-// and the iteration goes on from the same state, until no vertex is reflex.
+// and the iteration goes on from the same state, until no vertex is reflex. False when it
+// failed (r says why); else the figures of the iteration and the residuals are in r.
+template <typename TM, typename NP, typename Method>
+bool iterate_angles(Angle_problem<TM>& P, Angle_state& S, Angle_state& D, Method& method, const NP& np,
+                    double tolerance, Angle_space_result& r, Angle_iteration_end& end)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const std::size_t maximum_iterations = choose_parameter(get_parameter(np, internal_np::maximum_iterations), 50);
+  const bool keep_positive = choose_parameter(get_parameter(np, internal_np::keep_angles_positive), true);
+  const auto callback = choose_parameter(get_parameter(np, internal_np::iteration_callback), [](std::size_t, double) {});
+  bool& converged = end.converged;
+  bool& diverged = end.diverged;
+  double& smallest_gradient = end.smallest_gradient;
+  {
+    Phase_timer timer(r.outcome);
+    for(;;) { // a round of the active set
+      for(std::size_t k = 0;; ++k) {
+        r.gradient_norm = method.gradient(P, S);
+        if(!std::isfinite(r.gradient_norm)) {
+          r.fail(Status::Solver_failure, "the gradient of the Lagrangian is not finite");
+          return false;
+        }
+        if(k > 0) callback(r.iterations, r.gradient_norm);
+        converged = r.gradient_norm < tolerance;
+        if(converged) {
+          // A Newton step can end below the tolerance with constraint residuals up to 4e-7
+          // (nefertiti.off; its linearization error): the gradient norm does not tell them apart
+          // from the angle part. One more step, while they are above a hundredth of the
+          // tolerance (cheap: near the solution a step is a few triangular solves).
+          measure_angle_residuals(P, S.alpha, r);
+          converged = std::max({r.triangle_residual, r.planarity_residual, r.reconstruction_residual}) <
+                      std::max(1e-2 * tolerance, 1e-11);
+        }
+        // A gradient 10^4 times the smallest one seen: the steps run into the positivity
+        // safeguard again and again, the multipliers grow tenfold per step (a closed cow cut
+        // along one short path: 21 to 6e23 in 50 steps). Stop rather than iterate on.
+        smallest_gradient = std::min(smallest_gradient, r.gradient_norm);
+        diverged = r.gradient_norm > 1e4 * smallest_gradient;
+        if(converged || diverged || k == maximum_iterations) break;
+        if(!method.step(P, S, D)) {
+          r.solver = method.solver_name();
+          const auto active = std::count(P.convex_active.begin(), P.convex_active.end(), 1);
+          r.fail(Status::Solver_failure,
+                 "the factorization of the " + r.method + " system failed (" + r.solver + ")" +
+                   (active > 0 ? " with " + std::to_string(active) +
+                                   " convex-border constraints, which may be too many for this border; try without convex_border"
+                               : std::string()));
+          return false;
+        }
+        const double t = keep_positive ? positive_step(S.alpha, D.alpha) : 1.;
+        for(std::size_t c = 0; c < S.alpha.size(); ++c) S.alpha[c] += t * D.alpha[c];
+        for(std::size_t i = 0; i < S.tri.size(); ++i) S.tri[i] += t * D.tri[i];
+        for(std::size_t i = 0; i < S.rows.size(); ++i) S.rows[i] += t * D.rows[i];
+        ++r.iterations;
+        if(!keep_positive) {
+          const auto bad = std::count_if(S.alpha.begin(), S.alpha.end(),
+                                         [](double a) { return !(a > 0 && a < std::numbers::pi); });
+          if(bad > 0) {
+            r.solver = method.solver_name();
+            measure_angle_residuals(P, S.alpha, r);
+            r.fail(Status::Non_positive_angle, std::to_string(bad) + " angles left (0, pi) at iteration " +
+                                                 std::to_string(r.iterations) + "; keep_angles_positive(true) shortens the steps");
+            return false;
+          }
+        }
+      }
+      if(!converged || P.convex_margin == 0 || activate_reflex_border_vertices(P, S) == 0) break;
+      smallest_gradient = std::numeric_limits<double>::infinity(); // new constraints: a new start
+      method.rows_changed(P);
+    }
+    timer.lap("iterations");
+  }
+  r.solver = method.solver_name();
+  r.unknowns = method.system_size();
+  r.nonzeros = method.system_nonzeros();
+  if constexpr(requires { method.newton_steps(); }) r.newton_steps = method.newton_steps();
+  else r.newton_steps = r.iterations;
+  if(!converged) measure_angle_residuals(P, S.alpha, r); // else measured by the convergence test
+  return true;
+}
+
+// The status of a map written from angles that did not converge (r a success so far); `why`
+// tells what may make the iteration diverge.
+inline void conclude_angle_iteration(Angle_space_result& r, const Angle_iteration_end& end, double tolerance,
+                                     const std::string& why = "with this border the angles cannot stay near the 3D "
+                                                              "ones; a longer cut (distortion_driven_cut()) leaves "
+                                                              "less curvature to the border")
+{
+  if(r && end.diverged)
+    r.fail(Status::Not_converged,
+           "the iteration diverges (gradient norm " + std::to_string(r.gradient_norm) + " after " +
+             std::to_string(r.iterations) + " steps, down to " + std::to_string(end.smallest_gradient) +
+             " before): " + why);
+  else if(r && !end.converged)
+    r.fail(Status::Not_converged, "the gradient norm is " + std::to_string(r.gradient_norm) + " after " +
+                                    std::to_string(r.iterations) + " iterations (tolerance " +
+                                    std::to_string(tolerance) + "); the uv are those of the last angles");
+}
+
+// A run of an angle-space method (`Method` as iterate_angles() takes it). It comes in an
+// optional, which is emptied after the last step: its matrices and factorization are freed
+// before the conversion to uv.
 template <typename TM, typename UvMap, typename NP, typename Method>
 Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::string name,
                                     std::optional<Method>& iteration)
@@ -252,10 +412,7 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
   }
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
-  const std::size_t maximum_iterations = choose_parameter(get_parameter(np, internal_np::maximum_iterations), 50);
   const double tolerance = choose_parameter(get_parameter(np, internal_np::tolerance), 1e-6);
-  const bool keep_positive = choose_parameter(get_parameter(np, internal_np::keep_angles_positive), true);
-  const auto callback = choose_parameter(get_parameter(np, internal_np::iteration_callback), [](std::size_t, double) {});
   {
     Phase_timer timer(r.outcome);
     if(Outcome c = check_input_mesh(tm, Topology_requirement::Has_border, np); !c) {
@@ -284,73 +441,8 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
     method.rows_changed(P);
     timer.lap("set-up");
   }
-  bool converged = false, diverged = false;
-  double smallest_gradient = std::numeric_limits<double>::infinity();
-  {
-    Phase_timer timer(r.outcome);
-    for(;;) { // a round of the active set
-      for(std::size_t k = 0;; ++k) {
-        r.gradient_norm = method.gradient(P, S);
-        if(!std::isfinite(r.gradient_norm)) {
-          r.fail(Status::Solver_failure, "the gradient of the Lagrangian is not finite");
-          return r;
-        }
-        if(k > 0) callback(r.iterations, r.gradient_norm);
-        converged = r.gradient_norm < tolerance;
-        if(converged) {
-          // A Newton step can end below the tolerance with constraint residuals up to 4e-7
-          // (nefertiti.off; its linearization error): the gradient norm does not tell them apart
-          // from the angle part. One more step, while they are above a hundredth of the
-          // tolerance (cheap: near the solution a step is a few triangular solves).
-          measure_angle_residuals(P, S.alpha, r);
-          converged = std::max({r.triangle_residual, r.planarity_residual, r.reconstruction_residual}) <
-                      std::max(1e-2 * tolerance, 1e-11);
-        }
-        // A gradient 10^4 times the smallest one seen: the steps run into the positivity
-        // safeguard again and again, the multipliers grow tenfold per step (a closed cow cut
-        // along one short path: 21 to 6e23 in 50 steps). Stop rather than iterate on.
-        smallest_gradient = std::min(smallest_gradient, r.gradient_norm);
-        diverged = r.gradient_norm > 1e4 * smallest_gradient;
-        if(converged || diverged || k == maximum_iterations) break;
-        if(!method.step(P, S, D)) {
-          r.solver = method.solver_name();
-          const auto active = std::count(P.convex_active.begin(), P.convex_active.end(), 1);
-          r.fail(Status::Solver_failure,
-                 "the factorization of the " + r.method + " system failed (" + r.solver + ")" +
-                   (active > 0 ? " with " + std::to_string(active) +
-                                   " convex-border constraints, which may be too many for this border; try without convex_border"
-                               : std::string()));
-          return r;
-        }
-        const double t = keep_positive ? positive_step(S.alpha, D.alpha) : 1.;
-        for(std::size_t c = 0; c < S.alpha.size(); ++c) S.alpha[c] += t * D.alpha[c];
-        for(std::size_t i = 0; i < S.tri.size(); ++i) S.tri[i] += t * D.tri[i];
-        for(std::size_t i = 0; i < S.rows.size(); ++i) S.rows[i] += t * D.rows[i];
-        ++r.iterations;
-        if(!keep_positive) {
-          const auto bad = std::count_if(S.alpha.begin(), S.alpha.end(),
-                                         [](double a) { return !(a > 0 && a < std::numbers::pi); });
-          if(bad > 0) {
-            r.solver = method.solver_name();
-            measure_angle_residuals(P, S.alpha, r);
-            r.fail(Status::Non_positive_angle, std::to_string(bad) + " angles left (0, pi) at iteration " +
-                                                 std::to_string(r.iterations) + "; keep_angles_positive(true) shortens the steps");
-            return r;
-          }
-        }
-      }
-      if(!converged || P.convex_margin == 0 || activate_reflex_border_vertices(P, S) == 0) break;
-      smallest_gradient = std::numeric_limits<double>::infinity(); // new constraints: a new start
-      method.rows_changed(P);
-    }
-    timer.lap("iterations");
-  }
-  r.solver = method.solver_name();
-  r.unknowns = method.system_size();
-  r.nonzeros = method.system_nonzeros();
-  if constexpr(requires { method.newton_steps(); }) r.newton_steps = method.newton_steps();
-  else r.newton_steps = r.iterations;
-  if(!converged) measure_angle_residuals(P, S.alpha, r); // else measured by the convergence test
+  Angle_iteration_end end;
+  if(!iterate_angles(P, S, D, method, np, tolerance, r, end)) return r;
 
   auto angles = halfedge_map<double>(tm, 0.);
   for(std::size_t c = 0; c < P.corner_count(); ++c) put(angles, P.corner_halfedge[c], S.alpha[c]);
@@ -370,16 +462,7 @@ Angle_space_result run_angle_method(const TM& tm, UvMap uv, const NP& np, std::s
   r.solver = iterate_solver + " (iterations), " + r.solver + " (angles to uv)";
   r.unknowns = iterate_unknowns;
   r.nonzeros = iterate_nonzeros;
-  if(r && diverged)
-    r.fail(Status::Not_converged,
-           "the iteration diverges (gradient norm " + std::to_string(r.gradient_norm) + " after " +
-             std::to_string(r.iterations) + " steps, down to " + std::to_string(smallest_gradient) +
-             " before): with this border the angles cannot stay near the 3D ones; a longer cut "
-             "(distortion_driven_cut()) leaves less curvature to the border");
-  else if(r && !converged)
-    r.fail(Status::Not_converged, "the gradient norm is " + std::to_string(r.gradient_norm) + " after " +
-                                    std::to_string(r.iterations) + " iterations (tolerance " +
-                                    std::to_string(tolerance) + "); the uv are those of the last angles");
+  conclude_angle_iteration(r, end, tolerance);
   conclude_validity(r);
   // with repair_flips, a folded map is relaxed towards the triangles of the solved angles
   repair_flips(tm, uv, np, [&](auto h0, double& x1, double& x2, double& y2) {
