@@ -23,6 +23,8 @@
 #                            places and at the unconstrained minimizer's
 #   bff_cones_benchmark    : place_cones() and boundary_first_flattening_with_cones() (8, 16 cones) on
 #                            the shared closed genus-0 meshes and bunny.off subdivided
+#   abf_cones_benchmark    : abf_plus_plus_with_cones() against boundary_first_flattening_with_cones()
+#                            (6, 8 placed cones) on bunny, cow, spot
 #   global_conformal_benchmark : global_conformal_map() (Gu & Yau 2003) on the shared genus > 0 meshes
 # All but judges_benchmark, cutting_benchmark, constraints_benchmark, angle_space_benchmark,
 # non_linear_benchmark and newton_curvature_study need SuiteSparse (CHOLMOD, UMFPACK) for
@@ -71,6 +73,12 @@ target_compile_definitions(spectral_benchmark PRIVATE
 add_executable(bff_cones_benchmark bff_cones_benchmark.cpp)
 target_link_libraries(bff_cones_benchmark PRIVATE CGAL::Mesh_parameterization)
 target_compile_definitions(bff_cones_benchmark PRIVATE
+  MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
+
+# ABF++ with cones against boundary first flattening with cones, same cones.
+add_executable(abf_cones_benchmark abf_cones_benchmark.cpp)
+target_link_libraries(abf_cones_benchmark PRIVATE CGAL::Mesh_parameterization)
+target_compile_definitions(abf_cones_benchmark PRIVATE
   MP_SHARED_MESH_DIR="${MESH_PARAMETERIZATION_SHARED_MESHES}")
 
 # Gu & Yau's global conformal map on the shared meshes of genus > 0; CGAL and Eigen only (the

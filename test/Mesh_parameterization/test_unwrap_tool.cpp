@@ -1729,6 +1729,37 @@ BOOST_AUTO_TEST_CASE(bff_with_cones_on_a_closed_mesh)
   BOOST_TEST(disk_report.get<bool>("validity.bijective"));
 }
 
+// --method abf++ --cones: ABF++ with the cone angles in its angle sums, on the uncut cow, laid out
+// on the cut: six placed cones give a bijective map, seamless up to rotation, with the figures of
+// abf++ and the quarter-turn residual.
+BOOST_AUTO_TEST_CASE(abf_plus_plus_with_cones_on_a_closed_mesh)
+{
+  const std::filesystem::path dir = output_dir("abf_cones");
+  const std::string input = data_file("cow.off");
+  const Mesh mesh = read_mesh(input);
+  const Run r = unwrap("-q --method abf++ --cones 6 -d " + shell_arg(dir) + " " + shell_arg(input));
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  check_outputs_parse(dir, "cow", mesh.number_of_faces());
+  const pt::ptree report = read_json((dir / "cow_report.json").string());
+  BOOST_TEST(report.get<std::string>("method.name") == "abf++");
+  BOOST_TEST(report.get<std::string>("cones.source") == "count");
+  BOOST_TEST(report.get<std::size_t>("cones.count") == 6u);
+  BOOST_TEST(report.get<std::size_t>("cones.seam_edges") > 0u);
+  BOOST_TEST(report.get<double>("cones.seam_residual") < 1e-9 * report.get<double>("cones.uv_diagonal"));
+  BOOST_TEST(report.get<double>("cones.cone_angle_residual") < 1e-6);
+  BOOST_TEST(report.get<double>("cones.quarter_turn_residual") >= 0.);
+  BOOST_TEST(report.get<double>("method.figures.planarity_residual") < 1e-8);
+  BOOST_TEST(report.get<double>("method.figures.reconstruction_residual") < 1e-8);
+  BOOST_TEST(report.get<bool>("validity.bijective"));
+  check_keys_documented(report.get_child("cones"), "cones");
+  check_keys_documented(report.get_child("method.figures"), "method.figures");
+  // another method with --cones is refused, naming both
+  const Run lscm = unwrap("-q --method lscm --cones 6 " + shell_arg(input));
+  BOOST_TEST(lscm.code == 1);
+  BOOST_TEST(lscm.err.find("--method abf++") != std::string::npos, lscm.err);
+  BOOST_TEST(unwrap("--help abf++").out.find("--cones") != std::string::npos);
+}
+
 // --cones refused: a bad file (named by its line), another method, --atlas, --cut, --domain
 // sphere, a count a closed mesh cannot take; a mesh with handles exits 3 with what to try.
 BOOST_AUTO_TEST_CASE(bad_cones_are_refused)

@@ -154,13 +154,15 @@ void print_cutting(std::ostream& os)
 
 void print_cones(std::ostream& os)
 {
-  os << "\nCones (--method bff, the default with --cones; a closed genus-0 mesh or a disk, no --cut):\n";
+  os << "\nCones (--method bff, the default, or abf++; a closed genus-0 mesh or a disk, no --cut):\n";
   print_entry(os, "      --cones auto|N|FILE", "boundary first flattening with cone singularities: N cones placed "
                                               "where the conformal scale factor is largest (auto: 8 on a closed "
                                               "mesh, 3 on a disk), or those of FILE, a line each: VERTEX_INDEX "
                                               "ANGLE_RADIANS (0-based, file order; '#' comments); the mesh is cut "
                                               "through its cones, the map is seamless up to rotation along the "
-                                              "cut, and the SVG marks each copy of a cone");
+                                              "cut, and the SVG marks each copy of a cone; with --method abf++ "
+                                              "the angles are solved on the uncut mesh with the cone angles in "
+                                              "their sums, then laid out on the cut");
 }
 
 void print_charts(std::ostream& os)
@@ -551,8 +553,9 @@ void check_cones_command_line(const Command_line& cl)
      cl.base_complex)
     fail(exit_usage, "--cones computes one map of the mesh cut through its cones: --atlas, --charts, --domain, "
                      "--eigenfunctions, --bounded-distortion and --base-complex do not apply");
-  if(cl.method != "bff")
-    fail(exit_usage, "--cones is for --method bff (boundary first flattening with cones), not " + cl.method);
+  if(cl.method != "bff" && cl.method != "abf++")
+    fail(exit_usage, "--cones is for --method bff (boundary first flattening with cones) and --method abf++ (ABF++ "
+                     "with cones), not " + cl.method);
   if(cl.cones_from_file() && cl.repair)
     fail(exit_usage, "--cones FILE names vertices of the file, which --repair may merge or copy; they cannot be used "
                      "with --repair");

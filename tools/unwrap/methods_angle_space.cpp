@@ -9,10 +9,9 @@
 #include <CGAL/Mesh_parameterization/angle_space.h>
 
 namespace unwrap {
-namespace {
 
-// the figures of an angle-space run for the report
-Method_result with_figures(const MP::Angle_space_result& r)
+// the figures of an angle-space run for the report (also those of --method abf++ --cones)
+Method_result with_angle_space_figures(const MP::Angle_space_result& r)
 {
   return Method_result(r, {{"gradient_norm", r.gradient_norm},
                            {"triangle_residual", r.triangle_residual},
@@ -23,6 +22,8 @@ Method_result with_figures(const MP::Angle_space_result& r)
                            {"convex_border_constraints", double(r.convex_border_constraints)},
                            {"newton_steps", double(r.newton_steps)}});
 }
+
+namespace {
 
 // Runs an angle-space method (abf_plus_plus or abf) with the options both read, the library's
 // defaults where the command line is silent, and their figures for the report.
@@ -39,7 +40,7 @@ Method_result run_angle_space(Method method, const std::string& name, const Mesh
              .convex_border(o.convex_border)
              .iteration_callback([&](std::size_t k, double gradient) { p.iteration(name + " gradient norm", k, gradient); })
              .check_validity(MP::Validity_check::none));
-  return with_figures(r);
+  return with_angle_space_figures(r);
 }
 
 const Register_method abf_plus_plus{{
@@ -47,7 +48,9 @@ const Register_method abf_plus_plus{{
   .summary = "ABF++, Sheffer et al. 2005: the angles closest to the 3D ones (course ch. 5)",
   .details = "Gauss-Newton, then Newton near the solution, on the angles, with the angle block and the "
              "triangle constraints eliminated; then the uv of those angles by their LSCM. --convex-border "
-             "keeps the longest border loop convex (Zayer et al. 2003).",
+             "keeps the longest border loop convex (Zayer et al. 2003). --cones auto|N|FILE (closed genus-0 "
+             "meshes and disks, no --cut) puts the cone angles in the angle sums of the uncut mesh and lays "
+             "the angles out on the mesh cut through the cones, one uv per corner.",
   .needs = Needs::border,
   .options = {"pin", "iterations", "tolerance", "convex-border"},
   .order = 200,
@@ -85,7 +88,7 @@ const Register_method circle_patterns{{
                             .maximum_iterations(std::size_t(o.iterations.value_or(50)))
                             .tolerance(o.tolerance.value_or(1e-10))
                             .check_validity(MP::Validity_check::none));
-    Method_result m = with_figures(r);
+    Method_result m = with_angle_space_figures(r);
     m.figures.emplace_back("angle_rounds", double(r.angle_rounds));
     m.figures.emplace_back("delaunay_constraints", double(r.delaunay_constraints));
     m.figures.emplace_back("positivity_constraints", double(r.positivity_constraints));

@@ -10,6 +10,7 @@
 
 #include "judged_map.h"
 
+#include <CGAL/Mesh_parameterization/angle_space/abf_plus_plus_with_cones.h>
 #include <CGAL/Mesh_parameterization/free_border.h>
 #include <CGAL/Mesh_parameterization/spectral/isomap_map.h>
 
@@ -23,6 +24,10 @@
 #include <sstream>
 
 namespace unwrap {
+
+// the figures of an angle-space run for the report (methods_angle_space.cpp)
+Method_result with_angle_space_figures(const MP::Angle_space_result& r);
+
 namespace {
 
 const Register_method lscm{{
@@ -195,6 +200,35 @@ Cone_list read_cones_file(const std::string& path, const Mesh& mesh)
   fail(code, input + ": " + o.message() + (hint.empty() ? "" : "; " + hint));
 }
 
+// The result and the figures of a map with cones (bff or abf++, whose results have the same
+// cone fields) into run.
+// `figures`: those of the method for the report.
+template <typename ConeResult>
+void record_cone_map(const ConeResult& r, const Method_result& figures, const Cone_list& cones, bool placed,
+                     const Json& placement, const std::vector<std::pair<std::string, double>>& placement_timings,
+                     const Command_line& cl, Judged_map& run)
+{
+  run.result = r;
+  run.result.outcome.timings.insert(run.result.outcome.timings.begin(), placement_timings.begin(), placement_timings.end());
+  for(const auto& [name, value] : figures.figures) run.method_figures.add(name, value);
+  Json list = Json::array();
+  run.cone_vertices.clear();
+  for(const auto& [v, angle] : cones) {
+    list.push(Json(Json::Object{{"vertex", std::size_t(v)}, {"angle", angle}}));
+    run.cone_vertices.push_back(v);
+  }
+  run.cones = Json::object()
+                .add("source", placed ? (cl.cones == "auto" ? "auto" : "count") : "file")
+                .add("count", r.cones)
+                .add("cones", list)
+                .add("seam_edges", r.cut_edges)
+                .add("seam_length", r.cut_length)
+                .add("seam_residual", r.seam_residual)
+                .add("cone_angle_residual", r.cone_angle_residual)
+                .add("uv_diagonal", r.uv_diagonal)
+                .add("placement", placement);
+}
+
 } // namespace
 
 void unwrap_cones(const Command_line& cl, Judged_map& run, const Progress& progress)
@@ -222,32 +256,30 @@ void unwrap_cones(const Command_line& cl, Judged_map& run, const Progress& progr
   } else {
     cones = read_cones_file(cl.cones, mesh);
   }
+  // the tool judges the map itself, on the corners it writes; bff or abf++ (check_cones_command_line())
+  if(cl.method == "abf++") {
+    progress.phase("ABF++ with " + std::to_string(cones.size()) + " cones");
+    const MP::Cone_angle_space_result r = MP::abf_plus_plus_with_cones(
+      mesh, cones, run.corner_uv,
+      MP::parameters::check_validity(MP::Validity_check::none).iteration_callback([&](std::size_t k, double gradient) {
+        progress.iteration("ABF++ gradient norm", k, gradient);
+      }));
+    progress.done();
+    // Not_converged: the uv of the last angles are written, and judged
+    if(r.status() != MP::Status::Success && r.status() != MP::Status::Invalid_map &&
+       r.status() != MP::Status::Not_converged)
+      fail_cones(r.outcome, true, cl.input);
+    record_cone_map(r, with_angle_space_figures(r), cones, placed, placement, placement_timings, cl, run);
+    run.cones.add("quarter_turn_residual", r.quarter_turn_residual);
+    return;
+  }
   progress.phase("boundary first flattening with " + std::to_string(cones.size()) + " cones");
-  // the tool judges the map itself, on the corners it writes
   const MP::Cone_flattening_result r = MP::boundary_first_flattening_with_cones(
     mesh, cones, run.corner_uv, MP::parameters::check_validity(MP::Validity_check::none));
   progress.done();
   if(r.status() != MP::Status::Success && r.status() != MP::Status::Invalid_map) fail_cones(r.outcome, true, cl.input);
-
-  run.result = r;
-  run.result.outcome.timings.insert(run.result.outcome.timings.begin(), placement_timings.begin(), placement_timings.end());
-  for(const auto& [name, value] : Method_result(r).figures) run.method_figures.add(name, value);
-  Json list = Json::array();
-  run.cone_vertices.clear();
-  for(const auto& [v, angle] : cones) {
-    list.push(Json(Json::Object{{"vertex", std::size_t(v)}, {"angle", angle}}));
-    run.cone_vertices.push_back(v);
-  }
-  run.cones = Json::object()
-                .add("source", placed ? (cl.cones == "auto" ? "auto" : "count") : "file")
-                .add("count", r.cones)
-                .add("cones", list)
-                .add("seam_edges", r.cut_edges)
-                .add("seam_length", r.cut_length)
-                .add("seam_residual", r.seam_residual)
-                .add("cone_angle_residual", r.cone_angle_residual)
-                .add("uv_diagonal", r.uv_diagonal)
-                .add("placement", placement);
+  record_cone_map(r, Method_result(r), cones, placed, placement, placement_timings, cl, run);
 }
+
 
 } // namespace unwrap
