@@ -1,4 +1,5 @@
-// Angle-space methods (course ch. 5): ABF++, ABF and circle patterns. Developable inputs keep their angles and
+// Angle-space methods (course ch. 5): ABF++, ABF and circle patterns, and ABF++ with cones (a cube
+// with its corners as cones unfolds into its net). Developable inputs keep their angles and
 // unroll isometrically; on the shared open disks ABF++ converges, meets the constraints, flips
 // no face and has a lower ABF energy than LSCM; ABF and ABF++ reach the same angles; hard
 // meshes, several borders, a Seam_mesh, the convex border and every status are exercised.
@@ -18,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -856,9 +858,15 @@ BOOST_AUTO_TEST_CASE(bad_cones_and_options_are_refused)
   wrong = corners;
   wrong.push_back({corners[0].first, 2 * std::numbers::pi}); // twice
   BOOST_TEST(status(cube, wrong) == MP::Status::Invalid_option);
-  wrong = corners; // an angle of more than pi per corner: 3 corners at a cube's corner
-  wrong[0].second = 3.5 * std::numbers::pi, wrong[1].second -= 2 * std::numbers::pi;
-  BOOST_TEST(status(cube, wrong) == MP::Status::Invalid_option);
+  wrong = corners; // a cone angle of more than pi per corner, the sum and the others right
+  const auto around = CGAL::halfedges_around_target(corners[0].first, cube);
+  const double too_wide = std::numbers::pi * double(std::distance(around.begin(), around.end())) + 0.1;
+  for(std::size_t k = 1; k < wrong.size(); ++k) wrong[k].second -= (too_wide - wrong[0].second) / double(wrong.size() - 1);
+  wrong[0].second = too_wide;
+  BOOST_TEST(std::all_of(wrong.begin(), wrong.end(), [](const auto& c) { return c.second > 0; }));
+  const MP::Cone_angle_space_result wide = MP::abf_plus_plus_with_cones(cube, wrong, uv);
+  BOOST_TEST(wide.status() == MP::Status::Invalid_option);
+  BOOST_TEST(wide.message().find("corners") != std::string::npos, wide.message());
   BOOST_TEST(MP::abf_plus_plus_with_cones(cube, corners, uv, MP::parameters::convex_border(true)).status() ==
              MP::Status::Invalid_option);
   BOOST_TEST(MP::abf_plus_plus_with_cones(cube, corners, uv, MP::parameters::repair_flips(true)).status() ==

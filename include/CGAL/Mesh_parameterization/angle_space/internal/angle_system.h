@@ -155,21 +155,21 @@ Result set_up_angle_problem(const TM& tm, const VPM& vpm, const NP& np, Angle_pr
   // or a needle's tip): its angles are scaled so as to sum to the target with none above 0.9 pi
   // (or all at 0.9 pi, if that is short of the target; the constraints then take them there).
   std::vector<std::vector<std::size_t>> capped_corners;
-  auto capped = vertex_map<int>(tm, -1);
+  std::vector<int> capped(P.vertex_count(), -1); // vertex index -> its entry in capped_corners
   for(std::size_t c = 0; c < P.corner_count(); ++c) {
     const std::size_t v = std::size_t(P.corner_vertex[c]);
     if(!P.interior[v]) continue;
     if(P.beta[c] * P.angle_sum[v] / sum[v] < std::numbers::pi) continue;
-    if(get(capped, P.vertex_of[v]) < 0) {
-      put(capped, P.vertex_of[v], int(capped_corners.size()));
+    if(capped[v] < 0) {
+      capped[v] = int(capped_corners.size());
       capped_corners.emplace_back();
     }
   }
   if(!capped_corners.empty())
     for(std::size_t c = 0; c < P.corner_count(); ++c)
-      if(const int k = get(capped, P.vertex_of[std::size_t(P.corner_vertex[c])]); k >= 0) capped_corners[std::size_t(k)].push_back(c);
+      if(const int k = capped[std::size_t(P.corner_vertex[c])]; k >= 0) capped_corners[std::size_t(k)].push_back(c);
   for(std::size_t c = 0; c < P.corner_count(); ++c)
-    if(const std::size_t v = std::size_t(P.corner_vertex[c]); P.interior[v] && get(capped, P.vertex_of[v]) < 0)
+    if(const std::size_t v = std::size_t(P.corner_vertex[c]); P.interior[v] && capped[v] < 0)
       P.beta[c] *= P.angle_sum[v] / sum[v];
   for(const auto& corners : capped_corners) {
     const double cap = 0.9 * std::numbers::pi, target = P.angle_sum[std::size_t(P.corner_vertex[corners.front()])];
