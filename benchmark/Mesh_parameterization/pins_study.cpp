@@ -4,13 +4,15 @@
 // What hard vertex constraints do to minimize_distortion() (issue 34): the symmetric Dirichlet
 // energy minimized under k vertices pinned where the unconstrained lscm() map puts them, and
 // under k vertices pinned where the unconstrained minimizer itself puts them (targets that a
-// valid map meets), with the iterations, the final energy and the status of each call.
+// valid map meets), with the iterations, the time, the final energy, the status and the largest
+// constraint residual of each call.
 //   pins_study MESH [MESH ...]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Mesh_parameterization/free_border.h>
 #include <CGAL/Mesh_parameterization/free_border/minimize_distortion.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <iterator>
@@ -47,16 +49,20 @@ int main(int argc, char** argv)
     Uv out = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:out").first;
     MP::lscm(mesh, lscm_uv);
     const auto sd = MP::parameters::energy(MP::Symmetric_dirichlet_energy{}).maximum_iterations(300);
-    const MP::Result free = MP::minimize_distortion(mesh, sd_uv, sd);
-    std::cout << argv[a] << ": unconstrained " << free.status() << ", " << free.iterations << " iterations\n";
+    const MP::Distortion_result free = MP::minimize_distortion(mesh, sd_uv, sd);
+    std::cout << argv[a] << ": unconstrained " << free.status() << ", " << free.iterations << " iterations, energy "
+              << free.energy << '\n';
     for(const char* frame : {"lscm", "minimizer"})
       for(int k : {1, 2, 3, 5, 8}) {
         const auto cs = pins(mesh, frame[0] == 'l' ? lscm_uv : sd_uv, k);
         const auto t0 = std::chrono::steady_clock::now();
-        const MP::Result r = MP::minimize_distortion(mesh, out, sd.constraints(cs));
+        const MP::Distortion_result r = MP::minimize_distortion(mesh, out, sd.constraints(cs));
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        double miss = 0;
+        for(double d : MP::constraint_residuals(mesh, out, cs)) miss = std::max(miss, d);
         std::cout << "  " << k << " pins at the " << frame << "'s places: " << r.status() << ", " << r.iterations
-                  << " iterations, " << s << " s\n";
+                  << " iterations, " << s << " s, energy " << r.energy << ", largest residual " << miss
+                  << (r.is_bijective() ? ", bijective" : "") << '\n';
       }
   }
   return 0;

@@ -189,13 +189,13 @@ BOOST_AUTO_TEST_CASE(swapped_targets_fold_and_are_named)
   BOOST_TEST(!r.validity->is_valid());
   // the hard constraints still hold: the map is written
   BOOST_TEST(largest(MP::constraint_residuals(n.m, uv, c)) <= 1e-9 * layout_size(n.m, uv));
-  // minimize_distortion() starts from that map: the same verdict, and it says why
-  const MP::Distortion_result d = MP::minimize_distortion(n.m, uv, MP::parameters::constraints(c));
-  BOOST_TEST(d.status() == MP::Status::Constraints_fold, d.status() << ": " << d.message());
-  BOOST_TEST(d.message().find("constraint ") != std::string::npos, d.message());
-  BOOST_TEST(d.message().find("the lscm() map under the same constraints") != std::string::npos, d.message());
-  BOOST_REQUIRE(d.validity);
-  BOOST_TEST(!d.validity->is_valid());
+  // a valid map meets them, though: minimize_distortion() does not start from the folded lscm()
+  // map but pulls the mean-value map onto them without a flip (constraint_homotopy.h)
+  Uv md = fresh_uv(n.m, "v:md");
+  const MP::Distortion_result d = MP::minimize_distortion(n.m, md, MP::parameters::constraints(c));
+  BOOST_REQUIRE_MESSAGE(d, d.status() << ": " << d.message());
+  BOOST_TEST(d.is_bijective());
+  BOOST_TEST(largest(MP::constraint_residuals(n.m, md, c)) <= 1e-9 * layout_size(n.m, md));
 }
 
 BOOST_AUTO_TEST_CASE(invalid_constraints_are_refused)
@@ -459,6 +459,124 @@ BOOST_AUTO_TEST_CASE(minimize_distortion_refuses_what_it_cannot_keep)
   r = MP::minimize_distortion(n.m, uv, MP::parameters::constraints(in_face).multiresolution(MP::Multiresolution{}));
   BOOST_TEST(r.status() == MP::Status::Invalid_option);
   BOOST_TEST(r.message().find("multiresolution does not take constraints") != std::string::npos, r.message());
+}
+
+// k hard vertex constraints spread over the vertex order, where `at` puts them (those of
+// benchmark/Mesh_parameterization/pins_study.cpp)
+std::vector<Constraint> spread_pins(const Mesh& m, const Uv& at, std::size_t k)
+{
+  std::vector<Constraint> cs;
+  const std::size_t n = num_vertices(m);
+  for(std::size_t i = 0; i < k; ++i) {
+    const vertex_descriptor v = nth_vertex(m, (i * n) / k + n / (2 * k));
+    cs.push_back(Constraint::at_vertex(v, {get(at, v).x(), get(at, v).y()}));
+  }
+  return cs;
+}
+
+// The sets that pins_study showed refused (results.md, "Hard vertex constraints in
+// minimize_distortion()"): the lscm() map under them folds, so it cannot start the
+// minimization; the start is the mean-value map pulled onto them without a flip by a rising
+// penalty (constraint_homotopy.h), then the constraints are held hard.
+BOOST_AUTO_TEST_CASE(minimize_distortion_reaches_hard_constraints_where_lscm_folds)
+{
+  struct Case
+  {
+    const char* mesh;
+    std::size_t pins;
+    bool at_lscm;       // targets where the plain lscm() map puts them, else the plain minimizer
+    bool point_in_face; // and a hard point inside a face, where the plain map puts it
+    double energy;      // a bound on the result's energy, measured once (+1%)
+  };
+  // the energies of the plain minimizers: mushroom 5.393, cat_head 5.361; cat_head with two
+  // pins at the lscm() map's places (not at the minimizer's distance): 6.298
+  const Case cases[] = {{"mushroom.off", 5, false, false, 5.45}, {"mushroom.off", 8, false, true, 5.45},
+                        {"cat_head.obj", 2, true, false, 6.36},  {"cat_head.obj", 3, false, false, 5.42},
+                        {"cat_head.obj", 5, false, true, 5.42}};
+  for(const Case& k : cases) {
+    BOOST_TEST_INFO(k.mesh << ", " << k.pins << " pins at the " << (k.at_lscm ? "lscm() map" : "minimizer")
+                           << "'s places" << (k.point_in_face ? " and a point in a face" : ""));
+    Mesh m = read_mesh(data_file(k.mesh));
+    BOOST_REQUIRE(!is_empty(m));
+    Uv at = fresh_uv(m, "v:at");
+    const MP::Result plain = k.at_lscm ? MP::lscm(m, at) : MP::Result(MP::minimize_distortion(m, at));
+    BOOST_REQUIRE_MESSAGE(plain, plain.message());
+    std::vector<Constraint> c = spread_pins(m, at, k.pins);
+    if(k.point_in_face) {
+      Constraint p = Constraint::in_face(nth_face(m, num_faces(m) / 3), {0.2, 0.3, 0.5}, {0, 0});
+      p.target = MP::constraint_landing(m, at, p);
+      c.push_back(p);
+    }
+    Uv folded = fresh_uv(m, "v:folded");
+    const MP::Result l = MP::lscm(m, folded, MP::parameters::constraints(c));
+    BOOST_TEST(l.status() == MP::Status::Constraints_fold, l.status() << ": " << l.message());
+    Uv uv = fresh_uv(m);
+    const MP::Distortion_result r = MP::minimize_distortion(m, uv, MP::parameters::constraints(c).maximum_iterations(300));
+    BOOST_REQUIRE_MESSAGE(r, r.status() << ": " << r.message());
+    BOOST_TEST_MESSAGE(k.mesh << ", " << k.pins << " pins: energy " << r.energy << ", " << r.iterations << " iterations");
+    BOOST_TEST(r.is_bijective()); // the exact judge, Validity_check::full
+    BOOST_TEST(largest(MP::constraint_residuals(m, uv, c)) <= 1e-9 * layout_size(m, uv));
+    BOOST_TEST(r.energy <= k.energy, r.energy);
+    BOOST_TEST(r.energy < r.initial_energy);
+  }
+  // an energy without a flip barrier (the penalty rounds by the symmetric Dirichlet energy), and
+  // the vertex relaxation
+  Mesh m = read_mesh(data_file("cat_head.obj"));
+  Uv at = fresh_uv(m, "v:at");
+  BOOST_REQUIRE(MP::minimize_distortion(m, at));
+  const std::vector<Constraint> c = spread_pins(m, at, 3);
+  for(int run = 0; run < 2; ++run) {
+    BOOST_TEST_INFO((run == 0 ? "ARAP" : "vertex relaxation"));
+    Uv uv = fresh_uv(m);
+    const auto np = MP::parameters::constraints(c);
+    const MP::Distortion_result r =
+      run == 0 ? MP::minimize_distortion(m, uv, np.energy(MP::Arap_energy{}))
+               : MP::minimize_distortion(m, uv, np.optimizer(MP::Distortion_optimizer::vertex_relaxation));
+    BOOST_REQUIRE_MESSAGE(r || r.status() == MP::Status::Not_converged, r.status() << ": " << r.message());
+    BOOST_TEST(r.is_bijective());
+    BOOST_TEST(largest(MP::constraint_residuals(m, uv, c)) <= 1e-9 * layout_size(m, uv));
+  }
+}
+
+// Hard constraints that no valid map meets: two corners of one face swapped (the face would be
+// mirrored whatever the other vertices do), and a vertex sent across the chart while its
+// one-ring is held where it is (it must stay inside the ring). The penalty rounds stay far from
+// them, and the result says so; uv holds the lscm() map, which meets them and folds. (Two
+// far-apart vertices swapped with two others held are met by a valid map, which the rounds find:
+// the points pass beside each other.)
+BOOST_AUTO_TEST_CASE(minimize_distortion_refuses_unreachable_hard_constraints)
+{
+  Mesh m = read_mesh(data_file("cat_head.obj"));
+  Uv at = fresh_uv(m, "v:at");
+  BOOST_REQUIRE(MP::minimize_distortion(m, at));
+  auto place = [&](vertex_descriptor v) { return std::array<double, 2>{get(at, v).x(), get(at, v).y()}; };
+  const auto h = halfedge(nth_face(m, num_faces(m) / 2), m);
+  const vertex_descriptor a = source(h, m), b = target(h, m), o = target(next(h, m), m);
+  std::vector<std::vector<Constraint>> sets = {
+    {Constraint::at_vertex(a, place(b)), Constraint::at_vertex(b, place(a)), Constraint::at_vertex(o, place(o))}, {}};
+  // an interior vertex, to the place of a vertex far from it; its ring where it is
+  vertex_descriptor v = nth_vertex(m, num_vertices(m) / 3);
+  while(CGAL::is_border(v, m)) v = vertex_descriptor(std::size_t(v) + 1);
+  vertex_descriptor far = v;
+  for(auto w : vertices(m))
+    if(std::hypot(place(w)[0] - place(v)[0], place(w)[1] - place(v)[1]) >
+       std::hypot(place(far)[0] - place(v)[0], place(far)[1] - place(v)[1]))
+      far = w;
+  sets[1].push_back(Constraint::at_vertex(v, place(far)));
+  for(auto w : CGAL::vertices_around_target(halfedge(v, m), m)) sets[1].push_back(Constraint::at_vertex(w, place(w)));
+  for(std::size_t k = 0; k < sets.size(); ++k) {
+    BOOST_TEST_INFO((k == 0 ? "a face mirrored" : "a vertex out of its held ring"));
+    const std::vector<Constraint>& c = sets[k];
+    Uv uv = fresh_uv(m);
+    const MP::Distortion_result r = MP::minimize_distortion(m, uv, MP::parameters::constraints(c));
+    BOOST_TEST_MESSAGE(r.message());
+    BOOST_TEST(r.status() == MP::Status::Constraints_fold, r.status() << ": " << r.message());
+    BOOST_TEST(r.message().find("the lscm() map under the same constraints") != std::string::npos, r.message());
+    BOOST_TEST(r.message().find("stays farthest from constraint ") != std::string::npos, r.message());
+    BOOST_REQUIRE(r.validity);
+    BOOST_TEST(!r.validity->is_valid());
+    BOOST_TEST(largest(MP::constraint_residuals(m, uv, c)) <= 1e-9 * layout_size(m, uv));
+  }
 }
 
 BOOST_AUTO_TEST_CASE(minimize_distortion_other_energies_and_relaxation_take_soft_constraints)

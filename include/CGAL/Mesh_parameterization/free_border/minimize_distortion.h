@@ -13,6 +13,7 @@
 #include <CGAL/Mesh_parameterization/free_border/distortion_energies.h>
 #include <CGAL/Mesh_parameterization/free_border/lscm.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/collapse_barrier.h>
+#include <CGAL/Mesh_parameterization/free_border/internal/constraint_homotopy.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/constraint_terms.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/distortion_problem.h>
 #include <CGAL/Mesh_parameterization/free_border/internal/flip_free_start.h>
@@ -263,6 +264,7 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
   // the constraints over the optimizer's unknowns
   std::vector<internal::Constraint_row<TriangleMesh>> constraint_rows;
   internal::Constraint_terms constraint_terms;
+  internal::Constraint_penalty constraint_penalty; // the hard ones as penalties, for the homotopy
   if constexpr(has_constraints) {
     auto index = internal::vertex_map<int>(tm, -1);
     for(std::size_t i = 0; i < vertex_of.size(); ++i) put(index, vertex_of[i], int(i));
@@ -274,6 +276,11 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
                                                   constraint_terms);
        !c)
       return fail(c.status(), c.message());
+    if(constraint_terms.has_hard())
+      if(Result c = internal::make_constraint_penalty(constraint_rows, vertex_of.size(), [&](auto f) { return get(rank, f); },
+                                                      constraint_penalty);
+         !c)
+        return fail(c.status(), c.message());
     if(optimizer == Distortion_optimizer::vertex_relaxation && !constraint_terms.hard.entries.empty())
       return fail(Status::Invalid_option, "the vertex relaxation moves one vertex at a time, which cannot keep a hard "
                                           "point inside a face on its target: use the Newton optimizer, or make the "
@@ -287,6 +294,19 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
                                         "vertices): run without it");
   const bool has_hard = constraint_terms.has_hard();
   Result lscm_start; // with constraints: the lscm() map that starts the minimization
+  // hard constraints whose lscm() map is not valid: the start reaches them from the mean-value
+  // map by the homotopy of constraint_homotopy.h; the lscm() map is kept for a refusal
+  bool homotopy = false;
+  Eigen::VectorXd lscm_x;
+  auto keep_lscm_map = [&] {
+    lscm_x.resize(Eigen::Index(2 * vertex_of.size()));
+    for(std::size_t i = 0; i < vertex_of.size(); ++i) {
+      const auto q = get(uv, vertex_of[i]);
+      lscm_x[Eigen::Index(2 * i)] = CGAL::to_double(q.x());
+      lscm_x[Eigen::Index(2 * i + 1)] = CGAL::to_double(q.y());
+    }
+    homotopy = true;
+  };
   // The start, and meanwhile (with threads) the problem and the Newton matrices' pattern and
   // analysis, which do not depend on it: the two take about as long on large meshes (results.md).
   Result start;
@@ -307,7 +327,16 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
                           .mollification_factor(mollification)
                           .check_validity(level)
                           .constraints(CGAL::parameters::get_parameter_reference(np, internal_np::constraints)));
-      if(lscm_start || has_hard) return;
+      bool use_lscm = bool(lscm_start);
+#ifdef CGAL_MESH_PARAMETERIZATION_CONSTRAINT_HOMOTOPY_ALWAYS // for the measurements of results.md only
+      use_lscm = use_lscm && !has_hard;
+#endif
+      if(use_lscm) return;
+      if(has_hard) {
+        if(!lscm_start && lscm_start.status() != Status::Constraints_fold && lscm_start.status() != Status::Invalid_map)
+          return;
+        keep_lscm_map();
+      }
     }
     start = internal::barycentric_start(tm, uv, vpm, mollification, false);
   };
@@ -326,18 +355,11 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
     compute_start();
     set_up_problem();
   }
-  if(has_hard && !start_from_uv && !lscm_start) {
-    if(lscm_start.status() != Status::Constraints_fold && lscm_start.status() != Status::Invalid_map)
-      return fail(lscm_start.status(), "the lscm() start under the constraints failed: " + lscm_start.message());
-    // uv holds the folded map
-    r.validity = lscm_start.validity;
-    return fail(Status::Constraints_fold,
-                "the start, the lscm() map under the same constraints, is not valid (the hard constraints may have "
-                "no valid map with this connectivity): " + lscm_start.message());
-  }
+  if(has_hard && !start_from_uv && !lscm_start && !homotopy)
+    return fail(lscm_start.status(), "the lscm() start under the constraints failed: " + lscm_start.message());
   if(!start) return fail(start.status(), "the mean-value start failed: " + start.message());
   if(!has_problem) return fail(Status::Degenerate_face, "a face has zero area");
-  bool from_lscm = constrained && !start_from_uv && bool(lscm_start);
+  bool from_lscm = constrained && !start_from_uv && bool(lscm_start) && !homotopy;
   timer.lap(start_from_uv ? "set-up" : from_lscm ? "start (lscm() under the constraints) and set-up"
                                                  : "start (mean-value map) and set-up");
   // counterclockwise faces, every one of them, scaled to the area of the surface; a start in the
@@ -346,11 +368,13 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
   double uv_area = 0;
   std::size_t not_positive = internal::read_start(P, uv, vertex_of, x, uv_area, !(from_lscm || (constrained && start_from_uv)));
   if(not_positive > 0 && from_lscm) {
-    if(has_hard)
-      return fail(Status::Constraints_fold, "the start, the lscm() map under the same constraints, has " +
-                                              std::to_string(not_positive) +
-                                              " faces flipped or degenerate in double precision");
-    // soft constraints only: the mean-value start, moved below
+    // the mean-value start, moved below onto the soft constraints' targets by a similarity, and
+    // onto the hard ones by the homotopy
+    if(has_hard) {
+      keep_lscm_map();
+      lscm_start.fail(Status::Constraints_fold, "it has " + std::to_string(not_positive) +
+                                                  " faces flipped or degenerate in double precision");
+    }
     from_lscm = false;
     if(Result mean_value = internal::barycentric_start(tm, uv, vpm, mollification, false); !mean_value)
       return fail(mean_value.status(), "the mean-value start failed: " + mean_value.message());
@@ -367,8 +391,10 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
                                   " faces are flipped or degenerate in uv (or too small for double precision)"
                               : internal::start_failure_message(not_positive));
   if(constrained && !start_from_uv && !from_lscm) {
-    // a start of the surface's size, moved by the similarity that best fits the soft targets
-    constraint_terms.fit_similarity(x);
+    // a start of the surface's size, moved by the similarity that best fits the soft targets,
+    // or for the homotopy every target
+    if(homotopy) constraint_penalty.terms.fit_similarity(x);
+    else constraint_terms.fit_similarity(x);
     if(internal::count_not_positive(P, x) > 0)
       return fail(Status::Solver_failure, internal::start_failure_message(internal::count_not_positive(P, x)));
   }
@@ -409,6 +435,33 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
   };
   const double initial_energy = internal::mean_energy(energy, P, x);
   std::size_t warm_up_iterations = 0;
+  if(homotopy) {
+    // the start moved onto the hard constraints without a flip (constraint_homotopy.h); by the
+    // energy itself, or the symmetric Dirichlet energy for one without a flip barrier
+    auto run = [&](Eigen::VectorXd& y, const internal::Minimization_options& o) {
+      auto by = [&](const auto& e) {
+        return optimizer == Distortion_optimizer::newton ? internal::newton_minimize(e, P, y, o, newton_system)
+                                                         : internal::relax_vertices(e, P, y, o);
+      };
+      if constexpr(internal::has_flip_barrier<Energy>()) return by(energy);
+      else return by(Symmetric_dirichlet_energy{});
+    };
+    const internal::Constraint_homotopy_outcome h =
+      internal::reach_hard_constraints(P, x, constraint_terms, constraint_penalty, options, run);
+    warm_up_iterations = h.iterations;
+    r.factorizations = h.factorizations;
+    timer.lap("flip-free start onto the hard constraints");
+    if(!h.reached) {
+      // uv holds the lscm() map, which meets them and folds
+      internal::write_iterate(uv, vertex_of, lscm_x);
+      r.validity = lscm_start.validity;
+      return fail(Status::Constraints_fold,
+                  "the start, the lscm() map under the same constraints, is not valid, and " +
+                    internal::far_constraints_message(h, constraint_penalty.item) +
+                    " (the hard constraints may have no valid map with this connectivity); lscm(): " +
+                    lscm_start.message());
+    }
+  }
   if constexpr(!internal::has_flip_barrier<Energy>()) {
     // without a barrier, Newton's steps from a strongly distorted start head through degenerate
     // faces, and the line search that keeps them from flipping makes them thinner at each step
@@ -416,8 +469,8 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
     // 2923, where the minimum is 0); the symmetric Dirichlet minimizer, with the same isometric minimum and a
     // barrier, is a start from which they converge
     const internal::Minimization_outcome warm = minimize(Symmetric_dirichlet_energy{});
-    warm_up_iterations = warm.iterations;
-    r.factorizations = warm.factorizations;
+    warm_up_iterations += warm.iterations;
+    r.factorizations += warm.factorizations;
     timer.lap("minimization (symmetric Dirichlet start)");
   }
   // an energy finite on degenerate faces would let some of them collapse (collapse_barrier.h)
@@ -478,12 +531,26 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
 /// they hold (Lagrange multipliers through the Schur complement of the step's factorization, a
 /// new factorization at every step then). The line search is that of the unconstrained problem,
 /// so no face flips. The targets are in the caller's uv coordinates: the start is the map of
-/// `lscm()` under the same constraints (not scaled), which meets the hard ones; when that map is
-/// not valid (`check_validity`, at least `Validity_check::local`), a set with a hard constraint
-/// gives `Status::Constraints_fold`, the message naming the constraints nearest the faces at
-/// fault (the connectivity may have no valid map that meets them; `uv` then holds that map),
-/// and a set of soft constraints only starts from the mean-value map moved by the similarity
-/// that best fits the constraints' points to their targets. With `start_from_uv`, the start is
+/// `lscm()` under the same constraints (not scaled), which meets the hard ones. When that map is
+/// not valid (`check_validity`, at least `Validity_check::local`, or a face not counterclockwise
+/// in double precision), a set with a hard constraint starts from the mean-value map moved by
+/// the similarity that best fits all the constraints' points to their targets, and reaches the
+/// hard ones without a flip: the energy (for an energy without a flip barrier, the symmetric
+/// Dirichlet energy) plus a penalty \f$w\,|\sum_i b_i\,uv_i - \mathrm{target}|^2\f$ on each hard
+/// constraint is minimized in rounds, \f$w = 1, 10, \ldots, 10^9\f$ (each round at most
+/// `maximum_iterations`, to the relative decrease `tolerance` or \f$10^{-4}\f$, the larger);
+/// once every hard constraint is within \f$10^{-3}\f$ of the mean edge length (the square root
+/// of the surface's area per face) of its target, the pinned vertices are put on their targets
+/// and the points in faces onto theirs, a move taken only if no face degenerates along it, and
+/// the minimization goes on with the constraints hard (the rounds' iterations and
+/// factorizations are counted in the result, and reported to the callback, with the penalty in
+/// the energy: it rises from one round to the next). Where the rounds do not come that close
+/// (the connectivity may have no valid map that meets them), the result is
+/// `Status::Constraints_fold`, the message naming the three hard constraints the rounds stay
+/// farthest from, with their uv distances, and the constraints of the `lscm()` map nearest its
+/// faces at fault; `uv` then holds that map, which meets them and folds. A set of soft
+/// constraints only starts, when the `lscm()` map is not valid, from the mean-value map moved by
+/// the similarity that best fits the constraints' points to their targets. With `start_from_uv`, the start is
 /// taken as it is (neither mirrored nor scaled) and must meet the hard constraints within
 /// \f$10^{-6}\f$ times the diagonal of its bounding box (else `Status::Invalid_option`); its
 /// pinned vertices are then moved onto their targets and its points in faces are brought onto
@@ -543,7 +610,8 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
 ///   \cgalParamNBegin{start_from_uv}
 ///     \cgalParamDescription{whether `uv` holds the start, which must be locally injective and meet the hard constraints
 ///       (not with `multiresolution`, which starts from the mean-value map of its coarsest level)}
-///     \cgalParamDefault{`false`: the mean-value map on a circle, or under constraints the `lscm()` map} \cgalParamNEnd
+///     \cgalParamDefault{`false`: the mean-value map on a circle, or under constraints the `lscm()` map
+///       (or, when it is not valid, the mean-value map moved onto the constraints as above)} \cgalParamNEnd
 ///   \cgalParamNBegin{maximum_iterations} \cgalParamDefault{200} \cgalParamNEnd
 ///   \cgalParamNBegin{tolerance}
 ///     \cgalParamDescription{stop when an iteration decreases the energy by less than this
@@ -557,7 +625,9 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
 ///       `uv` holding the iterate (with `multiresolution`, the levels' iterations are reported
 ///       and `uv` is only written at the end); the energy is that of `Distortion_result::energy`
 ///       plus the border barrier and, for an energy without a flip barrier, the collapse
-///       barrier: what is minimized, so it never increases}
+///       barrier: what is minimized, so it never increases within one minimization (the penalty
+///       rounds that bring a start onto hard constraints, above, are minimizations of their own,
+///       each with a larger penalty)}
 ///     \cgalParamDefault{none} \cgalParamNEnd
 ///   \cgalParamNBegin{solver}
 ///     \cgalParamDescription{a symmetric model of `Sparse_solver_traits` for the Newton steps;
