@@ -452,9 +452,10 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
     r.factorizations = h.factorizations;
     timer.lap("flip-free start onto the hard constraints");
     if(!h.reached) {
-      // uv holds the lscm() map, which meets them and folds
+      // uv holds the lscm() map, which meets them and folds (its judge's verdict, unless only
+      // round-off in double precision flipped its faces)
       internal::write_iterate(uv, vertex_of, lscm_x);
-      r.validity = lscm_start.validity;
+      if(lscm_start.validity && !lscm_start.validity->is_valid()) r.validity = lscm_start.validity;
       return fail(Status::Constraints_fold,
                   "the start, the lscm() map under the same constraints, is not valid, and " +
                     internal::far_constraints_message(h, constraint_penalty.item) +
@@ -539,13 +540,14 @@ Distortion_result minimize_energy(const TriangleMesh& tm, UvMap uv, const Energy
 /// Dirichlet energy) plus a penalty \f$w\,|\sum_i b_i\,uv_i - \mathrm{target}|^2\f$ on each hard
 /// constraint is minimized in rounds, \f$w = 1, 10, \ldots, 10^9\f$ (each round at most
 /// `maximum_iterations`, to the relative decrease `tolerance` or \f$10^{-4}\f$, the larger);
-/// once every hard constraint is within \f$10^{-3}\f$ of the mean edge length (the square root
+/// once every hard constraint is within a tenth of the mean edge length (the square root
 /// of the surface's area per face) of its target, the pinned vertices are put on their targets
 /// and the points in faces onto theirs, a move taken only if no face degenerates along it, and
 /// the minimization goes on with the constraints hard (the rounds' iterations and
 /// factorizations are counted in the result, and reported to the callback, with the penalty in
 /// the energy: it rises from one round to the next). Where the rounds do not come that close
-/// (the connectivity may have no valid map that meets them), the result is
+/// (they stop early once two rounds have not decreased the largest residual by 10%; the
+/// connectivity may have no valid map that meets them), the result is
 /// `Status::Constraints_fold`, the message naming the three hard constraints the rounds stay
 /// farthest from, with their uv distances, and the constraints of the `lscm()` map nearest its
 /// faces at fault; `uv` then holds that map, which meets them and folds. A set of soft

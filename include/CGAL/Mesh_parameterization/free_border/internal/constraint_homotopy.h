@@ -13,7 +13,7 @@
 // search keeps every iterate flip-free. (Shifting the penalty's targets by the residuals, the
 // method of multipliers, took more iterations on the cases of results.md: its first rounds
 // overshoot.)
-// When every hard residual is below a small fraction of the mean edge length, the pinned
+// When every hard residual is below a tenth of the mean edge length, the pinned
 // vertices are put on their targets and the points in faces brought onto theirs (the smallest
 // move of their corners), a move taken only if no face degenerates along it; the caller then
 // minimizes with the constraints hard. Independent of the FaceGraph, like constraint_terms.h.
@@ -114,8 +114,11 @@ struct Constraint_homotopy_outcome
 // optimizer from y under options.constraints. The weight of the first round is 1 (no unit, as
 // the soft constraints'), of the last 10^(maximum_rounds - 1); the rounds stop at the energy
 // tolerance of `options` or 1e-4, the larger, and at its maximum iterations each. The snap
-// is tried once every hard residual is below 1e-3 times the mean edge length of the surface
-// (the square root of its area per face).
+// is tried once every hard residual is below 0.1 times the mean edge length of the surface
+// (the square root of its area per face): 1e-3 took more rounds for the same results on the
+// cases of results.md, and 0.1 reached sets where 1e-3 gave up (camelhead.off, 5 and 8 pins).
+// The rounds give up when the largest residual has not decreased by 10% over two rounds: the
+// barrier holds the map off the targets.
 template <typename Minimize>
 Constraint_homotopy_outcome reach_hard_constraints(const Distortion_problem& P, Eigen::VectorXd& x,
                                                    const Constraint_terms& hard, Constraint_penalty penalty,
@@ -125,7 +128,7 @@ Constraint_homotopy_outcome reach_hard_constraints(const Distortion_problem& P, 
   Constraint_homotopy_outcome out;
   if(penalty.terms.soft.empty()) return out;
   const std::size_t chunks = chunk_count(options.parallel, P.triangles.size(), 2048);
-  const double tolerance = 1e-3 * std::sqrt(P.area / double(std::max<std::size_t>(P.triangles.size(), 1)));
+  const double tolerance = 0.1 * std::sqrt(P.area / double(std::max<std::size_t>(P.triangles.size(), 1)));
   Minimization_options o = options;
   o.constraints = &penalty.terms;
   // the rounds converge only as far as the next one needs
@@ -137,6 +140,7 @@ Constraint_homotopy_outcome reach_hard_constraints(const Distortion_problem& P, 
     out.reached = true;
     return out;
   }
+  std::vector<double> history; // the largest residual of each round
   double weight = 1;
   for(std::size_t round = 0; round < maximum_rounds; ++round, weight *= 10) {
     for(std::size_t k = 0; k < penalty.terms.soft.size(); ++k)
@@ -153,6 +157,9 @@ Constraint_homotopy_outcome reach_hard_constraints(const Distortion_problem& P, 
       std::fill(out.residuals.begin(), out.residuals.end(), 0.);
       return out;
     }
+    // no progress over two tenfold rises of the weight: the barrier holds the map off them
+    history.push_back(largest);
+    if(round >= 2 && largest > 0.9 * history[round - 2]) return out;
   }
   return out;
 }
