@@ -3,7 +3,8 @@
 //
 // The non-linear free-border methods of the unwrap tool (course 4.2): one distortion energy
 // each, all minimized by minimize_distortion() from the mean-value map on a circle (under
-// --constraints, from the LSCM map under the same constraints), so they take a disk.
+// --constraints, from the LSCM map under the same constraints, or where it folds from the
+// mean-value map pulled onto the hard ones without a flip), so they take a disk.
 
 #include "unwrap.h"
 
@@ -47,8 +48,9 @@ const std::string newton_details =
   "face and, unless --no-border-barrier, never lets the border overlap itself; --optimizer relaxation "
   "moves one vertex at a time instead (course Fig. 4.6), --multiresolution starts on a simplified mesh. "
   "--constraints FILE sends vertices and points inside faces to given uv, exactly or (soft) with a weighted "
-  "term in the energy, from the LSCM map under the same constraints (not with --multiresolution, nor hard "
-  "points in faces with --optimizer relaxation); the report gives each one's residual.";
+  "term in the energy, from the LSCM map under the same constraints, or where that map folds from the "
+  "mean-value map pulled onto the hard ones by a rising penalty without a flip (not with --multiresolution, "
+  "nor hard points in faces with --optimizer relaxation); the report gives each one's residual.";
 
 const std::vector<std::string> common = {"iterations", "tolerance", "optimizer", "multiresolution", "no-border-barrier",
                                          "constraints"};
