@@ -33,21 +33,10 @@ namespace Mesh_parameterization {
 
 /// \ingroup PkgMeshParameterizationAngleSpace
 /// The result of `abf_plus_plus_with_cones()`: an `Angle_space_result` (the planarity residual
-/// is measured against the cone angle at a cone), with the figures of the cut and how seamless
-/// the map is, those of `Cone_flattening_result` under the same names.
-struct Cone_angle_space_result : Angle_space_result
+/// is measured against the cone angle at a cone) with the `Cone_map_figures`, and how far the
+/// seams are from quarter turns.
+struct Cone_angle_space_result : Angle_space_result, Cone_map_figures
 {
-  std::size_t cones = 0;     ///< number of cones
-  std::size_t cut_edges = 0; ///< number of seam edges (`cut_through_cones()`)
-  double cut_length = 0;     ///< their total 3D length
-  /// the largest difference of the uv lengths of the two copies of a seam edge, in uv units: 0
-  /// when the copies differ by a rotation and a translation only
-  double seam_residual = std::numeric_limits<double>::quiet_NaN();
-  /// the largest difference, in radians, between the signed uv angle sum around an interior
-  /// vertex of the mesh and its target: the cone angle at a cone, \f$2\pi\f$ elsewhere
-  double cone_angle_residual = std::numeric_limits<double>::quiet_NaN();
-  /// the diagonal of the bounding box of the uv, the scale of the residuals
-  double uv_diagonal = 0;
   /// `Seamlessness_result::largest_residual` of `check_seamlessness()`: how far the two copies
   /// of a seam edge are from differing by a multiple of \f$90^\circ\f$ and a translation, in uv
   /// units; as small as `seam_residual` when the cone angles are multiples of \f$\pi/2\f$

@@ -41,12 +41,13 @@ namespace CGAL {
 namespace Mesh_parameterization {
 
 /// \ingroup PkgMeshParameterizationFreeBorder
-/// The result of `boundary_first_flattening_with_cones()`: a `Result` with the figures of the
-/// cut and how seamless the map is. The two figures below together say that the map is
-/// seamless up to rotation: when both are zero, the two uv copies of every seam edge have the same
-/// length and, at each vertex that is not a cone, the uv angles around it sum to \f$2\pi\f$, so
-/// that the copies of a chain of seam edges differ by one rotation and translation.
-struct Cone_flattening_result : Result
+/// The figures of a map with cone singularities of the mesh cut through its cones, as
+/// `boundary_first_flattening_with_cones()` and `abf_plus_plus_with_cones()` give them: the cut,
+/// and how seamless the map is. The two residuals together say that the map is seamless up to
+/// rotation: when both are zero, the two uv copies of every seam edge have the same length and,
+/// at each vertex that is not a cone, the uv angles around it sum to \f$2\pi\f$, so that the
+/// copies of a chain of seam edges differ by one rotation and translation.
+struct Cone_map_figures
 {
   std::size_t cones = 0;     ///< number of cones
   std::size_t cut_edges = 0; ///< number of seam edges (`cut_through_cones()`)
@@ -58,6 +59,12 @@ struct Cone_flattening_result : Result
   double cone_angle_residual = std::numeric_limits<double>::quiet_NaN();
   /// the diagonal of the bounding box of the uv, the scale of `seam_residual`
   double uv_diagonal = 0;
+};
+
+/// \ingroup PkgMeshParameterizationFreeBorder
+/// The result of `boundary_first_flattening_with_cones()`: a `Result` with the `Cone_map_figures`.
+struct Cone_flattening_result : Result, Cone_map_figures
+{
 };
 
 namespace internal {
@@ -129,9 +136,9 @@ inline bool closed_seamless_curve(const std::vector<double>& length, const std::
   return true;
 }
 
-// The seam and cone residuals of Cone_flattening_result for the corner map uv, the seams and the
+// The seam and cone residuals of Cone_map_figures for the corner map uv, the seams and the
 // target angle sum of every vertex (`target(v)`).
-// (r: a Cone_flattening_result, or a result with the same four fields)
+// (r: a result with the Cone_map_figures)
 template <typename TM, typename SeamMap, typename UvMap, typename Target, typename ConeResult>
 void measure_cone_map(const TM& tm, const SeamMap& seams, const UvMap& uv, const Target& target, ConeResult& r)
 {
