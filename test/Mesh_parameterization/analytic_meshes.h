@@ -11,8 +11,10 @@
 #include <cmath>
 #include <cstddef>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace mp_test {
@@ -383,6 +385,18 @@ inline Mesh make_grid_cube(int n, double offset = 0, Mesh m = Mesh())
         }
   }
   return m;
+}
+
+// The eight corners of make_grid_cube(n), each with the cone angle 3 pi / 2 of the cube's net.
+inline std::vector<std::pair<vertex_descriptor, double>> grid_cube_corner_cones(const Mesh& m, int n)
+{
+  std::vector<std::pair<vertex_descriptor, double>> cones;
+  for(auto v : vertices(m)) {
+    const auto& p = m.point(v);
+    auto end = [&](double x) { return x == 0 || x == n; };
+    if(end(p.x()) && end(p.y()) && end(p.z())) cones.emplace_back(v, 1.5 * std::numbers::pi);
+  }
+  return cones;
 }
 
 // A subdivided icosahedron, its vertices projected on the unit sphere: 20 * 4^levels faces.

@@ -725,24 +725,7 @@ namespace {
 using Corner_uv = Mesh::Property_map<Mesh::Halfedge_index, Point_2>;
 using Cones = std::vector<std::pair<Mesh::Vertex_index, double>>;
 
-Corner_uv fresh_corner_uv(Mesh& m, const std::string& name)
-{
-  auto uv = m.add_property_map<Mesh::Halfedge_index, Point_2>(name, Point_2(0, 0)).first;
-  for(auto h : halfedges(m)) put(uv, h, Point_2(0, 0));
-  return uv;
-}
 
-// The eight corners of make_grid_cube(n), cones of angle 3 pi / 2.
-Cones cube_corner_cones(const Mesh& m, int n)
-{
-  Cones cones;
-  for(auto v : vertices(m)) {
-    const auto& p = m.point(v);
-    auto end = [&](double x) { return x == 0 || x == n; };
-    if(end(p.x()) && end(p.y()) && end(p.z())) cones.emplace_back(v, 1.5 * std::numbers::pi);
-  }
-  return cones;
-}
 
 // The largest |uv corner angle - 3D corner angle| of a corner map.
 double corner_angle_change(const Mesh& m, const Corner_uv& uv)
@@ -781,7 +764,7 @@ BOOST_AUTO_TEST_CASE(cube_with_right_angle_cones_unfolds_isometrically)
 {
   const int n = 4;
   Mesh m = make_grid_cube(n);
-  const Cones corners = cube_corner_cones(m, n);
+  const Cones corners = grid_cube_corner_cones(m, n);
   BOOST_REQUIRE(corners.size() == 8u);
   Corner_uv uv = fresh_corner_uv(m, "h:uv");
   const MP::Cone_angle_space_result r = MP::abf_plus_plus_with_cones(m, corners, uv);
@@ -843,7 +826,7 @@ BOOST_AUTO_TEST_CASE(bad_cones_and_options_are_refused)
   const int n = 3;
   Mesh cube = make_grid_cube(n);
   Corner_uv uv = fresh_corner_uv(cube, "h:uv");
-  const Cones corners = cube_corner_cones(cube, n);
+  const Cones corners = grid_cube_corner_cones(cube, n);
   auto status = [&](const Mesh& m, const Cones& c) { return MP::abf_plus_plus_with_cones(m, c, uv).status(); };
   Cones wrong = corners;
   wrong[0].second = std::numbers::pi; // Gauss-Bonnet broken

@@ -135,12 +135,6 @@ void check_polygon(const Mesh& m, const Uv& uv, const std::vector<vertex_descrip
 using Corner_uv = Mesh::Property_map<Mesh::Halfedge_index, Point_2>;
 using Cones = std::vector<std::pair<vertex_descriptor, double>>;
 
-Corner_uv fresh_corner_uv(Mesh& m, const std::string& name = "h:uv")
-{
-  auto uv = m.add_property_map<Mesh::Halfedge_index, Point_2>(name, Point_2(0, 0)).first;
-  for(auto h : halfedges(m)) put(uv, h, Point_2(0, 0));
-  return uv;
-}
 
 // The largest |uv length / 3D length - 1| over the edges of the faces, each side of a seam on its own.
 double corner_length_change(const Mesh& m, const Corner_uv& uv)
@@ -181,17 +175,6 @@ void check_cone_map(Mesh& m, const Cones& cones, const Corner_uv& uv, const MP::
   BOOST_TEST(r.cut_edges == cut);
 }
 
-// The eight corners of make_grid_cube(n), cones of angle 3 pi / 2.
-Cones cube_corners(const Mesh& m, int n)
-{
-  Cones cones;
-  for(auto v : vertices(m)) {
-    const auto& p = m.point(v);
-    auto end = [&](double x) { return x == 0 || x == n; };
-    if(end(p.x()) && end(p.y()) && end(p.z())) cones.emplace_back(v, 1.5 * std::numbers::pi);
-  }
-  return cones;
-}
 
 } // namespace
 
@@ -397,7 +380,7 @@ BOOST_AUTO_TEST_CASE(cube_with_right_angle_cones_unfolds_isometrically_and_seaml
 {
   const int n = 4;
   Mesh m = make_grid_cube(n);
-  const Cones corners = cube_corners(m, n);
+  const Cones corners = grid_cube_corner_cones(m, n);
   BOOST_REQUIRE(corners.size() == 8u);
   Corner_uv uv = fresh_corner_uv(m);
   const MP::Cone_flattening_result r = MP::boundary_first_flattening_with_cones(m, corners, uv);
@@ -500,7 +483,7 @@ BOOST_AUTO_TEST_CASE(bad_cones_get_their_statuses)
   const int n = 3;
   Mesh cube = make_grid_cube(n);
   Corner_uv uv = fresh_corner_uv(cube);
-  Cones corners = cube_corners(cube, n);
+  Cones corners = grid_cube_corner_cones(cube, n);
   auto status = [&](const Mesh& m, const Cones& c) { return MP::boundary_first_flattening_with_cones(m, c, uv).status(); };
   // Gauss-Bonnet: the curvatures must sum to 4 pi
   Cones wrong = corners;

@@ -92,6 +92,14 @@ inline Uv fresh_uv(Mesh& m, const std::string& name = "v:uv")
   return uv;
 }
 
+// A corner (halfedge) uv map named `name`, every uv (0, 0), whether it existed or not.
+inline Mesh::Property_map<Mesh::Halfedge_index, Point_2> fresh_corner_uv(Mesh& m, const std::string& name = "h:uv")
+{
+  auto uv = m.add_property_map<Mesh::Halfedge_index, Point_2>(name, Point_2(0, 0)).first;
+  for(auto h : halfedges(m)) put(uv, h, Point_2(0, 0));
+  return uv;
+}
+
 // The mesh in the file `path` (OFF, OBJ, PLY, STL), empty if it cannot be read. Defined once, in
 // test_main.cpp: CGAL's readers are long to compile.
 Mesh read_mesh(const std::string& path);

@@ -200,13 +200,12 @@ Cone_list read_cones_file(const std::string& path, const Mesh& mesh)
   fail(code, input + ": " + o.message() + (hint.empty() ? "" : "; " + hint));
 }
 
-// The result and the figures of a map with cones (bff or abf++, whose results have the same
-// cone fields) into run.
-// `figures`: those of the method for the report.
-template <typename ConeResult>
-void record_cone_map(const ConeResult& r, const Method_result& figures, const Cone_list& cones, bool placed,
-                     const Json& placement, const std::vector<std::pair<std::string, double>>& placement_timings,
-                     const Command_line& cl, Judged_map& run)
+// The result `r` of a map with cones (bff or abf++), its cone figures `cut` and the method's
+// figures for the report, into run.
+void record_cone_map(const MP::Result& r, const MP::Cone_map_figures& cut, const Method_result& figures,
+                     const Cone_list& cones, bool placed, const Json& placement,
+                     const std::vector<std::pair<std::string, double>>& placement_timings, const Command_line& cl,
+                     Judged_map& run)
 {
   run.result = r;
   run.result.outcome.timings.insert(run.result.outcome.timings.begin(), placement_timings.begin(), placement_timings.end());
@@ -219,13 +218,13 @@ void record_cone_map(const ConeResult& r, const Method_result& figures, const Co
   }
   run.cones = Json::object()
                 .add("source", placed ? (cl.cones == "auto" ? "auto" : "count") : "file")
-                .add("count", r.cones)
+                .add("count", cut.cones)
                 .add("cones", list)
-                .add("seam_edges", r.cut_edges)
-                .add("seam_length", r.cut_length)
-                .add("seam_residual", r.seam_residual)
-                .add("cone_angle_residual", r.cone_angle_residual)
-                .add("uv_diagonal", r.uv_diagonal)
+                .add("seam_edges", cut.cut_edges)
+                .add("seam_length", cut.cut_length)
+                .add("seam_residual", cut.seam_residual)
+                .add("cone_angle_residual", cut.cone_angle_residual)
+                .add("uv_diagonal", cut.uv_diagonal)
                 .add("placement", placement);
 }
 
@@ -269,7 +268,7 @@ void unwrap_cones(const Command_line& cl, Judged_map& run, const Progress& progr
     if(r.status() != MP::Status::Success && r.status() != MP::Status::Invalid_map &&
        r.status() != MP::Status::Not_converged)
       fail_cones(r.outcome, true, cl.input);
-    record_cone_map(r, with_angle_space_figures(r), cones, placed, placement, placement_timings, cl, run);
+    record_cone_map(r, r, with_angle_space_figures(r), cones, placed, placement, placement_timings, cl, run);
     run.cones.add("quarter_turn_residual", r.quarter_turn_residual);
     return;
   }
@@ -278,8 +277,7 @@ void unwrap_cones(const Command_line& cl, Judged_map& run, const Progress& progr
     mesh, cones, run.corner_uv, MP::parameters::check_validity(MP::Validity_check::none));
   progress.done();
   if(r.status() != MP::Status::Success && r.status() != MP::Status::Invalid_map) fail_cones(r.outcome, true, cl.input);
-  record_cone_map(r, Method_result(r), cones, placed, placement, placement_timings, cl, run);
+  record_cone_map(r, r, Method_result(r), cones, placed, placement, placement_timings, cl, run);
 }
-
 
 } // namespace unwrap

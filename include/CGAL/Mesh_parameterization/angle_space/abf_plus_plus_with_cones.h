@@ -145,26 +145,11 @@ Cone_angle_space_result abf_plus_plus_with_cones(const TriangleMesh& tm, const C
     internal::Phase_timer timer(r.outcome);
     if(Outcome c = internal::cone_topology(tm, np, closed); !c) return fail(c.status(), c.message());
     if(!(tolerance > 0) || !std::isfinite(tolerance)) return fail(Status::Invalid_option, "the tolerance must be positive and finite");
-    for(const auto& c : cones) {
-      const double angle = double(c.second);
-      if(!(angle > 0) || !std::isfinite(angle))
-        return fail(Status::Invalid_option, "cone " + std::to_string(cone_vertices.size()) + " has the angle " +
-                                              std::to_string(angle) + ": cone angles must be positive and finite");
-      cone_vertices.push_back(c.first);
-      cone_curvature.push_back(2 * pi - angle);
-    }
-    if(Outcome c = internal::check_cone_vertices(tm, cone_vertices); !c) return fail(c.status(), c.message());
+    // on a closed mesh the curvatures are spread to sum to 4 pi: the sums of the faces and of the
+    // vertices then agree to rounding, and the rows left out hold
+    if(Outcome c = internal::read_cones(tm, cones, closed, cone_vertices, cone_curvature); !c)
+      return fail(c.status(), c.message());
     r.cones = cone_vertices.size();
-    if(closed) {
-      double total = 0;
-      for(double k : cone_curvature) total += k;
-      if(cone_vertices.size() < 3 || !(std::abs(total - 4 * pi) <= 1e-6))
-        return fail(Status::Invalid_option,
-                    "the cone curvatures (2 pi - angle) of a closed genus-0 mesh sum to 4 pi (Gauss-Bonnet), with three "
-                    "cones or more; these " + std::to_string(cone_vertices.size()) + " sum to " + std::to_string(total));
-      // the sums of the faces and of the vertices then agree to rounding: the rows left out hold
-      for(double& k : cone_curvature) k += (4 * pi - total) / double(cone_curvature.size());
-    }
     for(std::size_t k = 0; k < cone_vertices.size(); ++k) {
       const auto around = CGAL::halfedges_around_target(cone_vertices[k], tm);
       const double valence = double(std::distance(around.begin(), around.end()));

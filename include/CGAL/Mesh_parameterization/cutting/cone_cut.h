@@ -16,6 +16,8 @@
 #include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -57,6 +59,38 @@ Outcome check_cone_vertices(const TM& tm, const VertexRange& cones)
       return Outcome(Status::Invalid_option, which + " is a border vertex: cones must be interior vertices");
     if(get(seen, v)) return Outcome(Status::Invalid_option, which + " is given twice");
     put(seen, v, true);
+  }
+  return Outcome();
+}
+
+// The cones of a range of (vertex, cone angle) pairs read and checked, as the cone methods take
+// them: angles positive and finite, vertices as check_cone_vertices() wants them, and on a closed
+// mesh at least three whose curvatures 2 pi - angle sum to 4 pi (Gauss-Bonnet) within 1e-6, the
+// rest spread evenly so that the sums agree to rounding. `curvature[k]` is that of `vertices[k]`.
+template <typename TM, typename ConeRange, typename Vertex>
+Outcome read_cones(const TM& tm, const ConeRange& cones, bool closed, std::vector<Vertex>& vertices,
+                   std::vector<double>& curvature)
+{
+  constexpr double pi = std::numbers::pi;
+  vertices.clear();
+  curvature.clear();
+  for(const auto& c : cones) {
+    const double angle = double(c.second);
+    if(!(angle > 0) || !std::isfinite(angle))
+      return Outcome(Status::Invalid_option, "cone " + std::to_string(vertices.size()) + " has the angle " +
+                                               std::to_string(angle) + ": cone angles must be positive and finite");
+    vertices.push_back(c.first);
+    curvature.push_back(2 * pi - angle);
+  }
+  if(Outcome c = check_cone_vertices(tm, vertices); !c) return c;
+  if(closed) {
+    double total = 0;
+    for(double k : curvature) total += k;
+    if(vertices.size() < 3 || !(std::abs(total - 4 * pi) <= 1e-6))
+      return Outcome(Status::Invalid_option,
+                     "the cone curvatures (2 pi - angle) of a closed genus-0 mesh sum to 4 pi (Gauss-Bonnet), with "
+                     "three cones or more; these " + std::to_string(vertices.size()) + " sum to " + std::to_string(total));
+    for(double& k : curvature) k += (4 * pi - total) / double(curvature.size());
   }
   return Outcome();
 }

@@ -136,11 +136,10 @@ inline bool closed_seamless_curve(const std::vector<double>& length, const std::
   return true;
 }
 
-// The seam and cone residuals of Cone_map_figures for the corner map uv, the seams and the
-// target angle sum of every vertex (`target(v)`).
-// (r: a result with the Cone_map_figures)
-template <typename TM, typename SeamMap, typename UvMap, typename Target, typename ConeResult>
-void measure_cone_map(const TM& tm, const SeamMap& seams, const UvMap& uv, const Target& target, ConeResult& r)
+// The seam and cone residuals and the uv diagonal of `r` for the corner map uv, the seams and
+// the target angle sum of every vertex (`target(v)`).
+template <typename TM, typename SeamMap, typename UvMap, typename Target>
+void measure_cone_map(const TM& tm, const SeamMap& seams, const UvMap& uv, const Target& target, Cone_map_figures& r)
 {
   using Point = std::array<double, 2>;
   double lo[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
@@ -262,25 +261,9 @@ Cone_flattening_result boundary_first_flattening_with_cones(const TriangleMesh& 
   if(Outcome c = internal::cone_topology(tm, np, closed); !c) return fail(c.status(), c.message());
   std::vector<vertex_descriptor> cone_vertices;
   std::vector<double> cone_curvature;
-  for(const auto& c : cones) {
-    const double angle = double(c.second);
-    if(!(angle > 0) || !std::isfinite(angle))
-      return fail(Status::Invalid_option, "cone " + std::to_string(cone_vertices.size()) + " has the angle " +
-                                            std::to_string(angle) + ": cone angles must be positive and finite");
-    cone_vertices.push_back(c.first);
-    cone_curvature.push_back(2 * pi - angle);
-  }
-  if(Outcome c = internal::check_cone_vertices(tm, cone_vertices); !c) return fail(c.status(), c.message());
+  if(Outcome c = internal::read_cones(tm, cones, closed, cone_vertices, cone_curvature); !c)
+    return fail(c.status(), c.message());
   r.cones = cone_vertices.size();
-  if(closed) {
-    double total = 0;
-    for(double k : cone_curvature) total += k;
-    if(cone_vertices.size() < 3 || !(std::abs(total - 4 * pi) <= 1e-6))
-      return fail(Status::Invalid_option,
-                  "the cone curvatures (2 pi - angle) of a closed genus-0 mesh sum to 4 pi (Gauss-Bonnet), with three "
-                  "cones or more; these " + std::to_string(cone_vertices.size()) + " sum to " + std::to_string(total));
-    for(double& k : cone_curvature) k += (4 * pi - total) / double(cone_curvature.size());
-  }
   r.mollification_offset = internal::mollification_offset(tm, vpm, internal::mollification_factor(np));
   const double offset = r.mollification_offset;
   internal::Cone_mesh_data<TriangleMesh> d;
